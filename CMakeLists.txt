@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.20)
+project(featureatlas VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(FEATUREATLAS_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(FEATUREATLAS_BUILD_BENCH "Build the Google Benchmark targets" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(OpenMesh REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+# Where the meshes live: data/ is shipped with the repository, ../shared/meshes only exists on
+# developer machines and in CI. Tests over the shared set skip themselves when it is absent.
+set(FEATUREATLAS_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+get_filename_component(FEATUREATLAS_SHARED_MESHES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/meshes"
+                       ABSOLUTE)
+
+# One static library per stage folder; every .cpp in the folder belongs to it.
+function(featureatlas_stage_library folder)
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+  add_library(featureatlas_${folder} STATIC ${sources})
+  add_library(featureatlas::${folder} ALIAS featureatlas_${folder})
+  target_include_directories(featureatlas_${folder} PUBLIC "${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(featureatlas_${folder} PUBLIC
+    FEATUREATLAS_VERSION="${PROJECT_VERSION}"
+    FEATUREATLAS_DATA_DIR="${FEATUREATLAS_DATA_DIR}"
+    FEATUREATLAS_SHARED_MESHES_DIR="${FEATUREATLAS_SHARED_MESHES_DIR}")
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(metrics)
+add_subdirectory(solvers)
+add_subdirectory(segmenters)
+add_subdirectory(apps)
+
+if(FEATUREATLAS_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FEATUREATLAS_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

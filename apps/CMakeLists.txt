@@ -1,0 +1,12 @@
+# The pipeline wires the stages together; it is a library so the CLI, the tests and the bench
+# harness all run the very same code.
+file(GLOB pipeline_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.cpp")
+add_library(featureatlas_pipeline STATIC ${pipeline_sources})
+add_library(featureatlas::pipeline ALIAS featureatlas_pipeline)
+target_include_directories(featureatlas_pipeline PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(featureatlas_pipeline PUBLIC featureatlas::core featureatlas::metrics
+                      featureatlas::solvers featureatlas::segmenters)
+
+file(GLOB cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
+add_executable(featureatlas ${cli_sources})
+target_link_libraries(featureatlas PRIVATE featureatlas::pipeline CLI11::CLI11)

@@ -1,0 +1,7 @@
+# One Google Benchmark executable per *_bench.cpp file.
+file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp")
+foreach(source ${bench_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE featureatlas::pipeline benchmark::benchmark)
+endforeach()

@@ -1,0 +1,45 @@
+#pragma once
+// What flows between the stages: a Segmentation (charts cut from one connected component), a
+// ChartUV (a chart with texture coordinates) and, after packing, the atlas.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/mesh.hpp"
+
+namespace fa {
+
+//! One chart: a topological disk (chi = 1, one boundary loop) once its filler faces are counted.
+//! It has its own vertices, so vertices on a cut appear once per chart they border.
+struct Chart {
+  Mesh mesh;  //!< local vertices and faces, input faces and filler faces alike
+  //! #V of mesh: the vertex of the segmented mesh this vertex copies, or -1 for a vertex that
+  //! segmentation created (the centre and subdivision vertices of a hole filling).
+  std::vector<int> vertex_source;
+  //! #F of mesh: the face of the segmented mesh, or -1 for a filler face. Filler faces are
+  //! scaffold: they carry no stretch and never reach the output atlas.
+  std::vector<int> face_source;
+  std::string profile = "disk";  //!< "linear", "flat", "sphere", or the baseline's "disk"
+  int region = -1;               //!< feature region id, -1 when the segmenter has none
+
+  bool is_filler(int f) const { return face_source[f] < 0; }
+  int num_input_faces() const;
+};
+
+//! The result of segmenting one connected component.
+struct Segmentation {
+  std::vector<Chart> charts;
+  std::vector<std::array<int, 2>> cut_edges;  //!< vertex pairs of the segmented mesh
+  nlohmann::json diagnostics = nlohmann::json::object();  //!< counts, warnings, per-stage figures
+};
+
+//! A chart with one texture coordinate per chart vertex (filler vertices included).
+struct ChartUV {
+  Chart chart;
+  std::vector<Vec2> uv;  //!< #V of chart.mesh
+};
+
+}  // namespace fa

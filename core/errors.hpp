@@ -1,0 +1,40 @@
+#pragma once
+// The error types every stage throws. The CLI turns each into one message and an exit code, so a
+// bad input never ends in a crash: InputError, ConfigError and TopologyError exit with 2.
+
+#include <stdexcept>
+#include <string>
+
+namespace fa {
+
+//! Base of all featureatlas errors.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+//! The input file is missing, unreadable, malformed or describes an unusable mesh.
+class InputError : public Error {
+ public:
+  using Error::Error;
+};
+
+//! A configuration file, key, value or plug-in name is invalid.
+class ConfigError : public Error {
+ public:
+  using Error::Error;
+};
+
+//! A surface does not have the topology an algorithm requires (not a disk, not manifold, ...).
+class TopologyError : public Error {
+ public:
+  using Error::Error;
+};
+
+//! A numerical solve failed (singular system, no convergence).
+class SolverError : public Error {
+ public:
+  using Error::Error;
+};
+
+}  // namespace fa

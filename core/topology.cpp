@@ -1,0 +1,216 @@
+#include "core/topology.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace fa {
+namespace {
+
+// Builds a CSR from (row, item) pairs; items within a row keep their insertion order.
+Csr make_csr(int rows, const std::vector<std::pair<int, int>>& pairs) {
+  Csr csr;
+  csr.offsets.assign(rows + 1, 0);
+  for (const auto& [row, item] : pairs) ++csr.offsets[row + 1];
+  std::partial_sum(csr.offsets.begin(), csr.offsets.end(), csr.offsets.begin());
+  csr.list.resize(pairs.size());
+  std::vector<int> fill(csr.offsets.begin(), csr.offsets.end() - 1);
+  for (const auto& [row, item] : pairs) csr.list[fill[row]++] = item;
+  return csr;
+}
+
+int find_root(std::vector<int>& parent, int x) {
+  while (parent[x] != x) {
+    parent[x] = parent[parent[x]];
+    x = parent[x];
+  }
+  return x;
+}
+
+}  // namespace
+
+int Topology::find_edge(int a, int b) const {
+  const std::span<const int> neighbors = vertex_neighbors.row(a);
+  const auto it = std::lower_bound(neighbors.begin(), neighbors.end(), b);
+  if (it == neighbors.end() || *it != b) return -1;
+  return vertex_edges.list[vertex_edges.offsets[a] + (it - neighbors.begin())];
+}
+
+Topology build_topology(const Mesh& mesh) {
+  Topology topo;
+  const int nv = mesh.num_vertices();
+  const int nf = mesh.num_faces();
+
+  // Every face corner gives a directed half-edge; sorting the undirected keys groups equal edges.
+  struct HalfEdge {
+    int lo, hi, face, corner;
+  };
+  std::vector<HalfEdge> half_edges;
+  half_edges.reserve(3 * static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.faces[f][k];
+      const int b = mesh.faces[f][(k + 1) % 3];
+      half_edges.push_back({std::min(a, b), std::max(a, b), f, k});
+    }
+  }
+  std::sort(half_edges.begin(), half_edges.end(), [](const HalfEdge& x, const HalfEdge& y) {
+    return std::tie(x.lo, x.hi, x.face, x.corner) < std::tie(y.lo, y.hi, y.face, y.corner);
+  });
+
+  topo.face_edges.assign(nf, {-1, -1, -1});
+  topo.face_neighbors.assign(nf, {-1, -1, -1});
+  std::vector<std::pair<int, int>> edge_face_pairs;
+  edge_face_pairs.reserve(half_edges.size());
+  for (size_t i = 0; i < half_edges.size();) {
+    size_t j = i;
+    while (j < half_edges.size() && half_edges[j].lo == half_edges[i].lo &&
+           half_edges[j].hi == half_edges[i].hi)
+      ++j;
+    const int e = static_cast<int>(topo.edges.size());
+    topo.edges.push_back({half_edges[i].lo, half_edges[i].hi});
+    for (size_t k = i; k < j; ++k) {
+      topo.face_edges[half_edges[k].face][half_edges[k].corner] = e;
+      edge_face_pairs.emplace_back(e, half_edges[k].face);
+    }
+    if (j - i == 2) {
+      const HalfEdge& x = half_edges[i];
+      const HalfEdge& y = half_edges[i + 1];
+      topo.face_neighbors[x.face][x.corner] = y.face;
+      topo.face_neighbors[y.face][y.corner] = x.face;
+    }
+    i = j;
+  }
+  const int ne = topo.num_edges();
+  topo.edge_faces = make_csr(ne, edge_face_pairs);
+
+  std::vector<std::pair<int, int>> vertex_face_pairs;
+  vertex_face_pairs.reserve(3 * static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f)
+    for (int v : mesh.faces[f]) vertex_face_pairs.emplace_back(v, f);
+  topo.vertex_faces = make_csr(nv, vertex_face_pairs);
+
+  // Edges are sorted by (lo, hi), so pushing (lo→hi) then (hi→lo) in edge order and sorting per
+  // row keeps neighbours ascending together with their edge ids.
+  std::vector<std::pair<int, int>> neighbor_pairs, edge_pairs;
+  neighbor_pairs.reserve(2 * static_cast<size_t>(ne));
+  for (int e = 0; e < ne; ++e) {
+    neighbor_pairs.emplace_back(topo.edges[e][0], e);
+    neighbor_pairs.emplace_back(topo.edges[e][1], e);
+  }
+  topo.vertex_edges = make_csr(nv, neighbor_pairs);
+  topo.vertex_neighbors.offsets = topo.vertex_edges.offsets;
+  topo.vertex_neighbors.list.resize(topo.vertex_edges.list.size());
+  for (int v = 0; v < nv; ++v) {
+    const int begin = topo.vertex_edges.offsets[v];
+    const int end = topo.vertex_edges.offsets[v + 1];
+    std::sort(topo.vertex_edges.list.begin() + begin, topo.vertex_edges.list.begin() + end,
+              [&](int e1, int e2) { return topo.other_vertex(e1, v) < topo.other_vertex(e2, v); });
+    for (int i = begin; i < end; ++i)
+      topo.vertex_neighbors.list[i] = topo.other_vertex(topo.vertex_edges.list[i], v);
+  }
+  return topo;
+}
+
+std::vector<std::vector<int>> boundary_loops(const Mesh& mesh, const Topology& topo) {
+  // Directed boundary half-edges a→b, indexed by their start vertex.
+  std::vector<std::pair<int, int>> starts;
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (topo.is_boundary_edge(topo.face_edges[f][k]))
+        starts.emplace_back(mesh.faces[f][k], mesh.faces[f][(k + 1) % 3]);
+  std::vector<std::pair<int, int>> by_start;
+  for (size_t i = 0; i < starts.size(); ++i) by_start.emplace_back(starts[i].first, static_cast<int>(i));
+  const Csr outgoing = make_csr(mesh.num_vertices(), by_start);
+
+  std::vector<char> used(starts.size(), 0);
+  std::vector<std::vector<int>> loops;
+  for (size_t first = 0; first < starts.size(); ++first) {
+    if (used[first]) continue;
+    std::vector<int> loop;
+    int current = static_cast<int>(first);
+    while (current >= 0 && !used[current]) {
+      used[current] = 1;
+      loop.push_back(starts[current].first);
+      const int next_vertex = starts[current].second;
+      current = -1;
+      for (int candidate : outgoing.row(next_vertex))
+        if (!used[candidate]) {
+          current = candidate;
+          break;
+        }
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+ComponentLabels connected_components(const Mesh& mesh) {
+  std::vector<int> parent(mesh.positions.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const Face& t : mesh.faces) {
+    const int r0 = find_root(parent, t[0]);
+    for (int k = 1; k < 3; ++k) {
+      const int r = find_root(parent, t[k]);
+      if (r != r0) parent[r] = r0;
+    }
+  }
+  ComponentLabels labels;
+  labels.face_component.assign(mesh.faces.size(), -1);
+  std::vector<int> root_label(mesh.positions.size(), -1);
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    const int root = find_root(parent, mesh.faces[f][0]);
+    if (root_label[root] < 0) root_label[root] = labels.count++;
+    labels.face_component[f] = root_label[root];
+  }
+  return labels;
+}
+
+std::vector<ComponentInfo> component_info(const Mesh& mesh) {
+  const ComponentLabels labels = connected_components(mesh);
+  std::vector<std::vector<int>> faces_of(labels.count);
+  for (int f = 0; f < mesh.num_faces(); ++f) faces_of[labels.face_component[f]].push_back(f);
+  std::vector<ComponentInfo> info(labels.count);
+  for (int c = 0; c < labels.count; ++c) {
+    const Submesh sub = extract_submesh(mesh, faces_of[c]);
+    const Topology topo = build_topology(sub.mesh);
+    ComponentInfo& ci = info[c];
+    ci.vertices = sub.mesh.num_vertices();
+    ci.edges = topo.num_edges();
+    ci.faces = sub.mesh.num_faces();
+    ci.boundary_loops = static_cast<int>(boundary_loops(sub.mesh, topo).size());
+    ci.euler_characteristic = ci.vertices - ci.edges + ci.faces;
+    ci.genus = (2 - ci.euler_characteristic - ci.boundary_loops) / 2;
+  }
+  return info;
+}
+
+int euler_characteristic(const Mesh& mesh) {
+  std::vector<char> referenced(mesh.positions.size(), 0);
+  for (const Face& t : mesh.faces)
+    for (int v : t) referenced[v] = 1;
+  const int v = static_cast<int>(std::count(referenced.begin(), referenced.end(), 1));
+  return v - build_topology(mesh).num_edges() + mesh.num_faces();
+}
+
+Submesh extract_submesh(const Mesh& mesh, std::span<const int> faces) {
+  Submesh sub;
+  std::vector<int> new_index(mesh.positions.size(), -1);
+  sub.mesh.faces.reserve(faces.size());
+  sub.face_source.assign(faces.begin(), faces.end());
+  for (int f : faces) {
+    Face t;
+    for (int k = 0; k < 3; ++k) {
+      const int v = mesh.faces[f][k];
+      if (new_index[v] < 0) {
+        new_index[v] = static_cast<int>(sub.vertex_source.size());
+        sub.vertex_source.push_back(v);
+        sub.mesh.positions.push_back(mesh.positions[v]);
+      }
+      t[k] = new_index[v];
+    }
+    sub.mesh.faces.push_back(t);
+  }
+  return sub;
+}
+
+}  // namespace fa

@@ -1,0 +1,2 @@
+featureatlas_stage_library(metrics)
+target_link_libraries(featureatlas_metrics PUBLIC featureatlas::core)

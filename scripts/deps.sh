@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs the Debian packages featureatlas builds with, if any is missing (Debian 12).
+set -euo pipefail
+packages=(build-essential cmake ccache libeigen3-dev libceres-dev libtbb-dev libbenchmark-dev libgtest-dev
+          libopenmesh-dev libyaml-cpp-dev libstb-dev libcli11-dev nlohmann-json3-dev libcgal-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "Installing: ${missing[*]}"
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${missing[@]}"
+fi

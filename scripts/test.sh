@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Builds (if needed) and runs the whole test suite. Tests over ../shared/meshes skip themselves
+# when that folder is absent.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+cd build
+ctest --output-on-failure -j"$(nproc)"

@@ -1,0 +1,2 @@
+featureatlas_stage_library(segmenters)
+target_link_libraries(featureatlas_segmenters PUBLIC featureatlas::core)

@@ -1,0 +1,50 @@
+#include <gtest/gtest.h>
+
+#include "core/options.hpp"
+#include "core/registry.hpp"
+
+namespace fa {
+namespace {
+
+struct Widget {
+  virtual ~Widget() = default;
+  double size = 1.0;
+};
+
+TEST(Options, OverridesCreateNestedKeys) {
+  YAML::Node root = YAML::Load("segmenter: {name: feature, alpha: 1.1}");
+  apply_override(root, "segmenter.alpha=1.3");
+  apply_override(root, "packer.gutter=4");
+  EXPECT_DOUBLE_EQ(root["segmenter"]["alpha"].as<double>(), 1.3);
+  EXPECT_EQ(root["packer"]["gutter"].as<int>(), 4);
+  EXPECT_THROW(apply_override(root, "novalue"), ConfigError);
+  EXPECT_THROW(apply_override(root, "segmenter.name.x=1"), ConfigError);
+}
+
+TEST(Options, UnknownKeysAndNamesListTheValidOnes) {
+  Registry<Widget> registry;
+  registry.add("box", "a box", [](OptionReader& options) {
+    auto widget = std::make_unique<Widget>();
+    options.read("size", widget->size);
+    return widget;
+  });
+  EXPECT_DOUBLE_EQ(registry.create(YAML::Load("{name: box, size: 2.5}"), "widget")->size, 2.5);
+  EXPECT_DOUBLE_EQ(registry.create(YAML::Load("box"), "widget")->size, 1.0);
+  try {
+    registry.create(YAML::Load("{name: box, sise: 2}"), "widget");
+    FAIL() << "unknown key accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key 'sise'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("size"), std::string::npos);
+  }
+  try {
+    registry.create(YAML::Load("ball"), "widget");
+    FAIL() << "unknown name accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("valid names: box"), std::string::npos);
+  }
+  EXPECT_THROW(registry.create(YAML::Load("{name: box, size: big}"), "widget"), ConfigError);
+}
+
+}  // namespace
+}  // namespace fa

@@ -1,0 +1,106 @@
+#include <gtest/gtest.h>
+
+#include "core/shapes.hpp"
+#include "core/topology.hpp"
+
+namespace fa {
+namespace {
+
+// Signed volume: positive when the faces of a closed mesh are oriented outward.
+double signed_volume(const Mesh& mesh) {
+  double volume = 0.0;
+  for (const Face& t : mesh.faces)
+    volume += mesh.positions[t[0]].dot(mesh.positions[t[1]].cross(mesh.positions[t[2]])) / 6.0;
+  return volume;
+}
+
+struct Expected {
+  const char* name;
+  Mesh mesh;
+  int euler, genus, loops;
+};
+
+TEST(Topology, GeneratedShapesHaveExactFigures) {
+  const std::vector<Expected> cases = {
+      {"grid", shapes::grid(7, 5), 1, 0, 1},
+      {"disk", shapes::disk(4, 12), 1, 0, 1},
+      {"cube", shapes::cube(3), 2, 0, 0},
+      {"icosphere", shapes::icosphere(2), 2, 0, 0},
+      {"uv_sphere", shapes::uv_sphere(8, 12), 2, 0, 0},
+      {"torus", shapes::torus(2.0, 0.5, 24, 12), 0, 1, 0},
+      {"cylinder", shapes::open_cylinder(1.0, 2.0, 16, 4), 0, 0, 2},
+      {"cone", shapes::open_cone(1.0, 2.0, 16, 4), 1, 0, 1},
+  };
+  for (const Expected& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::vector<ComponentInfo> info = component_info(c.mesh);
+    ASSERT_EQ(info.size(), 1u);
+    EXPECT_EQ(info[0].euler_characteristic, c.euler);
+    EXPECT_EQ(info[0].genus, c.genus);
+    EXPECT_EQ(info[0].boundary_loops, c.loops);
+    const Topology topo = build_topology(c.mesh);
+    for (int e = 0; e < topo.num_edges(); ++e) EXPECT_TRUE(topo.is_manifold_edge(e));
+  }
+}
+
+TEST(Topology, ClosedShapesAreOrientedOutward) {
+  EXPECT_GT(signed_volume(shapes::cube(2)), 7.9);
+  EXPECT_GT(signed_volume(shapes::icosphere(3)), 4.0);
+  EXPECT_GT(signed_volume(shapes::uv_sphere(16, 32)), 4.0);
+  EXPECT_GT(signed_volume(shapes::torus(2.0, 0.5, 32, 16)), 9.0);
+}
+
+TEST(Topology, NeighboursAndEdgesAgree) {
+  const Mesh mesh = shapes::icosphere(1);
+  const Topology topo = build_topology(mesh);
+  EXPECT_EQ(topo.num_edges(), 120);
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    EXPECT_EQ(topo.vertex_neighbors.row_size(v), topo.vertex_faces.row_size(v));  // closed manifold
+    for (int u : topo.vertex_neighbors.row(v)) {
+      const int e = topo.find_edge(v, u);
+      ASSERT_GE(e, 0);
+      EXPECT_EQ(topo.other_vertex(e, v), u);
+    }
+  }
+  EXPECT_EQ(topo.find_edge(0, 0), -1);
+}
+
+TEST(Topology, BoundaryLoopsFollowFaceOrientation) {
+  const Mesh mesh = shapes::grid(3, 2);
+  const Topology topo = build_topology(mesh);
+  const auto loops = boundary_loops(mesh, topo);
+  ASSERT_EQ(loops.size(), 1u);
+  EXPECT_EQ(loops[0].size(), 10u);
+  // Counter-clockwise faces give a counter-clockwise outer boundary: positive signed area.
+  double area = 0.0;
+  for (size_t i = 0; i < loops[0].size(); ++i) {
+    const Vec3& a = mesh.positions[loops[0][i]];
+    const Vec3& b = mesh.positions[loops[0][(i + 1) % loops[0].size()]];
+    area += 0.5 * (a.x() * b.y() - b.x() * a.y());
+  }
+  EXPECT_NEAR(area, 1.0, 1e-12);
+}
+
+TEST(Topology, ComponentsAndSubmeshes) {
+  Mesh two = shapes::cube(1);
+  const Mesh other = shapes::icosphere(0);
+  const int offset = two.num_vertices();
+  for (const Vec3& p : other.positions) two.positions.push_back(p + Vec3(5, 0, 0));
+  for (const Face& t : other.faces) two.faces.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  const ComponentLabels labels = connected_components(two);
+  EXPECT_EQ(labels.count, 2);
+  EXPECT_EQ(labels.face_component.front(), 0);
+  EXPECT_EQ(labels.face_component.back(), 1);
+  std::vector<int> faces;
+  for (int f = 0; f < two.num_faces(); ++f)
+    if (labels.face_component[f] == 1) faces.push_back(f);
+  const Submesh sub = extract_submesh(two, faces);
+  EXPECT_EQ(sub.mesh.num_vertices(), 12);
+  EXPECT_EQ(sub.mesh.num_faces(), 20);
+  EXPECT_EQ(euler_characteristic(sub.mesh), 2);
+  for (int v = 0; v < sub.mesh.num_vertices(); ++v)
+    EXPECT_EQ(sub.mesh.positions[v], two.positions[sub.vertex_source[v]]);
+}
+
+}  // namespace
+}  // namespace fa
