@@ -12,21 +12,28 @@
 
 namespace fa {
 
-//! One chart: a topological disk (chi = 1, one boundary loop) once its filler faces are counted.
-//! It has its own vertices, so vertices on a cut appear once per chart they border.
-struct Chart {
-  Mesh mesh;  //!< local vertices and faces, input faces and filler faces alike
-  //! #V of mesh: the vertex of the segmented mesh this vertex copies, or -1 for a vertex that
-  //! segmentation created (the centre and subdivision vertices of a hole filling).
+//! A mesh that remembers where its elements came from while segmentation cuts it open and fills
+//! holes: the working surface of a segmenter, and the surface of every chart.
+struct TrackedMesh {
+  Mesh mesh;  //!< input faces and filler faces alike
+  //! #V of mesh: the vertex of the segmented (input) mesh this vertex copies, or -1 for a vertex
+  //! that segmentation created (the centre and subdivision vertices of a hole filling).
   std::vector<int> vertex_source;
-  //! #F of mesh: the face of the segmented mesh, or -1 for a filler face. Filler faces are
-  //! scaffold: they carry no stretch and never reach the output atlas.
+  //! #F of mesh: the face of the segmented (input) mesh, or -1 for a filler face. Filler faces
+  //! are scaffold: they carry no stretch and never reach the output atlas.
   std::vector<int> face_source;
-  std::string profile = "disk";  //!< "linear", "flat", "sphere", or the baseline's "disk"
-  int region = -1;               //!< feature region id, -1 when the segmenter has none
 
   bool is_filler(int f) const { return face_source[f] < 0; }
   int num_input_faces() const;
+  //! The identity tracking of an input mesh.
+  static TrackedMesh from_input(Mesh mesh);
+};
+
+//! One chart: a topological disk (chi = 1, one boundary loop) once its filler faces are counted.
+//! It has its own vertices, so vertices on a cut appear once per chart they border.
+struct Chart : TrackedMesh {
+  std::string profile = "disk";  //!< "linear", "flat", "sphere", or the baseline's "disk"
+  int region = -1;               //!< feature region id, -1 when the segmenter has none
 };
 
 //! The result of segmenting one connected component.

@@ -1,0 +1,41 @@
+#pragma once
+// The whole job: load and validate a mesh, segment every connected component, parameterize every
+// chart, pack all charts into one atlas, measure it. The CLI's `unwrap`, the tests and the bench
+// harness all call unwrap_file().
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "core/mesh.hpp"
+#include "core/progress.hpp"
+
+namespace fa {
+
+struct UnwrapOptions {
+  YAML::Node config;        //!< the full configuration (configs/paper.yaml plus overrides)
+  std::uint64_t seed = 1;   //!< every random choice derives from it
+  bool strict = false;      //!< repairable defects are errors instead of warnings
+};
+
+//! The output atlas: the input surface (triangulated, repaired) with per-corner texture coordinates.
+struct Atlas {
+  Mesh mesh;                     //!< positions exactly as read; faces triangulated
+  std::vector<int> input_face;   //!< #F: the face of the input file each face comes from
+  std::vector<Vec2> uv;          //!< texture coordinates, all in [0,1]^2
+  std::vector<Face> uv_faces;    //!< #F: indices into uv for the three corners of each face
+  std::vector<int> face_chart;   //!< #F: the chart each face belongs to
+  nlohmann::json report;         //!< input statistics, repairs, stage times, charts, metrics
+};
+
+//! Runs the configured pipeline on the mesh file at `path`.
+//! \throw InputError for a bad file (naming it), ConfigError for a bad configuration.
+Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progress& progress);
+
+//! Writes `v`, `vt` and `f v/vt` lines; every atlas face once, positions unchanged.
+void write_obj(const Atlas& atlas, const std::string& path);
+
+}  // namespace fa
