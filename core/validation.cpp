@@ -1,0 +1,438 @@
+#include "core/validation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <queue>
+#include <sstream>
+#include <tuple>
+
+#include "core/errors.hpp"
+
+namespace fa {
+namespace {
+
+constexpr int kNone = -1;
+
+int find_root(std::vector<int>& parent, int x) {
+  while (parent[x] != x) {
+    parent[x] = parent[parent[x]];
+    x = parent[x];
+  }
+  return x;
+}
+
+void unite(std::vector<int>& parent, int a, int b) {
+  a = find_root(parent, a);
+  b = find_root(parent, b);
+  if (a != b) parent[std::max(a, b)] = std::min(a, b);
+}
+
+// One undirected edge occurrence in a face: edge k of face f runs from corner k to corner k+1.
+struct EdgeUse {
+  int lo, hi, face, corner;
+};
+
+// Groups the edge uses of `faces` by undirected edge; calls visit(begin, end) on each group,
+// sorted by face then corner.
+template <class Visit>
+void for_each_edge_group(const std::vector<Face>& faces, Visit visit) {
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * faces.size());
+  for (int f = 0; f < static_cast<int>(faces.size()); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = faces[f][k], b = faces[f][(k + 1) % 3];
+      uses.push_back({std::min(a, b), std::max(a, b), f, k});
+    }
+  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
+    return std::tie(x.lo, x.hi, x.face, x.corner) < std::tie(y.lo, y.hi, y.face, y.corner);
+  });
+  for (size_t i = 0; i < uses.size();) {
+    size_t j = i;
+    while (j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) ++j;
+    visit(uses.data() + i, uses.data() + j);
+    i = j;
+  }
+}
+
+// The surface as glued triangles: glue[f][k] is the face joined to f across its edge k (or kNone).
+// Splitting vertices into fans and orienting both work on this relation, not on shared indices.
+struct Gluing {
+  std::vector<std::array<int, 3>> glue;
+
+  void join(int f, int kf, int g, int kg) {
+    glue[f][kf] = g;
+    glue[g][kg] = f;
+  }
+  void cut(const std::vector<Face>& faces, int f, int k) {
+    const int g = glue[f][k];
+    if (g == kNone) return;
+    for (int j = 0; j < 3; ++j)
+      if (glue[g][j] == f && same_edge(faces[f], k, faces[g], j)) glue[g][j] = kNone;
+    glue[f][k] = kNone;
+  }
+  static bool same_edge(const Face& a, int ka, const Face& b, int kb) {
+    const int a0 = a[ka], a1 = a[(ka + 1) % 3], b0 = b[kb], b1 = b[(kb + 1) % 3];
+    return (a0 == b0 && a1 == b1) || (a0 == b1 && a1 == b0);
+  }
+};
+
+// True when edge k of face f and edge j of face g run in the same direction (then the two faces
+// disagree in orientation).
+bool same_direction(const Face& f, int k, const Face& g, int j) {
+  return f[k] == g[j] && f[(k + 1) % 3] == g[(j + 1) % 3];
+}
+
+// Glues every edge shared by exactly two faces; on an edge with more faces only the first face
+// and its first oppositely oriented partner (or the second face) are glued. Returns the number
+// of edges with more than two faces.
+int glue_shared_edges(const std::vector<Face>& faces, Gluing& gluing) {
+  gluing.glue.assign(faces.size(), {kNone, kNone, kNone});
+  int non_manifold = 0;
+  for_each_edge_group(faces, [&](const EdgeUse* begin, const EdgeUse* end) {
+    const long count = end - begin;
+    if (count < 2) return;
+    if (count > 2) ++non_manifold;
+    const EdgeUse& first = begin[0];
+    const EdgeUse* partner = begin + 1;
+    for (const EdgeUse* u = begin + 1; u != end; ++u)
+      if (!same_direction(faces[first.face], first.corner, faces[u->face], u->corner)) {
+        partner = u;
+        break;
+      }
+    gluing.join(first.face, first.corner, partner->face, partner->corner);
+  });
+  return non_manifold;
+}
+
+// Vertex of every corner after splitting each vertex into its fans (the corners joined through
+// glued edges). The fan holding the lowest corner keeps the original index; the others get new
+// indices from `next_vertex` up, in order of their lowest corner. corner c = 3 * face + k.
+std::vector<int> split_into_fans(const std::vector<Face>& faces, const Gluing& gluing, int num_vertices,
+                                 int& fans_added, int& split_vertices) {
+  const int corners = 3 * static_cast<int>(faces.size());
+  std::vector<int> parent(corners);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int f = 0; f < static_cast<int>(faces.size()); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int g = gluing.glue[f][k];
+      if (g == kNone || g < f) continue;
+      for (int side = 0; side < 2; ++side) {
+        const int corner_f = (k + side) % 3;
+        const int v = faces[f][corner_f];
+        for (int j = 0; j < 3; ++j)
+          if (faces[g][j] == v) unite(parent, 3 * f + corner_f, 3 * g + j);
+      }
+    }
+  std::vector<int> corner_vertex(corners, kNone);
+  std::vector<int> root_vertex(corners, kNone);
+  std::vector<char> vertex_taken(num_vertices, 0);
+  std::vector<char> vertex_split(num_vertices, 0);
+  int next_vertex = num_vertices;
+  fans_added = 0;
+  for (int c = 0; c < corners; ++c) {
+    const int root = find_root(parent, c);
+    if (root_vertex[root] == kNone) {
+      const int v = faces[c / 3][c % 3];
+      if (!vertex_taken[v]) {
+        vertex_taken[v] = 1;
+        root_vertex[root] = v;
+      } else {
+        root_vertex[root] = next_vertex++;
+        ++fans_added;
+        vertex_split[v] = 1;
+      }
+    }
+    corner_vertex[c] = root_vertex[root];
+  }
+  split_vertices = static_cast<int>(std::count(vertex_split.begin(), vertex_split.end(), 1));
+  return corner_vertex;
+}
+
+std::vector<Face> faces_from_corners(const std::vector<int>& corner_vertex) {
+  std::vector<Face> faces(corner_vertex.size() / 3);
+  for (size_t f = 0; f < faces.size(); ++f)
+    faces[f] = {corner_vertex[3 * f], corner_vertex[3 * f + 1], corner_vertex[3 * f + 2]};
+  return faces;
+}
+
+// Orients every glued component consistently by breadth-first search; a glued edge that
+// contradicts the orientation found so far (only possible on a non-orientable surface) is cut.
+// Flips the faces so that each component keeps the winding of most of its faces.
+void orient_components(std::vector<Face>& faces, Gluing& gluing, RepairReport& report) {
+  const int n = static_cast<int>(faces.size());
+  std::vector<int> flip(n, kNone);
+  for (int seed = 0; seed < n; ++seed) {
+    if (flip[seed] != kNone) continue;
+    std::vector<int> component{seed};
+    flip[seed] = 0;
+    int cuts = 0;
+    for (size_t head = 0; head < component.size(); ++head) {
+      const int f = component[head];
+      for (int k = 0; k < 3; ++k) {
+        const int g = gluing.glue[f][k];
+        if (g == kNone) continue;
+        int j = 0;
+        while (j < 3 && !(gluing.glue[g][j] == f && Gluing::same_edge(faces[f], k, faces[g], j))) ++j;
+        if (j == 3) continue;  // unreachable: the gluing is symmetric
+        const int wanted = flip[f] ^ (same_direction(faces[f], k, faces[g], j) ? 1 : 0);
+        if (flip[g] == kNone) {
+          flip[g] = wanted;
+          component.push_back(g);
+        } else if (flip[g] != wanted) {
+          gluing.cut(faces, f, k);
+          ++cuts;
+        }
+      }
+    }
+    int flipped = 0;
+    for (int f : component) flipped += flip[f];
+    const bool invert = 2 * flipped > static_cast<int>(component.size());
+    for (int f : component) {
+      if ((flip[f] != 0) != invert) {
+        std::swap(faces[f][1], faces[f][2]);
+        // Edge k runs from corner k to k+1: swapping corners 1 and 2 maps edge 0 to edge 2 and
+        // keeps edge 1.
+        std::swap(gluing.glue[f][0], gluing.glue[f][2]);
+        ++report.flipped_faces;
+      }
+    }
+    if (cuts > 0) {
+      ++report.non_orientable_components;
+      report.orientation_cut_edges += cuts;
+    }
+  }
+}
+
+// Cuts loose (unglues all edges of) every face on an edge that, with the current fans, is still
+// shared by faces that are not a glued pair. Returns the number of faces cut loose.
+int cut_loose_unpaired_faces(const std::vector<Face>& split_faces, const std::vector<Face>& faces, Gluing& gluing) {
+  std::vector<int> loose;
+  for_each_edge_group(split_faces, [&](const EdgeUse* begin, const EdgeUse* end) {
+    if (end - begin < 2) return;
+    for (const EdgeUse* u = begin; u != end; ++u) {
+      const int partner = gluing.glue[u->face][u->corner];
+      bool paired = false;
+      for (const EdgeUse* w = begin; w != end; ++w) paired |= (w != u && w->face == partner);
+      // Keep one glued pair; everything else on the edge goes.
+      if (!paired || (end - begin > 2 && u != begin && u->face != gluing.glue[begin->face][begin->corner]))
+        loose.push_back(u->face);
+    }
+  });
+  std::sort(loose.begin(), loose.end());
+  loose.erase(std::unique(loose.begin(), loose.end()), loose.end());
+  for (int f : loose)
+    for (int k = 0; k < 3; ++k) gluing.cut(faces, f, k);
+  return static_cast<int>(loose.size());
+}
+
+std::string list_preview(const std::vector<int>& items) {
+  std::ostringstream out;
+  for (size_t i = 0; i < items.size() && i < 8; ++i) out << (i ? ", " : "") << items[i];
+  if (items.size() > 8) out << ", ...";
+  return out.str();
+}
+
+}  // namespace
+
+bool RepairReport::repaired() const {
+  return !skipped_records.empty() || !repeated_index_faces.empty() || !zero_area_faces.empty() ||
+         !duplicate_faces.empty() || non_manifold_edges > 0 || non_manifold_vertices > 0 || faces_cut_loose > 0 ||
+         vertex_copies_added > 0 || flipped_faces > 0 || non_orientable_components > 0;
+}
+
+nlohmann::json RepairReport::to_json() const {
+  nlohmann::json skipped = nlohmann::json::array();
+  for (const auto& s : skipped_records) skipped.push_back({{"face", s.record}, {"line", s.line}, {"reason", s.reason}});
+  return {{"input_vertices", input_vertices},
+          {"input_faces", input_faces},
+          {"skipped_face_records", skipped},
+          {"triangulated_polygons", triangulated_polygons},
+          {"dropped_repeated_index_faces", repeated_index_faces},
+          {"dropped_zero_area_faces", zero_area_faces},
+          {"dropped_duplicate_faces", duplicate_faces},
+          {"non_manifold_edges", non_manifold_edges},
+          {"non_manifold_vertices", non_manifold_vertices},
+          {"faces_cut_loose", faces_cut_loose},
+          {"vertex_copies_added", vertex_copies_added},
+          {"flipped_faces", flipped_faces},
+          {"non_orientable_components", non_orientable_components},
+          {"orientation_cut_edges", orientation_cut_edges},
+          {"unreferenced_vertices", unreferenced_vertices},
+          {"warnings", warnings}};
+}
+
+ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptions& options) {
+  const std::string& file = soup.path;
+  const int nv = static_cast<int>(soup.positions.size());
+  RepairReport report;
+  report.input_vertices = nv;
+  report.input_faces = static_cast<int>(soup.polygons.size() + soup.skipped_records.size());
+  report.skipped_records = soup.skipped_records;
+
+  // Errors first: nothing below can make sense of these.
+  if (soup.polygons.empty()) {
+    if (!soup.skipped_records.empty())
+      throw InputError(file + ": no usable faces (all " + std::to_string(soup.skipped_records.size()) +
+                       " face records are malformed, e.g. line " + std::to_string(soup.skipped_records[0].line) +
+                       ": " + soup.skipped_records[0].reason + ")");
+    throw InputError(file + ": no faces (" + std::to_string(nv) + " vertices, 0 faces)");
+  }
+  for (int v = 0; v < nv; ++v)
+    if (!soup.positions[v].allFinite())
+      throw InputError(file + ": vertex " + std::to_string(v) + " has a NaN or infinite coordinate");
+  {
+    int bad_faces = 0, first_bad = -1, first_index = 0;
+    for (size_t p = 0; p < soup.polygons.size(); ++p) {
+      for (int v : soup.polygons[p])
+        if (v < 0 || v >= nv) {
+          if (bad_faces++ == 0) {
+            first_bad = soup.polygon_record[p];
+            first_index = v;
+          }
+          break;
+        }
+    }
+    if (bad_faces > 0)
+      throw InputError(file + ": face index out of range in " + std::to_string(bad_faces) + " face(s); face " +
+                       std::to_string(first_bad) + " refers to vertex " + std::to_string(first_index) +
+                       " but the file has " + std::to_string(nv) + " vertices (0.." + std::to_string(nv - 1) + ")");
+  }
+
+  // Triangulate; drop triangles with a repeated index.
+  std::vector<Face> faces;
+  std::vector<int> face_source;
+  for (size_t p = 0; p < soup.polygons.size(); ++p) {
+    const int record = soup.polygon_record[p];
+    std::vector<int> polygon;
+    for (int v : soup.polygons[p])
+      if (polygon.empty() || polygon.back() != v) polygon.push_back(v);
+    while (polygon.size() > 1 && polygon.front() == polygon.back()) polygon.pop_back();
+    if (polygon.size() < 3) {
+      report.repeated_index_faces.push_back(record);
+      continue;
+    }
+    if (polygon.size() > 3) ++report.triangulated_polygons;
+    for (const Face& t : triangulate_polygon(soup.positions, polygon)) {
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+        report.repeated_index_faces.push_back(record);
+        continue;
+      }
+      faces.push_back(t);
+      face_source.push_back(record);
+    }
+  }
+
+  // Zero-area and duplicate faces.
+  {
+    Mesh probe{soup.positions, faces};
+    const double diagonal = bounding_box(probe).diagonal();
+    const double min_area = options.zero_area_tolerance * diagonal * diagonal;
+    std::vector<std::array<int, 3>> keys(faces.size());
+    for (size_t f = 0; f < faces.size(); ++f) {
+      keys[f] = faces[f];
+      std::sort(keys[f].begin(), keys[f].end());
+    }
+    std::vector<int> order(faces.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return keys[a] < keys[b]; });
+    std::vector<char> keep(faces.size(), 1);
+    for (size_t i = 1; i < order.size(); ++i)
+      if (keys[order[i]] == keys[order[i - 1]]) keep[order[i]] = 0;
+    std::vector<Face> kept_faces;
+    std::vector<int> kept_source;
+    for (size_t f = 0; f < faces.size(); ++f) {
+      if (!keep[f]) {
+        report.duplicate_faces.push_back(face_source[f]);
+      } else if (face_area(probe, static_cast<int>(f)) <= min_area) {
+        report.zero_area_faces.push_back(face_source[f]);
+      } else {
+        kept_faces.push_back(faces[f]);
+        kept_source.push_back(face_source[f]);
+      }
+    }
+    faces = std::move(kept_faces);
+    face_source = std::move(kept_source);
+  }
+  if (faces.empty())
+    throw InputError(file + ": no faces left after dropping " + std::to_string(report.zero_area_faces.size()) +
+                     " zero-area, " + std::to_string(report.repeated_index_faces.size()) + " repeated-index and " +
+                     std::to_string(report.duplicate_faces.size()) + " duplicate faces");
+
+  // Manifold structure and orientation on the glued faces.
+  Gluing gluing;
+  report.non_manifold_edges = glue_shared_edges(faces, gluing);
+  {
+    int fans_added = 0;
+    split_into_fans(faces, gluing, nv, fans_added, report.non_manifold_vertices);
+  }
+  orient_components(faces, gluing, report);
+  std::vector<int> corner_vertex;
+  for (;;) {
+    int fans_added = 0, split_vertices = 0;
+    corner_vertex = split_into_fans(faces, gluing, nv, fans_added, split_vertices);
+    report.vertex_copies_added = fans_added;
+    const int loose = cut_loose_unpaired_faces(faces_from_corners(corner_vertex), faces, gluing);
+    if (loose == 0) break;
+    report.faces_cut_loose += loose;
+  }
+
+  // Compact: referenced vertices only, in order of first use by vertex index.
+  ValidatedMesh result;
+  const int split_count = nv + report.vertex_copies_added;
+  std::vector<int> source_of(split_count, kNone);
+  for (size_t c = 0; c < corner_vertex.size(); ++c) source_of[corner_vertex[c]] = faces[c / 3][c % 3];
+  std::vector<int> new_index(split_count, kNone);
+  for (int v = 0; v < split_count; ++v) {
+    if (source_of[v] == kNone) continue;
+    new_index[v] = static_cast<int>(result.mesh.positions.size());
+    result.mesh.positions.push_back(soup.positions[source_of[v]]);
+    result.vertex_source.push_back(source_of[v]);
+  }
+  std::vector<char> referenced(nv, 0);
+  for (int v : result.vertex_source) referenced[v] = 1;
+  report.unreferenced_vertices = static_cast<int>(std::count(referenced.begin(), referenced.end(), 0));
+  result.mesh.faces.resize(faces.size());
+  for (size_t f = 0; f < faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) result.mesh.faces[f][k] = new_index[corner_vertex[3 * f + k]];
+  result.face_source = std::move(face_source);
+
+  // Messages, and --strict.
+  auto& w = report.warnings;
+  if (!report.skipped_records.empty())
+    w.push_back(std::to_string(report.skipped_records.size()) + " malformed face record(s) skipped (line " +
+                std::to_string(report.skipped_records[0].line) + ": " + report.skipped_records[0].reason + ")");
+  if (!report.repeated_index_faces.empty())
+    w.push_back(std::to_string(report.repeated_index_faces.size()) + " face(s) with a repeated vertex dropped (faces " +
+                list_preview(report.repeated_index_faces) + ")");
+  if (!report.zero_area_faces.empty())
+    w.push_back(std::to_string(report.zero_area_faces.size()) + " zero-area face(s) dropped (faces " +
+                list_preview(report.zero_area_faces) + ")");
+  if (!report.duplicate_faces.empty())
+    w.push_back(std::to_string(report.duplicate_faces.size()) + " duplicate face(s) dropped (faces " +
+                list_preview(report.duplicate_faces) + ")");
+  if (report.non_manifold_edges > 0 || report.non_manifold_vertices > 0)
+    w.push_back(std::to_string(report.non_manifold_edges) + " non-manifold edge(s) and " +
+                std::to_string(report.non_manifold_vertices) + " non-manifold vertex(es) split (" +
+                std::to_string(report.vertex_copies_added) + " vertex copies, " + std::to_string(report.faces_cut_loose) +
+                " face(s) cut loose)");
+  if (report.flipped_faces > 0)
+    w.push_back(std::to_string(report.flipped_faces) + " face(s) flipped to make the orientation consistent");
+  if (report.non_orientable_components > 0)
+    w.push_back(std::to_string(report.non_orientable_components) +
+                " non-orientable component(s) (e.g. a Moebius strip) cut open along " +
+                std::to_string(report.orientation_cut_edges) + " edge(s)");
+  if (options.strict && report.repaired()) {
+    std::string all;
+    for (const std::string& line : w) all += (all.empty() ? "" : "; ") + line;
+    throw InputError(file + ": the mesh needs repairs, which --strict forbids: " + all);
+  }
+  result.report = std::move(report);
+  return result;
+}
+
+ValidatedMesh load_mesh(const std::string& path, const ValidationOptions& options) {
+  return validate_and_repair(read_polygon_soup(path), options);
+}
+
+}  // namespace fa

@@ -1,0 +1,79 @@
+#pragma once
+// Turning what a file holds into a surface every stage can work on: checks that make a file
+// unusable (errors), and repairs of defects the pipeline can live with once they are fixed
+// (reported, or errors with `strict`).
+//
+// Errors (InputError naming the file, always): no faces; a NaN or infinite coordinate; a face
+// index out of range.
+// Repairs (warnings; errors with `strict`):
+//  - face records the parser could not use (a float where an index belongs, fewer than three
+//    distinct vertices): skipped, listed;
+//  - faces with a repeated vertex index, zero-area faces, duplicate faces (same vertex set in
+//    any order; the first is kept): dropped, listed by input face;
+//  - non-manifold edges (more than two faces) and vertices (more than one fan of faces): the
+//    surface is split so that every edge has at most two faces and every vertex one fan; on an
+//    edge with more than two faces one pair of faces stays joined and the other faces are cut
+//    loose along their edges;
+//  - inconsistent orientation: faces are flipped so that each component is consistently oriented
+//    (the orientation of most of its faces wins); a non-orientable component (a Moebius strip)
+//    is cut open along the edges where the orientation conflicts, and reported as such.
+// Unreferenced vertices are dropped and counted (not a defect). Every input face that is kept
+// reaches the result exactly once; positions are never changed.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/mesh.hpp"
+#include "core/mesh_io.hpp"
+
+namespace fa {
+
+struct ValidationOptions {
+  bool strict = false;  //!< repairable defects are errors
+  //! A triangle whose area is at most this times the squared bounding-box diagonal is a zero-area
+  //! face (1e-14: rounding noise of coordinates stored with ~7 significant digits is far above).
+  double zero_area_tolerance = 1e-14;
+};
+
+//! What validation found and changed. Face numbers are input face records (file order).
+struct RepairReport {
+  int input_vertices = 0;
+  int input_faces = 0;  //!< face records in the file, skipped ones included
+  std::vector<PolygonSoup::SkippedRecord> skipped_records;
+  int triangulated_polygons = 0;  //!< input faces with more than three corners
+  std::vector<int> repeated_index_faces;  //!< dropped triangles with a repeated vertex, by input face
+  std::vector<int> zero_area_faces;       //!< dropped zero-area triangles, by input face
+  std::vector<int> duplicate_faces;       //!< dropped repeats of an earlier face, by input face
+  int non_manifold_edges = 0;
+  int non_manifold_vertices = 0;
+  int faces_cut_loose = 0;     //!< faces detached from a non-manifold edge
+  int vertex_copies_added = 0;  //!< by splitting vertices (non-manifold, orientation cuts)
+  int flipped_faces = 0;        //!< faces re-oriented to agree with their component
+  int non_orientable_components = 0;
+  int orientation_cut_edges = 0;  //!< edges cut open to make non-orientable components orientable
+  int unreferenced_vertices = 0;
+  std::vector<std::string> warnings;  //!< one line per kind of repair, for the user
+
+  //! True when anything was dropped, split, flipped or cut (unreferenced vertices do not count).
+  bool repaired() const;
+  nlohmann::json to_json() const;
+};
+
+//! A checked and repaired triangle mesh with the maps back to the file.
+struct ValidatedMesh {
+  Mesh mesh;
+  std::vector<int> face_source;    //!< #F: the input face record each triangle comes from
+  std::vector<int> vertex_source;  //!< #V: the vertex of the file (after STL welding) it copies
+  RepairReport report;
+};
+
+//! Checks, triangulates and repairs `soup` (see the top of this file).
+//! \throw InputError naming soup.path and the problem.
+ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptions& options = {});
+
+//! read_polygon_soup + validate_and_repair.
+ValidatedMesh load_mesh(const std::string& path, const ValidationOptions& options = {});
+
+}  // namespace fa
