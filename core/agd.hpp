@@ -1,0 +1,49 @@
+#pragma once
+// The average geodesic distance (Hilaga et al. 2001; Zhang, Mischaikow & Turk 2005, §3.1):
+//   A_n(p) = ( integral over S of g(p, q)^n dq / area(S) )^(1/n),   AGD_n(p) = A_n(p) / min_q A_n(q),
+// and A_inf(p) = max_q g(p, q). The integral is a sum over K evenly spaced source vertices
+// (geodesic farthest-point sampling), each one weighted by the area of its geodesic Voronoi cell
+// (vertex areas: one third of the incident faces), so with every vertex as a source it is the
+// exact vertex-area quadrature of eq. 1. Distances are symmetric, so g(p, s) for all p comes from
+// one geodesic solve per source.
+
+#include <vector>
+
+#include "core/geodesic_solver.hpp"
+#include "core/mesh.hpp"
+#include "core/progress.hpp"
+
+namespace fa {
+
+//! The paper's minimal feature size: maxima of AGD above it are feature tips (§3.1, 1.4).
+inline constexpr double kAgdFeatureThreshold = 1.4;
+
+struct AgdOptions {
+  //! The exponent n of AGD_n: 1, 2 (the paper's choice) or 0 for infinity.
+  int n = 2;
+  //! Sources per connected component (farthest-point sampling); 0 = every vertex (exact, #V
+  //! solves). Default 64: on bunny_7k.off and cow.off, K = 64 keeps the maximum error of AGD_2
+  //! against all-vertex AGD_2 within 1 % of AGD's range (table in bench/README.md).
+  int sources = 64;
+  GeodesicBackend backend = GeodesicBackend::FastMarching;
+};
+
+//! AGD_n of every vertex (#V), normalized per connected component (faces sharing a vertex) so that
+//! each component's minimum is 1. Isolated vertices (no incident face) get NaN. Sources are solved
+//! in parallel (oneTBB) and accumulated in a fixed order: the result is bit-identical for any
+//! number of threads. \throw ConfigError for n not in {0, 1, 2} or sources < 0; InputError for a
+//! mesh without faces.
+std::vector<double> average_geodesic_distance(const Mesh& mesh, const AgdOptions& options = {},
+                                              const Progress& progress = {});
+
+//! The same on a solver already built for `mesh` (options.backend is then ignored).
+std::vector<double> average_geodesic_distance(const Mesh& mesh, const GeodesicSolver& solver,
+                                              const AgdOptions& options, const Progress& progress = {});
+
+//! Vertices whose value is greater than that of every one-ring neighbour and greater than
+//! `threshold` (pass kAgdFeatureThreshold for the paper's feature tips, -infinity for all local
+//! maxima), by decreasing value (ties: lower index first). Isolated vertices and NaN values are
+//! never maxima. \throw InputError if agd.size() != #V.
+std::vector<int> agd_local_maxima(const Mesh& mesh, const std::vector<double>& agd, double threshold);
+
+}  // namespace fa

@@ -1,0 +1,70 @@
+#pragma once
+// Fast marching on triangle meshes (Kimmel & Sethian 1998, "Computing geodesic paths on
+// manifolds"): a Dijkstra-like front propagation where each vertex takes the smallest value that
+// a planar wave through two already accepted vertices of a triangle gives it.
+//
+// The update unfolds the triangle into the plane and places the virtual point source that lies at
+// the accepted distances from both known vertices; the new value is its distance to the updated
+// vertex if the ray from it crosses the opposite edge, else the shorter of the two edge paths.
+// (This is Kimmel & Sethian's planar update written as a point source instead of a plane wave:
+// it is exact on flat meshes.) An obtuse angle at the updated vertex breaks the causality of the
+// update, so, as in Kimmel & Sethian §4, such a corner is split: the triangles across the
+// opposite edge are unfolded into its plane until a vertex falls into the section of directions
+// that make acute angles with both edges, and that vertex is used as a virtual third vertex (two
+// acute virtual triangles replace the obtuse one). All of this is precomputed once per mesh.
+
+#include <span>
+#include <vector>
+
+#include "core/geodesic_solver.hpp"
+#include "core/mesh.hpp"
+#include "core/topology.hpp"
+
+namespace fa {
+
+class FastMarchingSolver : public GeodesicSolver {
+ public:
+  //! Precomputes the update triangles of every vertex (with the virtual splits of obtuse
+  //! corners) and the reverse dependencies. O(#F) time and memory; `mesh` may go away afterwards.
+  explicit FastMarchingSolver(const Mesh& mesh);
+  FastMarchingSolver(const Mesh& mesh, const Topology& topology);
+
+  std::vector<double> distances(std::span<const int> sources) const override;
+  //! Marches only while the new distance is smaller than `nearest` (a front never needs to
+  //! enter the region of an earlier source), so a farthest-point sampling of K points costs about
+  //! log K full marches instead of K.
+  void lower_distances(int source, std::vector<double>& nearest,
+                       std::vector<int>& nearest_source) const override;
+  int num_vertices() const override { return static_cast<int>(dependents_.num_rows()); }
+
+  //! A vertex v is updated from its list of update triangles (v, a, b), each one laid out in
+  //! the plane with v at the origin, a at (length_a, 0) and b above the x axis.
+  struct UpdateTriangle {
+    int a = -1, b = -1;
+    double length_a = 0.0, length_b = 0.0;
+    double length_ab = 0.0;  //!< 0 when the triangle is degenerate: then only the edges count
+    double ab_x = 0.0, ab_y = 0.0;  //!< unit vector from a to b (ab_y > 0)
+  };
+
+  //! Number of obtuse corners that could not be split (the unfolding hit a boundary or a
+  //! non-manifold edge, or found no vertex in the section within its step limit); they use the
+  //! obtuse triangle as it is.
+  int unsplit_obtuse_corners() const { return unsplit_obtuse_corners_; }
+
+ private:
+  void march(std::span<const int> sources, std::vector<double>& distance,
+             const std::vector<double>* bound) const;
+
+  Csr dependents_;  //!< #V rows: the vertices whose update triangles contain this vertex
+  std::vector<int> update_offsets_;  //!< #V + 1, into updates_
+  std::vector<UpdateTriangle> updates_;
+  std::vector<char> isolated_;  //!< #V: no incident face
+  int unsplit_obtuse_corners_ = 0;
+};
+
+//! Distances from `sources` to every vertex of `mesh` by fast marching (one-off; build a
+//! FastMarchingSolver to query many sources on one mesh). \throw InputError as
+//! GeodesicSolver::distances.
+std::vector<double> fast_marching_distances(const Mesh& mesh, std::span<const int> sources);
+
+}  // namespace fa
