@@ -1,3 +1,4 @@
+#include "solvers/grid_packer.hpp"
 #include "solvers/packer.hpp"
 #include "solvers/parameterizer.hpp"
 
@@ -9,6 +10,9 @@ void register_solvers() {
   static std::once_flag once;
   std::call_once(once, [] {
     // Each parameterizer, optimizer and packer adds itself here.
+    PackerRegistry::instance().add(
+        "grid", "grid canvas, 8 orientations, largest first (Zhang et al. 2005, section 5)",
+        [](OptionReader& options) { return std::make_unique<GridPacker>(read_grid_packer_options(options)); });
   });
 }
 

@@ -1,0 +1,218 @@
+#include "solvers/grid_packer.hpp"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+
+#include "apps/pipeline/builtin.hpp"
+#include "core/errors.hpp"
+#include "core/shapes.hpp"
+#include "core/triangle_raster.hpp"
+#include "tests/packing_fixtures.hpp"
+
+namespace fa {
+namespace {
+
+double signed_uv_area(const ChartUV& chart, int f) {
+  const Face& face = chart.chart.mesh.faces[f];
+  const Vec2 e1 = chart.uv[face[1]] - chart.uv[face[0]], e2 = chart.uv[face[2]] - chart.uv[face[0]];
+  return 0.5 * (e1.x() * e2.y() - e1.y() * e2.x());
+}
+
+//! Number of pixels of a resolution^2 grid over [0,1]^2 claimed by two charts, where each chart
+//! claims the cells its triangles touch (conservative) grown by `grow` cells, or with
+//! `grow` < 0 only the pixel centres its triangles cover (a true overlap test).
+int shared_pixels(const std::vector<ChartUV>& charts, int resolution, int grow) {
+  std::vector<int> owner(static_cast<size_t>(resolution) * resolution, -1);
+  int shared = 0;
+  std::vector<std::uint8_t> mine(owner.size(), 0), wide(owner.size(), 0);
+  for (size_t c = 0; c < charts.size(); ++c) {
+    int x0 = resolution, y0 = resolution, x1 = -1, y1 = -1;
+    auto mark = [&](int x, int y) {
+      mine[static_cast<size_t>(y) * resolution + x] = 1;
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    };
+    for (const Face& face : charts[c].chart.mesh.faces) {
+      const Vec2 a = charts[c].uv[face[0]] * resolution, b = charts[c].uv[face[1]] * resolution,
+                 d = charts[c].uv[face[2]] * resolution;
+      if (grow < 0)
+        rasterize_pixel_centres(a, b, d, resolution, resolution, [&](int x, int y, const Vec3&) { mark(x, y); });
+      else
+        rasterize_conservative(a, b, d, resolution, resolution, mark);
+    }
+    // Grow by g cells in x, then in y (a square neighbourhood), inside the grown bounding box.
+    const int g = std::max(0, grow);
+    const int bx0 = std::max(0, x0 - g), bx1 = std::min(resolution - 1, x1 + g);
+    const int by0 = std::max(0, y0 - g), by1 = std::min(resolution - 1, y1 + g);
+    auto at = [&](std::vector<std::uint8_t>& image, int x, int y) -> std::uint8_t& {
+      return image[static_cast<size_t>(y) * resolution + x];
+    };
+    for (int y = by0; y <= by1; ++y)
+      for (int x = bx0; x <= bx1; ++x)
+        if (at(mine, x, y))
+          for (int sx = std::max(bx0, x - g); sx <= std::min(bx1, x + g); ++sx) at(wide, sx, y) = 1;
+    for (int x = bx0; x <= bx1; ++x)
+      for (int y = by0; y <= by1; ++y) {
+        bool near = false;
+        for (int sy = std::max(by0, y - g); sy <= std::min(by1, y + g) && !near; ++sy) near = at(wide, x, sy);
+        if (!near) continue;
+        int& who = owner[static_cast<size_t>(y) * resolution + x];
+        if (who >= 0 && who != static_cast<int>(c)) ++shared;
+        who = static_cast<int>(c);
+      }
+    for (int y = by0; y <= by1; ++y)
+      for (int x = bx0; x <= bx1; ++x) at(mine, x, y) = at(wide, x, y) = 0;
+  }
+  return shared;
+}
+
+std::vector<ChartUV> packed(std::vector<ChartUV> charts, const GridPackerOptions& options,
+                            nlohmann::json* report = nullptr) {
+  Progress quiet;
+  nlohmann::json figures = pack_charts_on_grid(charts, options, quiet);
+  if (report) *report = figures;
+  return charts;
+}
+
+TEST(GridPacker, ChartsDoNotOverlapAndStayInTheUnitSquare) {
+  GridPackerOptions options;
+  options.resolution = 256;
+  options.gutter = 0;
+  const std::vector<ChartUV> charts = packed(fixtures::assorted_charts(30), options);
+  for (const ChartUV& chart : charts)
+    for (const Vec2& uv : chart.uv) {
+      EXPECT_GE(uv.minCoeff(), 0.0);
+      EXPECT_LE(uv.maxCoeff(), 1.0);
+    }
+  EXPECT_EQ(shared_pixels(charts, 4096, -1), 0);
+}
+
+TEST(GridPacker, GutterIsRespected) {
+  GridPackerOptions options;
+  options.resolution = 256;
+  options.gutter = 2;
+  const std::vector<ChartUV> charts = packed(fixtures::assorted_charts(20), options);
+  // At 8x the resolution the gutter is >= 16 pixels wide, so the touched cells of two charts are
+  // >= 15 apart: growing both by 7 must not make them meet ...
+  EXPECT_EQ(shared_pixels(charts, 2048, 7), 0);
+  // ... while growing them by four gutters does (the check can fail: the packing is tight).
+  EXPECT_GT(shared_pixels(charts, 2048, 32), 0);
+}
+
+TEST(GridPacker, SameResultForOneAndTwoThreads) {
+  GridPackerOptions options;
+  options.resolution = 512;
+  std::vector<ChartUV> one, two;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = packed(fixtures::assorted_charts(25), options);
+  }
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    two = packed(fixtures::assorted_charts(25), options);
+  }
+  ASSERT_EQ(one.size(), two.size());
+  for (size_t c = 0; c < one.size(); ++c)
+    for (size_t v = 0; v < one[c].uv.size(); ++v) ASSERT_EQ(one[c].uv[v], two[c].uv[v]) << c << " " << v;
+}
+
+// A 3 x 3 square cut into a 2 x 2 square, a 1 x 2 and a 2 x 1 rectangle and a unit square: the
+// optimum fills the square exactly (efficiency 1). Conservative cells cost one row and column of
+// cells per chart, so at 1024 the packing must come within a few percent of it.
+TEST(GridPacker, RectanglesWithAKnownOptimumPackNearlyPerfectly) {
+  std::vector<ChartUV> charts;
+  const double sizes[4][2] = {{2, 2}, {1, 2}, {2, 1}, {1, 1}};
+  for (const auto& size : sizes) charts.push_back(fixtures::flat_chart(shapes::grid(2, 2, size[0], size[1]), 1.0, 0.0));
+  GridPackerOptions options;
+  options.gutter = 0;
+  options.rotation = ChartRotation::Quarter;
+  nlohmann::json report;
+  const std::vector<ChartUV> result = packed(charts, options, &report);
+  EXPECT_GT(report["efficiency"].get<double>(), 0.99);
+  EXPECT_NEAR(input_uv_area(result), report["efficiency"].get<double>(), 1e-12);
+  EXPECT_EQ(shared_pixels(result, 2048, -1), 0);
+}
+
+// Four equal 2 x 1 rectangles: the best square holds them as a pinwheel in 3 x 3 (efficiency
+// 8/9; side by side they need 4 x 4, 0.5). Greedy lower-left placement finds the optimum.
+TEST(GridPacker, EqualRectanglesReachTheOptimalSquare) {
+  std::vector<ChartUV> charts;
+  for (int i = 0; i < 4; ++i) charts.push_back(fixtures::flat_chart(shapes::grid(2, 1, 2.0, 1.0), 1.0, 0.3 * i));
+  GridPackerOptions options;
+  options.gutter = 0;
+  nlohmann::json report;
+  packed(charts, options, &report);
+  EXPECT_GT(report["efficiency"].get<double>(), 8.0 / 9.0 - 0.01);
+}
+
+TEST(GridPacker, KeepsWindingUnlessMirroringIsAllowed) {
+  const std::vector<ChartUV> input = fixtures::assorted_charts(12);
+  GridPackerOptions options;
+  options.resolution = 256;
+  nlohmann::json report;
+  const std::vector<ChartUV> charts = packed(input, options, &report);
+  EXPECT_EQ(report["mirrored_charts"].get<int>(), 0);
+  for (size_t c = 0; c < charts.size(); ++c)
+    for (int f = 0; f < charts[c].chart.mesh.num_faces(); ++f)
+      ASSERT_GT(signed_uv_area(charts[c], f) * signed_uv_area(input[c], f), 0.0) << c << " " << f;
+  options.mirroring = true;
+  const std::vector<ChartUV> mirrored = packed(input, options, &report);
+  EXPECT_EQ(shared_pixels(mirrored, 2048, -1), 0);
+}
+
+TEST(GridPacker, UniformChartScaleEqualizesTexelDensity) {
+  // Two unit squares whose parameterizations differ in scale by 10: afterwards equal UV areas.
+  std::vector<ChartUV> charts = {fixtures::flat_chart(shapes::grid(2, 2), 1.0, 0.0),
+                                 fixtures::flat_chart(shapes::grid(2, 2), 10.0, 0.0)};
+  GridPackerOptions options;
+  const std::vector<ChartUV> uniform = packed(charts, options);
+  std::vector<ChartUV> first = {uniform[0]}, second = {uniform[1]};
+  EXPECT_NEAR(input_uv_area(first) / input_uv_area(second), 1.0, 1e-9);
+  options.chart_scale = ChartScale::Keep;
+  const std::vector<ChartUV> kept = packed(charts, options);
+  first = {kept[0]}, second = {kept[1]};
+  EXPECT_NEAR(input_uv_area(second) / input_uv_area(first), 100.0, 1e-6);
+}
+
+TEST(GridPacker, HugeChartIsScaledNotDropped) {
+  // One chart 1000 times larger than the others, relative sizes kept: everything still fits and
+  // every chart keeps a positive area.
+  std::vector<ChartUV> charts = fixtures::assorted_charts(6);
+  charts.push_back(fixtures::flat_chart(shapes::disk(3, 16, 1.0), 1e4, 0.0));
+  GridPackerOptions options;
+  options.resolution = 128;
+  options.chart_scale = ChartScale::Keep;
+  const std::vector<ChartUV> result = packed(charts, options);
+  for (const ChartUV& chart : result) {
+    EXPECT_GT(input_uv_area({chart}), 0.0);
+    for (const Vec2& uv : chart.uv) EXPECT_TRUE(uv.minCoeff() >= 0.0 && uv.maxCoeff() <= 1.0);
+  }
+  EXPECT_EQ(shared_pixels(result, 2048, -1), 0);
+}
+
+TEST(GridPacker, BadInputIsAnError) {
+  std::vector<ChartUV> none;
+  Progress quiet;
+  EXPECT_THROW(pack_charts_on_grid(none, {}, quiet), InputError);
+  std::vector<ChartUV> broken = {fixtures::flat_chart(shapes::grid(2, 2), 1.0, 0.0)};
+  broken[0].uv.pop_back();
+  EXPECT_THROW(pack_charts_on_grid(broken, {}, quiet), InputError);
+  broken = {fixtures::flat_chart(shapes::grid(2, 2), 1.0, 0.0)};
+  broken[0].uv[0].x() = std::nan("");
+  EXPECT_THROW(pack_charts_on_grid(broken, {}, quiet), InputError);
+}
+
+TEST(GridPacker, RegisteredWithStrictOptions) {
+  register_builtin_plugins();
+  const auto packer = PackerRegistry::instance().create(
+      YAML::Load("{name: grid, resolution: 512, gutter: 4, mirroring: true, rotation: quarter}"), "packer");
+  EXPECT_EQ(packer->name(), "grid");
+  EXPECT_THROW(PackerRegistry::instance().create(YAML::Load("{name: grid, gutterr: 4}"), "packer"), ConfigError);
+  EXPECT_THROW(PackerRegistry::instance().create(YAML::Load("{name: grid, rotation: sideways}"), "packer"),
+               ConfigError);
+  EXPECT_THROW(PackerRegistry::instance().create(YAML::Load("{name: grid, resolution: 2}"), "packer"), ConfigError);
+}
+
+}  // namespace
+}  // namespace fa
