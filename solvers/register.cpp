@@ -1,5 +1,6 @@
 #include "solvers/packer.hpp"
 #include "solvers/parameterizer.hpp"
+#include "solvers/floater_parameterizer.hpp"
 
 #include <mutex>
 
@@ -9,6 +10,9 @@ void register_solvers() {
   static std::once_flag once;
   std::call_once(once, [] {
     // Each parameterizer, optimizer and packer adds itself here.
+    ParameterizerRegistry::instance().add(
+        "floater", "Floater 1997 shape-preserving map, boundary on a circle (no optimization)",
+        [](OptionReader&) { return std::make_unique<FloaterParameterizer>(); });
   });
 }
 

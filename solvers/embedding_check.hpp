@@ -1,0 +1,35 @@
+#pragma once
+// The invariants every chart map must satisfy after unfolding: finite coordinates, no flipped
+// (or degenerate) chart triangle, and a boundary that does not cross itself. Together these mean
+// the map is an embedding of the chart (no overlap inside a chart).
+
+#include <string>
+#include <vector>
+
+#include "core/chart.hpp"
+
+namespace fa {
+
+struct EmbeddingCheck {
+  int non_finite_vertices = 0;   //!< vertices with a NaN or infinite coordinate
+  int flipped_triangles = 0;     //!< input (non-filler) faces with negative signed UV area
+  int degenerate_triangles = 0;  //!< input faces with zero signed UV area
+  int boundary_crossings = 0;    //!< pairs of non-adjacent boundary edges that intersect
+  bool ok() const {
+    return non_finite_vertices == 0 && flipped_triangles == 0 && degenerate_triangles == 0 && boundary_crossings == 0;
+  }
+  std::string describe() const;
+};
+
+//! Signed area of the UV triangle of face t (positive = counter-clockwise).
+double signed_uv_area(const std::vector<Vec2>& uv, const Face& t);
+
+//! Checks the map of `chart` (one UV per vertex). Filler faces are scaffold and are not checked;
+//! the boundary tested is that of the input faces (outer loop and the loops around holes).
+EmbeddingCheck check_embedding(const TrackedMesh& chart, const std::vector<Vec2>& uv);
+
+//! Pairs of non-adjacent segments that intersect (touching counts), among `segments` given as
+//! vertex pairs into `points`. O(n log n + k) by a sweep over x.
+int count_segment_crossings(const std::vector<Vec2>& points, const std::vector<std::array<int, 2>>& segments);
+
+}  // namespace fa
