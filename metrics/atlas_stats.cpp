@@ -1,0 +1,142 @@
+#include "metrics/atlas_stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "metrics/green_lagrange.hpp"
+#include "metrics/register.hpp"
+
+namespace fa {
+namespace {
+
+double weighted_percentile(std::vector<std::pair<double, double>> figure_weight, double fraction) {
+  if (figure_weight.empty()) return 0.0;
+  std::sort(figure_weight.begin(), figure_weight.end());
+  double total = 0.0;
+  for (const auto& [figure, weight] : figure_weight) total += weight;
+  double running = 0.0;
+  for (const auto& [figure, weight] : figure_weight) {
+    running += weight;
+    if (running >= fraction * total) return figure;
+  }
+  return figure_weight.back().first;
+}
+
+}  // namespace
+
+nlohmann::json AtlasStretchStats::to_json() const {
+  nlohmann::json json = {{"triangles", triangles},
+                         {"rho", rho},
+                         {"flipped", flipped},
+                         {"degenerate", degenerate},
+                         {"gl_mean_E", gl_mean_e},
+                         {"gl_conformal_mean", gl_conformal_mean},
+                         {"gl_area_mean", gl_area_mean},
+                         {"sander_L2", sander_l2}};
+  nlohmann::json per_metric = nlohmann::json::object();
+  for (const MetricStats& m : metrics)
+    per_metric[m.metric] = {{"mean", m.mean}, {"rms", m.rms}, {"norm", m.norm}, {"max", m.max}, {"p95", m.p95}};
+  json["metrics"] = per_metric;
+  return json;
+}
+
+AtlasStretchStats measure_stretch(const std::vector<StretchSample>& samples, const StretchStatsOptions& options) {
+  register_metrics();
+  AtlasStretchStats stats;
+  stats.triangles = static_cast<int>(samples.size());
+  double area_3d = 0.0, area_uv = 0.0;
+  std::map<int, long> orientation_balance;  // per chart: #positive − #negative
+  for (const StretchSample& s : samples) {
+    const double a = signed_area(s.uv);
+    area_3d += s.surface.area;
+    area_uv += std::abs(a);
+    orientation_balance[s.chart] += (a > 0.0) - (a < 0.0);
+  }
+  stats.rho = area_uv > 0.0 ? std::sqrt(area_3d / area_uv) : 1.0;
+
+  // The ρ-scaled triangles that take part in the figures.
+  std::vector<std::pair<Matrix2, double>> jacobian_area;
+  for (const StretchSample& s : samples) {
+    const double a = signed_area(s.uv);
+    const bool majority_positive = orientation_balance[s.chart] >= 0;
+    if (a != 0.0 && (a > 0.0) != majority_positive) ++stats.flipped;
+    if (stats.rho * stats.rho * std::abs(a) <= options.degenerate_area_ratio * s.surface.area) {
+      ++stats.degenerate;
+      continue;
+    }
+    if (!(s.surface.area > 0.0)) continue;
+    UVTriangle scaled = s.uv;
+    for (Vec2& p : scaled) p *= stats.rho;
+    jacobian_area.emplace_back(surface_jacobian(s.surface, scaled), s.surface.area);
+  }
+  double total_area = 0.0;
+  for (const auto& [j, area] : jacobian_area) total_area += area;
+  if (total_area <= 0.0) return stats;
+
+  double conformal = 0.0, area_part = 0.0;
+  for (const auto& [j, area] : jacobian_area) {
+    conformal += area * std::sqrt(GreenLagrangeMetric::conformal_part(j));
+    area_part += area * std::sqrt(GreenLagrangeMetric::area_part(j));
+  }
+  stats.gl_conformal_mean = conformal / total_area;
+  stats.gl_area_mean = area_part / total_area;
+
+  for (const std::string& name : options.metrics) {
+    const auto metric = StretchMetricRegistry::instance().create(YAML::Node(name), "stretch metric");
+    MetricStats m;
+    m.metric = name;
+    double sum_figure = 0.0, sum_square = 0.0, sum_density = 0.0;
+    std::vector<std::pair<double, double>> figure_weight;
+    figure_weight.reserve(jacobian_area.size());
+    for (const auto& [j, area] : jacobian_area) {
+      const double density = metric->density(j, nullptr);
+      const double figure = metric->figure(density);
+      sum_density += area * density;
+      sum_figure += area * figure;
+      sum_square += area * figure * figure;
+      m.max = std::max(m.max, figure);
+      figure_weight.emplace_back(figure, area);
+    }
+    m.mean = sum_figure / total_area;
+    m.rms = std::sqrt(sum_square / total_area);
+    m.norm = metric->figure(sum_density / total_area);
+    m.p95 = weighted_percentile(std::move(figure_weight), 0.95);
+    if (name == "green-lagrange") stats.gl_mean_e = m.mean;
+    if (name == "sander-l2") stats.sander_l2 = m.norm;
+    stats.metrics.push_back(std::move(m));
+  }
+  return stats;
+}
+
+AtlasStretchStats measure_stretch(const std::vector<ChartUV>& charts, const StretchStatsOptions& options) {
+  std::vector<StretchSample> samples;
+  for (size_t c = 0; c < charts.size(); ++c) {
+    const Mesh& mesh = charts[c].chart.mesh;
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+      if (charts[c].chart.is_filler(f)) continue;
+      const Face& t = mesh.faces[f];
+      samples.push_back({flatten_triangle(mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]),
+                         {charts[c].uv[t[0]], charts[c].uv[t[1]], charts[c].uv[t[2]]},
+                         static_cast<int>(c)});
+    }
+  }
+  return measure_stretch(samples, options);
+}
+
+AtlasStretchStats measure_stretch(const Mesh& mesh, const std::vector<Vec2>& uv, const std::vector<Face>& uv_faces,
+                                  const std::vector<int>& face_chart, const StretchStatsOptions& options) {
+  std::vector<StretchSample> samples;
+  samples.reserve(mesh.faces.size());
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    const Face& t = mesh.faces[f];
+    const Face& w = uv_faces[f];
+    samples.push_back({flatten_triangle(mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]),
+                       {uv[w[0]], uv[w[1]], uv[w[2]]},
+                       face_chart[f]});
+  }
+  return measure_stretch(samples, options);
+}
+
+}  // namespace fa

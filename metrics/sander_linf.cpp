@@ -1,0 +1,21 @@
+#include "metrics/sander_linf.hpp"
+
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+namespace fa {
+
+double SanderLinfMetric::density(const Matrix2& jacobian, Matrix2* gradient) const {
+  const Eigen::SelfAdjointEigenSolver<Matrix2> eigen(jacobian.transpose() * jacobian);
+  if (gradient) {
+    // d λ_max / dG = v vᵀ, and dG = dJᵀJ + JᵀdJ gives d λ_max / dJ = 2 J v vᵀ.
+    const Vec2 v = eigen.eigenvectors().col(1);
+    *gradient = 2.0 * jacobian * v * v.transpose();
+  }
+  return eigen.eigenvalues()[1];
+}
+
+double SanderLinfMetric::figure(double density) const { return std::sqrt(density); }
+
+}  // namespace fa

@@ -1,0 +1,99 @@
+#include "metrics/stretch_metric.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include "core/errors.hpp"
+
+namespace fa {
+
+SurfaceTriangle flatten_triangle(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+  SurfaceTriangle t;
+  const Vec3 e1 = p1 - p0, e2 = p2 - p0;
+  const double length = e1.norm();
+  const Vec3 normal = e1.cross(e2);
+  t.area = 0.5 * normal.norm();
+  if (length > 0.0) {
+    const Vec3 x = e1 / length;
+    t.q1 = Vec2(length, 0.0);
+    const double along = e2.dot(x);
+    t.q2 = Vec2(along, std::sqrt(std::max(0.0, e2.squaredNorm() - along * along)));
+  } else {
+    t.q2 = Vec2(0.0, e2.norm());
+  }
+  return t;
+}
+
+double signed_area(const UVTriangle& uv) {
+  const Vec2 a = uv[1] - uv[0], b = uv[2] - uv[0];
+  return 0.5 * (a.x() * b.y() - a.y() * b.x());
+}
+
+Matrix2 surface_jacobian(const SurfaceTriangle& surface, const UVTriangle& uv) {
+  Matrix2 x, u;
+  x.col(0) = surface.q1;
+  x.col(1) = surface.q2;
+  u.col(0) = uv[1] - uv[0];
+  u.col(1) = uv[2] - uv[0];
+  const double det = u.determinant();
+  if (det == 0.0) return Matrix2::Constant(std::numeric_limits<double>::infinity());
+  return x * u.inverse();
+}
+
+Vector6 uv_gradient(const SurfaceTriangle&, const UVTriangle& uv, const Matrix2& jacobian, const Matrix2& df_dj) {
+  // J = X U⁻¹, so dJ = -J dU U⁻¹ and df/dU = -Jᵀ (df/dJ) U⁻ᵀ; u1, u2 enter U with +, u0 with -.
+  Matrix2 u;
+  u.col(0) = uv[1] - uv[0];
+  u.col(1) = uv[2] - uv[0];
+  const Matrix2 df_du = -jacobian.transpose() * df_dj * u.inverse().transpose();
+  Vector6 g;
+  g.segment<2>(2) = df_du.col(0);
+  g.segment<2>(4) = df_du.col(1);
+  g.segment<2>(0) = -(df_du.col(0) + df_du.col(1));
+  return g;
+}
+
+Eigen::Vector2d stretch_singular_values(const Matrix2& jacobian) {
+  const Matrix2 g = jacobian.transpose() * jacobian;
+  const double a = g(0, 0), b = g(0, 1), c = g(1, 1);
+  const double root = std::sqrt((a - c) * (a - c) + 4.0 * b * b);
+  return {std::sqrt(0.5 * (a + c + root)), std::sqrt(std::max(0.0, 0.5 * (a + c - root)))};
+}
+
+void StretchMetric::jacobian_residuals(const Matrix2&, double*, Matrix2*) const {
+  throw SolverError("stretch metric '" + name() + "' is not a sum of squares");
+}
+
+double StretchMetric::energy(const SurfaceTriangle& surface, const UVTriangle& uv) const {
+  return density(surface_jacobian(surface, uv), nullptr);
+}
+
+double StretchMetric::energy(const SurfaceTriangle& surface, const UVTriangle& uv, Vector6& gradient) const {
+  const Matrix2 j = surface_jacobian(surface, uv);
+  Matrix2 df_dj;
+  const double value = density(j, &df_dj);
+  gradient = uv_gradient(surface, uv, j, df_dj);
+  return value;
+}
+
+void StretchMetric::residuals(const SurfaceTriangle& surface, const UVTriangle& uv, double* values,
+                              double* jacobian) const {
+  const Matrix2 j = surface_jacobian(surface, uv);
+  const int n = num_residuals();
+  if (!jacobian) {
+    jacobian_residuals(j, values, nullptr);
+    return;
+  }
+  std::array<Matrix2, 8> dr_dj;
+  if (n > static_cast<int>(dr_dj.size())) throw SolverError("stretch metric '" + name() + "': too many residuals");
+  jacobian_residuals(j, values, dr_dj.data());
+  for (int i = 0; i < n; ++i) {
+    const Vector6 g = uv_gradient(surface, uv, j, dr_dj[i]);
+    for (int k = 0; k < 6; ++k) jacobian[6 * i + k] = g[k];
+  }
+}
+
+}  // namespace fa

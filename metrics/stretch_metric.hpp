@@ -1,0 +1,84 @@
+#pragma once
+// The StretchMetric plug-in interface (paper §4.1): how far the map of one triangle is from an
+// isometry. A metric sees the affine map P from the UV triangle onto the 3D triangle (eq. 12)
+// through its Jacobian J = [P_s P_t], expressed in an orthonormal frame of the 3D triangle's
+// plane, so that the metric tensor of eq. 13 is G = JᵀJ = [[a, b], [b, c]].
+//
+// Conventions shared by all metrics and all optimizers:
+// - `density(J)` is the quantity an optimizer minimizes per unit of 3D area; the objective of a
+//   chart is Σ_t A_3D(t) · density(J_t) (area-weighted so that the minimizer does not depend on
+//   how finely a region is tessellated; the paper's eq. 20 is the unweighted sum).
+// - `figure(density)` is the per-triangle number that is reported (e.g. E_t = sqrt(E_t²) for
+//   Green-Lagrange, L²(T) = sqrt((a+c)/2) for Sander).
+// - Metrics that decrease without bound when the UV layout is scaled up (Sander's) say so with
+//   `needs_global_scale()`: they are only meaningful with the global factor ρ of eq. 16-17, and an
+//   optimizer with a free boundary then minimizes Σ A·density · (Σ|A_UV| / Σ A_3D) (= the
+//   ρ-scaled objective, since those densities are homogeneous of degree -2 in the UV scale).
+
+#include <array>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "core/mesh.hpp"
+#include "core/registry.hpp"
+
+namespace fa {
+
+using Matrix2 = Eigen::Matrix2d;
+using Vector6 = Eigen::Matrix<double, 6, 1>;  //!< (u0, v0, u1, v1, u2, v2)
+
+//! A 3D triangle in an orthonormal frame of its plane: corners (0,0), q1 = (|p1 - p0|, 0), q2 with
+//! q2.y ≥ 0, so that it is counter-clockwise.
+struct SurfaceTriangle {
+  Vec2 q1 = Vec2::Zero();
+  Vec2 q2 = Vec2::Zero();
+  double area = 0.0;  //!< 3D area
+};
+SurfaceTriangle flatten_triangle(const Vec3& p0, const Vec3& p1, const Vec3& p2);
+
+using UVTriangle = std::array<Vec2, 3>;
+
+//! J of the map UV → surface frame: J = [q1 q2] · [u1-u0 u2-u0]⁻¹ (infinite for a degenerate UV
+//! triangle; det J < 0 for a flipped one).
+Matrix2 surface_jacobian(const SurfaceTriangle& surface, const UVTriangle& uv);
+
+//! Signed area of a UV triangle (positive counter-clockwise).
+double signed_area(const UVTriangle& uv);
+
+class StretchMetric {
+ public:
+  virtual ~StretchMetric() = default;
+  virtual std::string name() const = 0;
+  //! True when density = Σ residual², so Gauss-Newton / Levenberg-Marquardt apply.
+  virtual bool is_sum_of_squares() const { return false; }
+  //! See the header comment: true for metrics that need ρ to have a minimum.
+  virtual bool needs_global_scale() const { return false; }
+  //! The density of a Jacobian and, when `gradient` is not null, d density / dJ.
+  virtual double density(const Matrix2& jacobian, Matrix2* gradient) const = 0;
+  //! The reported per-triangle figure for a density.
+  virtual double figure(double density) const { return density; }
+  //! For sums of squares: how many residuals (density = Σ r_i²).
+  virtual int num_residuals() const { return 0; }
+  //! Residuals of a Jacobian and, when `gradients` is not null, d r_i / dJ for each i.
+  virtual void jacobian_residuals(const Matrix2& jacobian, double* residuals, Matrix2* gradients) const;
+
+  //! density of the triangle's map.
+  double energy(const SurfaceTriangle& surface, const UVTriangle& uv) const;
+  //! density and its gradient with respect to the six UV coordinates.
+  double energy(const SurfaceTriangle& surface, const UVTriangle& uv, Vector6& gradient) const;
+  //! Residuals (num_residuals()) and, when `jacobian` is not null, their derivatives with respect
+  //! to the six UV coordinates (num_residuals() rows of 6, row-major).
+  void residuals(const SurfaceTriangle& surface, const UVTriangle& uv, double* residuals, double* jacobian) const;
+};
+
+using StretchMetricRegistry = Registry<StretchMetric>;
+
+//! d f / d(u0, v0, u1, v1, u2, v2) of a function f(J) of the triangle's Jacobian, from df/dJ.
+Vector6 uv_gradient(const SurfaceTriangle& surface, const UVTriangle& uv, const Matrix2& jacobian,
+                    const Matrix2& df_dj);
+
+//! The singular values of J (γ_max ≥ γ_min of eq. 14, the square roots of G's eigenvalues).
+Eigen::Vector2d stretch_singular_values(const Matrix2& jacobian);
+
+}  // namespace fa

@@ -1,0 +1,209 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/shapes.hpp"
+#include "metrics/atlas_stats.hpp"
+#include "metrics/green_lagrange.hpp"
+#include "metrics/register.hpp"
+#include "metrics/stretch_metric.hpp"
+
+namespace fa {
+namespace {
+
+const std::vector<std::string> kMetrics = {"green-lagrange", "sander-l2", "sander-linf", "sorkine",
+                                           "symmetric-dirichlet"};
+
+std::unique_ptr<StretchMetric> make_metric(const std::string& name) {
+  register_metrics();
+  return StretchMetricRegistry::instance().create(YAML::Node(name), "metric");
+}
+
+// A random 3D triangle and a random counter-clockwise UV triangle of comparable size.
+struct RandomPair {
+  SurfaceTriangle surface;
+  UVTriangle uv;
+};
+RandomPair random_pair(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> coord(-1.0, 1.0);
+  RandomPair pair;
+  for (;;) {
+    const Vec3 p0(coord(rng), coord(rng), coord(rng)), p1(coord(rng), coord(rng), coord(rng)),
+        p2(coord(rng), coord(rng), coord(rng));
+    pair.surface = flatten_triangle(p0, p1, p2);
+    for (Vec2& u : pair.uv) u = Vec2(coord(rng), coord(rng));
+    if (signed_area(pair.uv) < 0) std::swap(pair.uv[1], pair.uv[2]);
+    if (pair.surface.area > 0.05 && signed_area(pair.uv) > 0.05) return pair;
+  }
+}
+
+UVTriangle transformed(const UVTriangle& uv, const Matrix2& m, const Vec2& shift) {
+  UVTriangle out;
+  for (int k = 0; k < 3; ++k) out[k] = m * uv[k] + shift;
+  return out;
+}
+
+TEST(StretchMetric, FlattenedTriangleKeepsLengthsAndArea) {
+  const Vec3 p0(0.3, -1.0, 2.0), p1(1.0, 0.5, 0.0), p2(-0.5, 0.2, 1.0);
+  const SurfaceTriangle t = flatten_triangle(p0, p1, p2);
+  EXPECT_NEAR(t.q1.norm(), (p1 - p0).norm(), 1e-12);
+  EXPECT_NEAR(t.q2.norm(), (p2 - p0).norm(), 1e-12);
+  EXPECT_NEAR((t.q2 - t.q1).norm(), (p2 - p1).norm(), 1e-12);
+  EXPECT_NEAR(t.area, 0.5 * (p1 - p0).cross(p2 - p0).norm(), 1e-12);
+  EXPECT_NEAR(signed_area({Vec2::Zero(), t.q1, t.q2}), t.area, 1e-12);
+}
+
+TEST(StretchMetric, GradientsMatchFiniteDifferences) {
+  std::mt19937_64 rng(7);
+  for (const std::string& name : kMetrics) {
+    const auto metric = make_metric(name);
+    for (int trial = 0; trial < 50; ++trial) {
+      const RandomPair pair = random_pair(rng);
+      Vector6 gradient;
+      const double value = metric->energy(pair.surface, pair.uv, gradient);
+      EXPECT_NEAR(value, metric->energy(pair.surface, pair.uv), 1e-12 * std::max(1.0, std::abs(value)));
+      for (int i = 0; i < 6; ++i) {
+        const double h = 1e-6;
+        UVTriangle plus = pair.uv, minus = pair.uv;
+        plus[i / 2][i % 2] += h;
+        minus[i / 2][i % 2] -= h;
+        const double fd = (metric->energy(pair.surface, plus) - metric->energy(pair.surface, minus)) / (2 * h);
+        EXPECT_NEAR(gradient[i], fd, 1e-5 * std::max(1.0, std::abs(fd))) << name << " trial " << trial << " i " << i;
+      }
+    }
+  }
+}
+
+TEST(StretchMetric, GreenLagrangeResidualsAreItsSquaresWithExactJacobian) {
+  const auto metric = make_metric("green-lagrange");
+  ASSERT_TRUE(metric->is_sum_of_squares());
+  ASSERT_EQ(metric->num_residuals(), 3);
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 30; ++trial) {
+    const RandomPair pair = random_pair(rng);
+    double r[3], jac[18];
+    metric->residuals(pair.surface, pair.uv, r, jac);
+    EXPECT_NEAR(r[0] * r[0] + r[1] * r[1] + r[2] * r[2], metric->energy(pair.surface, pair.uv), 1e-9);
+    for (int i = 0; i < 6; ++i) {
+      const double h = 1e-6;
+      UVTriangle plus = pair.uv, minus = pair.uv;
+      plus[i / 2][i % 2] += h;
+      minus[i / 2][i % 2] -= h;
+      double rp[3], rm[3];
+      metric->residuals(pair.surface, plus, rp, nullptr);
+      metric->residuals(pair.surface, minus, rm, nullptr);
+      for (int k = 0; k < 3; ++k) {
+        const double fd = (rp[k] - rm[k]) / (2 * h);
+        EXPECT_NEAR(jac[6 * k + i], fd, 1e-5 * std::max(1.0, std::abs(fd)));
+      }
+    }
+  }
+}
+
+TEST(StretchMetric, IsometryHasTheIdealValues) {
+  std::mt19937_64 rng(3);
+  for (int trial = 0; trial < 20; ++trial) {
+    const RandomPair pair = random_pair(rng);
+    // The UV triangle congruent to the 3D one, rotated and moved.
+    const double angle = 0.37 * trial;
+    const Matrix2 rotation = Eigen::Rotation2Dd(angle).toRotationMatrix();
+    const UVTriangle uv = transformed({Vec2::Zero(), pair.surface.q1, pair.surface.q2}, rotation, Vec2(2.0, -1.0));
+    auto figure = [&](const std::string& name) {
+      const auto m = make_metric(name);
+      return m->figure(m->energy(pair.surface, uv));
+    };
+    EXPECT_NEAR(figure("green-lagrange"), 0.0, 1e-6);
+    EXPECT_NEAR(figure("sander-l2"), 1.0, 1e-9);
+    EXPECT_NEAR(figure("sander-linf"), 1.0, 1e-9);
+    EXPECT_NEAR(figure("sorkine"), 1.0, 1e-9);
+    EXPECT_NEAR(figure("symmetric-dirichlet"), 4.0, 1e-9);
+  }
+}
+
+TEST(StretchMetric, TensorsOfEquation18ShareSanderButNotGreenLagrange) {
+  // UV → surface maps J with JᵀJ equal to the three tensors G of eq. 18.
+  const Matrix2 tensors[3] = {(Matrix2() << 1, 0, 0, 1).finished(), (Matrix2() << 0.5, 0, 0, 1.5).finished(),
+                              (Matrix2() << 1, 0.5, 0.5, 1).finished()};
+  const auto sander = make_metric("sander-l2");
+  const auto gl = make_metric("green-lagrange");
+  double gl_values[3];
+  for (int i = 0; i < 3; ++i) {
+    const Matrix2 j = Eigen::LLT<Matrix2>(tensors[i]).matrixU();  // JᵀJ = G
+    ASSERT_TRUE((j.transpose() * j - tensors[i]).norm() < 1e-12);
+    EXPECT_NEAR(sander->figure(sander->density(j, nullptr)), 1.0, 1e-12);
+    gl_values[i] = gl->density(j, nullptr);
+    // Through the triangle path too: a UV triangle that J maps onto a surface triangle.
+    const SurfaceTriangle surface = flatten_triangle(Vec3::Zero(), Vec3(1, 0, 0), Vec3(0.3, 0.8, 0));
+    const Matrix2 inverse = j.inverse();
+    const UVTriangle uv = {Vec2::Zero(), inverse * surface.q1, inverse * surface.q2};
+    EXPECT_NEAR(gl->energy(surface, uv), gl_values[i], 1e-9);
+  }
+  EXPECT_NEAR(gl_values[0], 0.0, 1e-12);
+  EXPECT_NEAR(gl_values[1], 2 * (0.25 + 0.25), 1e-12);  // 2((a−1)² + 2b² + (c−1)²)
+  EXPECT_NEAR(gl_values[2], 2 * (2 * 0.25), 1e-12);
+  EXPECT_GT(gl_values[1], gl_values[0]);
+  EXPECT_GT(gl_values[2], gl_values[0]);
+  // The conformal and area halves add up to the whole (eq. 19).
+  for (const Matrix2& g : tensors) {
+    const Matrix2 j = Eigen::LLT<Matrix2>(g).matrixU();
+    EXPECT_NEAR(GreenLagrangeMetric::conformal_part(j) + GreenLagrangeMetric::area_part(j), gl->density(j, nullptr),
+                1e-12);
+  }
+}
+
+TEST(StretchMetric, InvariantToRotatingAndMovingTheUVTriangle) {
+  std::mt19937_64 rng(5);
+  for (const std::string& name : kMetrics) {
+    const auto metric = make_metric(name);
+    for (int trial = 0; trial < 20; ++trial) {
+      const RandomPair pair = random_pair(rng);
+      const Matrix2 rotation = Eigen::Rotation2Dd(0.9 * trial + 0.1).toRotationMatrix();
+      const double a = metric->energy(pair.surface, pair.uv);
+      const double b = metric->energy(pair.surface, transformed(pair.uv, rotation, Vec2(0.5, 3.0)));
+      EXPECT_NEAR(a, b, 1e-9 * std::max(1.0, std::abs(a))) << name;
+    }
+  }
+}
+
+TEST(AtlasStats, ScaleIsFactoredOutAndFlipsAreCounted) {
+  // A flat grid mapped by its own (x, y) scaled by 3: ρ = 1/3 and every figure is ideal.
+  const Mesh grid = shapes::grid(6, 4, 1.5, 1.0);
+  ChartUV chart;
+  chart.chart.mesh = grid;
+  chart.chart.vertex_source.assign(grid.num_vertices(), 0);
+  chart.chart.face_source.assign(grid.num_faces(), 0);
+  for (const Vec3& p : grid.positions) chart.uv.emplace_back(3.0 * p.x(), 3.0 * p.y());
+  AtlasStretchStats stats = measure_stretch(std::vector<ChartUV>{chart});
+  EXPECT_NEAR(stats.rho, 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(stats.gl_mean_e, 0.0, 1e-9);
+  EXPECT_NEAR(stats.sander_l2, 1.0, 1e-12);
+  EXPECT_EQ(stats.flipped, 0);
+  EXPECT_EQ(stats.degenerate, 0);
+  EXPECT_EQ(stats.triangles, grid.num_faces());
+  ASSERT_EQ(stats.metrics.size(), 5u);
+  EXPECT_NEAR(stats.metrics[3].max, 1.0, 1e-9);  // sorkine
+  // Stretch along x by 2: a = 4·(ρ-corrected) ... compare with the closed form.
+  for (Vec2& u : chart.uv) u.x() *= 2.0;
+  stats = measure_stretch(std::vector<ChartUV>{chart});
+  // UV = diag(6, 3)·p, ρ = 1/sqrt(18): P_s = 1/(6ρ), P_t = 1/(3ρ), a = 18/36 = 0.5, c = 18/9 = 2.
+  EXPECT_NEAR(stats.sander_l2, std::sqrt((0.5 + 2.0) / 2), 1e-12);
+  EXPECT_NEAR(stats.gl_mean_e, std::sqrt(2 * (0.25 + 1.0)), 1e-12);
+  EXPECT_NEAR(stats.gl_conformal_mean, 1.5, 1e-12);
+  EXPECT_NEAR(stats.gl_area_mean, 0.5, 1e-12);
+  // One flipped and one collapsed triangle.
+  const Face first = chart.chart.mesh.faces[0];
+  chart.chart.mesh.faces.push_back({first[0], first[2], first[1]});
+  chart.chart.face_source.push_back(0);
+  chart.chart.mesh.faces.push_back({0, 1, 1});
+  chart.chart.face_source.push_back(0);
+  stats = measure_stretch(std::vector<ChartUV>{chart});
+  EXPECT_EQ(stats.flipped, 1);
+  EXPECT_EQ(stats.degenerate, 1);
+  const nlohmann::json json = stats.to_json();
+  EXPECT_EQ(json["flipped"], 1);
+  EXPECT_TRUE(json["metrics"].contains("green-lagrange"));
+}
+
+}  // namespace
+}  // namespace fa
