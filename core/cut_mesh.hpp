@@ -1,0 +1,32 @@
+#pragma once
+// Cutting a surface open along mesh edges. Around every vertex touched by the cut, the incident
+// faces fall into wedges separated by cut edges (and by edges already on the boundary); each
+// wedge gets its own copy of the vertex. So a closed simple cycle becomes two boundary loops, and
+// a path through the interior becomes one slit whose two endpoints stay single vertices.
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include "core/chart.hpp"
+
+namespace fa {
+
+struct CutResult {
+  TrackedMesh mesh;                //!< the cut surface: same faces (re-indexed corners), more vertices
+  std::vector<int> parent_vertex;  //!< #V of the result: the vertex of the mesh before the cut
+};
+
+//! Cuts along the listed undirected edges (vertex pairs, each an edge of the mesh).
+//! \throw InputError when a pair is not an edge; TopologyError when a cut edge is non-manifold.
+CutResult cut_along_edges(const TrackedMesh& mesh, std::span<const std::array<int, 2>> edges);
+
+//! Cuts along a simple closed cycle of vertices (consecutive ones adjacent, the last adjacent to
+//! the first, no vertex twice). \throw InputError when the cycle is not a simple edge cycle.
+CutResult cut_along_cycle(const TrackedMesh& mesh, std::span<const int> cycle);
+
+//! Cuts along a simple open edge path (no vertex twice). Interior endpoints are not duplicated.
+//! \throw InputError when the path is not a simple edge path.
+CutResult cut_along_path(const TrackedMesh& mesh, std::span<const int> path);
+
+}  // namespace fa
