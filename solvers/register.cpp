@@ -2,6 +2,7 @@
 #include "solvers/packer.hpp"
 #include "solvers/parameterizer.hpp"
 #include "solvers/floater_parameterizer.hpp"
+#include "solvers/shelf_packer.hpp"
 
 #include <mutex>
 
@@ -14,6 +15,9 @@ void register_solvers() {
     PackerRegistry::instance().add(
         "grid", "grid canvas, 8 orientations, largest first (Zhang et al. 2005, section 5)",
         [](OptionReader& options) { return std::make_unique<GridPacker>(read_grid_packer_options(options)); });
+    PackerRegistry::instance().add(
+        "shelf", "baseline: uniform texel density, next-fit shelves by decreasing height",
+        [](OptionReader& options) { return std::make_unique<ShelfPacker>(read_shelf_packer_options(options)); });
     ParameterizerRegistry::instance().add(
         "floater", "Floater 1997 shape-preserving map, boundary on a circle (no optimization)",
         [](OptionReader&) { return std::make_unique<FloaterParameterizer>(); });

@@ -1,0 +1,148 @@
+// `featureatlas unwrap IN -o OUT.obj`: the whole job on one mesh file.
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "apps/cli/command.hpp"
+#include "apps/pipeline/default_config.hpp"
+#include "apps/pipeline/pipeline.hpp"
+#include "core/errors.hpp"
+#include "core/options.hpp"
+
+namespace fa::cli {
+namespace {
+
+struct UnwrapArguments {
+  std::string input;
+  std::string output;
+  std::string config_file;
+  std::vector<std::string> overrides;
+  std::optional<std::uint64_t> seed;
+  std::string report_file;
+  bool strict = false;
+};
+
+// Shows progress on stderr: a bar redrawn in place on a terminal, otherwise one line per stage
+// and quarter. Called from worker threads, hence the lock.
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(bool terminal) : terminal_(terminal) {}
+  ~ProgressPrinter() {
+    if (terminal_ && !stage_.empty()) std::cerr << "\n";
+  }
+
+  void operator()(std::string_view stage, double fraction) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    fraction = std::clamp(fraction, 0.0, 1.0);
+    const bool new_stage = stage != stage_;
+    if (terminal_) {
+      const int percent = static_cast<int>(std::floor(100 * fraction));
+      if (!new_stage && percent == last_percent_) return;
+      if (new_stage && !stage_.empty()) std::cerr << "\n";
+      const int filled = percent * kWidth / 100;
+      std::cerr << "\r" << std::string(stage) << std::string(kStageWidth - std::min(stage.size(), kStageWidth), ' ')
+                << " [" << std::string(filled, '#') << std::string(kWidth - filled, ' ') << "] " << percent << "%"
+                << std::flush;
+      last_percent_ = percent;
+    } else {
+      const int quarter = static_cast<int>(std::floor(4 * fraction));
+      if (!new_stage && quarter == last_percent_) return;
+      std::cerr << "featureatlas: " << stage << " " << 25 * quarter << "%\n";
+      last_percent_ = quarter;
+    }
+    stage_ = std::string(stage);
+  }
+
+ private:
+  static constexpr int kWidth = 30;
+  static constexpr size_t kStageWidth = 13;
+  bool terminal_;
+  std::mutex mutex_;
+  std::string stage_;
+  int last_percent_ = -1;
+};
+
+YAML::Node load_config(const UnwrapArguments& arguments) {
+  YAML::Node config;
+  if (arguments.config_file.empty()) {
+    try {
+      config = YAML::Load(std::string(kDefaultConfigYaml));
+    } catch (const YAML::Exception& e) {
+      throw ConfigError(std::string(kDefaultConfigName) + ": " + e.what());
+    }
+  } else {
+    config = load_yaml_file(arguments.config_file);
+  }
+  for (const std::string& assignment : arguments.overrides) apply_override(config, assignment);
+  return config;
+}
+
+void run_unwrap(const UnwrapArguments& arguments) {
+  const std::string config_name = arguments.config_file.empty() ? std::string(kDefaultConfigName) : arguments.config_file;
+  UnwrapOptions options;
+  options.strict = arguments.strict;
+  try {
+    options.config = load_config(arguments);
+    if (arguments.seed) {
+      options.seed = *arguments.seed;
+    } else if (options.config["seed"]) {
+      options.seed = options.config["seed"].as<std::uint64_t>();
+    }
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(config_name + ": seed: " + e.what());
+  }
+
+  const bool quiet = global_options().quiet;
+  std::optional<ProgressPrinter> printer;
+  if (!quiet) printer.emplace(::isatty(STDERR_FILENO) != 0);
+  Progress progress;
+  if (printer) progress = Progress([&](std::string_view stage, double fraction) { (*printer)(stage, fraction); });
+
+  Atlas atlas;
+  try {
+    atlas = unwrap_file(arguments.input, options, progress);
+  } catch (const ConfigError& e) {
+    throw ConfigError(config_name + ": " + e.what());
+  }
+  printer.reset();
+  if (!quiet)
+    for (const auto& warning : atlas.report["repairs"]["warnings"])
+      std::cerr << "featureatlas: warning: " << arguments.input << ": " << warning.get<std::string>() << "\n";
+
+  write_obj(atlas, arguments.output);
+  if (!arguments.report_file.empty()) {
+    std::ofstream report(arguments.report_file);
+    report << atlas.report.dump(2) << "\n";
+    if (!report) throw InputError(arguments.report_file + ": cannot write the report");
+  }
+  if (!quiet)
+    std::cerr << "featureatlas: " << arguments.output << ": " << atlas.report["charts"].get<int>() << " charts, "
+              << atlas.mesh.num_faces() << " faces, " << atlas.report["stage_seconds"]["total"].get<double>() << " s\n";
+}
+
+const CommandRegistrar registrar([](CLI::App& program) {
+  static UnwrapArguments arguments;
+  Command command;
+  CLI::App* app = program.add_subcommand("unwrap", "Build a texture atlas for a mesh (OBJ, OFF, PLY, STL)");
+  app->add_option("input", arguments.input, "input mesh file")->required();
+  app->add_option("-o,--output", arguments.output, "output OBJ with texture coordinates")->required();
+  app->add_option("--config", arguments.config_file, "YAML configuration (default: the built-in configs/paper.yaml)");
+  app->add_option("--set", arguments.overrides, "override one configuration key: section.key=value (repeatable)")
+      ->take_all();
+  app->add_option("--seed", arguments.seed, "seed of every random choice (default: the configuration's seed)");
+  app->add_option("--report", arguments.report_file, "write the JSON report to this file");
+  app->add_flag("--strict", arguments.strict, "treat repairable mesh defects as errors");
+  command.app = app;
+  command.run = [] { run_unwrap(arguments); };
+  return command;
+});
+
+}  // namespace
+}  // namespace fa::cli

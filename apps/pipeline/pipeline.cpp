@@ -1,0 +1,238 @@
+#include "apps/pipeline/pipeline.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <tbb/parallel_for.h>
+
+#include "apps/pipeline/builtin.hpp"
+#include "core/errors.hpp"
+#include "core/options.hpp"
+#include "core/topology.hpp"
+#include "core/validation.hpp"
+#include "metrics/atlas_stats.hpp"
+#include "segmenters/segmenter.hpp"
+#include "solvers/packer.hpp"
+#include "solvers/parameterizer.hpp"
+
+namespace fa {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// A seed per chart that depends only on the run's seed and the chart's number, so results do not
+// depend on the order in which threads pick charts up (SplitMix64 finalizer).
+std::uint64_t chart_seed(std::uint64_t seed, std::uint64_t chart) {
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (chart + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// What the pipeline itself reads from the `quality` section.
+struct QualityOptions {
+  StretchStatsOptions stretch;
+};
+
+QualityOptions read_quality_options(const YAML::Node& node) {
+  QualityOptions options;
+  OptionReader reader(node ? node : YAML::Node(YAML::NodeType::Map), "quality");
+  reader.read("stretch_metrics", options.stretch.metrics);
+  reader.finish();
+  return options;
+}
+
+}  // namespace
+
+Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progress& progress) {
+  register_builtin_plugins();
+  const YAML::Node& config = options.config;
+  if (!config || !config.IsMap()) throw ConfigError("the configuration is not a YAML map");
+  {
+    OptionReader root(config, "configuration");
+    for (const char* key : {"seed", "segmenter", "parameterizer", "packer", "quality"}) root.accept(key);
+    root.finish();
+  }
+  // Build every stage first, so that a bad configuration fails before any work is done.
+  const std::unique_ptr<Segmenter> segmenter = SegmenterRegistry::instance().create(config["segmenter"], "segmenter");
+  const std::unique_ptr<Parameterizer> parameterizer =
+      ParameterizerRegistry::instance().create(config["parameterizer"], "parameterizer");
+  const std::unique_ptr<Packer> packer = PackerRegistry::instance().create(config["packer"], "packer");
+  const QualityOptions quality = read_quality_options(config["quality"]);
+
+  nlohmann::json report;
+  nlohmann::json& stages = report["stage_seconds"];
+  const Clock::time_point run_start = Clock::now();
+
+  // Load and repair.
+  Clock::time_point start = Clock::now();
+  progress.report("load", 0.0);
+  ValidatedMesh input = load_mesh(path, {.strict = options.strict});
+  progress.report("load", 1.0);
+  stages["load"] = seconds_since(start);
+  const ComponentLabels components = connected_components(input.mesh);
+  const std::vector<ComponentInfo> component_figures = component_info(input.mesh);
+  report["input"] = {{"file", path},
+                     {"format", file_extension(path)},
+                     {"vertices", input.report.input_vertices},
+                     {"faces", input.report.input_faces},
+                     {"triangles", input.mesh.num_faces()},
+                     {"components", components.count},
+                     {"surface_area", surface_area(input.mesh)},
+                     {"bounding_box_diagonal", bounding_box(input.mesh).diagonal()}};
+  nlohmann::json& component_list = report["input"]["component_topology"];
+  component_list = nlohmann::json::array();
+  for (size_t c = 0; c < component_figures.size() && c < 100; ++c)
+    component_list.push_back({{"faces", component_figures[c].faces},
+                              {"genus", component_figures[c].genus},
+                              {"boundary_loops", component_figures[c].boundary_loops},
+                              {"euler_characteristic", component_figures[c].euler_characteristic}});
+  report["repairs"] = input.report.to_json();
+
+  // Segment every component, one after the other.
+  start = Clock::now();
+  std::vector<std::vector<int>> component_faces(components.count);
+  for (int f = 0; f < input.mesh.num_faces(); ++f) component_faces[components.face_component[f]].push_back(f);
+  std::vector<Chart> charts;
+  std::vector<std::vector<int>> chart_vertex_source;  // chart vertex → vertex of input.mesh (or -1)
+  std::vector<std::vector<int>> chart_face_source;    // chart face → face of input.mesh (or -1)
+  std::vector<int> chart_component;
+  nlohmann::json segmentation_report = nlohmann::json::array();
+  for (int c = 0; c < components.count; ++c) {
+    const Submesh part = extract_submesh(input.mesh, component_faces[c]);
+    Progress component_progress([&](std::string_view stage, double fraction) {
+      progress.report(stage, (c + fraction) / components.count);
+    });
+    Segmentation segmentation;
+    try {
+      segmentation = segmenter->segment(part.mesh, component_progress);
+    } catch (const TopologyError& e) {
+      throw TopologyError(path + ": component " + std::to_string(c) + ": " + e.what());
+    }
+    if (segmentation_report.size() < 100) segmentation_report.push_back(segmentation.diagnostics);
+    for (Chart& chart : segmentation.charts) {
+      std::vector<int> vertex_source(chart.vertex_source.size(), -1), face_source(chart.face_source.size(), -1);
+      for (size_t v = 0; v < vertex_source.size(); ++v)
+        if (chart.vertex_source[v] >= 0) vertex_source[v] = part.vertex_source[chart.vertex_source[v]];
+      for (size_t f = 0; f < face_source.size(); ++f)
+        if (chart.face_source[f] >= 0) face_source[f] = part.face_source[chart.face_source[f]];
+      chart_vertex_source.push_back(std::move(vertex_source));
+      chart_face_source.push_back(std::move(face_source));
+      chart_component.push_back(c);
+      charts.push_back(std::move(chart));
+    }
+  }
+  progress.report("segment", 1.0);
+  stages["segment"] = seconds_since(start);
+  report["segmentation"] = segmentation_report;
+
+  // Parameterize every chart; each has its own seed, and results go to fixed slots, so the
+  // outcome does not depend on the number of threads.
+  start = Clock::now();
+  const int num_charts = static_cast<int>(charts.size());
+  std::vector<ChartUV> unfolded(num_charts);
+  std::vector<std::string> failures(num_charts);
+  std::atomic<int> done{0};
+  tbb::parallel_for(0, num_charts, [&](int c) {
+    const std::string name = path + ": component " + std::to_string(chart_component[c]) + ", chart " + std::to_string(c);
+    Progress quiet;
+    try {
+      unfolded[c] = parameterizer->parameterize(charts[c], name, chart_seed(options.seed, c), quiet);
+    } catch (const Error& e) {
+      failures[c] = e.what();
+    }
+    progress.report("parameterize", static_cast<double>(++done) / num_charts);
+  });
+  for (int c = 0; c < num_charts; ++c)
+    if (!failures[c].empty()) throw SolverError(failures[c]);
+  stages["parameterize"] = seconds_since(start);
+
+  // Pack all charts into one atlas.
+  start = Clock::now();
+  report["packing"] = packer->pack(unfolded, progress);
+  stages["pack"] = seconds_since(start);
+
+  // Assemble: the input faces with per-corner uvs; filler faces and vertices are left out.
+  Atlas atlas;
+  atlas.mesh = input.mesh;
+  atlas.input_face = input.face_source;
+  const int nf = input.mesh.num_faces();
+  atlas.uv_faces.assign(nf, Face{-1, -1, -1});
+  atlas.face_chart.assign(nf, -1);
+  for (int c = 0; c < num_charts; ++c) {
+    const Chart& chart = unfolded[c].chart;
+    std::vector<int> uv_index(chart.mesh.num_vertices(), -1);
+    for (int f = 0; f < chart.mesh.num_faces(); ++f) {
+      const int face = chart_face_source[c][f];
+      if (face < 0) continue;
+      if (atlas.face_chart[face] >= 0)
+        throw SolverError(path + ": face " + std::to_string(face) + " is in charts " +
+                          std::to_string(atlas.face_chart[face]) + " and " + std::to_string(c));
+      atlas.face_chart[face] = c;
+      for (int k = 0; k < 3; ++k) {
+        const int chart_vertex = chart.mesh.faces[f][k];
+        // Match corners by vertex: a stage may have rotated the corner order of the face.
+        int corner = -1;
+        for (int j = 0; j < 3; ++j)
+          if (input.mesh.faces[face][j] == chart_vertex_source[c][chart_vertex]) corner = j;
+        if (corner < 0)
+          throw SolverError(path + ": chart " + std::to_string(c) + " changed the vertices of face " + std::to_string(face));
+        if (uv_index[chart_vertex] < 0) {
+          uv_index[chart_vertex] = static_cast<int>(atlas.uv.size());
+          atlas.uv.push_back(unfolded[c].uv[chart_vertex]);
+        }
+        atlas.uv_faces[face][corner] = uv_index[chart_vertex];
+      }
+    }
+  }
+  for (int f = 0; f < nf; ++f)
+    if (atlas.face_chart[f] < 0) throw SolverError(path + ": face " + std::to_string(f) + " is in no chart");
+  for (const Vec2& p : atlas.uv)
+    if (!p.allFinite() || p.minCoeff() < 0.0 || p.maxCoeff() > 1.0)
+      throw SolverError(path + ": the packer left a uv outside [0,1]^2");
+
+  start = Clock::now();
+  progress.report("measure", 0.0);
+  report["stretch"] = measure_stretch(atlas.mesh, atlas.uv, atlas.uv_faces, atlas.face_chart, quality.stretch).to_json();
+  progress.report("measure", 1.0);
+  stages["measure"] = seconds_since(start);
+  stages["total"] = seconds_since(run_start);
+
+  report["charts"] = num_charts;
+  report["seed"] = options.seed;
+  report["plugins"] = {{"segmenter", segmenter->name()}, {"parameterizer", parameterizer->name()},
+                       {"packer", packer->name()}};
+  report["version"] = FEATUREATLAS_VERSION;
+  atlas.report = std::move(report);
+  return atlas;
+}
+
+void write_obj(const Atlas& atlas, const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code error;
+  if (!parent.empty()) std::filesystem::create_directories(parent, error);
+  std::FILE* file = std::fopen(path.c_str(), "w");
+  if (!file) throw InputError(path + ": cannot open for writing");
+  std::fprintf(file, "# featureatlas %s: %d vertices, %d faces, %d charts\n", FEATUREATLAS_VERSION,
+               atlas.mesh.num_vertices(), atlas.mesh.num_faces(),
+               atlas.report.contains("charts") ? atlas.report["charts"].get<int>() : 0);
+  // %.17g round-trips doubles exactly: positions stay as read.
+  for (const Vec3& p : atlas.mesh.positions) std::fprintf(file, "v %.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+  for (const Vec2& t : atlas.uv) std::fprintf(file, "vt %.17g %.17g\n", t.x(), t.y());
+  for (int f = 0; f < atlas.mesh.num_faces(); ++f) {
+    const Face& v = atlas.mesh.faces[f];
+    const Face& t = atlas.uv_faces[f];
+    std::fprintf(file, "f %d/%d %d/%d %d/%d\n", v[0] + 1, t[0] + 1, v[1] + 1, t[1] + 1, v[2] + 1, t[2] + 1);
+  }
+  const bool failed = std::ferror(file) != 0;
+  if (std::fclose(file) != 0 || failed) throw InputError(path + ": write error");
+}
+
+}  // namespace fa

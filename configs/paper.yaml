@@ -1,0 +1,28 @@
+# featureatlas default configuration: the parameters of Zhang, Mischaikow & Turk 2005.
+# Built into the program (used when no --config is given); override single keys with
+# --set section.key=value.
+#
+# Until the paper's stages land on main, the stage sections name the baselines (segmenter
+# disk-cut, parameterizer floater, packer shelf); each stage's author switches its section
+# to the paper's implementation (feature / scaffold / grid) when it lands.
+
+seed: 1
+
+# Segmenter (Registry<Segmenter>): the paper's is `feature` (section 3-4).
+segmenter:
+  name: disk-cut
+
+# Parameterizer (Registry<Parameterizer>): the paper's is `scaffold` (Floater initial map,
+# virtual square boundary with scaffold triangles, Green-Lagrange stretch, random line search).
+parameterizer:
+  name: floater
+
+# Packer (Registry<Packer>): the paper's is `grid` (section 5).
+packer:
+  name: shelf
+  resolution: 1024
+  gutter: 2
+
+# What the pipeline measures and reports.
+quality:
+  stretch_metrics: [green-lagrange, sander-l2, sander-linf, sorkine, symmetric-dirichlet]
