@@ -1,0 +1,176 @@
+// End to end through the featureatlas program: the atlas OBJ holds every input face once with its
+// positions unchanged and finite UVs in [0,1]^2; bad input exits with 2 and one clear message.
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/mesh_io.hpp"
+
+namespace fa {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string stderr_text;
+};
+
+CliRun run_cli(const std::string& arguments, const fs::path& dir) {
+  const fs::path err = dir / "stderr.txt";
+  const std::string command = std::string(FEATUREATLAS_CLI) + " " + arguments + " 2> " + err.string();
+  const int status = std::system(command.c_str());
+  std::ifstream in(err);
+  std::stringstream text;
+  text << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+}
+
+struct ObjAtlas {
+  std::vector<Vec3> positions;
+  std::vector<Vec2> uvs;
+  std::vector<std::array<int, 6>> faces;  // v0 t0 v1 t1 v2 t2, 0-based
+};
+
+ObjAtlas read_atlas(const fs::path& path) {
+  ObjAtlas atlas;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string tag;
+    words >> tag;
+    if (tag == "v") {
+      Vec3 p;
+      words >> p.x() >> p.y() >> p.z();
+      atlas.positions.push_back(p);
+    } else if (tag == "vt") {
+      Vec2 t;
+      words >> t.x() >> t.y();
+      atlas.uvs.push_back(t);
+    } else if (tag == "f") {
+      std::array<int, 6> f{};
+      char slash;
+      for (int k = 0; k < 3; ++k) words >> f[2 * k] >> slash >> f[2 * k + 1];
+      for (int& i : f) --i;
+      atlas.faces.push_back(f);
+    }
+  }
+  return atlas;
+}
+
+class UnwrapCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("featureatlas_cli_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+// Checks the atlas of a clean triangle mesh against the file it came from.
+void expect_faithful_atlas(const std::string& input, const fs::path& output) {
+  const PolygonSoup soup = read_polygon_soup(input);
+  const ObjAtlas atlas = read_atlas(output);
+  ASSERT_EQ(atlas.faces.size(), soup.polygons.size());
+  for (const Vec2& t : atlas.uvs) {
+    ASSERT_TRUE(t.allFinite());
+    ASSERT_GE(t.minCoeff(), 0.0);
+    ASSERT_LE(t.maxCoeff(), 1.0);
+  }
+  for (size_t f = 0; f < atlas.faces.size(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      // Every input face once, in file order, each corner at its original position exactly.
+      ASSERT_EQ(atlas.positions.at(atlas.faces[f][2 * k]), soup.positions.at(soup.polygons[f][k])) << "face " << f;
+      ASSERT_LT(atlas.faces[f][2 * k + 1], static_cast<int>(atlas.uvs.size()));
+    }
+  }
+}
+
+TEST_F(UnwrapCli, BundledBunnyGivesAFaithfulAtlasAndReport) {
+  const std::string input = std::string(FEATUREATLAS_DATA_DIR) + "/bunny.obj";
+  const fs::path output = dir_ / "sub" / "bunny_atlas.obj", report = dir_ / "bunny.json";
+  const CliRun run = run_cli("unwrap " + input + " -o " + output.string() + " --report " + report.string() +
+                              " --config " + FEATUREATLAS_SOURCE_DIR "/configs/baseline.yaml",
+                          dir_);
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  expect_faithful_atlas(input, output);
+  std::ifstream report_in(report);
+  const nlohmann::json json = nlohmann::json::parse(report_in);
+  EXPECT_EQ(json["input"]["faces"], 10000);
+  EXPECT_GE(json["charts"].get<int>(), 1);
+  EXPECT_EQ(json["stretch"]["flipped"], 0);
+  for (const char* stage : {"load", "segment", "parameterize", "pack", "measure"})
+    EXPECT_TRUE(json["stage_seconds"].contains(stage)) << stage;
+}
+
+TEST_F(UnwrapCli, ManyComponentsAndPolygonsWithTheDefaultConfig) {
+  const fs::path dir = FEATUREATLAS_SHARED_MESHES_DIR;
+  if (!fs::exists(dir)) GTEST_SKIP() << "no shared meshes";
+  for (const char* name : {"soup.stl", "platonic_shelf.obj", "annulus.obj", "moebius.obj", "hourglass_ico.obj"}) {
+    SCOPED_TRACE(name);
+    const fs::path output = dir_ / (std::string(name) + ".obj");
+    const CliRun run = run_cli("unwrap " + (dir / name).string() + " -o " + output.string() + " --quiet", dir_);
+    ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+    EXPECT_TRUE(run.stderr_text.empty()) << run.stderr_text;  // --quiet
+    const ObjAtlas atlas = read_atlas(output);
+    for (const Vec2& t : atlas.uvs) ASSERT_TRUE(t.allFinite() && t.minCoeff() >= 0.0 && t.maxCoeff() <= 1.0);
+    if (std::string(name) == "annulus.obj") expect_faithful_atlas((dir / name).string(), output);
+  }
+}
+
+TEST_F(UnwrapCli, SameSeedSameAtlasForAnyThreadCount) {
+  const std::string input = std::string(FEATUREATLAS_DATA_DIR) + "/bunny.obj";
+  const fs::path one = dir_ / "one.obj", two = dir_ / "two.obj";
+  ASSERT_EQ(run_cli("unwrap " + input + " -o " + one.string() + " --threads 1 --seed 7 --quiet", dir_).exit_code, 0);
+  ASSERT_EQ(run_cli("--threads 2 unwrap " + input + " -o " + two.string() + " --seed 7 --quiet", dir_).exit_code, 0);
+  std::ifstream a(one), b(two);
+  std::stringstream text_a, text_b;
+  text_a << a.rdbuf();
+  text_b << b.rdbuf();
+  EXPECT_EQ(text_a.str(), text_b.str());
+}
+
+TEST_F(UnwrapCli, BadInputExitsWithTwoAndOneMessage) {
+  const fs::path bad = dir_ / "bad_indices.obj";
+  std::ofstream(bad) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n";
+  const fs::path repaired = dir_ / "duplicate.obj";
+  std::ofstream(repaired) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 3\n";
+  const std::string out = " -o " + (dir_ / "out.obj").string() + " --quiet";
+  struct Case {
+    std::string arguments, expected;
+  };
+  const std::vector<Case> cases = {
+      {"unwrap " + (dir_ / "missing.obj").string() + out, (dir_ / "missing.obj").string() + ": no such file"},
+      {"unwrap " + bad.string() + out, bad.string() + ": face index out of range"},
+      {"unwrap " + repaired.string() + out + " --strict", "--strict"},
+      {"unwrap " + repaired.string() + out + " --set segmenter.name=nope", "valid names: disk-cut"},
+      {"unwrap " + repaired.string() + out + " --set packer.nonsense=1", "nonsense"},
+      {"unwrap " + repaired.string() + out + " --config " + (dir_ / "none.yaml").string(), "none.yaml"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.arguments);
+    const CliRun run = run_cli(c.arguments, dir_);
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_EQ(run.stderr_text.rfind("featureatlas: error: ", 0), 0u) << run.stderr_text;
+    EXPECT_NE(run.stderr_text.find(c.expected), std::string::npos) << run.stderr_text;
+    EXPECT_EQ(std::count(run.stderr_text.begin(), run.stderr_text.end(), '\n'), 1) << run.stderr_text;
+  }
+  // Without --strict the duplicate is dropped with a warning and the run succeeds.
+  const CliRun run = run_cli("unwrap " + repaired.string() + " -o " + (dir_ / "out.obj").string(), dir_);
+  EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
+  EXPECT_NE(run.stderr_text.find("warning"), std::string::npos);
+  EXPECT_NE(run.stderr_text.find("duplicate"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fa
