@@ -42,7 +42,8 @@ OrthographicCamera OrthographicCamera::looking_at(const Mesh& mesh, const Vec3& 
   camera.centre = 0.5 * (box.min + box.max);
   camera.radius = std::max(1.05 * 0.5 * box.diagonal(), 1e-300);
   camera.direction = direction.normalized();
-  const Vec3 world_up = std::abs(camera.direction.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitY();
+  // y up, the convention of most model files; z when looking along y.
+  const Vec3 world_up = std::abs(camera.direction.y()) < 0.9 ? Vec3::UnitY() : Vec3::UnitZ();
   camera.right = world_up.cross(camera.direction).normalized();
   camera.up = camera.direction.cross(camera.right);
   camera.size = size;
