@@ -191,6 +191,29 @@ TEST(GridPacker, HugeChartIsScaledNotDropped) {
   EXPECT_EQ(shared_pixels(result, 2048, -1), 0);
 }
 
+TEST(GridPacker, DegenerateChartsArePlacedToo) {
+  // A chart whose uv collapsed to a point, one collapsed to a segment and a single triangle.
+  std::vector<ChartUV> charts = fixtures::assorted_charts(5);
+  charts.push_back(fixtures::flat_chart(shapes::grid(3, 3), 1.0, 0.0));
+  for (Vec2& uv : charts.back().uv) uv = Vec2(0.3, 0.3);
+  charts.push_back(fixtures::flat_chart(shapes::grid(3, 3), 1.0, 0.0));
+  for (Vec2& uv : charts.back().uv) uv.y() = 0.0;
+  Mesh triangle;
+  triangle.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  triangle.faces = {{0, 1, 2}};
+  charts.push_back(fixtures::flat_chart(triangle, 1.0, 0.0));
+  GridPackerOptions options;
+  options.resolution = 256;
+  nlohmann::json report;
+  const std::vector<ChartUV> result = packed(charts, options, &report);
+  for (const ChartUV& chart : result)
+    for (const Vec2& uv : chart.uv) ASSERT_TRUE(uv.allFinite() && uv.minCoeff() >= 0.0 && uv.maxCoeff() <= 1.0);
+  // Even the collapsed charts got cells of their own: growing every chart's cells by one texel
+  // at the packing resolution (gutter 2) still separates all of them.
+  EXPECT_EQ(shared_pixels(result, 256, 0), 0);
+  EXPECT_GT(report["efficiency"].get<double>(), 0.3);
+}
+
 TEST(GridPacker, BadInputIsAnError) {
   std::vector<ChartUV> none;
   Progress quiet;
