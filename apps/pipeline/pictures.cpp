@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "core/errors.hpp"
 #include "core/triangle_raster.hpp"
@@ -79,6 +80,25 @@ Image atlas_image(const Atlas& atlas, int size, Colour&& colour) {
   return image;
 }
 
+//! A camera from `direction` framing the projection of the mesh tightly (the metric's cameras
+//! frame the bounding sphere, which leaves a model small in most views).
+OrthographicCamera framing_camera(const Mesh& mesh, const Vec3& direction, int size) {
+  OrthographicCamera camera = OrthographicCamera::looking_at(mesh, direction, size);
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const Face& f : mesh.faces)
+    for (int v : f) {
+      const Vec3 q = mesh.positions[v] - camera.centre;
+      const Vec2 screen(q.dot(camera.right), q.dot(camera.up));
+      lo = lo.cwiseMin(screen);
+      hi = hi.cwiseMax(screen);
+    }
+  if (!(hi.x() >= lo.x())) return camera;
+  const Vec2 middle = 0.5 * (lo + hi);
+  camera.centre += middle.x() * camera.right + middle.y() * camera.up;
+  camera.radius = std::max(1e-300, 0.52 * (hi - lo).maxCoeff());
+  return camera;
+}
+
 //! The model from each view, side by side, shaded by `colour(face, w)` times a headlight term.
 template <class Colour>
 Image model_image(const Mesh& mesh, const std::vector<Vec3>& normals, const PictureOptions& options,
@@ -86,7 +106,7 @@ Image model_image(const Mesh& mesh, const std::vector<Vec3>& normals, const Pict
   const int size = options.view_size;
   Image image(size * static_cast<int>(options.views.size()), size, 255);
   for (size_t v = 0; v < options.views.size(); ++v) {
-    const ViewBuffer view = render_view(mesh, OrthographicCamera::looking_at(mesh, options.views[v], size));
+    const ViewBuffer view = render_view(mesh, framing_camera(mesh, options.views[v], size));
     for (int y = 0; y < size; ++y)
       for (int x = 0; x < size; ++x) {
         const size_t i = static_cast<size_t>(y) * size + x;
