@@ -50,9 +50,8 @@ std::vector<double> gaussian_smooth(std::vector<double> values, int passes) {
   std::vector<double> next(n);
   for (int pass = 0; pass < passes; ++pass) {
     for (int i = 0; i < n; ++i) {
-      // Mirroring about the outer edge of the end band (index -1 -> 0, n -> n-1) keeps the sum.
-      const double left = values[std::max(i - 1, 0)];
-      const double right = values[std::min(i + 1, n - 1)];
+      const double left = i > 0 ? values[i - 1] : -values[0];
+      const double right = i + 1 < n ? values[i + 1] : -values[n - 1];
       next[i] = 0.25 * left + 0.5 * values[i] + 0.25 * right;
     }
     values.swap(next);
@@ -77,9 +76,12 @@ SeparatingLevel find_separating_level(const Mesh& mesh, const std::vector<double
   const std::vector<double> curvature = second_derivative(result.smoothed);
   const double largest = *std::max_element(result.smoothed.begin(), result.smoothed.end());
   if (!(largest > 0.0)) return result;
-  // The two end bands have no second difference; the first maximum wins ties (determinism).
-  int best = 1;
-  for (int i = 2; i + 1 < options.bands; ++i)
+  // R must not reach the tip (m - eps > 0) and the end bands have no second difference; the
+  // first maximum wins ties (determinism).
+  const int first = std::max(1, static_cast<int>(std::ceil(options.half_width * options.bands)));
+  if (first + 1 >= options.bands) return result;
+  int best = first;
+  for (int i = first + 1; i + 1 < options.bands; ++i)
     if (curvature[i] > curvature[best]) best = i;
   result.band = best;
   result.level = (best + 0.5) / options.bands;

@@ -21,15 +21,19 @@ struct SeparatingRegionOptions {
 std::vector<double> band_areas(const Mesh& mesh, const std::vector<double>& f, int bands);
 
 //! One pass of the Gaussian low-pass filter is the binomial kernel (1/4, 1/2, 1/4), whose repeated
-//! application converges to a Gaussian (N passes: variance N/2 bands^2). The ends are mirrored so that
-//! the filter preserves the total area and does not invent a slope at x = 0 or 1.
+//! application converges to a Gaussian (N passes: variance N/2 bands^2). Beyond both ends the
+//! sequence is continued oddly (A(-x) = -A(x)): the band area vanishes at the tip and at the
+//! farthest point, and the odd continuation keeps a linear (cone-like) start linear, where an even
+//! one or zero padding would put a spurious peak of A'' right at the tip.
 std::vector<double> gaussian_smooth(std::vector<double> values, int passes);
 
 //! A'' by central differences in units of bands^-2 (#values; the two ends are 0).
 std::vector<double> second_derivative(const std::vector<double>& values);
 
 struct SeparatingLevel {
-  double level = 0.0;      //!< m in [0, 1]: the centre of the band where A'' is largest
+  //! m in [0, 1]: the centre of the band where A'' is largest, among the bands from ceil(eps k)
+  //! on (so that R stays clear of the tip) to k - 2.
+  double level = 0.0;
   int band = -1;           //!< its index i - 1 (0-based), or -1 when the surface is too small
   double curvature = 0.0;  //!< A''(m) divided by the largest smoothed band area (dimensionless)
   std::vector<double> areas;     //!< A_i

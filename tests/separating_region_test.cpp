@@ -66,7 +66,7 @@ TEST(BandAreas, ExactOnASingleTriangle) {
   }
 }
 
-TEST(GaussianSmooth, KeepsTheSumAndLinearInteriorAndSpreadsASpike) {
+TEST(GaussianSmooth, SpreadsASpikeAndKeepsLinesThroughZeroLinear) {
   std::vector<double> spike(81, 0.0);
   spike[40] = 1.0;
   const std::vector<double> smoothed = gaussian_smooth(spike, 30);
@@ -75,10 +75,13 @@ TEST(GaussianSmooth, KeepsTheSumAndLinearInteriorAndSpreadsASpike) {
   double variance = 0.0;
   for (int i = 0; i < 81; ++i) variance += smoothed[i] * (i - 40) * (i - 40);
   EXPECT_NEAR(variance, 15.0, 1e-6);
-  std::vector<double> line(20);
-  for (int i = 0; i < 20; ++i) line[i] = 3.0 + 0.5 * i;
-  const std::vector<double> line_smoothed = gaussian_smooth(line, 3);
-  for (int i = 4; i < 16; ++i) EXPECT_NEAR(line_smoothed[i], line[i], 1e-12);
+  // A cone-like start A(x) = c x stays exactly linear up to the first band (odd continuation).
+  std::vector<double> line(40);
+  for (int i = 0; i < 40; ++i) line[i] = 0.5 * (i + 0.5);
+  const std::vector<double> line_smoothed = gaussian_smooth(line, 30);
+  for (int i = 0; i < 10; ++i) EXPECT_NEAR(line_smoothed[i], line[i], 1e-12);
+  const std::vector<double> d2 = second_derivative(line_smoothed);
+  for (int i = 1; i < 10; ++i) EXPECT_NEAR(d2[i], 0.0, 1e-12);
 }
 
 TEST(SecondDerivative, OfAParabolaIsConstant) {

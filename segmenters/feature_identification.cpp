@@ -1,0 +1,258 @@
+#include "segmenters/feature_identification.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "core/close_boundaries.hpp"
+#include "core/cut_mesh.hpp"
+#include "core/errors.hpp"
+#include "core/mesh_paths.hpp"
+#include "core/tracked_submesh.hpp"
+#include "segmenters/separating_cycle.hpp"
+
+namespace fa {
+namespace {
+
+std::vector<char> cycle_edge_flags(const Topology& topology, const std::vector<int>& cycle) {
+  std::vector<char> flags(topology.num_edges(), 0);
+  for (size_t i = 0; i < cycle.size(); ++i) {
+    const int e = topology.find_edge(cycle[i], cycle[(i + 1) % cycle.size()]);
+    if (e >= 0) flags[e] = 1;
+  }
+  return flags;
+}
+
+bool is_simple_cycle(const Topology& topology, const std::vector<int>& cycle) {
+  if (cycle.size() < 3) return false;
+  std::vector<int> sorted = cycle;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return false;
+  for (size_t i = 0; i < cycle.size(); ++i)
+    if (topology.find_edge(cycle[i], cycle[(i + 1) % cycle.size()]) < 0) return false;
+  return true;
+}
+
+}  // namespace
+
+nlohmann::json FeatureIdentificationReport::to_json() const {
+  return {{"cuts", cuts},
+          {"tips_examined", tips_examined},
+          {"rejected_no_jump", rejected_no_jump},
+          {"rejected_too_large", rejected_too_large},
+          {"rejected_too_small", rejected_too_small},
+          {"no_cycle", no_cycle},
+          {"smoothing_skipped", smoothing_skipped},
+          {"warnings", warnings}};
+}
+
+std::vector<int> shorten_separating_cycle(const Mesh& mesh, const Topology& topology, int tip,
+                                          const std::vector<int>& rho, const std::vector<double>& distance) {
+  const int n = static_cast<int>(rho.size());
+  if (n < 4 || topology.vertex_faces.row_size(tip) == 0) return {};
+  const std::vector<char> rho_edges = cycle_edge_flags(topology, rho);
+  const std::vector<int> side = grow_faces(topology, topology.vertex_faces.row(tip)[0], rho_edges);
+  std::vector<char> side_flags(mesh.num_faces(), 0);
+  for (int f : side) side_flags[f] = 1;
+
+  // t1 nearest the tip; t2 nearest among the vertices a quarter of the loop or more away.
+  std::vector<double> along(n + 1, 0.0);
+  for (int i = 0; i < n; ++i)
+    along[i + 1] = along[i] + (mesh.positions[rho[(i + 1) % n]] - mesh.positions[rho[i]]).norm();
+  const double length = along[n];
+  int i1 = 0;
+  for (int i = 1; i < n; ++i)
+    if (distance[rho[i]] < distance[rho[i1]]) i1 = i;
+  int i2 = -1;
+  for (int i = 0; i < n; ++i) {
+    const double apart = std::abs(along[i] - along[i1]);
+    if (std::min(apart, length - apart) < 0.25 * length) continue;
+    if (i2 < 0 || distance[rho[i]] < distance[rho[i2]]) i2 = i;
+  }
+  if (i2 < 0) return {};
+  const int t1 = rho[i1], t2 = rho[i2];
+
+  EdgePathOptions inside;
+  inside.allowed_faces = side_flags;
+  const EdgePaths from_tip = shortest_edge_paths(mesh, topology, std::vector<int>{tip}, inside);
+  const std::vector<int> path1 = extract_edge_path(from_tip, t1);
+  const std::vector<int> path2 = extract_edge_path(from_tip, t2);
+  if (path1.size() < 2 || path2.size() < 2) return {};
+  size_t common = 0;
+  while (common < path1.size() && common < path2.size() && path1[common] == path2[common]) ++common;
+  // The dividing path t1 -> branch -> t2 must run through the side's interior.
+  std::vector<char> on_rho(mesh.num_vertices(), 0);
+  for (int v : rho) on_rho[v] = 1;
+  std::vector<int> dividing(path1.rbegin(), path1.rend() - static_cast<long>(common - 1));
+  dividing.insert(dividing.end(), path2.begin() + static_cast<long>(common), path2.end());
+  if (dividing.size() < 3) return {};
+  for (size_t i = 1; i + 1 < dividing.size(); ++i)
+    if (on_rho[dividing[i]]) return {};
+
+  std::vector<char> blocked = rho_edges;
+  for (size_t i = 0; i + 1 < dividing.size(); ++i) blocked[topology.find_edge(dividing[i], dividing[i + 1])] = 1;
+  std::vector<int> part(mesh.num_faces(), -1);
+  int parts = 0;
+  for (int f : side) {
+    if (part[f] >= 0) continue;
+    if (parts == 2) return {};
+    for (int g : grow_faces(topology, f, blocked)) part[g] = parts;
+    ++parts;
+  }
+  if (parts != 2) return {};
+
+  // Neither half path may touch the tip paths except at t1 and t2, so the two are disjoint.
+  std::vector<char> vertex_allowed(mesh.num_vertices(), 1);
+  for (int v : path1) vertex_allowed[v] = 0;
+  for (int v : path2) vertex_allowed[v] = 0;
+  vertex_allowed[t1] = vertex_allowed[t2] = 1;
+  std::array<std::vector<int>, 2> halves;
+  for (int i = 0; i < 2; ++i) {
+    std::vector<char> faces(mesh.num_faces(), 0);
+    for (int f : side)
+      if (part[f] == i) faces[f] = 1;
+    EdgePathOptions restricted;
+    restricted.allowed_faces = faces;
+    restricted.allowed_vertices = vertex_allowed;
+    halves[i] = shortest_edge_path(mesh, topology, t1, t2, restricted);
+    if (halves[i].size() < 2) return {};
+  }
+  std::vector<int> gamma = halves[0];
+  gamma.insert(gamma.end(), halves[1].rbegin() + 1, halves[1].rend() - 1);
+  if (!is_simple_cycle(topology, gamma)) return {};
+  return gamma;
+}
+
+SeparatingCycleSearch find_separating_cycle(const Mesh& mesh, const Topology& topology,
+                                            const std::vector<double>& agd, const std::vector<double>& distance,
+                                            int tip, const FeatureIdentificationOptions& options) {
+  SeparatingCycleSearch search;
+  const std::vector<double> f = normalized_distances(mesh, distance);
+  search.level = find_separating_level(mesh, f, options.region);
+  if (search.level.band < 0) {
+    search.failure = "surface too small";
+    return search;
+  }
+  if (search.level.curvature < options.min_jump) {
+    search.failure = "no jump";
+    return search;
+  }
+  search.region = separating_region_faces(mesh, f, search.level.level, options.region.half_width);
+  const std::vector<int> skeleton = collapse_to_skeleton(topology, search.region, agd);
+  search.skeleton_loops = static_cast<int>(skeleton_loops(topology, skeleton).size());
+  search.rho = choose_separating_cycle(mesh, topology, tip, skeleton, agd, &search.inner_loops);
+  if (search.rho.empty()) {
+    search.failure = "no separating loop";
+    return search;
+  }
+  std::vector<int> gamma = search.rho;
+  for (int round = 0; round < options.smoothing_rounds; ++round) {
+    std::vector<int> shorter = shorten_separating_cycle(mesh, topology, tip, gamma, distance);
+    if (shorter.empty()) {
+      ++search.smoothing_skipped;
+      continue;
+    }
+    gamma = std::move(shorter);
+  }
+  if (!is_simple_cycle(topology, gamma)) {
+    search.failure = "cycle not simple";
+    return search;
+  }
+  search.gamma = std::move(gamma);
+  return search;
+}
+
+std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureIdentificationOptions& options,
+                                             FeatureIdentificationReport& report, const Progress& progress) {
+  {
+    const std::vector<ComponentInfo> info = component_info(surface.mesh);
+    if (info.size() != 1 || !info[0].closed())
+      throw TopologyError("feature identification: the surface must be one closed connected component");
+  }
+  struct Pending {
+    TrackedMesh surface;
+    int tip_source = -1;
+  };
+  std::deque<Pending> work;
+  work.push_back({std::move(surface), -1});
+  std::vector<FeatureRegion> done;
+  bool warned_bound = false;
+  while (!work.empty()) {
+    Pending piece = std::move(work.front());
+    work.pop_front();
+    progress.report("feature identification",
+                    static_cast<double>(done.size()) / static_cast<double>(done.size() + work.size() + 1));
+    const Mesh& mesh = piece.surface.mesh;
+    std::vector<double> agd = average_geodesic_distance(mesh, options.agd);
+    if (report.cuts >= options.max_features) {
+      if (!warned_bound)
+        report.warnings.push_back("feature identification stopped after max_features = " +
+                                  std::to_string(options.max_features) + " cuts");
+      warned_bound = true;
+      done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});
+      continue;
+    }
+    const Topology topology = build_topology(mesh);
+    const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(mesh, options.agd.backend);
+    const double total_area = surface_area(mesh);
+    bool was_cut = false;
+    for (int tip : agd_local_maxima(mesh, agd, options.threshold)) {
+      ++report.tips_examined;
+      const std::vector<double> distance = solver->distances(std::vector<int>{tip});
+      const SeparatingCycleSearch search = find_separating_cycle(mesh, topology, agd, distance, tip, options);
+      report.smoothing_skipped += search.smoothing_skipped;
+      if (search.failure == "no jump" || search.failure == "surface too small") {
+        ++report.rejected_no_jump;
+        continue;
+      }
+      if (!search.failure.empty()) {
+        ++report.no_cycle;
+        report.warnings.push_back("tip at input vertex " + std::to_string(piece.surface.vertex_source[tip]) +
+                                  " (AGD " + std::to_string(agd[tip]) + ") left uncut: " + search.failure);
+        continue;
+      }
+      CutResult cut = cut_along_cycle(piece.surface, search.gamma);
+      const ComponentLabels labels = connected_components(cut.mesh.mesh);
+      if (labels.count != 2) {
+        ++report.no_cycle;
+        report.warnings.push_back("tip at input vertex " + std::to_string(piece.surface.vertex_source[tip]) +
+                                  " left uncut: its cycle does not separate the surface");
+        continue;
+      }
+      // The tip is not on gamma, so it has exactly one copy in the cut surface.
+      int tip_copy = -1;
+      for (int v = 0; v < cut.mesh.mesh.num_vertices() && tip_copy < 0; ++v)
+        if (cut.parent_vertex[v] == tip) tip_copy = v;
+      const Topology cut_topology = build_topology(cut.mesh.mesh);
+      const int tip_label = labels.face_component[cut_topology.vertex_faces.row(tip_copy)[0]];
+      std::array<std::vector<int>, 2> faces;  // [0] the feature (tip side), [1] the rest
+      double feature_area = 0.0;
+      for (int f = 0; f < cut.mesh.mesh.num_faces(); ++f) {
+        const bool feature = labels.face_component[f] == tip_label;
+        faces[feature ? 0 : 1].push_back(f);
+        if (feature) feature_area += face_area(cut.mesh.mesh, f);
+      }
+      if (feature_area > options.max_feature_area * total_area) {
+        ++report.rejected_too_large;
+        continue;
+      }
+      if (static_cast<int>(std::min(faces[0].size(), faces[1].size())) < options.min_faces) {
+        ++report.rejected_too_small;
+        continue;
+      }
+      std::array<TrackedMesh, 2> parts{extract_tracked_submesh(cut.mesh, faces[0]),
+                                       extract_tracked_submesh(cut.mesh, faces[1])};
+      for (TrackedMesh& part : parts) close_boundaries(part, options.filling);
+      ++report.cuts;
+      work.push_back({std::move(parts[1]), piece.tip_source});
+      work.push_back({std::move(parts[0]), piece.surface.vertex_source[tip]});
+      was_cut = true;
+      break;
+    }
+    if (!was_cut) done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});
+  }
+  progress.report("feature identification", 1.0);
+  return done;
+}
+
+}  // namespace fa
