@@ -130,10 +130,6 @@ SeparatingCycleSearch find_separating_cycle(const Mesh& mesh, const Topology& to
   const std::vector<double> f = normalized_distances(mesh, distance);
   search.level = find_separating_level(mesh, f, options.region);
   if (search.level.band < 0) {
-    search.failure = "surface too small";
-    return search;
-  }
-  if (search.level.curvature < options.min_jump) {
     search.failure = "no jump";
     return search;
   }
@@ -201,7 +197,7 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureI
       const std::vector<double> distance = solver->distances(std::vector<int>{tip});
       const SeparatingCycleSearch search = find_separating_cycle(mesh, topology, agd, distance, tip, options);
       report.smoothing_skipped += search.smoothing_skipped;
-      if (search.failure == "no jump" || search.failure == "surface too small") {
+      if (search.failure == "no jump") {
         ++report.rejected_no_jump;
         continue;
       }

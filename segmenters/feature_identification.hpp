@@ -23,13 +23,8 @@ namespace fa {
 
 struct FeatureIdentificationOptions {
   double threshold = kAgdFeatureThreshold;  //!< tips are AGD maxima above it (paper: 1.4)
-  SeparatingRegionOptions region;           //!< k = 100, N = 30, eps = 0.02
+  SeparatingRegionOptions region;           //!< k = 100, N = 30, eps = 0.02, min_jump, first_peak
   int smoothing_rounds = 2;                 //!< repetitions of the t1/t2 shortening (paper: twice)
-  //! A tip is a feature only where its band areas really jump: the peak of the smoothed A''
-  //! divided by the largest smoothed band area must exceed this. A smooth convex shape (an
-  //! ellipsoid, a capsule) has A'' <= 0 everywhere, so its AGD maxima are not cut off. (Not in
-  //! the paper, which relies on the threshold alone; 0 turns it off.)
-  double min_jump = 0.002;
   //! The tip's side of the cycle must not be larger than this fraction of the surface's area: a
   //! feature is a protrusion, not the body.
   double max_feature_area = 0.5;
@@ -67,9 +62,8 @@ struct SeparatingCycleSearch {
   std::vector<int> rho;       //!< the separating cycle before shortening
   std::vector<int> gamma;     //!< after shortening (empty when none was found)
   int smoothing_skipped = 0;  //!< rounds that kept the cycle as it was
-  //! Why no cycle was found: "" on success, else "surface too small", "no jump" (the band areas
-  //! do not jump: not a feature), "no separating loop" (R's skeleton does not separate the tip)
-  //! or "cycle not simple".
+  //! Why no cycle was found: "" on success, else "no jump" (the band areas do not jump: not a
+  //! feature), "no separating loop" (R's skeleton does not separate the tip) or "cycle not simple".
   std::string failure;
 };
 

@@ -76,16 +76,27 @@ SeparatingLevel find_separating_level(const Mesh& mesh, const std::vector<double
   const std::vector<double> curvature = second_derivative(result.smoothed);
   const double largest = *std::max_element(result.smoothed.begin(), result.smoothed.end());
   if (!(largest > 0.0)) return result;
-  // R must not reach the tip (m - eps > 0) and the end bands have no second difference; the
-  // first maximum wins ties (determinism).
+  // R must not reach the tip (m - eps > 0) and the end bands have no second difference.
   const int first = std::max(1, static_cast<int>(std::ceil(options.half_width * options.bands)));
-  if (first + 1 >= options.bands) return result;
-  int best = first;
-  for (int i = first + 1; i + 1 < options.bands; ++i)
-    if (curvature[i] > curvature[best]) best = i;
-  result.band = best;
-  result.level = (best + 0.5) / options.bands;
-  result.curvature = curvature[best] / largest;
+  double best_value = -INFINITY;
+  for (int i = first; i + 1 < options.bands; ++i) {
+    const double value = curvature[i] / largest;
+    const bool rising = result.smoothed[i + 1] > result.smoothed[i - 1];
+    const bool peak = curvature[i] >= curvature[i - 1] && curvature[i] > curvature[i + 1];
+    if (!rising || !peak) continue;
+    if (value < options.min_jump) {
+      if (result.band < 0) result.curvature = std::max(result.curvature, value);
+      continue;
+    }
+    if (value > best_value) {  // ties: the first one (determinism)
+      best_value = value;
+      result.band = i;
+      if (options.first_peak) break;
+    }
+  }
+  if (result.band < 0) return result;
+  result.level = (result.band + 0.5) / options.bands;
+  result.curvature = best_value;
   return result;
 }
 

@@ -13,6 +13,16 @@ struct SeparatingRegionOptions {
   int bands = 100;           //!< k: equal sections of the normalized distance [0, 1]
   int smoothing_passes = 30;  //!< N: passes of the Gaussian low-pass filter over the band areas
   double half_width = 0.02;  //!< epsilon: R = { m - eps <= f_p <= m + eps }
+  //! A junction must be a real jump of the band areas: A''(m) divided by the largest smoothed band
+  //! area must reach this. A smooth convex shape (an ellipsoid, a capsule) has A'' <= 0 everywhere,
+  //! so its AGD maxima are not features. (Not in the paper, which relies on the AGD threshold
+  //! alone; 0 accepts any positive peak.)
+  double min_jump = 0.002;
+  //! true: m is the first peak of A'' from the tip (nearest junction); false: the paper's global
+  //! maximum. Where several features join the body at one distance from the tip (the far side of
+  //! a symmetric body), the global maximum lies beyond the tip's own junction and the cut would
+  //! take part of the body with the feature.
+  bool first_peak = true;
 };
 
 //! A_i of eq. 10: the area of { (i-1)/k <= f <= i/k } for i = 1..k, with f linear over every
@@ -31,11 +41,15 @@ std::vector<double> gaussian_smooth(std::vector<double> values, int passes);
 std::vector<double> second_derivative(const std::vector<double>& values);
 
 struct SeparatingLevel {
-  //! m in [0, 1]: the centre of the band where A'' is largest, among the bands from ceil(eps k)
-  //! on (so that R stays clear of the tip) to k - 2.
+  //! m in [0, 1]: the centre of the band chosen. Candidates are the bands from ceil(eps k) on (so
+  //! that R stays clear of the tip) to k - 2 where the smoothed area increases (a junction is a
+  //! sudden increase; the far side of a body, where the area drops and then levels off, has
+  //! positive A'' too but is no junction) and A'' is a local maximum of at least min_jump.
   double level = 0.0;
-  int band = -1;           //!< its index i - 1 (0-based), or -1 when the surface is too small
-  double curvature = 0.0;  //!< A''(m) divided by the largest smoothed band area (dimensionless)
+  int band = -1;           //!< its index i - 1 (0-based), or -1 when no band qualifies
+  //! A''(m) divided by the largest smoothed band area (dimensionless); when no band qualifies, the
+  //! largest value seen among the candidates' positions (for diagnostics).
+  double curvature = 0.0;
   std::vector<double> areas;     //!< A_i
   std::vector<double> smoothed;  //!< A_i after N passes
 };

@@ -5,36 +5,11 @@
 
 #include "core/errors.hpp"
 #include "core/shapes.hpp"
+#include "core/shapes_revolution.hpp"
 #include "segmenters/separating_region.hpp"
 
 namespace fa {
 namespace {
-
-const double kPi = std::acos(-1.0);
-
-// A closed surface of revolution around z: ring i at height z[i] with radius r[i], the two ends
-// closed by pole vertices at z.front() and z.back() (whose radii must be 0).
-Mesh revolution(const std::vector<double>& z, const std::vector<double>& r, int slices) {
-  Mesh mesh;
-  const int rings = static_cast<int>(z.size()) - 2;
-  mesh.positions.push_back(Vec3(0, 0, z.front()));
-  for (int i = 1; i <= rings; ++i)
-    for (int j = 0; j < slices; ++j) {
-      const double a = 2 * kPi * j / slices;
-      mesh.positions.push_back(Vec3(r[i] * std::cos(a), r[i] * std::sin(a), z[i]));
-    }
-  mesh.positions.push_back(Vec3(0, 0, z.back()));
-  const int top = mesh.num_vertices() - 1;
-  auto at = [&](int ring, int j) { return 1 + (ring - 1) * slices + (j % slices); };
-  for (int j = 0; j < slices; ++j) mesh.faces.push_back({0, at(1, j + 1), at(1, j)});
-  for (int i = 1; i < rings; ++i)
-    for (int j = 0; j < slices; ++j) {
-      mesh.faces.push_back({at(i, j), at(i, j + 1), at(i + 1, j + 1)});
-      mesh.faces.push_back({at(i, j), at(i + 1, j + 1), at(i + 1, j)});
-    }
-  for (int j = 0; j < slices; ++j) mesh.faces.push_back({top, at(rings, j), at(rings, j + 1)});
-  return mesh;
-}
 
 std::vector<double> height_field(const Mesh& mesh) {
   double lo = INFINITY, hi = -INFINITY;
@@ -105,7 +80,7 @@ TEST(SeparatingLevel, FindsWhereAThinArmJoinsAWideBody) {
   }
   z.push_back(1.0);
   r.push_back(0.0);
-  const Mesh shape = revolution(z, r, 48);
+  const Mesh shape = shapes::surface_of_revolution(z, r, 48);
   const std::vector<double> f = height_field(shape);
   const SeparatingLevel level = find_separating_level(shape, f, {});
   EXPECT_GT(level.level, 0.6 - 3 * std::sqrt(15.0) / 100);
