@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/shapes.hpp"
+#include "core/shapes_protrusions.hpp"
 #include "core/shapes_revolution.hpp"
 #include "core/topology.hpp"
 #include "segmenters/feature_identification.hpp"
@@ -13,21 +15,6 @@ namespace {
 Mesh scaled_sphere(double sx, double sy, double sz, int subdivisions = 4) {
   Mesh mesh = shapes::icosphere(subdivisions);
   for (Vec3& p : mesh.positions) p = Vec3(sx * p.x(), sy * p.y(), sz * p.z());
-  return mesh;
-}
-
-// A unit sphere pushed out into `arms` long arms along the given directions.
-Mesh sphere_with_arms(const std::vector<Vec3>& directions, double length) {
-  Mesh mesh = shapes::icosphere(5);
-  for (Vec3& p : mesh.positions) {
-    double lift = 0.0;
-    for (const Vec3& d : directions) {
-      const double angle = std::acos(std::clamp(p.normalized().dot(d.normalized()), -1.0, 1.0));
-      const double t = std::clamp((0.32 - angle) / (0.32 - 0.2), 0.0, 1.0);  // 1 on the arm, 0 off it
-      lift = std::max(lift, t * t * (3 - 2 * t));
-    }
-    p *= 1.0 + length * lift;
-  }
   return mesh;
 }
 
@@ -62,26 +49,37 @@ TEST(FeatureIdentification, SmoothConvexShapesHaveNoFeature) {
 }
 
 TEST(FeatureIdentification, SphereWithFourArmsGivesFiveRegions) {
-  const std::vector<Vec3> directions{Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
-  const Mesh mesh = sphere_with_arms(directions, 2.0);
+  const shapes::ProtrusionShape shape = shapes::sphere_with_four_arms();
   std::vector<FeatureRegion> regions;
-  const FeatureIdentificationReport report = run(mesh, regions);
+  const FeatureIdentificationReport report = run(shape.mesh, regions);
   EXPECT_EQ(report.cuts, 4);
   ASSERT_EQ(regions.size(), 5u);
-  expect_closed_genus_zero(regions, mesh.num_faces());
-  // Every arm region holds one arm tip; the body holds none.
-  int arm_regions = 0;
-  for (const FeatureRegion& region : regions) {
-    int tips = 0;
-    for (int v = 0; v < region.surface.mesh.num_vertices(); ++v) {
-      const int source = region.surface.vertex_source[v];
-      if (source < 0) continue;
-      for (const Vec3& d : directions)
-        if (mesh.positions[source].normalized().dot(d) > 0.999 && mesh.positions[source].norm() > 2.5) ++tips;
+  EXPECT_TRUE(report.warnings.empty());
+  expect_closed_genus_zero(regions, shape.mesh.num_faces());
+  // Each arm tip lies in a region of its own, cut off at that tip; the body holds no tip.
+  std::vector<int> tip_regions;
+  for (int tip : shape.tips) {
+    for (int r = 0; r < static_cast<int>(regions.size()); ++r) {
+      const std::vector<int>& sources = regions[r].surface.vertex_source;
+      if (std::find(sources.begin(), sources.end(), tip) != sources.end()) tip_regions.push_back(r);
     }
-    if (tips > 0) ++arm_regions;
   }
-  EXPECT_EQ(arm_regions, 4);
+  ASSERT_EQ(tip_regions.size(), 4u);
+  std::sort(tip_regions.begin(), tip_regions.end());
+  EXPECT_EQ(std::unique(tip_regions.begin(), tip_regions.end()), tip_regions.end());
+  for (int r : tip_regions) EXPECT_NE(regions[r].tip_source, -1);
+  // An arm region is the arm: its input faces lie beyond the sphere (|x| or |y| > 0.9 radius).
+  for (int r : tip_regions) {
+    const TrackedMesh& arm = regions[r].surface;
+    int outside = 0, input = 0;
+    for (int f = 0; f < arm.mesh.num_faces(); ++f) {
+      if (arm.is_filler(f)) continue;
+      ++input;
+      const Vec3 p = shape.mesh.positions[shape.mesh.faces[arm.face_source[f]][0]];
+      if (std::max(std::abs(p.x()), std::abs(p.y())) > 0.9) ++outside;
+    }
+    EXPECT_GT(outside, 0.95 * input);
+  }
 }
 
 }  // namespace
