@@ -179,7 +179,9 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureI
     progress.report("feature identification",
                     static_cast<double>(done.size()) / static_cast<double>(done.size() + work.size() + 1));
     const Mesh& mesh = piece.surface.mesh;
-    std::vector<double> agd = average_geodesic_distance(mesh, options.agd);
+    const Topology topology = build_topology(mesh);
+    const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(mesh, options.agd.backend);
+    std::vector<double> agd = average_geodesic_distance(mesh, *solver, options.agd);
     if (report.cuts >= options.max_features) {
       if (!warned_bound)
         report.warnings.push_back("feature identification stopped after max_features = " +
@@ -188,8 +190,6 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureI
       done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});
       continue;
     }
-    const Topology topology = build_topology(mesh);
-    const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(mesh, options.agd.backend);
     const double total_area = surface_area(mesh);
     bool was_cut = false;
     for (int tip : agd_local_maxima(mesh, agd, options.threshold)) {
