@@ -1,0 +1,155 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/errors.hpp"
+#include "core/reeb_graph.hpp"
+#include "core/shapes.hpp"
+#include "core/shapes_genus.hpp"
+#include "core/topology.hpp"
+
+namespace fa {
+namespace {
+
+// A positive smooth function: 1 + the coordinate along `axis`, shifted so its minimum is 1.
+std::vector<double> height(const Mesh& mesh, const Vec3& axis) {
+  std::vector<double> values;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Vec3& p : mesh.positions) lowest = std::min(lowest, p.dot(axis));
+  for (const Vec3& p : mesh.positions) values.push_back(1.0 + p.dot(axis) - lowest);
+  return values;
+}
+
+std::vector<double> distance_from(const Mesh& mesh, const Vec3& point) {
+  std::vector<double> values;
+  for (const Vec3& p : mesh.positions) values.push_back(1.0 + (p - point).norm());
+  return values;
+}
+
+void expect_equation_7(const ReebGraph& graph, int genus) {
+  EXPECT_EQ(graph.count(CriticalKind::Minimum), 1);
+  EXPECT_EQ(graph.count(CriticalKind::MergingSaddle), genus);
+  EXPECT_EQ(graph.count(CriticalKind::Maximum) - graph.count(CriticalKind::SplittingSaddle) +
+                graph.count(CriticalKind::MergingSaddle) + graph.count(CriticalKind::Minimum),
+            2);
+}
+
+// Structure every graph must have: a node per critical face, arcs from earlier to later nodes
+// whose paths run from the parent's triangle to the child's along mesh edges, and every regular
+// face on exactly one arc.
+void expect_well_formed(const Mesh& mesh, const ReebGraph& graph) {
+  const Topology topo = build_topology(mesh);
+  ASSERT_EQ(static_cast<int>(graph.visit_order.size()), mesh.num_faces());
+  int critical = 0;
+  for (CriticalKind kind : graph.face_kind) critical += kind != CriticalKind::Regular;
+  EXPECT_EQ(critical, static_cast<int>(graph.nodes.size()));
+  std::vector<int> regular_seen(mesh.num_faces(), 0);
+  for (const ReebArc& arc : graph.arcs) {
+    ASSERT_GE(arc.parent, 0);
+    ASSERT_GE(arc.child, 0);
+    EXPECT_LT(graph.nodes[arc.parent].visit, graph.nodes[arc.child].visit);
+    for (int f : arc.faces) ++regular_seen[f];
+    ASSERT_FALSE(arc.path.empty());
+    const auto in_face = [&](int v, int f) {
+      return std::find(mesh.faces[f].begin(), mesh.faces[f].end(), v) != mesh.faces[f].end();
+    };
+    EXPECT_TRUE(in_face(arc.path.front(), graph.nodes[arc.parent].face));
+    EXPECT_TRUE(in_face(arc.path.back(), graph.nodes[arc.child].face));
+    for (size_t i = 0; i + 1 < arc.path.size(); ++i) EXPECT_GE(topo.find_edge(arc.path[i], arc.path[i + 1]), 0);
+  }
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    EXPECT_EQ(regular_seen[f], graph.face_kind[f] == CriticalKind::Regular ? 1 : 0) << f;
+  for (const ReebNode& node : graph.nodes) {
+    const size_t parents = node.kind == CriticalKind::Minimum ? 0 : node.kind == CriticalKind::MergingSaddle ? 2 : 1;
+    const size_t children = node.kind == CriticalKind::Maximum ? 0 : node.kind == CriticalKind::SplittingSaddle ? 2 : 1;
+    EXPECT_EQ(node.in_arcs.size(), parents) << critical_kind_name(node.kind);
+    EXPECT_EQ(node.out_arcs.size(), children) << critical_kind_name(node.kind);
+  }
+}
+
+struct Surface {
+  const char* name;
+  Mesh mesh;
+  int genus;
+};
+
+std::vector<Surface> generated_surfaces() {
+  return {{"icosphere", shapes::icosphere(3), 0},
+          {"torus", shapes::torus(2.0, 0.6, 48, 24), 1},
+          {"double_torus", shapes::double_torus(6), 2},
+          {"genus3_plate", shapes::genus3_plate(4), 3}};
+}
+
+TEST(ReebGraph, Equation7OnGeneratedSurfaces) {
+  for (const Surface& s : generated_surfaces())
+    for (const Vec3& axis : {Vec3(1, 0, 0), Vec3(0.3, 0.9, 0.3).normalized(), Vec3(0, 0, 1)})
+      for (double alpha : {1.0, 1.1, 1.5}) {
+        SCOPED_TRACE(std::string(s.name) + " alpha " + std::to_string(alpha));
+        ReebGraphOptions options;
+        options.alpha = alpha;
+        const ReebGraph by_height = build_reeb_graph(s.mesh, height(s.mesh, axis), options);
+        expect_equation_7(by_height, s.genus);
+        expect_well_formed(s.mesh, by_height);
+        const ReebGraph by_distance = build_reeb_graph(s.mesh, distance_from(s.mesh, s.mesh.positions[7] + axis), options);
+        expect_equation_7(by_distance, s.genus);
+        expect_well_formed(s.mesh, by_distance);
+      }
+}
+
+// Height along a horizontal axis of a torus gives the classic picture: one minimum, one splitting
+// and one merging saddle, one maximum. Without the filter, the fan of triangles around the top
+// vertex is added out of order and leaves spurious split/maximum pairs; α = 1.1 removes them.
+TEST(ReebGraph, HorizontalTorusHasTheClassicGraph) {
+  const Mesh torus = shapes::torus(2.0, 0.6, 64, 32);
+  const ReebGraph graph = build_reeb_graph(torus, height(torus, Vec3(1, 0, 0)));
+  EXPECT_EQ(graph.count(CriticalKind::Minimum), 1);
+  EXPECT_EQ(graph.count(CriticalKind::SplittingSaddle), 1);
+  EXPECT_EQ(graph.count(CriticalKind::MergingSaddle), 1);
+  EXPECT_EQ(graph.count(CriticalKind::Maximum), 1);
+  // The saddles sit on the inner rim (|x| < R), the extrema on the outer one.
+  for (const ReebNode& node : graph.nodes) {
+    const bool saddle = node.kind == CriticalKind::SplittingSaddle || node.kind == CriticalKind::MergingSaddle;
+    EXPECT_NEAR(std::abs(node.position.x()), saddle ? 1.4 : 2.6, 0.1) << critical_kind_name(node.kind);
+  }
+}
+
+TEST(ReebGraph, RejectsOpenAndNonManifoldSurfaces) {
+  const Mesh grid = shapes::grid(3, 3);
+  EXPECT_THROW(build_reeb_graph(grid, height(grid, Vec3(1, 0, 0))), TopologyError);
+  Mesh two_spheres = shapes::icosphere(1);
+  const Mesh other = shapes::icosphere(1);
+  const int offset = two_spheres.num_vertices();
+  for (const Vec3& p : other.positions) two_spheres.positions.push_back(p + Vec3(2, 0, 0));
+  for (Face t : other.faces) {
+    for (int& v : t) v = v == 0 ? 0 : v + offset;  // glued at vertex 0: a non-manifold vertex
+    two_spheres.faces.push_back(t);
+  }
+  try {
+    build_reeb_graph(two_spheres, height(two_spheres, Vec3(1, 0, 0)));
+    FAIL() << "expected a TopologyError";
+  } catch (const TopologyError& e) {
+    EXPECT_NE(std::string(e.what()).find("component 0"), std::string::npos) << e.what();
+  }
+  const Mesh sphere = shapes::icosphere(1);
+  EXPECT_THROW(build_reeb_graph(sphere, std::vector<double>(3, 1.0)), InputError);
+}
+
+TEST(ReebGraph, EveryComponentGetsItsOwnMinimum) {
+  Mesh both = shapes::torus(2.0, 0.6, 32, 16);
+  const Mesh sphere = shapes::icosphere(2);
+  const int offset = both.num_vertices();
+  for (const Vec3& p : sphere.positions) both.positions.push_back(p + Vec3(6, 0, 0));
+  for (Face t : sphere.faces) {
+    for (int& v : t) v += offset;
+    both.faces.push_back(t);
+  }
+  const ReebGraph graph = build_reeb_graph(both, height(both, Vec3(0.2, 1, 0.1).normalized()));
+  EXPECT_EQ(graph.count(CriticalKind::Minimum, 0), 1);
+  EXPECT_EQ(graph.count(CriticalKind::Minimum, 1), 1);
+  EXPECT_EQ(graph.count(CriticalKind::MergingSaddle, 0), 1);
+  EXPECT_EQ(graph.count(CriticalKind::MergingSaddle, 1), 0);
+  expect_well_formed(both, graph);
+}
+
+}  // namespace
+}  // namespace fa
