@@ -1,0 +1,359 @@
+#include "segmenters/genus_reduction.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <queue>
+#include <string>
+#include <unordered_map>
+
+#include "core/close_boundaries.hpp"
+#include "core/cut_mesh.hpp"
+#include "core/errors.hpp"
+#include "core/manifold_check.hpp"
+#include "core/mesh_paths.hpp"
+#include "core/topology.hpp"
+
+namespace fa {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+std::string component_name(int component) { return "component " + std::to_string(component); }
+
+// Appends an edge path to a walk; consecutive paths meet in one triangle, whose vertices are all
+// adjacent, so they either share their end vertex or are one edge apart.
+void append_path(std::vector<int>& walk, std::span<const int> path) {
+  if (path.empty()) return;
+  size_t first = !walk.empty() && walk.back() == path.front() ? 1 : 0;
+  walk.insert(walk.end(), path.begin() + static_cast<long>(first), path.end());
+}
+
+// Breaks a closed walk into simple cycles at its repeated vertices (the walk is the sum of them).
+std::vector<std::vector<int>> simple_cycles(std::vector<int> walk) {
+  std::vector<std::vector<int>> cycles;
+  if (walk.empty()) return cycles;
+  walk.push_back(walk.front());
+  std::vector<int> stack;
+  std::unordered_map<int, size_t> position;
+  for (int v : walk) {
+    const auto it = position.find(v);
+    if (it == position.end()) {
+      position.emplace(v, stack.size());
+      stack.push_back(v);
+      continue;
+    }
+    const size_t start = it->second;
+    if (stack.size() - start >= 3) cycles.emplace_back(stack.begin() + static_cast<long>(start), stack.end());
+    for (size_t i = start + 1; i < stack.size(); ++i) position.erase(stack[i]);
+    stack.resize(start + 1);
+  }
+  return cycles;
+}
+
+// True when cutting along `cycle` leaves the faces of `component` connected.
+bool nonseparating(const Mesh& mesh, const Topology& topo, const ComponentLabels& labels, int component,
+                   std::span<const int> cycle) {
+  std::vector<char> on_cycle(topo.num_edges(), 0);
+  for (size_t i = 0; i < cycle.size(); ++i) {
+    const int e = topo.find_edge(cycle[i], cycle[(i + 1) % cycle.size()]);
+    if (e < 0) return false;
+    on_cycle[e] = 1;
+  }
+  int total = 0, start = -1;
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    if (labels.face_component[f] == component) {
+      ++total;
+      if (start < 0) start = f;
+    }
+  std::vector<char> seen(mesh.num_faces(), 0);
+  std::vector<int> stack = {start};
+  seen[start] = 1;
+  int reached = 0;
+  while (!stack.empty()) {
+    const int f = stack.back();
+    stack.pop_back();
+    ++reached;
+    for (int k = 0; k < 3; ++k) {
+      const int g = topo.face_neighbors[f][k];
+      if (g >= 0 && !seen[g] && !on_cycle[topo.face_edges[f][k]]) {
+        seen[g] = 1;
+        stack.push_back(g);
+      }
+    }
+  }
+  return reached == total;
+}
+
+// The shortest nonseparating simple cycle of a closed walk, empty if it has none.
+std::vector<int> best_nonseparating(const Mesh& mesh, const Topology& topo, const ComponentLabels& labels,
+                                    int component, const std::vector<int>& walk) {
+  std::vector<int> best;
+  double best_length = kInfinity;
+  for (const std::vector<int>& cycle : simple_cycles(walk)) {
+    const double length = polyline_length(mesh, cycle, true);
+    if (length < best_length && nonseparating(mesh, topo, labels, component, cycle)) {
+      best = cycle;
+      best_length = length;
+    }
+  }
+  return best;
+}
+
+// Shortest backward distances in the Reeb graph from `start` towards the minimum, with the arc
+// each ancestor takes on its way down to `start`.
+struct Ancestry {
+  std::vector<double> distance;
+  std::vector<int> down_arc;
+};
+Ancestry ancestors(const ReebGraph& graph, int start) {
+  Ancestry a{std::vector<double>(graph.nodes.size(), kInfinity), std::vector<int>(graph.nodes.size(), -1)};
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  a.distance[start] = 0.0;
+  queue.emplace(0.0, start);
+  while (!queue.empty()) {
+    const auto [d, node] = queue.top();
+    queue.pop();
+    if (d > a.distance[node]) continue;
+    for (int arc : graph.nodes[node].in_arcs) {
+      const int parent = graph.arcs[arc].parent;
+      if (d + graph.arcs[arc].length < a.distance[parent]) {
+        a.distance[parent] = d + graph.arcs[arc].length;
+        a.down_arc[parent] = arc;
+        queue.emplace(a.distance[parent], parent);
+      }
+    }
+  }
+  return a;
+}
+
+struct HandleCycle {
+  std::vector<int> gamma, rho;
+  int p_face = -1, q_face = -1, r_vertex = -1;
+  bool from_fronts = false;
+};
+
+// ρ for merging saddle q, then γ from the two fronts; empty gamma when q gives no usable loop.
+HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const ComponentLabels& labels,
+                         const ReebGraph& graph, int q) {
+  HandleCycle result;
+  const ReebNode& merge = graph.nodes[q];
+  const int component = merge.component;
+  if (merge.in_arcs.size() != 2) return result;
+  const Ancestry left = ancestors(graph, graph.arcs[merge.in_arcs[0]].parent);
+  const Ancestry right = ancestors(graph, graph.arcs[merge.in_arcs[1]].parent);
+  int p = -1;
+  for (int n = 0; n < static_cast<int>(graph.nodes.size()); ++n)
+    if (left.distance[n] < kInfinity && right.distance[n] < kInfinity && (p < 0 || graph.nodes[n].visit > graph.nodes[p].visit))
+      p = n;
+  if (p < 0) return result;
+
+  // ρ: p down one branch to q, back up the other.
+  std::vector<int> branches[2];
+  const Ancestry* ancestry[2] = {&left, &right};
+  for (int i = 0; i < 2; ++i) {
+    for (int node = p, guard = 0; ancestry[i]->down_arc[node] >= 0 && guard <= static_cast<int>(graph.arcs.size());
+         ++guard) {
+      const ReebArc& arc = graph.arcs[ancestry[i]->down_arc[node]];
+      append_path(branches[i], arc.path);
+      node = arc.child;
+    }
+    append_path(branches[i], graph.arcs[merge.in_arcs[i]].path);
+  }
+  std::vector<int> walk = branches[0];
+  std::reverse(branches[1].begin(), branches[1].end());
+  append_path(walk, branches[1]);
+  if (walk.size() > 1 && walk.back() == walk.front()) walk.pop_back();
+  result.rho = best_nonseparating(mesh, topo, labels, component, walk);
+  result.p_face = graph.nodes[p].face;
+  result.q_face = merge.face;
+  if (result.rho.empty()) return result;
+  result.gamma = result.rho;
+
+  // Distance from p over the edges of its component.
+  const Face& p_triangle = mesh.faces[graph.nodes[p].face];
+  const std::vector<double> from_p = shortest_edge_paths(mesh, topo, p_triangle).distance;
+  const auto key = [&](int f) {
+    const Face& t = mesh.faces[f];
+    return (from_p[t[0]] + from_p[t[1]] + from_p[t[2]]) / 3.0;
+  };
+
+  // The two sides of ρ: faces left of its edges (side 1) and right of them (side 2).
+  const int n = static_cast<int>(result.rho.size());
+  std::vector<char> on_rho(topo.num_edges(), 0);
+  std::vector<char> side(mesh.num_faces(), 0);
+  using Entry = std::tuple<double, int, int>;  // key, face, side
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  for (int i = 0; i < n; ++i) {
+    const int a = result.rho[i], b = result.rho[(i + 1) % n];
+    on_rho[topo.find_edge(a, b)] = 1;
+    for (int f : topo.vertex_faces.row(a))
+      for (int k = 0; k < 3; ++k) {
+        if (mesh.faces[f][k] != a) continue;
+        const int s = mesh.faces[f][(k + 1) % 3] == b ? 1 : mesh.faces[f][(k + 2) % 3] == b ? 2 : 0;
+        if (s == 0) continue;
+        if (side[f] != 0 && side[f] != s) return result;  // a face between two strands of ρ
+        side[f] = static_cast<char>(s);
+        queue.emplace(key(f), f, s);
+      }
+  }
+  int meet_a = -1, meet_b = -1;
+  std::vector<char> expanded(mesh.num_faces(), 0);
+  while (!queue.empty() && meet_a < 0) {
+    const auto [k, f, s] = queue.top();
+    queue.pop();
+    if (expanded[f] || (side[f] != 0 && side[f] != s)) continue;
+    side[f] = static_cast<char>(s);
+    expanded[f] = 1;
+    for (int j = 0; j < 3 && meet_a < 0; ++j) {
+      if (on_rho[topo.face_edges[f][j]]) continue;
+      const int g = topo.face_neighbors[f][j];
+      if (g < 0) continue;
+      if (side[g] == 0) {
+        queue.emplace(key(g), g, s);
+      } else if (side[g] != s) {
+        meet_a = mesh.faces[f][j];
+        meet_b = mesh.faces[f][(j + 1) % 3];
+      }
+    }
+  }
+  if (meet_a < 0) return result;
+
+  // r: the meeting vertex nearer to p; γ: r to ρ on side 1, back from ρ to r on side 2.
+  std::vector<char> on_rho_vertex(mesh.num_vertices(), 0);
+  for (int v : result.rho) on_rho_vertex[v] = 1;
+  const int r = from_p[meet_a] <= from_p[meet_b] ? meet_a : meet_b;
+  result.r_vertex = r;
+  std::vector<char> side1(mesh.num_faces()), side2(mesh.num_faces());
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    side1[f] = side[f] == 1;
+    side2[f] = side[f] == 2;
+  }
+  const int source[1] = {r};
+  EdgePathOptions options1, options2;
+  options1.allowed_faces = side1;
+  options2.allowed_faces = side2;
+  const EdgePaths paths1 = shortest_edge_paths(mesh, topo, source, options1);
+  const EdgePaths paths2 = shortest_edge_paths(mesh, topo, source, options2);
+  int c = -1;
+  for (int v : result.rho)
+    if (c < 0 || paths1.distance[v] + paths2.distance[v] < paths1.distance[c] + paths2.distance[c]) c = v;
+  if (!(paths1.distance[c] + paths2.distance[c] < kInfinity)) return result;
+  std::vector<int> gamma = extract_edge_path(paths1, c);
+  std::vector<int> back = extract_edge_path(paths2, c);
+  std::reverse(back.begin(), back.end());
+  if (back.size() >= 2) gamma.insert(gamma.end(), back.begin() + 1, back.end() - 1);
+  std::vector<int> cycle = best_nonseparating(mesh, topo, labels, component, gamma);
+  if (!cycle.empty()) {
+    result.gamma = std::move(cycle);
+    result.from_fronts = true;
+  }
+  return result;
+}
+
+std::vector<Vec3> points_of(const Mesh& mesh, std::span<const int> vertices) {
+  std::vector<Vec3> points;
+  for (int v : vertices) points.push_back(mesh.positions[v]);
+  return points;
+}
+
+// Fills a hole and gives its new vertices the mean value of the boundary.
+void fill_with_values(TrackedMesh& mesh, std::vector<double>& values, std::span<const int> loop,
+                      const HoleFillingOptions& options) {
+  double mean = 0.0;
+  for (int v : loop) mean += values[v];
+  mean /= static_cast<double>(loop.size());
+  fill_hole(mesh, loop, options);
+  values.resize(mesh.mesh.num_vertices(), mean);
+}
+
+}  // namespace
+
+TrackedMesh reduce_genus(TrackedMesh mesh, const std::vector<double>& input_values,
+                         const GenusReductionOptions& options, GenusReductionReport* report,
+                         const Progress& progress) {
+  if (static_cast<int>(input_values.size()) != mesh.mesh.num_vertices())
+    throw InputError("genus reduction: " + std::to_string(input_values.size()) + " values for " +
+                     std::to_string(mesh.mesh.num_vertices()) + " vertices");
+  std::vector<double> values = input_values;
+  {
+    const Topology topo = build_topology(mesh.mesh);
+    const ManifoldDefects defects = find_manifold_defects(mesh.mesh, topo);
+    if (!defects.oriented_manifold()) {
+      const ComponentLabels labels = connected_components(mesh.mesh);
+      const int v = defects.first_bad_vertex;
+      const int component = v >= 0 && topo.vertex_faces.row_size(v) > 0 ? labels.face_component[topo.vertex_faces.row(v)[0]] : 0;
+      throw TopologyError("genus reduction: " + component_name(component) +
+                          " is not an oriented manifold (near vertex " + std::to_string(v) + ")");
+    }
+    if (defects.boundary_edges > 0)
+      for (const std::vector<int>& loop : boundary_loops(mesh.mesh, topo))
+        fill_with_values(mesh, values, loop, options.filling);
+  }
+
+  GenusReductionReport local_report;
+  GenusReductionReport& out = report ? *report : local_report;
+  out = {};
+  std::vector<ComponentInfo> info = component_info(mesh.mesh);
+  for (const ComponentInfo& c : info) out.initial_genus.push_back(c.genus);
+  int total_genus = 0;
+  for (const ComponentInfo& c : info) total_genus += c.genus;
+
+  ReebGraphOptions reeb = options.reeb;
+  reeb.embed_paths = true;
+  // One cut per handle; each must lower its component's genus by one, so this loop is bounded.
+  for (int cut = 0; cut < total_genus; ++cut) {
+    progress.report("genus reduction", static_cast<double>(cut) / total_genus);
+    int component = -1;
+    for (int c = 0; c < static_cast<int>(info.size()) && component < 0; ++c)
+      if (info[c].genus > 0) component = c;
+    if (component < 0) throw TopologyError("genus reduction: the genus dropped by more than one per cut");
+
+    const Topology topo = build_topology(mesh.mesh);
+    const ComponentLabels labels = connected_components(mesh.mesh);
+    const ReebGraph graph = build_reeb_graph(mesh.mesh, values, reeb);
+    HandleCycle handle;
+    for (int q = 0; q < static_cast<int>(graph.nodes.size()) && handle.gamma.empty(); ++q)
+      if (graph.nodes[q].kind == CriticalKind::MergingSaddle && graph.nodes[q].component == component)
+        handle = handle_cycle(mesh.mesh, topo, labels, graph, q);
+    if (handle.gamma.empty())
+      throw TopologyError("genus reduction: " + component_name(component) +
+                          ": no merging saddle of the Reeb graph gives a nonseparating loop");
+
+    GenusCut record;
+    record.component = component;
+    record.cycle = points_of(mesh.mesh, handle.gamma);
+    for (int v : handle.gamma) record.cycle_sources.push_back(mesh.vertex_source[v]);
+    record.basis_loop = points_of(mesh.mesh, handle.rho);
+    const auto centre = [&](int f) {
+      const Face& t = mesh.mesh.faces[f];
+      return Vec3((mesh.mesh.positions[t[0]] + mesh.mesh.positions[t[1]] + mesh.mesh.positions[t[2]]) / 3.0);
+    };
+    record.merging_saddle = centre(handle.q_face);
+    record.splitting_saddle = centre(handle.p_face);
+    if (handle.r_vertex >= 0) record.meeting_point = mesh.mesh.positions[handle.r_vertex];
+    record.length = polyline_length(mesh.mesh, handle.gamma, true);
+    record.from_fronts = handle.from_fronts;
+
+    CutResult cut_result = cut_along_cycle(mesh, handle.gamma);
+    std::vector<double> cut_values(cut_result.parent_vertex.size());
+    for (size_t v = 0; v < cut_values.size(); ++v) cut_values[v] = values[cut_result.parent_vertex[v]];
+    mesh = std::move(cut_result.mesh);
+    values = std::move(cut_values);
+    const std::vector<std::vector<int>> holes = boundary_loops(mesh.mesh, build_topology(mesh.mesh));
+    if (holes.size() != 2)
+      throw TopologyError("genus reduction: " + component_name(component) + ": cutting left " +
+                          std::to_string(holes.size()) + " holes instead of 2");
+    for (const std::vector<int>& loop : holes) fill_with_values(mesh, values, loop, options.filling);
+
+    const std::vector<ComponentInfo> after = component_info(mesh.mesh);
+    if (after.size() != info.size() || after[component].genus != info[component].genus - 1)
+      throw TopologyError("genus reduction: " + component_name(component) + ": a cut did not remove exactly one handle");
+    info = after;
+    out.cuts.push_back(std::move(record));
+  }
+  progress.report("genus reduction", 1.0);
+  return mesh;
+}
+
+}  // namespace fa

@@ -1,0 +1,54 @@
+#pragma once
+// Genus reduction (§3.4 of Zhang et al. 2005): every handle of a closed surface is cut along a
+// short nonseparating cycle found from the AGD Reeb graph, and both holes are filled with
+// flagged filler, until every component has genus 0.
+//
+// Per handle: a merging saddle q of the Reeb graph and its splitting saddle p (the latest common
+// ancestor of q's two parents) give the basis loop ρ, made of the two shortest graph paths from p
+// to q. Region growing from ρ to both of its sides, in increasing distance from p, runs until the
+// two fronts meet at r; the shortest paths from r back to ρ inside each side's region, joined
+// where they reach ρ, form the cut cycle γ.
+
+#include <array>
+#include <vector>
+
+#include "core/chart.hpp"
+#include "core/hole_filling.hpp"
+#include "core/progress.hpp"
+#include "core/reeb_graph.hpp"
+
+namespace fa {
+
+struct GenusReductionOptions {
+  ReebGraphOptions reeb;        //!< the α filter of the Reeb graph (paths are always embedded)
+  HoleFillingOptions filling;   //!< how the two holes of every cut are filled
+};
+
+//! One cut.
+struct GenusCut {
+  int component = -1;                    //!< component of the surface (connected_components order)
+  std::vector<Vec3> cycle;               //!< the cut cycle γ as closed polyline (first point not repeated)
+  std::vector<int> cycle_sources;        //!< per cycle point: vertex of the input mesh, -1 on earlier filler
+  std::vector<Vec3> basis_loop;          //!< ρ, the Reeb graph loop it was derived from
+  Vec3 merging_saddle = Vec3::Zero();    //!< q
+  Vec3 splitting_saddle = Vec3::Zero();  //!< p
+  Vec3 meeting_point = Vec3::Zero();     //!< r
+  double length = 0.0;                   //!< length of γ
+  bool from_fronts = true;               //!< false when γ fell back to ρ itself (fronts gave no simple cycle)
+};
+
+struct GenusReductionReport {
+  std::vector<int> initial_genus;  //!< per component of the input
+  std::vector<GenusCut> cuts;      //!< in the order they were made
+};
+
+//! Cuts `mesh` until every component has genus 0 and fills every hole. Open input is closed
+//! first (close_boundaries). `values` (#V of mesh, e.g. AGD) drives the Reeb graph; copies made by
+//! cutting inherit it and filler vertices get the mean over their hole's boundary.
+//! \throw InputError when values has the wrong size; TopologyError naming the component when it
+//! is not a closed oriented manifold or a handle cannot be cut (never loops forever: one cut per
+//! handle, each checked to lower the genus by exactly one).
+TrackedMesh reduce_genus(TrackedMesh mesh, const std::vector<double>& values, const GenusReductionOptions& options = {},
+                         GenusReductionReport* report = nullptr, const Progress& progress = Progress());
+
+}  // namespace fa

@@ -1,0 +1,127 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "core/errors.hpp"
+#include "core/manifold_check.hpp"
+#include "core/shapes.hpp"
+#include "core/shapes_genus.hpp"
+#include "core/topology.hpp"
+#include "segmenters/genus_reduction.hpp"
+
+namespace fa {
+namespace {
+
+std::vector<double> distance_from(const Mesh& mesh, const Vec3& point) {
+  std::vector<double> values;
+  for (const Vec3& p : mesh.positions) values.push_back(1.0 + (p - point).norm());
+  return values;
+}
+
+// The unflagged faces, mapped to input vertices, are exactly the input faces in order.
+void expect_input_faces_kept(const Mesh& input, const TrackedMesh& tracked) {
+  std::vector<Face> kept;
+  for (int f = 0; f < tracked.mesh.num_faces(); ++f) {
+    if (tracked.is_filler(f)) continue;
+    EXPECT_EQ(tracked.face_source[f], static_cast<int>(kept.size()));
+    Face mapped;
+    for (int k = 0; k < 3; ++k) mapped[k] = tracked.vertex_source[tracked.mesh.faces[f][k]];
+    kept.push_back(mapped);
+  }
+  EXPECT_EQ(kept, input.faces);
+  for (int v = 0; v < tracked.mesh.num_vertices(); ++v) {
+    if (tracked.vertex_source[v] >= 0) {
+      EXPECT_EQ(tracked.mesh.positions[v], input.positions[tracked.vertex_source[v]]);
+    }
+  }
+}
+
+void expect_reduced(const Mesh& input, int genus, const TrackedMesh& reduced, const GenusReductionReport& report) {
+  const std::vector<ComponentInfo> info = component_info(reduced.mesh);
+  ASSERT_EQ(info.size(), 1u);
+  EXPECT_EQ(info[0].genus, 0);
+  EXPECT_EQ(info[0].boundary_loops, 0);
+  EXPECT_TRUE(find_manifold_defects(reduced.mesh, build_topology(reduced.mesh)).closed_oriented_manifold());
+  ASSERT_EQ(report.initial_genus, std::vector<int>{genus});
+  EXPECT_EQ(static_cast<int>(report.cuts.size()), genus);
+  for (const GenusCut& cut : report.cuts) {
+    // A simple cycle: at least 3 points, none twice, consecutive points one edge apart.
+    EXPECT_GE(cut.cycle.size(), 3u);
+    std::set<std::array<double, 3>> distinct;
+    for (const Vec3& p : cut.cycle) distinct.insert({p.x(), p.y(), p.z()});
+    EXPECT_EQ(distinct.size(), cut.cycle.size());
+    EXPECT_GT(cut.length, 0.0);
+  }
+  expect_input_faces_kept(input, reduced);
+}
+
+struct Surface {
+  const char* name;
+  Mesh mesh;
+  int genus;
+};
+
+TEST(GenusReduction, GeneratedSurfacesBecomeSpheres) {
+  const std::vector<Surface> surfaces = {{"torus", shapes::torus(2.0, 0.6, 48, 24), 1},
+                                         {"double_torus", shapes::double_torus(6), 2},
+                                         {"genus3_plate", shapes::genus3_plate(4), 3}};
+  for (const Surface& s : surfaces)
+    for (int source : {0, 100}) {
+      SCOPED_TRACE(std::string(s.name) + " source " + std::to_string(source));
+      GenusReductionReport report;
+      const TrackedMesh reduced = reduce_genus(TrackedMesh::from_input(s.mesh),
+                                               distance_from(s.mesh, s.mesh.positions[source]), {}, &report);
+      expect_reduced(s.mesh, s.genus, reduced, report);
+      for (const GenusCut& cut : report.cuts) EXPECT_TRUE(cut.from_fronts);
+    }
+}
+
+// The cut of a torus crosses the tube: the shortest nonseparating cycles are its meridians, of
+// length 2 pi r; the front construction should find something close to one.
+TEST(GenusReduction, TorusCutIsShort) {
+  const Mesh torus = shapes::torus(2.0, 0.5, 64, 24);
+  GenusReductionReport report;
+  reduce_genus(TrackedMesh::from_input(torus), distance_from(torus, torus.positions[0]), {}, &report);
+  ASSERT_EQ(report.cuts.size(), 1u);
+  EXPECT_LT(report.cuts[0].length, 1.3 * 2.0 * M_PI * 0.5);
+}
+
+TEST(GenusReduction, SphereIsLeftAlone) {
+  const Mesh sphere = shapes::icosphere(2);
+  GenusReductionReport report;
+  const TrackedMesh reduced =
+      reduce_genus(TrackedMesh::from_input(sphere), distance_from(sphere, Vec3(1, 0, 0)), {}, &report);
+  EXPECT_TRUE(report.cuts.empty());
+  EXPECT_EQ(reduced.mesh.faces, sphere.faces);
+}
+
+TEST(GenusReduction, OpenSurfaceIsClosedFirst) {
+  // A torus with one face removed: genus 1 with a hole.
+  Mesh holed = shapes::torus(2.0, 0.6, 32, 16);
+  holed.faces.erase(holed.faces.begin() + 5);
+  GenusReductionReport report;
+  const TrackedMesh reduced = reduce_genus(TrackedMesh::from_input(holed), distance_from(holed, Vec3(3, 0, 0)), {}, &report);
+  expect_reduced(holed, 1, reduced, report);
+}
+
+TEST(GenusReduction, BadInputNamesTheComponent) {
+  Mesh mesh = shapes::icosphere(1);
+  const Mesh torus = shapes::torus(2.0, 0.6, 16, 8);
+  const int offset = mesh.num_vertices();
+  for (const Vec3& p : torus.positions) mesh.positions.push_back(p + Vec3(5, 0, 0));
+  for (Face t : torus.faces) {
+    for (int& v : t) v += offset;
+    mesh.faces.push_back(t);
+  }
+  mesh.faces.push_back(mesh.faces.back());  // a duplicated face: three faces on its edges
+  try {
+    reduce_genus(TrackedMesh::from_input(mesh), distance_from(mesh, Vec3(0, 0, 0)));
+    FAIL() << "expected a TopologyError";
+  } catch (const TopologyError& e) {
+    EXPECT_NE(std::string(e.what()).find("component 1"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(reduce_genus(TrackedMesh::from_input(torus), std::vector<double>(3, 1.0)), InputError);
+}
+
+}  // namespace
+}  // namespace fa
