@@ -9,6 +9,7 @@
 #include "core/close_boundaries.hpp"
 #include "core/cut_mesh.hpp"
 #include "core/errors.hpp"
+#include "core/fast_marching.hpp"
 #include "core/manifold_check.hpp"
 #include "core/mesh_paths.hpp"
 #include "core/topology.hpp"
@@ -170,9 +171,9 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
   if (result.rho.empty()) return result;
   result.gamma = result.rho;
 
-  // Distance from p over the edges of its component.
+  // Geodesic distance from p (the function the paper also uses for feature identification).
   const Face& p_triangle = mesh.faces[graph.nodes[p].face];
-  const std::vector<double> from_p = shortest_edge_paths(mesh, topo, p_triangle).distance;
+  const std::vector<double> from_p = fast_marching_distances(mesh, p_triangle);
   const auto key = [&](int f) {
     const Face& t = mesh.faces[f];
     return (from_p[t[0]] + from_p[t[1]] + from_p[t[2]]) / 3.0;
@@ -197,33 +198,36 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
         queue.emplace(key(f), f, s);
       }
   }
-  int meet_a = -1, meet_b = -1;
+  std::vector<char> on_rho_vertex(mesh.num_vertices(), 0);
+  for (int v : result.rho) on_rho_vertex[v] = 1;
+  // r: where the fronts first meet away from ρ (a meeting right at ρ gives no cycle), the
+  // meeting vertex nearer to p.
+  int r = -1;
   std::vector<char> expanded(mesh.num_faces(), 0);
-  while (!queue.empty() && meet_a < 0) {
+  while (!queue.empty() && r < 0) {
     const auto [k, f, s] = queue.top();
     queue.pop();
     if (expanded[f] || (side[f] != 0 && side[f] != s)) continue;
     side[f] = static_cast<char>(s);
     expanded[f] = 1;
-    for (int j = 0; j < 3 && meet_a < 0; ++j) {
+    for (int j = 0; j < 3 && r < 0; ++j) {
       if (on_rho[topo.face_edges[f][j]]) continue;
       const int g = topo.face_neighbors[f][j];
       if (g < 0) continue;
       if (side[g] == 0) {
         queue.emplace(key(g), g, s);
       } else if (side[g] != s) {
-        meet_a = mesh.faces[f][j];
-        meet_b = mesh.faces[f][(j + 1) % 3];
+        int a = mesh.faces[f][j], b = mesh.faces[f][(j + 1) % 3];
+        if (on_rho_vertex[a] || (!on_rho_vertex[b] && from_p[b] < from_p[a])) std::swap(a, b);
+        if (!on_rho_vertex[a]) r = a;
       }
     }
   }
-  if (meet_a < 0) return result;
-
-  // r: the meeting vertex nearer to p; γ: r to ρ on side 1, back from ρ to r on side 2.
-  std::vector<char> on_rho_vertex(mesh.num_vertices(), 0);
-  for (int v : result.rho) on_rho_vertex[v] = 1;
-  const int r = from_p[meet_a] <= from_p[meet_b] ? meet_a : meet_b;
+  if (r < 0) return result;
   result.r_vertex = r;
+
+  // γ: r to ρ inside side 1, back from ρ to r inside side 2, joined at the ρ vertex c where the
+  // two paths are shortest together.
   std::vector<char> side1(mesh.num_faces()), side2(mesh.num_faces());
   for (int f = 0; f < mesh.num_faces(); ++f) {
     side1[f] = side[f] == 1;
@@ -235,18 +239,24 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
   options2.allowed_faces = side2;
   const EdgePaths paths1 = shortest_edge_paths(mesh, topo, source, options1);
   const EdgePaths paths2 = shortest_edge_paths(mesh, topo, source, options2);
-  int c = -1;
+  // Near r both paths may take the same edge to ρ; then the next best joining vertex is tried.
+  std::vector<std::pair<double, int>> joins;
   for (int v : result.rho)
-    if (c < 0 || paths1.distance[v] + paths2.distance[v] < paths1.distance[c] + paths2.distance[c]) c = v;
-  if (!(paths1.distance[c] + paths2.distance[c] < kInfinity)) return result;
-  std::vector<int> gamma = extract_edge_path(paths1, c);
-  std::vector<int> back = extract_edge_path(paths2, c);
-  std::reverse(back.begin(), back.end());
-  if (back.size() >= 2) gamma.insert(gamma.end(), back.begin() + 1, back.end() - 1);
-  std::vector<int> cycle = best_nonseparating(mesh, topo, labels, component, gamma);
-  if (!cycle.empty()) {
-    result.gamma = std::move(cycle);
-    result.from_fronts = true;
+    if (paths1.distance[v] + paths2.distance[v] < kInfinity) joins.emplace_back(paths1.distance[v] + paths2.distance[v], v);
+  std::sort(joins.begin(), joins.end());
+  constexpr size_t kJoinAttempts = 8;
+  for (size_t i = 0; i < std::min(joins.size(), kJoinAttempts); ++i) {
+    const int c = joins[i].second;
+    std::vector<int> gamma = extract_edge_path(paths1, c);
+    std::vector<int> back = extract_edge_path(paths2, c);
+    std::reverse(back.begin(), back.end());
+    if (back.size() >= 2) gamma.insert(gamma.end(), back.begin() + 1, back.end() - 1);
+    std::vector<int> cycle = best_nonseparating(mesh, topo, labels, component, gamma);
+    if (!cycle.empty()) {
+      result.gamma = std::move(cycle);
+      result.from_fronts = true;
+      break;
+    }
   }
   return result;
 }

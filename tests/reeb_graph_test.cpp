@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 
+#include "core/agd.hpp"
 #include "core/errors.hpp"
 #include "core/reeb_graph.hpp"
 #include "core/shapes.hpp"
@@ -149,6 +151,40 @@ TEST(ReebGraph, EveryComponentGetsItsOwnMinimum) {
   EXPECT_EQ(graph.count(CriticalKind::MergingSaddle, 0), 1);
   EXPECT_EQ(graph.count(CriticalKind::MergingSaddle, 1), 0);
   expect_well_formed(both, graph);
+}
+
+// Fig. 5's trade-off on a noisy sphere: seeded random radial noise at two scales, 40 bumps of
+// random height (large and small protrusions) and ±5 % per-vertex jitter, with AGD as the
+// function. Without the filter every jitter bump is a maximum; α = 1.01 keeps the small bumps,
+// 1.1 only the larger ones, 1.5 hardly any (measured: 71, 14, 7, 1).
+TEST(ReebGraph, AlphaFilterTradeOffOnANoisySphere) {
+  Mesh sphere = shapes::icosphere(4);
+  std::mt19937 random(1);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::vector<std::pair<Vec3, double>> bumps;
+  for (int b = 0; b < 40; ++b) {
+    const Vec3 direction = Vec3(uniform(random), uniform(random), uniform(random)).normalized();
+    const double u = 0.5 + 0.5 * uniform(random);
+    bumps.emplace_back(direction, 0.05 + 0.95 * u * u);
+  }
+  for (Vec3& p : sphere.positions) {
+    double radius = 1.0;
+    for (const auto& [direction, bump] : bumps) radius += bump * std::exp(-(p - direction).squaredNorm() / 0.0288);
+    p *= radius * (1.0 + 0.05 * uniform(random));
+  }
+  const std::vector<double> agd = average_geodesic_distance(sphere);
+  std::map<double, int> maxima;
+  for (double alpha : {1.0, 1.01, 1.1, 1.5}) {
+    ReebGraphOptions options;
+    options.alpha = alpha;
+    const ReebGraph graph = build_reeb_graph(sphere, agd, options);
+    expect_equation_7(graph, 0);
+    maxima[alpha] = graph.count(CriticalKind::Maximum);
+  }
+  EXPECT_GE(maxima[1.0], 3 * maxima[1.01]);
+  EXPECT_GE(2 * maxima[1.01], 3 * maxima[1.1]);
+  EXPECT_LT(maxima[1.5], maxima[1.1]);
+  EXPECT_GE(maxima[1.1], 3);  // the large bumps survive the paper's α
 }
 
 }  // namespace
