@@ -1,2 +1,4 @@
 featureatlas_stage_library(solvers)
-target_link_libraries(featureatlas_solvers PUBLIC featureatlas::core featureatlas::metrics PRIVATE Ceres::ceres)
+find_package(CGAL REQUIRED)
+target_link_libraries(featureatlas_solvers PUBLIC featureatlas::core featureatlas::metrics
+                      PRIVATE Ceres::ceres CGAL::CGAL TBB::tbb)

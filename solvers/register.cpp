@@ -1,6 +1,12 @@
 #include "solvers/packer.hpp"
 #include "solvers/parameterizer.hpp"
+#include "solvers/ceres_optimizer.hpp"
 #include "solvers/floater_parameterizer.hpp"
+#include "solvers/optimizer.hpp"
+#include "solvers/parallel_newton.hpp"
+#include "solvers/projected_newton.hpp"
+#include "solvers/random_line_search.hpp"
+#include "solvers/scaffold_parameterizer.hpp"
 
 #include <mutex>
 
@@ -13,6 +19,34 @@ void register_solvers() {
     ParameterizerRegistry::instance().add(
         "floater", "Floater 1997 shape-preserving map, boundary on a circle (no optimization)",
         [](OptionReader&) { return std::make_unique<FloaterParameterizer>(); });
+    ParameterizerRegistry::instance().add(
+        "scaffold", "paper 4: initial map + scaffold triangles + optimizer minimizing a stretch metric",
+        [](OptionReader& options) { return ScaffoldParameterizer::from_options(options); });
+    auto& optimizers = OptimizerRegistry::instance();
+    optimizers.add("random-line-search", "paper / Sander 2001: one vertex at a time along a random line",
+                   [](OptionReader& options) {
+                     RandomLineSearchOptions parsed;
+                     parsed.read(options);
+                     return std::make_unique<RandomLineSearchOptimizer>(parsed);
+                   });
+    optimizers.add("parallel-newton", "vertex-local Newton moves on colour classes in parallel (fast path)",
+                   [](OptionReader& options) {
+                     ParallelNewtonOptions parsed;
+                     parsed.read(options);
+                     return std::make_unique<ParallelNewtonOptimizer>(parsed);
+                   });
+    optimizers.add("projected-newton", "global projected Newton, flip-free line search, TBB assembly (fast path)",
+                   [](OptionReader& options) {
+                     ProjectedNewtonOptions parsed;
+                     parsed.read(options);
+                     return std::make_unique<ProjectedNewtonOptimizer>(parsed);
+                   });
+    optimizers.add("ceres", "Ceres: Levenberg-Marquardt for sums of squares, L-BFGS otherwise",
+                   [](OptionReader& options) {
+                     CeresOptimizerOptions parsed;
+                     parsed.read(options);
+                     return std::make_unique<CeresOptimizer>(parsed);
+                   });
   });
 }
 

@@ -1,0 +1,174 @@
+#include "solvers/ceres_optimizer.hpp"
+
+#include <cmath>
+
+#include <ceres/ceres.h>
+
+#include "core/errors.hpp"
+
+namespace fa {
+
+void CeresOptimizerOptions::read(OptionReader& options) {
+  sweeps.read(options);
+  options.read("iterations_per_round", iterations_per_round);
+  if (iterations_per_round < 1) throw ConfigError(options.where() + ": iterations_per_round must be >= 1");
+}
+
+namespace {
+
+UVTriangle corners(double const* const* parameters) {
+  return {Vec2(parameters[0][0], parameters[0][1]), Vec2(parameters[1][0], parameters[1][1]),
+          Vec2(parameters[2][0], parameters[2][1])};
+}
+
+// √A_t times the metric's residuals of one chart triangle; fails on a flip.
+class ChartTriangleCost : public ceres::CostFunction {
+ public:
+  ChartTriangleCost(const StretchMetric& metric, const SurfaceTriangle& surface) : metric_(metric), surface_(surface) {
+    set_num_residuals(metric.num_residuals());
+    for (int k = 0; k < 3; ++k) mutable_parameter_block_sizes()->push_back(2);
+  }
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const UVTriangle uv = corners(parameters);
+    if (!(signed_area(uv) > 0.0)) return false;
+    const int n = num_residuals();
+    double jacobian[48];
+    metric_.residuals(surface_, uv, residuals, jacobians ? jacobian : nullptr);
+    const double weight = std::sqrt(surface_.area);
+    for (int i = 0; i < n; ++i) residuals[i] *= weight;
+    if (jacobians)
+      for (int k = 0; k < 3; ++k) {
+        if (!jacobians[k]) continue;
+        for (int i = 0; i < n; ++i) {
+          jacobians[k][2 * i] = weight * jacobian[6 * i + 2 * k];
+          jacobians[k][2 * i + 1] = weight * jacobian[6 * i + 2 * k + 1];
+        }
+      }
+    for (int i = 0; i < n; ++i)
+      if (!std::isfinite(residuals[i])) return false;
+    return true;
+  }
+
+ private:
+  const StretchMetric& metric_;
+  SurfaceTriangle surface_;
+};
+
+// A scaffold triangle: no cost, but a flip makes the evaluation fail.
+class ScaffoldTriangleCost : public ceres::SizedCostFunction<1, 2, 2, 2> {
+ public:
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    if (!(signed_area(corners(parameters)) > 0.0)) return false;
+    residuals[0] = 0.0;
+    if (jacobians)
+      for (int k = 0; k < 3; ++k)
+        if (jacobians[k]) jacobians[k][0] = jacobians[k][1] = 0.0;
+    return true;
+  }
+};
+
+// The whole objective over the movable vertices, for the gradient solvers.
+class WholeObjective : public ceres::FirstOrderFunction {
+ public:
+  WholeObjective(UnfoldingDomain& domain, const UnfoldingObjective& objective, std::vector<int> variables)
+      : domain_(domain), objective_(objective), variables_(std::move(variables)) {}
+  int NumParameters() const override { return 2 * static_cast<int>(variables_.size()); }
+  bool Evaluate(const double* parameters, double* cost, double* gradient) const override {
+    for (size_t i = 0; i < variables_.size(); ++i)
+      domain_.uv[variables_[i]] = Vec2(parameters[2 * i], parameters[2 * i + 1]);
+    std::vector<double> full;
+    *cost = objective_.gradient(full);
+    if (!std::isfinite(*cost)) return false;
+    if (gradient)
+      for (size_t i = 0; i < variables_.size(); ++i) {
+        gradient[2 * i] = full[2 * variables_[i]];
+        gradient[2 * i + 1] = full[2 * variables_[i] + 1];
+      }
+    return true;
+  }
+
+ private:
+  UnfoldingDomain& domain_;
+  const UnfoldingObjective& objective_;
+  std::vector<int> variables_;
+};
+
+void least_squares_round(UnfoldingDomain& domain, const StretchMetric& metric, int iterations) {
+  ceres::Problem problem;
+  std::vector<double> parameters(2 * domain.uv.size());
+  for (size_t v = 0; v < domain.uv.size(); ++v) {
+    parameters[2 * v] = domain.uv[v].x();
+    parameters[2 * v + 1] = domain.uv[v].y();
+  }
+  for (int t = 0; t < static_cast<int>(domain.triangles.size()); ++t) {
+    const Face& f = domain.triangles[t];
+    ceres::CostFunction* cost = nullptr;
+    if (domain.is_chart_triangle(t))
+      cost = new ChartTriangleCost(metric, domain.surface[t]);
+    else
+      cost = new ScaffoldTriangleCost;
+    problem.AddResidualBlock(cost, nullptr, &parameters[2 * f[0]], &parameters[2 * f[1]], &parameters[2 * f[2]]);
+  }
+  for (size_t v = 0; v < domain.uv.size(); ++v)
+    if (!domain.movable[v] && problem.HasParameterBlock(&parameters[2 * v]))
+      problem.SetParameterBlockConstant(&parameters[2 * v]);
+  ceres::Solver::Options options;
+  options.minimizer_type = ceres::TRUST_REGION;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  options.max_num_iterations = iterations;
+  options.num_threads = 1;  // Ceres's multi-threaded reductions are not bitwise reproducible
+  options.logging_type = ceres::SILENT;
+  options.function_tolerance = 1e-12;
+  options.gradient_tolerance = 1e-14;
+  options.parameter_tolerance = 1e-12;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  // Ceres keeps the parameters of the best accepted (hence flip-free) iterate.
+  for (size_t v = 0; v < domain.uv.size(); ++v) domain.uv[v] = Vec2(parameters[2 * v], parameters[2 * v + 1]);
+}
+
+void gradient_round(UnfoldingDomain& domain, const UnfoldingObjective& objective, int iterations) {
+  std::vector<int> variables;
+  for (size_t v = 0; v < domain.uv.size(); ++v)
+    if (domain.movable[v] && domain.vertex_triangles.row_size(static_cast<int>(v)) > 0)
+      variables.push_back(static_cast<int>(v));
+  std::vector<double> parameters(2 * variables.size());
+  for (size_t i = 0; i < variables.size(); ++i) {
+    parameters[2 * i] = domain.uv[variables[i]].x();
+    parameters[2 * i + 1] = domain.uv[variables[i]].y();
+  }
+  std::vector<Vec2> start = domain.uv;
+  ceres::GradientProblem problem(new WholeObjective(domain, objective, variables));
+  ceres::GradientProblemSolver::Options options;
+  options.line_search_direction_type = ceres::LBFGS;
+  options.max_num_iterations = iterations;
+  options.logging_type = ceres::SILENT;
+  options.function_tolerance = 1e-12;
+  options.gradient_tolerance = 1e-14;
+  options.parameter_tolerance = 1e-12;
+  ceres::GradientProblemSolver::Summary summary;
+  ceres::Solve(options, problem, parameters.data(), &summary);
+  for (size_t i = 0; i < variables.size(); ++i) domain.uv[variables[i]] = Vec2(parameters[2 * i], parameters[2 * i + 1]);
+  // The returned point is the best one Ceres accepted; keep the start if it is somehow worse.
+  const double energy = objective.total();
+  std::vector<Vec2> result = domain.uv;
+  domain.uv = std::move(start);
+  if (std::isfinite(energy) && energy <= objective.total()) domain.uv = std::move(result);
+}
+
+}  // namespace
+
+OptimizationReport CeresOptimizer::optimize(UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t,
+                                            Progress& progress) const {
+  const bool least_squares = metric.is_sum_of_squares() && !metric.needs_global_scale();
+  auto round = [&](int, const UnfoldingObjective& objective) {
+    if (least_squares)
+      least_squares_round(domain, metric, options_.iterations_per_round);
+    else
+      gradient_round(domain, objective, options_.iterations_per_round);
+  };
+  return run_sweeps(domain, metric, options_.sweeps, round, "ceres", progress);
+}
+
+}  // namespace fa

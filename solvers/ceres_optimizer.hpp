@@ -1,0 +1,30 @@
+#pragma once
+// A global solver with Ceres over all movable vertices at once. Sums of squares (Green-Lagrange)
+// go to Levenberg-Marquardt with one residual block per chart triangle (√A_t · residuals); other
+// metrics, and ρ-scaled ones, to Ceres's L-BFGS gradient solver on the whole objective. A flipped
+// or degenerate triangle (chart or scaffold) makes the cost evaluation fail, so Ceres rejects the
+// step. Between rounds of iterations the scaffold is rebuilt.
+
+#include "solvers/optimizer.hpp"
+
+namespace fa {
+
+struct CeresOptimizerOptions {
+  //! Rounds: one Ceres solve each, then the scaffold is rebuilt (max_sweeps default 30).
+  SweepOptions sweeps = {30, 1e-6};
+  int iterations_per_round = 50;  //!< Ceres iterations per solve (default 50)
+  void read(OptionReader& options);
+};
+
+class CeresOptimizer : public Optimizer {
+ public:
+  explicit CeresOptimizer(CeresOptimizerOptions options) : options_(options) {}
+  std::string name() const override { return "ceres"; }
+  OptimizationReport optimize(UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t seed,
+                              Progress& progress) const override;
+
+ private:
+  CeresOptimizerOptions options_;
+};
+
+}  // namespace fa

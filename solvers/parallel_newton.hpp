@@ -1,0 +1,33 @@
+#pragma once
+// The fast path: vertex-local Newton moves (Gauss-Newton for sums of squares such as
+// Green-Lagrange, a convexified finite-difference Hessian otherwise) with a backtracking line
+// search inside each vertex's kernel, run in parallel with oneTBB over the classes of a graph
+// colouring of the domain. Vertices of one class share no triangle, so each move sees fixed
+// neighbours: the result is the same for any thread count.
+
+#include "solvers/optimizer.hpp"
+
+namespace fa {
+
+struct ParallelNewtonOptions {
+  SweepOptions sweeps;
+  int steps_per_sweep = 2;      //!< Newton steps per vertex and sweep (default 2)
+  int backtracking_steps = 12;  //!< halvings of a step that does not lower the energy (default 12)
+  //! A step goes at most this fraction of the way to the kernel's edge (default 0.8).
+  double kernel_fraction = 0.8;
+  int grain_size = 256;  //!< vertices per parallel task (default 256; does not change results)
+  void read(OptionReader& options);
+};
+
+class ParallelNewtonOptimizer : public Optimizer {
+ public:
+  explicit ParallelNewtonOptimizer(ParallelNewtonOptions options) : options_(options) {}
+  std::string name() const override { return "parallel-newton"; }
+  OptimizationReport optimize(UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t seed,
+                              Progress& progress) const override;
+
+ private:
+  ParallelNewtonOptions options_;
+};
+
+}  // namespace fa

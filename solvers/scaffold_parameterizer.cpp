@@ -1,0 +1,55 @@
+#include "solvers/scaffold_parameterizer.hpp"
+
+#include "core/errors.hpp"
+#include "metrics/register.hpp"
+#include "solvers/embedding_check.hpp"
+#include "solvers/floater.hpp"
+#include "solvers/lscm.hpp"
+#include "solvers/packer.hpp"
+
+namespace fa {
+
+ScaffoldParameterizer::ScaffoldParameterizer(ScaffoldParameterizerOptions options,
+                                             std::unique_ptr<StretchMetric> metric,
+                                             std::unique_ptr<Optimizer> optimizer)
+    : options_(std::move(options)), metric_(std::move(metric)), optimizer_(std::move(optimizer)) {}
+
+std::unique_ptr<Parameterizer> ScaffoldParameterizer::from_options(OptionReader& options) {
+  register_metrics();
+  register_solvers();
+  ScaffoldParameterizerOptions parsed;
+  options.read("metric", parsed.metric);
+  options.read("initializer", parsed.initializer);
+  options.read("scaffold", parsed.scaffold.enabled);
+  if (parsed.initializer != "floater" && parsed.initializer != "lscm")
+    throw ConfigError(options.where() + ": initializer must be 'floater' or 'lscm', not '" + parsed.initializer + "'");
+  auto metric = StretchMetricRegistry::instance().create(YAML::Node(parsed.metric), "stretch metric");
+  YAML::Node optimizer_node = options.child("optimizer");
+  if (!optimizer_node) optimizer_node = YAML::Node("parallel-newton");
+  auto optimizer = OptimizerRegistry::instance().create(optimizer_node, "optimizer");
+  return std::make_unique<ScaffoldParameterizer>(parsed, std::move(metric), std::move(optimizer));
+}
+
+ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::string& chart_name, std::uint64_t seed,
+                                            Progress& progress) const {
+  OptimizationReport report;
+  return parameterize(chart, chart_name, seed, progress, report);
+}
+
+ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::string& chart_name, std::uint64_t seed,
+                                            Progress& progress, OptimizationReport& report) const {
+  const std::vector<Vec2> initial = options_.initializer == "lscm" ? lscm_parameterization(chart.mesh, chart_name)
+                                                                   : floater_parameterization(chart.mesh, chart_name);
+  UnfoldingDomain domain = make_unfolding_domain(chart, initial, options_.scaffold, chart_name);
+  report = optimizer_->optimize(domain, *metric_, seed, progress);
+  ChartUV result;
+  result.chart = chart;
+  result.uv.assign(domain.uv.begin(), domain.uv.begin() + domain.num_chart_vertices);
+  const EmbeddingCheck check = check_embedding(chart, result.uv);
+  if (!check.ok())
+    throw SolverError("chart '" + chart_name + "': optimizer '" + optimizer_->name() +
+                      "' left an invalid map: " + check.describe());
+  return result;
+}
+
+}  // namespace fa

@@ -1,0 +1,44 @@
+#pragma once
+// The paper's Parameterizer `scaffold` (§4): an initial map (Floater's, or LSCM), the virtual
+// square and scaffold triangles around it, and an Optimizer minimizing a StretchMetric over all
+// vertices, boundary included. The result never has a flipped chart triangle, a non-finite UV or
+// a self-crossing boundary; if it would, the chart fails with a SolverError naming it.
+//
+// YAML: parameterizer: {name: scaffold, metric: green-lagrange, optimizer: {name: parallel-newton,
+// ...}, scaffold: true, initializer: floater}
+
+#include <memory>
+
+#include "metrics/stretch_metric.hpp"
+#include "solvers/optimizer.hpp"
+#include "solvers/parameterizer.hpp"
+
+namespace fa {
+
+struct ScaffoldParameterizerOptions {
+  std::string metric = "green-lagrange";     //!< a registered StretchMetric (default green-lagrange)
+  std::string initializer = "floater";       //!< floater | lscm (default floater)
+  ScaffoldOptions scaffold;                  //!< `scaffold: true|false` (default true)
+};
+
+class ScaffoldParameterizer : public Parameterizer {
+ public:
+  ScaffoldParameterizer(ScaffoldParameterizerOptions options, std::unique_ptr<StretchMetric> metric,
+                        std::unique_ptr<Optimizer> optimizer);
+  //! Reads the options above; `optimizer` is a nested Optimizer section (default parallel-newton).
+  static std::unique_ptr<Parameterizer> from_options(OptionReader& options);
+
+  std::string name() const override { return "scaffold"; }
+  ChartUV parameterize(const Chart& chart, const std::string& chart_name, std::uint64_t seed,
+                       Progress& progress) const override;
+  //! The same, also returning what the optimizer did.
+  ChartUV parameterize(const Chart& chart, const std::string& chart_name, std::uint64_t seed, Progress& progress,
+                       OptimizationReport& report) const;
+
+ private:
+  ScaffoldParameterizerOptions options_;
+  std::unique_ptr<StretchMetric> metric_;
+  std::unique_ptr<Optimizer> optimizer_;
+};
+
+}  // namespace fa

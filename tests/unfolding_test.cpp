@@ -1,0 +1,207 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <tbb/task_arena.h>
+
+#include "core/errors.hpp"
+#include "core/shapes.hpp"
+#include "core/topology.hpp"
+#include "metrics/atlas_stats.hpp"
+#include "metrics/register.hpp"
+#include "solvers/embedding_check.hpp"
+#include "solvers/floater.hpp"
+#include "solvers/lscm.hpp"
+#include "solvers/packer.hpp"
+#include "solvers/scaffold_parameterizer.hpp"
+
+namespace fa {
+namespace {
+
+Chart chart_of(const Mesh& mesh) {
+  Chart chart;
+  static_cast<TrackedMesh&>(chart) = TrackedMesh::from_input(mesh);
+  return chart;
+}
+
+std::unique_ptr<Parameterizer> make_scaffold(const std::string& optimizer, bool scaffold = true,
+                                             const std::string& metric = "green-lagrange",
+                                             const std::string& initializer = "floater") {
+  register_solvers();
+  YAML::Node node;
+  node["name"] = "scaffold";
+  node["metric"] = metric;
+  node["optimizer"] = YAML::Load(optimizer);
+  node["scaffold"] = scaffold;
+  node["initializer"] = initializer;
+  return ParameterizerRegistry::instance().create(node, "parameterizer");
+}
+
+double gl_mean(const ChartUV& chart) { return measure_stretch(std::vector<ChartUV>{chart}).gl_mean_e; }
+
+ChartUV floater_chart(const Chart& chart) {
+  ChartUV result;
+  result.chart = chart;
+  result.uv = floater_parameterization(chart.mesh, "floater");
+  return result;
+}
+
+// Two adjacent faces of a cube (paper Fig. 12): developable, but not with a convex boundary.
+Mesh two_cube_faces(int n) {
+  const Mesh cube = shapes::cube(n);
+  std::vector<int> faces;
+  for (int f = 0; f < cube.num_faces(); ++f) {
+    Vec3 centroid = Vec3::Zero();
+    for (int v : cube.faces[f]) centroid += cube.positions[v] / 3.0;
+    if (centroid.x() > 0.999 || centroid.y() > 0.999) faces.push_back(f);
+  }
+  return extract_submesh(cube, faces).mesh;
+}
+
+// A cylinder (radius 1, height 2) cut open along a vertical line: the seam's vertices are doubled.
+Mesh cut_cylinder(int around, int up) {
+  Mesh mesh = shapes::grid(around, up, 2.0 * std::numbers::pi, 2.0);
+  for (Vec3& p : mesh.positions) p = Vec3(std::cos(p.x()), std::sin(p.x()), p.y());
+  return mesh;
+}
+
+// A cone (base radius 1, height 1.5) cut open along a line from the apex to the base.
+Mesh cut_cone(int around, int rings) {
+  Mesh mesh;
+  mesh.positions.emplace_back(0.0, 0.0, 1.5);
+  for (int r = 1; r <= rings; ++r)
+    for (int s = 0; s <= around; ++s) {
+      const double t = static_cast<double>(r) / rings, angle = 2.0 * std::numbers::pi * s / around;
+      mesh.positions.emplace_back(t * std::cos(angle), t * std::sin(angle), 1.5 * (1.0 - t));
+    }
+  auto index = [&](int r, int s) { return 1 + (r - 1) * (around + 1) + s; };
+  for (int s = 0; s < around; ++s) mesh.faces.push_back({0, index(1, s), index(1, s + 1)});
+  for (int r = 1; r < rings; ++r)
+    for (int s = 0; s < around; ++s) {
+      mesh.faces.push_back({index(r, s), index(r + 1, s), index(r + 1, s + 1)});
+      mesh.faces.push_back({index(r, s), index(r + 1, s + 1), index(r, s + 1)});
+    }
+  return mesh;
+}
+
+// A curved patch with a hole filled by filler faces (face_source = -1), as segmentation leaves it.
+Chart wavy_patch_with_filled_hole() {
+  Mesh mesh = shapes::grid(24, 24, 2.0, 2.0);
+  for (Vec3& p : mesh.positions) p.z() = 0.5 * std::sin(2.0 * p.x()) * std::sin(1.5 * p.y()) + 0.3 * p.x() * p.x();
+  Chart chart = chart_of(mesh);
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    Vec3 centroid = Vec3::Zero();
+    for (int v : mesh.faces[f]) centroid += mesh.positions[v] / 3.0;
+    if ((centroid.head<2>() - Eigen::Vector2d(1.2, 0.9)).norm() < 0.35) chart.face_source[f] = -1;
+  }
+  return chart;
+}
+
+const char* const kOptimizers[] = {"random-line-search", "parallel-newton", "projected-newton", "ceres"};
+
+TEST(Unfolding, TwoCubeFacesUnfoldToAnIsometryOnlyWithTheScaffold) {
+  const Chart chart = chart_of(two_cube_faces(4));
+  Progress progress;
+  const double floater = gl_mean(floater_chart(chart));
+  EXPECT_GT(floater, 0.1);
+  for (const char* optimizer : {"parallel-newton", "projected-newton", "ceres"}) {
+    const ChartUV with = make_scaffold(optimizer)->parameterize(chart, "cube2", 1, progress);
+    EXPECT_LT(gl_mean(with), 1e-6) << optimizer;
+    const ChartUV without = make_scaffold(optimizer, false)->parameterize(chart, "cube2", 1, progress);
+    EXPECT_GT(gl_mean(without), 0.05) << optimizer;
+    EXPECT_LT(gl_mean(without), floater) << optimizer;
+  }
+  // The paper's optimizer gets there too, more slowly.
+  const ChartUV line = make_scaffold("{name: random-line-search, max_sweeps: 2000, tolerance: 0}")
+                           ->parameterize(chart, "cube2", 1, progress);
+  EXPECT_LT(gl_mean(line), 1e-3);
+}
+
+TEST(Unfolding, CutCylinderAndConeUnfoldToNearIsometries) {
+  Progress progress;
+  for (const Mesh& mesh : {cut_cylinder(32, 8), cut_cone(32, 8)}) {
+    const Chart chart = chart_of(mesh);
+    // The global solvers reach it; the vertex-local ones are slow to spread a large deformation.
+    for (const char* optimizer : {"projected-newton", "ceres"}) {
+      const ChartUV result = make_scaffold(optimizer)->parameterize(chart, "developable", 1, progress);
+      const AtlasStretchStats stats = measure_stretch(std::vector<ChartUV>{result});
+      EXPECT_LT(stats.gl_mean_e, 1e-4) << optimizer;
+      EXPECT_NEAR(stats.sander_l2, 1.0, 1e-6) << optimizer;
+      EXPECT_EQ(stats.flipped, 0);
+    }
+  }
+}
+
+TEST(Unfolding, EveryOptimizerLowersStretchWithoutFlipsOrOverlap) {
+  Progress progress;
+  const Chart charts[] = {wavy_patch_with_filled_hole(), chart_of(two_cube_faces(3)), chart_of(cut_cone(20, 6))};
+  for (const Chart& chart : charts) {
+    const double floater = gl_mean(floater_chart(chart));
+    for (const char* optimizer : kOptimizers)
+      for (const char* metric : {"green-lagrange", "sander-l2", "symmetric-dirichlet"}) {
+        const auto parameterizer = make_scaffold(optimizer, true, metric);
+        OptimizationReport report;
+        const ChartUV result = static_cast<const ScaffoldParameterizer&>(*parameterizer)
+                                   .parameterize(chart, "patch", 3, progress, report);
+        EXPECT_TRUE(check_embedding(result.chart, result.uv).ok()) << optimizer << " " << metric;
+        EXPECT_LE(report.final_energy, report.initial_energy) << optimizer << " " << metric;
+        if (std::string(metric) == "green-lagrange") {
+          EXPECT_LT(gl_mean(result), 0.9 * floater) << optimizer;
+        }
+      }
+  }
+}
+
+TEST(Unfolding, SameSeedSameUVsForAnyThreadCount) {
+  const Chart chart = wavy_patch_with_filled_hole();
+  Progress progress;
+  for (const char* optimizer : kOptimizers) {
+    auto run = [&](int threads) {
+      tbb::task_arena arena(threads);
+      ChartUV result;
+      arena.execute([&] { result = make_scaffold(optimizer)->parameterize(chart, "patch", 42, progress); });
+      return result.uv;
+    };
+    const std::vector<Vec2> one = run(1), two = run(2);
+    ASSERT_EQ(one.size(), two.size());
+    for (size_t v = 0; v < one.size(); ++v) EXPECT_EQ(one[v], two[v]) << optimizer << " vertex " << v;
+  }
+}
+
+TEST(Unfolding, LscmInitializerIsConformalOnAFlatPatch) {
+  Mesh mesh = shapes::grid(10, 6, 2.0, 1.2);
+  const std::vector<Vec2> uv = lscm_parameterization(mesh, "flat");
+  // A flat patch is mapped by a similarity: every edge length ratio is the same.
+  double ratio = -1.0;
+  for (const Face& t : mesh.faces)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      const double r = (uv[a] - uv[b]).norm() / (mesh.positions[a] - mesh.positions[b]).norm();
+      if (ratio < 0) ratio = r;
+      EXPECT_NEAR(r, ratio, 1e-8);
+    }
+  EXPECT_NEAR(ratio, 1.0, 1e-8);  // scaled to the surface area
+  Progress progress;
+  const Chart chart = wavy_patch_with_filled_hole();
+  const ChartUV result = make_scaffold("parallel-newton", true, "green-lagrange", "lscm")
+                             ->parameterize(chart, "patch", 1, progress);
+  EXPECT_TRUE(check_embedding(result.chart, result.uv).ok());
+}
+
+TEST(Unfolding, BadChartsAndOptionsAreClearErrors) {
+  Progress progress;
+  try {
+    make_scaffold("parallel-newton")->parameterize(chart_of(shapes::open_cylinder(1, 1, 12, 3)), "tube 3", 1, progress);
+    FAIL();
+  } catch (const TopologyError& error) {
+    EXPECT_NE(std::string(error.what()).find("tube 3"), std::string::npos);
+  }
+  EXPECT_THROW(make_scaffold("{name: parallel-newton, typo: 1}"), ConfigError);
+  EXPECT_THROW(make_scaffold("no-such-optimizer"), ConfigError);
+  EXPECT_THROW(make_scaffold("ceres", true, "no-such-metric"), ConfigError);
+  EXPECT_THROW(make_scaffold("ceres", true, "green-lagrange", "tutte"), ConfigError);
+}
+
+}  // namespace
+}  // namespace fa
