@@ -16,3 +16,10 @@ packer:
 
 quality:
   stretch_metrics: [green-lagrange, sander-l2, sander-linf, sorkine, symmetric-dirichlet]
+  # Image-based error (paper 6.1): checkerboard period 1/16 of the largest bbox side, 20 views
+  # from the dodecahedron's vertices, texture sizes 2^i.
+  image_error:
+    enabled: true
+    sizes: [64, 128, 256, 512]
+    views: 20
+    image_size: 512

@@ -20,6 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The image-based error is measured once (on the bunny); elsewhere it would only slow the suite.
+const std::string kNoImageError = " --set quality.image_error.enabled=false";
+
 struct CliRun {
   int exit_code = -1;
   std::string stderr_text;
@@ -109,6 +112,7 @@ TEST_F(UnwrapCli, BundledBunnyGivesAFaithfulAtlasAndReport) {
   EXPECT_EQ(json["input"]["faces"], 10000);
   EXPECT_GE(json["charts"].get<int>(), 1);
   EXPECT_EQ(json["stretch"]["flipped"], 0);
+  EXPECT_TRUE(json.contains("image_error"));
   for (const char* stage : {"load", "segment", "parameterize", "pack", "measure"})
     EXPECT_TRUE(json["stage_seconds"].contains(stage)) << stage;
 }
@@ -119,7 +123,7 @@ TEST_F(UnwrapCli, ManyComponentsAndPolygonsWithTheDefaultConfig) {
   for (const char* name : {"soup.stl", "platonic_shelf.obj", "annulus.obj", "moebius.obj", "hourglass_ico.obj"}) {
     SCOPED_TRACE(name);
     const fs::path output = dir_ / (std::string(name) + ".obj");
-    const CliRun run = run_cli("unwrap " + (dir / name).string() + " -o " + output.string() + " --quiet", dir_);
+    const CliRun run = run_cli("unwrap " + (dir / name).string() + " -o " + output.string() + " --quiet" + kNoImageError, dir_);
     ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
     EXPECT_TRUE(run.stderr_text.empty()) << run.stderr_text;  // --quiet
     const ObjAtlas atlas = read_atlas(output);
@@ -131,8 +135,8 @@ TEST_F(UnwrapCli, ManyComponentsAndPolygonsWithTheDefaultConfig) {
 TEST_F(UnwrapCli, SameSeedSameAtlasForAnyThreadCount) {
   const std::string input = std::string(FEATUREATLAS_DATA_DIR) + "/bunny.obj";
   const fs::path one = dir_ / "one.obj", two = dir_ / "two.obj";
-  ASSERT_EQ(run_cli("unwrap " + input + " -o " + one.string() + " --threads 1 --seed 7 --quiet", dir_).exit_code, 0);
-  ASSERT_EQ(run_cli("--threads 2 unwrap " + input + " -o " + two.string() + " --seed 7 --quiet", dir_).exit_code, 0);
+  ASSERT_EQ(run_cli("unwrap " + input + " -o " + one.string() + " --threads 1 --seed 7 --quiet" + kNoImageError, dir_).exit_code, 0);
+  ASSERT_EQ(run_cli("--threads 2 unwrap " + input + " -o " + two.string() + " --seed 7 --quiet" + kNoImageError, dir_).exit_code, 0);
   std::ifstream a(one), b(two);
   std::stringstream text_a, text_b;
   text_a << a.rdbuf();
@@ -145,7 +149,7 @@ TEST_F(UnwrapCli, BadInputExitsWithTwoAndOneMessage) {
   std::ofstream(bad) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n";
   const fs::path repaired = dir_ / "duplicate.obj";
   std::ofstream(repaired) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 3\n";
-  const std::string out = " -o " + (dir_ / "out.obj").string() + " --quiet";
+  const std::string out = " -o " + (dir_ / "out.obj").string() + " --quiet" + kNoImageError;
   struct Case {
     std::string arguments, expected;
   };
@@ -166,7 +170,7 @@ TEST_F(UnwrapCli, BadInputExitsWithTwoAndOneMessage) {
     EXPECT_EQ(std::count(run.stderr_text.begin(), run.stderr_text.end(), '\n'), 1) << run.stderr_text;
   }
   // Without --strict the duplicate is dropped with a warning and the run succeeds.
-  const CliRun run = run_cli("unwrap " + repaired.string() + " -o " + (dir_ / "out.obj").string(), dir_);
+  const CliRun run = run_cli("unwrap " + repaired.string() + " -o " + (dir_ / "out.obj").string() + kNoImageError, dir_);
   EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
   EXPECT_NE(run.stderr_text.find("warning"), std::string::npos);
   EXPECT_NE(run.stderr_text.find("duplicate"), std::string::npos);

@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "apps/pipeline/builtin.hpp"
+#include "apps/pipeline/image_quality.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
 #include "core/topology.hpp"
@@ -36,15 +37,20 @@ std::uint64_t chart_seed(std::uint64_t seed, std::uint64_t chart) {
   return z ^ (z >> 31);
 }
 
-// What the pipeline itself reads from the `quality` section.
+// The `quality` section: which stretch metrics to summarize, and the image-based error.
 struct QualityOptions {
   StretchStatsOptions stretch;
+  ImageQualityOptions image;
 };
 
 QualityOptions read_quality_options(const YAML::Node& node) {
   QualityOptions options;
   OptionReader reader(node ? node : YAML::Node(YAML::NodeType::Map), "quality");
   reader.read("stretch_metrics", options.stretch.metrics);
+  YAML::Node image = reader.child("image_error");
+  OptionReader image_reader(image ? image : YAML::Node(YAML::NodeType::Map), "quality.image_error");
+  options.image = read_image_quality_options(image_reader);
+  image_reader.finish();
   reader.finish();
   return options;
 }
@@ -203,6 +209,11 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
   report["stretch"] = measure_stretch(atlas.mesh, atlas.uv, atlas.uv_faces, atlas.face_chart, quality.stretch).to_json();
   progress.report("measure", 1.0);
   stages["measure"] = seconds_since(start);
+  if (quality.image.enabled) {
+    start = Clock::now();
+    report["image_error"] = measure_image_quality(atlas, quality.image, options.seed, progress);
+    stages["image_error"] = seconds_since(start);
+  }
   stages["total"] = seconds_since(run_start);
 
   report["charts"] = num_charts;
