@@ -22,9 +22,14 @@ struct AgdOptions {
   //! The exponent n of AGD_n: 1, 2 (the paper's choice) or 0 for infinity.
   int n = 2;
   //! Sources per connected component (farthest-point sampling); 0 = every vertex (exact, #V
-  //! solves). Default 64: on bunny_7k.off and cow.off, K = 64 keeps the maximum error of AGD_2
-  //! against all-vertex AGD_2 within 1 % of AGD's range (table in bench/README.md).
-  int sources = 64;
+  //! solves). Default 128, the smallest K from which the maximum error of AGD_1 and AGD_2 against
+  //! all-vertex AGD stays within 1 % of AGD's range on bunny_7k.off and cow.off (max error in % of
+  //! the range, AGD_2, bunny / cow; full table with AGD_1 and AGD_inf in bench/README.md):
+  //!   K = 16: 6.7 / 7.3,  32: 1.3 / 2.8,  64: 0.96 / 0.78,  96: 0.76 / 1.05,  128: 0.67 / 0.77,
+  //!   256: 0.26 / 0.26.
+  //! AGD_inf converges slowly (its error is about the sampling radius over the diameter: 14 % /
+  //! 4 % at K = 128); use sources = 0 when n = 0 must be accurate.
+  int sources = 128;
   GeodesicBackend backend = GeodesicBackend::FastMarching;
 };
 

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <utility>
+
+#include <tbb/parallel_for.h>
 
 namespace fa {
 namespace {
@@ -14,34 +17,48 @@ constexpr int kMaxUnfoldSteps = 24;
 // opposite edge must count as crossing it, whatever the rounding).
 constexpr double kSegmentSlack = 1e-12;
 
-using Update = FastMarchingSolver::UpdateTriangle;
+using Propagation = FastMarchingSolver::Propagation;
 
-// Min-heap of vertices keyed by tentative distance, with decrease-key.
-class VertexHeap {
+// The marching front: per-vertex state in one array (one cache line per visit) and a binary
+// min-heap of the tentative vertices with decrease-key.
+class Front {
  public:
-  explicit VertexHeap(int num_vertices) : slot_(num_vertices, -1) {}
+  static constexpr int kFar = -1, kAccepted = -2;
+  struct Vertex {
+    double distance = kUnreachable;
+    int origin = -1;  // index of the source the value comes from
+    int slot = kFar;  // place in the heap, or kFar / kAccepted
+  };
 
-  bool empty() const { return items_.empty(); }
+  explicit Front(int num_vertices) : vertices_(num_vertices) {}
 
-  void push_or_decrease(int vertex, double key) {
-    int i = slot_[vertex];
-    if (i < 0) {
-      i = static_cast<int>(items_.size());
-      items_.push_back({key, vertex});
+  Vertex& operator[](int v) { return vertices_[v]; }
+  bool accepted(int v) const { return vertices_[v].slot == kAccepted; }
+  bool empty() const { return heap_.empty(); }
+
+  //! Lowers the tentative distance of a vertex that is not accepted.
+  void offer(int v, double distance, int origin) {
+    Vertex& vertex = vertices_[v];
+    vertex.distance = distance;
+    vertex.origin = origin;
+    if (vertex.slot == kFar) {
+      vertex.slot = static_cast<int>(heap_.size());
+      heap_.push_back({distance, v});
     } else {
-      items_[i].first = key;
+      heap_[vertex.slot].first = distance;
     }
-    sift_up(i);
+    sift_up(vertex.slot);
   }
 
-  int pop() {
-    const int top = items_.front().second;
-    slot_[top] = -1;
-    const auto last = items_.back();
-    items_.pop_back();
-    if (!items_.empty()) {
-      items_[0] = last;
-      slot_[last.second] = 0;
+  //! Removes the nearest tentative vertex and marks it accepted.
+  int accept_nearest() {
+    const int top = heap_.front().second;
+    vertices_[top].slot = kAccepted;
+    const auto last = heap_.back();
+    heap_.pop_back();
+    if (!heap_.empty()) {
+      heap_[0] = last;
+      vertices_[last.second].slot = 0;
       sift_down(0);
     }
     return top;
@@ -49,61 +66,62 @@ class VertexHeap {
 
  private:
   void place(int i, std::pair<double, int> item) {
-    items_[i] = item;
-    slot_[item.second] = i;
+    heap_[i] = item;
+    vertices_[item.second].slot = i;
   }
   void sift_up(int i) {
-    const auto item = items_[i];
+    const auto item = heap_[i];
     while (i > 0) {
       const int parent = (i - 1) / 2;
-      if (!(item.first < items_[parent].first)) break;
-      place(i, items_[parent]);
+      if (!(item.first < heap_[parent].first)) break;
+      place(i, heap_[parent]);
       i = parent;
     }
     place(i, item);
   }
   void sift_down(int i) {
-    const auto item = items_[i];
-    const int n = static_cast<int>(items_.size());
+    const auto item = heap_[i];
+    const int n = static_cast<int>(heap_.size());
     while (true) {
       int child = 2 * i + 1;
       if (child >= n) break;
-      if (child + 1 < n && items_[child + 1].first < items_[child].first) ++child;
-      if (!(items_[child].first < item.first)) break;
-      place(i, items_[child]);
+      if (child + 1 < n && heap_[child + 1].first < heap_[child].first) ++child;
+      if (!(heap_[child].first < item.first)) break;
+      place(i, heap_[child]);
       i = child;
     }
     place(i, item);
   }
 
-  std::vector<std::pair<double, int>> items_;  // (key, vertex)
-  std::vector<int> slot_;                      // #V: index in items_, or -1
+  std::vector<Vertex> vertices_;
+  std::vector<std::pair<double, int>> heap_;  // (distance, vertex)
 };
 
-Update make_update(int a, int b, const Vec2& a_pos, const Vec2& b_pos) {
-  Update update;
-  update.a = a;
-  update.b = b;
-  update.length_a = a_pos.norm();
-  update.length_b = b_pos.norm();
-  // Rotate the pair so that a lies on the positive x axis and b above it.
-  const double cos_angle = a_pos.dot(b_pos);
-  const double sin_angle = std::abs(a_pos.x() * b_pos.y() - a_pos.y() * b_pos.x());
-  const double scale = update.length_a * update.length_b;
-  if (scale <= 0.0 || sin_angle <= 1e-12 * scale) return update;  // degenerate: edges only
-  const Vec2 b_local(update.length_b * cos_angle / scale, update.length_b * sin_angle / scale);
-  const Vec2 ab = b_local - Vec2(update.length_a, 0.0);
-  update.length_ab = ab.norm();
-  update.ab_x = ab.x() / update.length_ab;
-  update.ab_y = ab.y() / update.length_ab;
-  return update;
+// The propagation from `known` (at known_pos, the target at the origin) through `other`.
+Propagation make_propagation(int target, int other, const Vec2& known_pos, const Vec2& other_pos) {
+  Propagation p;
+  p.target = target;
+  p.other = other;
+  p.length_known = known_pos.norm();
+  p.length_other = other_pos.norm();
+  // Rotate the pair so that known lies on the positive x axis and other above it.
+  const double cos_angle = known_pos.dot(other_pos);
+  const double sin_angle = std::abs(known_pos.x() * other_pos.y() - known_pos.y() * other_pos.x());
+  const double scale = p.length_known * p.length_other;
+  if (scale <= 0.0 || sin_angle <= 1e-12 * scale) return p;  // degenerate: edges only
+  const Vec2 other_local(p.length_other * cos_angle / scale, p.length_other * sin_angle / scale);
+  const Vec2 between = other_local - Vec2(p.length_known, 0.0);
+  p.length_between = between.norm();
+  p.dir_x = between.x() / p.length_between;
+  p.dir_y = between.y() / p.length_between;
+  return p;
 }
 
-// The value at the origin of a planar wave from the point source at distance ta from a and tb
-// from b, on the far side of edge ab; infinity if there is no such source or its ray to the
-// origin misses the edge (then the edges give the value).
-double planar_update(double ta, double tb, const Update& u) {
-  const double d = u.length_ab;
+// The value at the origin (the target) of a planar wave from the point source at distance ta from
+// the known vertex a and tb from the other vertex b, on the far side of edge ab; infinity if there
+// is no such source or its ray to the origin misses the edge (then the edges give the value).
+double planar_update(double ta, double tb, const Propagation& u) {
+  const double d = u.length_between;
   if (d <= 0.0) return kUnreachable;
   // Source S in the frame of edge ab: (x along ab from a, h away from the origin).
   const double x = ((ta - tb) * (ta + tb) + d * d) / (2.0 * d);
@@ -111,14 +129,15 @@ double planar_update(double ta, double tb, const Update& u) {
   // A source on the edge itself (ta + tb = d) must not be lost to rounding.
   if (h_squared < -kSegmentSlack * (ta * ta + d * d)) return kUnreachable;
   const double h = std::sqrt(std::max(0.0, h_squared));
-  // The origin in the same frame: a is at (length_a, 0), the edge normal away from it is
-  // (ab_y, -ab_x).
-  const double origin_x = -u.length_a * u.ab_x;
-  const double origin_h = -u.length_a * u.ab_y;  // < 0
+  // The origin in the same frame: a is at (length_known, 0), the edge normal away from the origin
+  // is (dir_y, -dir_x).
+  const double origin_x = -u.length_known * u.dir_x;
+  const double origin_h = -u.length_known * u.dir_y;  // < 0
   const double t = h / (h - origin_h);
   const double crossing = x + t * (origin_x - x);
   if (crossing < -kSegmentSlack * d || crossing > (1.0 + kSegmentSlack) * d) return kUnreachable;
-  return std::hypot(x - origin_x, h - origin_h);
+  const double dx = x - origin_x, dh = h - origin_h;
+  return std::sqrt(dx * dx + dh * dh);
 }
 
 int edge_slot(const Face& face, int p, int q) {
@@ -177,108 +196,102 @@ std::pair<int, Vec2> find_split_vertex(const Mesh& mesh, const Topology& topolog
   return {-1, Vec2::Zero()};
 }
 
-Csr rows_from_pairs(int num_rows, std::vector<std::pair<int, int>>& pairs) {
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  Csr csr;
-  csr.offsets.assign(num_rows + 1, 0);
-  for (const auto& [row, item] : pairs) ++csr.offsets[row + 1];
-  for (int r = 0; r < num_rows; ++r) csr.offsets[r + 1] += csr.offsets[r];
-  csr.list.reserve(pairs.size());
-  for (const auto& pair : pairs) csr.list.push_back(pair.second);
-  return csr;
-}
-
 }  // namespace
 
 FastMarchingSolver::FastMarchingSolver(const Mesh& mesh) : FastMarchingSolver(mesh, build_topology(mesh)) {}
 
 FastMarchingSolver::FastMarchingSolver(const Mesh& mesh, const Topology& topology) {
-  const int num_vertices = mesh.num_vertices();
+  const int num_vertices = mesh.num_vertices(), num_faces = mesh.num_faces();
   isolated_.assign(num_vertices, 0);
-  update_offsets_.assign(num_vertices + 1, 0);
-  std::vector<std::pair<int, int>> dependent_pairs;
-  for (int c = 0; c < num_vertices; ++c) {
-    isolated_[c] = topology.vertex_faces.row_size(c) == 0;
-    for (const int f : topology.vertex_faces.row(c)) {
-      const Face& face = mesh.faces[f];
-      if (is_degenerate_index(face)) continue;
-      const int corner = face[0] == c ? 0 : face[1] == c ? 1 : 2;
-      const int a = face[(corner + 1) % 3], b = face[(corner + 2) % 3];
+  for (int v = 0; v < num_vertices; ++v) isolated_[v] = topology.vertex_faces.row_size(v) == 0;
+
+  // Every corner (face f, corner k at vertex c, other corners a and b) laid out with c at the
+  // origin, and the split vertex of the obtuse ones (found in parallel: the unfolding is the
+  // expensive part).
+  struct Corner {
+    Vec2 a_pos, b_pos, split_pos;
+    int split = -1;
+    bool unsplit_obtuse = false;
+  };
+  std::vector<Corner> corners(3 * static_cast<size_t>(num_faces));
+  tbb::parallel_for(0, num_faces, [&](int f) {
+    const Face& face = mesh.faces[f];
+    if (is_degenerate_index(face)) return;
+    for (int k = 0; k < 3; ++k) {
+      const int c = face[k], a = face[(k + 1) % 3], b = face[(k + 2) % 3];
       const Vec3 ea = mesh.positions[a] - mesh.positions[c];
       const Vec3 eb = mesh.positions[b] - mesh.positions[c];
       const double la = ea.norm(), lb = eb.norm();
       const double cos_angle = la > 0.0 && lb > 0.0 ? ea.dot(eb) / (la * lb) : 1.0;
       const double sin_angle = la > 0.0 && lb > 0.0 ? ea.cross(eb).norm() / (la * lb) : 0.0;
-      const Vec2 a_pos(la, 0.0), b_pos(lb * cos_angle, lb * sin_angle);
-      std::pair<int, Vec2> split{-1, Vec2::Zero()};
+      Corner& corner = corners[3 * static_cast<size_t>(f) + k];
+      corner.a_pos = Vec2(la, 0.0);
+      corner.b_pos = Vec2(lb * cos_angle, lb * sin_angle);
       if (cos_angle < 0.0 && sin_angle > 0.0) {
-        split = find_split_vertex(mesh, topology, c, f, a, b, a_pos, b_pos);
-        if (split.first < 0) ++unsplit_obtuse_corners_;
-      }
-      if (split.first >= 0) {
-        updates_.push_back(make_update(a, split.first, a_pos, split.second));
-        updates_.push_back(make_update(split.first, b, split.second, b_pos));
-      } else {
-        updates_.push_back(make_update(a, b, a_pos, b_pos));
+        std::tie(corner.split, corner.split_pos) =
+            find_split_vertex(mesh, topology, c, f, a, b, corner.a_pos, corner.b_pos);
+        corner.unsplit_obtuse = corner.split < 0;
       }
     }
-    update_offsets_[c + 1] = static_cast<int>(updates_.size());
-    for (int i = update_offsets_[c]; i < update_offsets_[c + 1]; ++i) {
-      dependent_pairs.emplace_back(updates_[i].a, c);
-      dependent_pairs.emplace_back(updates_[i].b, c);
+  });
+
+  // Each update triangle (c; p, q) goes into the lists of p and of q.
+  const auto for_each_triangle = [&](auto&& visit) {
+    for (int f = 0; f < num_faces; ++f) {
+      const Face& face = mesh.faces[f];
+      if (is_degenerate_index(face)) continue;
+      for (int k = 0; k < 3; ++k) {
+        const Corner& corner = corners[3 * static_cast<size_t>(f) + k];
+        const int c = face[k], a = face[(k + 1) % 3], b = face[(k + 2) % 3];
+        if (corner.split < 0) {
+          visit(c, a, b, corner.a_pos, corner.b_pos);
+        } else {
+          visit(c, a, corner.split, corner.a_pos, corner.split_pos);
+          visit(c, corner.split, b, corner.split_pos, corner.b_pos);
+        }
+      }
     }
-  }
-  dependents_ = rows_from_pairs(num_vertices, dependent_pairs);
+  };
+  propagation_offsets_.assign(num_vertices + 1, 0);
+  for_each_triangle([&](int, int p, int q, const Vec2&, const Vec2&) {
+    ++propagation_offsets_[p + 1];
+    ++propagation_offsets_[q + 1];
+  });
+  for (int v = 0; v < num_vertices; ++v) propagation_offsets_[v + 1] += propagation_offsets_[v];
+  propagations_.resize(propagation_offsets_.back());
+  std::vector<int> fill(propagation_offsets_.begin(), propagation_offsets_.end() - 1);
+  for_each_triangle([&](int c, int p, int q, const Vec2& p_pos, const Vec2& q_pos) {
+    propagations_[fill[p]++] = make_propagation(c, q, p_pos, q_pos);
+    propagations_[fill[q]++] = make_propagation(c, p, q_pos, p_pos);
+  });
+  for (const Corner& corner : corners) unsplit_obtuse_corners_ += corner.unsplit_obtuse;
 }
 
 void FastMarchingSolver::march(std::span<const int> sources, std::vector<double>& distance,
                                const std::vector<double>* bound) const {
   const int n = num_vertices();
-  distance.assign(n, kUnreachable);
-  std::vector<char> accepted(n, 0);
-  // Which source each value comes from: a planar update through two vertices reached from
+  Front front(n);
+  // Each value remembers its source: a planar update through two vertices reached from
   // different sources would place a virtual source that is neither, and undershoot.
-  std::vector<int> origin(n, -1);
-  VertexHeap heap(n);
-  for (size_t i = 0; i < sources.size(); ++i) {
-    distance[sources[i]] = 0.0;
-    origin[sources[i]] = static_cast<int>(i);
-    heap.push_or_decrease(sources[i], 0.0);
-  }
-  while (!heap.empty()) {
-    const int v = heap.pop();
-    accepted[v] = 1;
-    const double tv = distance[v];
+  for (size_t i = 0; i < sources.size(); ++i) front.offer(sources[i], 0.0, static_cast<int>(i));
+  while (!front.empty()) {
+    const int v = front.accept_nearest();
+    const double tv = front[v].distance;
     if (bound && tv >= (*bound)[v]) continue;  // another source is nearer: the front stops here
-    const int from = origin[v];
-    for (const int c : dependents_.row(v)) {
-      if (accepted[c]) continue;
-      double best = distance[c];
-      int best_origin = origin[c];
-      const auto offer = [&](double value) {
-        if (value < best) {
-          best = value;
-          best_origin = from;
-        }
-      };
-      for (int i = update_offsets_[c]; i < update_offsets_[c + 1]; ++i) {
-        const Update& u = updates_[i];
-        if (u.a == v) {
-          offer(tv + u.length_a);
-          if (accepted[u.b] && origin[u.b] == from) offer(planar_update(tv, distance[u.b], u));
-        } else if (u.b == v) {
-          offer(tv + u.length_b);
-          if (accepted[u.a] && origin[u.a] == from) offer(planar_update(distance[u.a], tv, u));
-        }
-      }
-      if (best < distance[c]) {
-        distance[c] = best;
-        origin[c] = best_origin;
-        heap.push_or_decrease(c, best);
-      }
+    const int from = front[v].origin;
+    for (int i = propagation_offsets_[v]; i < propagation_offsets_[v + 1]; ++i) {
+      const Propagation& p = propagations_[i];
+      const Front::Vertex& target = front[p.target];
+      if (target.slot == Front::kAccepted) continue;
+      double value = tv + p.length_known;
+      const Front::Vertex& other = front[p.other];
+      if (other.slot == Front::kAccepted && other.origin == from)
+        value = std::min(value, planar_update(tv, other.distance, p));
+      if (value < target.distance) front.offer(p.target, value, from);
     }
   }
+  distance.resize(n);
+  for (int v = 0; v < n; ++v) distance[v] = front[v].distance;
 }
 
 std::vector<double> FastMarchingSolver::distances(std::span<const int> sources) const {

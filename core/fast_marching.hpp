@@ -35,15 +35,17 @@ class FastMarchingSolver : public GeodesicSolver {
   //! log K full marches instead of K.
   void lower_distances(int source, std::vector<double>& nearest,
                        std::vector<int>& nearest_source) const override;
-  int num_vertices() const override { return static_cast<int>(dependents_.num_rows()); }
+  int num_vertices() const override { return static_cast<int>(isolated_.size()); }
 
-  //! A vertex v is updated from its list of update triangles (v, a, b), each one laid out in
-  //! the plane with v at the origin, a at (length_a, 0) and b above the x axis.
-  struct UpdateTriangle {
-    int a = -1, b = -1;
-    double length_a = 0.0, length_b = 0.0;
-    double length_ab = 0.0;  //!< 0 when the triangle is degenerate: then only the edges count
-    double ab_x = 0.0, ab_y = 0.0;  //!< unit vector from a to b (ab_y > 0)
+  //! One way a vertex, once accepted ("known"), updates a neighbour ("target"): through the
+  //! (possibly virtual) triangle (target, known, other), laid out in the plane with target at the
+  //! origin, known at (length_known, 0) and other above the x axis. Each triangle is stored twice,
+  //! once under each of its two known vertices, so accepting a vertex touches only its own list.
+  struct Propagation {
+    int target = -1, other = -1;
+    double length_known = 0.0, length_other = 0.0;
+    double length_between = 0.0;  //!< |known other|; 0 for a degenerate triangle (edges only)
+    double dir_x = 0.0, dir_y = 0.0;  //!< unit vector from known to other (dir_y > 0)
   };
 
   //! Number of obtuse corners that could not be split (the unfolding hit a boundary or a
@@ -55,9 +57,8 @@ class FastMarchingSolver : public GeodesicSolver {
   void march(std::span<const int> sources, std::vector<double>& distance,
              const std::vector<double>* bound) const;
 
-  Csr dependents_;  //!< #V rows: the vertices whose update triangles contain this vertex
-  std::vector<int> update_offsets_;  //!< #V + 1, into updates_
-  std::vector<UpdateTriangle> updates_;
+  std::vector<int> propagation_offsets_;  //!< #V + 1: the propagations of known vertex v
+  std::vector<Propagation> propagations_;
   std::vector<char> isolated_;  //!< #V: no incident face
   int unsplit_obtuse_corners_ = 0;
 };
