@@ -1,0 +1,146 @@
+#include "segmenters/feature_segmenter.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+
+#include "core/close_boundaries.hpp"
+#include "core/errors.hpp"
+#include "core/topology.hpp"
+#include "segmenters/genus_reduction.hpp"
+
+namespace fa {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
+  FeatureSegmenterOptions options;
+  FeatureIdentificationOptions& features = options.features;
+  reader.read("feature_threshold", features.threshold);
+  reader.read("bands", features.region.bands);
+  reader.read("gaussian_passes", features.region.smoothing_passes);
+  reader.read("epsilon", features.region.half_width);
+  reader.read("smoothing_rounds", features.smoothing_rounds);
+  reader.read("min_jump", features.region.min_jump);
+  reader.read("first_peak", features.region.first_peak);
+  reader.read("max_feature_area", features.max_feature_area);
+  reader.read("min_faces", features.min_faces);
+  reader.read("max_features", features.max_features);
+  reader.read("alpha", options.alpha);
+  reader.read("baseball", options.patches.baseball);
+
+  OptionReader agd(reader.child("agd"), reader.where() + ".agd");
+  agd.read("n", options.agd.n);
+  agd.read("sources", options.agd.sources);
+  std::string solver = std::string(geodesic_backend_name(options.agd.backend));
+  agd.read("solver", solver);
+  options.agd.backend = parse_geodesic_backend(solver);
+  if (reader.child("agd")) agd.finish();
+
+  OptionReader filler(reader.child("filler"), reader.where() + ".filler");
+  filler.read("subdivisions", options.filling.subdivisions);
+  filler.read("smoothing_iterations", options.filling.smoothing_iterations);
+  if (reader.child("filler")) filler.finish();
+
+  if (features.threshold <= 1.0) throw ConfigError(reader.where() + ": feature_threshold must be > 1");
+  if (features.region.bands < 3) throw ConfigError(reader.where() + ": bands must be >= 3");
+  if (features.region.smoothing_passes < 0) throw ConfigError(reader.where() + ": gaussian_passes must be >= 0");
+  if (!(features.region.half_width > 0.0 && features.region.half_width < 0.5))
+    throw ConfigError(reader.where() + ": epsilon must be in (0, 0.5)");
+  if (features.smoothing_rounds < 0) throw ConfigError(reader.where() + ": smoothing_rounds must be >= 0");
+  if (features.max_features < 0) throw ConfigError(reader.where() + ": max_features must be >= 0");
+  if (!(options.alpha >= 1.0)) throw ConfigError(reader.where() + ": alpha must be >= 1");
+  features.agd = options.agd;
+  features.filling = options.filling;
+  options.patches.backend = options.agd.backend;
+  return options;
+}
+
+std::vector<std::array<int, 2>> chart_seams(const Mesh& input, const std::vector<Chart>& charts) {
+  const Topology topology = build_topology(input);
+  std::vector<char> joined(topology.num_edges(), 0);
+  for (const Chart& chart : charts) {
+    const Topology chart_topology = build_topology(chart.mesh);
+    for (int e = 0; e < chart_topology.num_edges(); ++e) {
+      const std::span<const int> faces = chart_topology.edge_faces.row(e);
+      if (faces.size() != 2 || chart.is_filler(faces[0]) || chart.is_filler(faces[1])) continue;
+      const int a = chart.vertex_source[chart_topology.edges[e][0]];
+      const int b = chart.vertex_source[chart_topology.edges[e][1]];
+      if (a < 0 || b < 0) continue;
+      const int input_edge = topology.find_edge(a, b);
+      if (input_edge >= 0) joined[input_edge] = 1;
+    }
+  }
+  std::vector<std::array<int, 2>> seams;
+  for (int e = 0; e < topology.num_edges(); ++e)
+    if (topology.edge_faces.row_size(e) == 2 && !joined[e]) seams.push_back(topology.edges[e]);
+  return seams;
+}
+
+Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOptions& options,
+                                 const Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  Segmentation segmentation;
+  nlohmann::json& diagnostics = segmentation.diagnostics;
+  if (component.num_faces() == 0) throw InputError("feature segmenter: the component has no faces");
+  {
+    const std::vector<ComponentInfo> info = component_info(component);
+    if (info.size() != 1)
+      throw TopologyError("feature segmenter: expected one connected component, got " + std::to_string(info.size()));
+  }
+
+  TrackedMesh surface = TrackedMesh::from_input(component);
+  progress.report("close boundaries", 0.0);
+  const std::vector<FilledHole> holes = close_boundaries(surface, options.filling);
+  diagnostics["holes_closed"] = holes.size();
+
+  const int genus = component_info(surface.mesh).front().genus;
+  diagnostics["genus"] = genus;
+  if (genus > 0) {
+    auto stage = std::chrono::steady_clock::now();
+    progress.report("genus reduction", 0.0);
+    const std::vector<double> agd = average_geodesic_distance(surface.mesh, options.agd);
+    GenusReductionOptions genus_options;
+    genus_options.reeb.alpha = options.alpha;
+    genus_options.filling = options.filling;
+    GenusReductionReport genus_report;
+    surface = reduce_genus(std::move(surface), agd, genus_options, &genus_report, progress);
+    int fallbacks = 0;
+    for (const GenusCut& cut : genus_report.cuts) fallbacks += cut.from_fronts ? 0 : 1;
+    diagnostics["genus_reduction"] = {{"cuts", genus_report.cuts.size()}, {"cycles_from_basis_loop", fallbacks}};
+    diagnostics["seconds_genus_reduction"] = seconds_since(stage);
+  }
+
+  auto stage = std::chrono::steady_clock::now();
+  FeatureIdentificationReport feature_report;
+  const std::vector<FeatureRegion> regions = identify_features(std::move(surface), options.features, feature_report, progress);
+  diagnostics["feature_identification"] = feature_report.to_json();
+  diagnostics["regions"] = regions.size();
+  diagnostics["seconds_feature_identification"] = seconds_since(stage);
+
+  stage = std::chrono::steady_clock::now();
+  PatchCreationReport patch_report;
+  for (int r = 0; r < static_cast<int>(regions.size()); ++r) {
+    progress.report("patch creation", static_cast<double>(r) / static_cast<double>(regions.size()));
+    std::vector<Chart> charts = create_patches(regions[r], r, options.patches, patch_report);
+    for (Chart& chart : charts) segmentation.charts.push_back(std::move(chart));
+  }
+  progress.report("patch creation", 1.0);
+  diagnostics["patch_creation"] = patch_report.to_json();
+  diagnostics["charts"] = segmentation.charts.size();
+  diagnostics["seconds_patch_creation"] = seconds_since(stage);
+
+  segmentation.cut_edges = chart_seams(component, segmentation.charts);
+  diagnostics["cut_edges"] = segmentation.cut_edges.size();
+  std::vector<std::string> warnings = feature_report.warnings;
+  diagnostics["warnings"] = warnings;
+  diagnostics["seconds"] = seconds_since(start);
+  return segmentation;
+}
+
+}  // namespace fa

@@ -1,0 +1,56 @@
+#pragma once
+// The paper's segmenter (§3.2-3.5), registered as "feature": close the holes of an open input,
+// compute AGD, reduce the genus to 0, cut off the features one by one, and make one or two disks of
+// every feature region according to its profile.
+
+#include <array>
+#include <vector>
+
+#include "core/agd.hpp"
+#include "core/chart.hpp"
+#include "core/hole_filling.hpp"
+#include "core/options.hpp"
+#include "core/progress.hpp"
+#include "segmenters/feature_identification.hpp"
+#include "segmenters/patch_creation.hpp"
+#include "segmenters/segmenter.hpp"
+
+namespace fa {
+
+struct FeatureSegmenterOptions {
+  AgdOptions agd;                        //!< AGD_2 from 64 fast-marching sources (the geodesics defaults)
+  double alpha = 1.1;                    //!< Reeb graph filter of eq. 8 for genus reduction
+  FeatureIdentificationOptions features;  //!< threshold 1.4, k = 100, N = 30, eps = 0.02
+  PatchCreationOptions patches;
+  HoleFillingOptions filling;            //!< filler: subdivided twice, then Laplacian smoothing
+
+  //! Reads the YAML `segmenter` section: feature_threshold, bands, gaussian_passes, epsilon,
+  //! smoothing_rounds, min_jump, max_feature_area, min_faces, max_features, alpha, baseball,
+  //! agd: {n, sources, solver}, filler: {subdivisions, smoothing_iterations}.
+  static FeatureSegmenterOptions read(OptionReader& reader);
+};
+
+//! Runs the whole segmentation of one connected component. The charts hold every input face
+//! exactly once plus the filler faces of the holes that were closed; each is a topological disk.
+//! `diagnostics` gets the counts of every stage (regions, charts by profile, cuts, repairs,
+//! warnings) and their times in seconds.
+Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOptions& options,
+                                 const Progress& progress = {});
+
+//! The seams of a set of charts over `input`: the input edges whose input faces are not joined
+//! across that edge inside one chart (vertex pairs, smaller index first, sorted).
+std::vector<std::array<int, 2>> chart_seams(const Mesh& input, const std::vector<Chart>& charts);
+
+class FeatureSegmenter : public Segmenter {
+ public:
+  explicit FeatureSegmenter(FeatureSegmenterOptions options) : options_(std::move(options)) {}
+  std::string name() const override { return "feature"; }
+  Segmentation segment(const Mesh& component, Progress& progress) const override {
+    return segment_by_features(component, options_, progress);
+  }
+
+ private:
+  FeatureSegmenterOptions options_;
+};
+
+}  // namespace fa
