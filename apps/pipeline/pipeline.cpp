@@ -55,23 +55,40 @@ QualityOptions read_quality_options(const YAML::Node& node) {
   return options;
 }
 
-}  // namespace
+// Every stage built from the configuration, so that a bad configuration fails before any work.
+struct ConfiguredStages {
+  std::unique_ptr<Segmenter> segmenter;
+  std::unique_ptr<Parameterizer> parameterizer;
+  std::unique_ptr<Packer> packer;
+  QualityOptions quality;
+};
 
-Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progress& progress) {
+ConfiguredStages configure_stages(const YAML::Node& config) {
   register_builtin_plugins();
-  const YAML::Node& config = options.config;
   if (!config || !config.IsMap()) throw ConfigError("the configuration is not a YAML map");
   {
     OptionReader root(config, "configuration");
     for (const char* key : {"seed", "segmenter", "parameterizer", "packer", "quality"}) root.accept(key);
     root.finish();
   }
-  // Build every stage first, so that a bad configuration fails before any work is done.
-  const std::unique_ptr<Segmenter> segmenter = SegmenterRegistry::instance().create(config["segmenter"], "segmenter");
-  const std::unique_ptr<Parameterizer> parameterizer =
-      ParameterizerRegistry::instance().create(config["parameterizer"], "parameterizer");
-  const std::unique_ptr<Packer> packer = PackerRegistry::instance().create(config["packer"], "packer");
-  const QualityOptions quality = read_quality_options(config["quality"]);
+  ConfiguredStages stages;
+  stages.segmenter = SegmenterRegistry::instance().create(config["segmenter"], "segmenter");
+  stages.parameterizer = ParameterizerRegistry::instance().create(config["parameterizer"], "parameterizer");
+  stages.packer = PackerRegistry::instance().create(config["packer"], "packer");
+  stages.quality = read_quality_options(config["quality"]);
+  return stages;
+}
+
+}  // namespace
+
+void validate_config(const YAML::Node& config) { configure_stages(config); }
+
+Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progress& progress) {
+  ConfiguredStages configured = configure_stages(options.config);
+  const std::unique_ptr<Segmenter> segmenter = std::move(configured.segmenter);
+  const std::unique_ptr<Parameterizer> parameterizer = std::move(configured.parameterizer);
+  const std::unique_ptr<Packer> packer = std::move(configured.packer);
+  const QualityOptions quality = std::move(configured.quality);
 
   nlohmann::json report;
   nlohmann::json& stages = report["stage_seconds"];

@@ -31,6 +31,11 @@ struct Atlas {
   nlohmann::json report;         //!< input statistics, repairs, stage times, charts, metrics
 };
 
+//! Checks a full configuration without running it: the root keys, every stage built from its
+//! section (unknown plug-in names and keys), and the quality section.
+//! \throw ConfigError naming the bad section and key.
+void validate_config(const YAML::Node& config);
+
 //! Runs the configured pipeline on the mesh file at `path`.
 //! \throw InputError for a bad file (naming it), ConfigError for a bad configuration.
 Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progress& progress);
