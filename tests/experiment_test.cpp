@@ -1,0 +1,157 @@
+#include "apps/pipeline/experiment.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "apps/pipeline/builtin.hpp"
+#include "core/errors.hpp"
+#include "core/shapes.hpp"
+#include "tests/harness_fixtures.hpp"
+
+namespace fa {
+namespace {
+
+using testing::ScratchDir;
+using testing::write_text;
+
+class ExperimentTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    register_builtin_plugins();
+    std::filesystem::create_directories(dir_ / "meshes");
+    testing::write_obj_file(shapes::icosphere(1), dir_ / "meshes/ball.obj");
+    testing::write_obj_file(shapes::cube(2), dir_ / "meshes/box.obj");
+    testing::write_obj_file(shapes::grid(3, 3), dir_ / "meshes/sheet.obj");
+  }
+
+  //! Writes `body` after a `config:` line naming the baseline configuration; returns the path.
+  std::string experiment(const std::string& body) {
+    const std::string path = dir_ / "experiment.yaml";
+    write_text(path, "config: " + testing::configs_dir() + "/baseline.yaml\n" + body);
+    return path;
+  }
+
+  //! The message of the ConfigError that loading `body` throws ("" if none is thrown).
+  std::string load_error(const std::string& body) {
+    try {
+      load_experiment(experiment(body));
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  ScratchDir dir_;
+};
+
+TEST_F(ExperimentTest, GlobsAreRelativeToTheFileSortedAndFiltered) {
+  const Experiment e =
+      load_experiment(experiment("meshes: ['meshes/*.obj', meshes/ball.obj]\nexclude: [sheet*]\n"));
+  ASSERT_EQ(e.meshes.size(), 2u);  // ball listed twice counts once; sheet excluded
+  EXPECT_EQ(e.meshes[0], dir_ / "meshes/ball.obj");
+  EXPECT_EQ(e.meshes[1], dir_ / "meshes/box.obj");
+  EXPECT_EQ(e.name, "experiment");
+  ASSERT_EQ(e.variants.size(), 1u);
+  EXPECT_EQ(e.variants[0].name, "base");
+  EXPECT_EQ(e.seeds, std::vector<std::uint64_t>{1});
+}
+
+TEST_F(ExperimentTest, RejectsUnknownKeysNamingTheFile) {
+  const std::string top = load_error("meshes: [meshes/ball.obj]\nrepetition: 2\n");
+  EXPECT_NE(top.find("experiment.yaml"), std::string::npos) << top;
+  EXPECT_NE(top.find("unknown key 'repetition'"), std::string::npos) << top;
+  EXPECT_NE(top.find("repetitions"), std::string::npos) << top;  // lists the valid keys
+
+  const std::string variant =
+      load_error("meshes: [meshes/ball.obj]\nvariants: [{name: a, sett: {seed: 2}}]\n");
+  EXPECT_NE(variant.find("variants[0]"), std::string::npos) << variant;
+  EXPECT_NE(variant.find("unknown key 'sett'"), std::string::npos) << variant;
+}
+
+TEST_F(ExperimentTest, RejectsGlobsAndPathsThatMatchNothing) {
+  const std::string glob = load_error("meshes: [meshes/ball.obj, 'meshes/*.ply']\n");
+  EXPECT_NE(glob.find("experiment.yaml"), std::string::npos) << glob;
+  EXPECT_NE(glob.find("meshes[1]"), std::string::npos) << glob;
+  EXPECT_NE(glob.find("'meshes/*.ply' matches no file"), std::string::npos) << glob;
+
+  const std::string path = load_error("meshes: [meshes/missing.obj]\n");
+  EXPECT_NE(path.find("'meshes/missing.obj'"), std::string::npos) << path;
+  EXPECT_NE(path.find("is not a file"), std::string::npos) << path;
+
+  EXPECT_NE(load_error("meshes: ['meshes/*.obj']\nexclude: ['*.obj']\n").find("drops every mesh"),
+            std::string::npos);
+  EXPECT_NE(load_error("seeds: [1]\n").find("'meshes' is missing"), std::string::npos);
+}
+
+TEST_F(ExperimentTest, ValidatesEveryVariantAgainstThePlugins) {
+  const std::string option = load_error(
+      "meshes: [meshes/ball.obj]\nvariants: [{name: ok}, {name: typo, set: {packer.no_such_option: 3}}]\n");
+  EXPECT_NE(option.find("variant 'typo'"), std::string::npos) << option;
+  EXPECT_NE(option.find("unknown key 'no_such_option'"), std::string::npos) << option;
+
+  const std::string plugin =
+      load_error("meshes: [meshes/ball.obj]\nset: {segmenter.name: no-such-segmenter}\n");
+  EXPECT_NE(plugin.find("unknown segmenter 'no-such-segmenter'"), std::string::npos) << plugin;
+
+  const std::string twice = load_error("meshes: [meshes/ball.obj]\nvariants: [{name: a}, {name: a}]\n");
+  EXPECT_NE(twice.find("two variants are named 'a'"), std::string::npos) << twice;
+}
+
+TEST_F(ExperimentTest, SweepsExpandToOneVariantPerCombination) {
+  const Experiment e =
+      load_experiment(experiment("meshes: [meshes/ball.obj]\nvariants:\n  - {name: plain}\n  - sweep: "
+                                 "{packer.gutter: [3, 4], packer.resolution: [256, 512]}\n"));
+  std::vector<std::string> names;
+  for (const ExperimentVariant& v : e.variants) names.push_back(v.name);
+  EXPECT_EQ(names,
+            (std::vector<std::string>{
+                "plain", "packer.gutter=3,packer.resolution=256", "packer.gutter=3,packer.resolution=512",
+                "packer.gutter=4,packer.resolution=256", "packer.gutter=4,packer.resolution=512"}));
+  ASSERT_EQ(e.variants[3].overrides.size(), 2u);
+  EXPECT_EQ(e.variants[3].overrides[0].first, "packer.gutter");
+  const YAML::Node config = run_config(e, expand_runs(e)[3]);
+  EXPECT_EQ(config["packer"]["gutter"].as<int>(), 4);
+  EXPECT_EQ(config["packer"]["resolution"].as<int>(), 256);
+  EXPECT_NE(load_error("meshes: [meshes/ball.obj]\nset: {seed: 3}\n").find("'seeds'"), std::string::npos);
+}
+
+TEST_F(ExperimentTest, RunsCoverEveryCombinationWithStableUniqueIds) {
+  const Experiment e = load_experiment(experiment(
+      "meshes: ['meshes/*.obj']\nvariants: [{name: a}, {name: b}]\nseeds: [7, 8]\nrepetitions: 2\n"));
+  const std::vector<ExperimentRun> runs = expand_runs(e);
+  ASSERT_EQ(runs.size(), 3u * 2 * 2 * 2);
+  std::set<std::string> ids;
+  for (size_t k = 0; k < runs.size(); ++k) {
+    EXPECT_EQ(runs[k].index, static_cast<int>(k));
+    ids.insert(runs[k].id);
+  }
+  EXPECT_EQ(ids.size(), runs.size());
+  EXPECT_EQ(runs[0].id, "meshes/ball.obj|a|seed=7|rep=0");
+  EXPECT_EQ(runs.back().id, "meshes/sheet.obj|b|seed=8|rep=1");
+  EXPECT_EQ(run_config(e, runs.back())["seed"].as<std::uint64_t>(), 8u);
+}
+
+TEST_F(ExperimentTest, ShardsPartitionTheRunsWithoutOverlapOrLoss) {
+  const Experiment e =
+      load_experiment(experiment("meshes: ['meshes/*.obj']\nseeds: [1, 2, 3]\nrepetitions: 2\n"));
+  const std::vector<ExperimentRun> runs = expand_runs(e);  // 18 runs
+  for (int count = 1; count <= 7; ++count) {
+    std::vector<int> seen(runs.size(), 0);
+    size_t smallest = runs.size(), largest = 0;
+    for (int shard = 0; shard < count; ++shard) {
+      const std::vector<ExperimentRun> part = select_shard(runs, shard, count);
+      smallest = std::min(smallest, part.size());
+      largest = std::max(largest, part.size());
+      for (const ExperimentRun& run : part) ++seen[static_cast<size_t>(run.index)];
+    }
+    EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; })) << count << " shards";
+    EXPECT_LE(largest - smallest, 1u);
+  }
+  EXPECT_THROW(select_shard(runs, 2, 2), ConfigError);
+  EXPECT_THROW(select_shard(runs, 0, 0), ConfigError);
+}
+
+}  // namespace
+}  // namespace fa
