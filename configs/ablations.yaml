@@ -6,6 +6,12 @@
 name: ablations
 description: one-at-a-time ablations of the paper configuration
 layout: table1
+set:
+  segmenter.name: feature
+  parameterizer.name: scaffold
+  parameterizer.metric: green-lagrange
+  packer.name: grid
+  quality.image_error.sizes: [128, 256]
 meshes:
   - ../../shared/meshes/bunny.obj
   - ../../shared/meshes/cow.off

@@ -8,12 +8,14 @@
 name: table1
 description: Table I - average stretch (Green-Lagrange) and times of patch creation and unfolding
 layout: table1
-# Base configuration: the built-in configs/paper.yaml. Stated here so the table does not change
-# if the defaults do.
+# Base configuration: the built-in configs/paper.yaml; the paper's stages are named here so the
+# table does not change with the defaults. Table I has no image error: it is not measured.
 set:
   segmenter.name: feature
   parameterizer.name: scaffold
   parameterizer.metric: green-lagrange
+  packer.name: grid
+  quality.image_error.enabled: false
 meshes:
   - "../../shared/meshes/*.{obj,off,ply,stl}"
 seeds: [1]

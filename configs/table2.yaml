@@ -10,6 +10,8 @@ layout: table2
 set:
   segmenter.name: feature
   parameterizer.name: scaffold
+  packer.name: grid
+  quality.image_error.sizes: [128, 256]
 meshes:
   - "../../shared/meshes/*.{obj,off,ply,stl}"
 variants:

@@ -155,3 +155,26 @@ TEST_F(ExperimentTest, ShardsPartitionTheRunsWithoutOverlapOrLoss) {
 
 }  // namespace
 }  // namespace fa
+
+namespace fa {
+namespace {
+
+// The shipped experiments name the shared meshes and real plug-in keys: each must load (its
+// variants validated against the plug-ins) and expand to the runs the paper's tables need.
+TEST(ShippedExperiments, LoadAndValidateEveryVariant) {
+  if (!std::filesystem::exists(FEATUREATLAS_SHARED_MESHES_DIR)) GTEST_SKIP() << "no shared meshes";
+  register_builtin_plugins();
+  const Experiment table1 = load_experiment(testing::configs_dir() + "/table1.yaml");
+  EXPECT_GE(table1.meshes.size(), 60u);
+  EXPECT_EQ(table1.layout, "table1");
+  const Experiment table2 = load_experiment(testing::configs_dir() + "/table2.yaml");
+  ASSERT_EQ(table2.variants.size(), 2u);
+  EXPECT_EQ(table2.variants[0].name, "sander");
+  EXPECT_EQ(table2.variants[1].name, "green-lagrange");
+  const Experiment ablations = load_experiment(testing::configs_dir() + "/ablations.yaml");
+  EXPECT_EQ(ablations.meshes.size(), 6u);
+  EXPECT_EQ(ablations.variants.size(), 1u + 4 + 3 + 1 + 1 + 3);
+}
+
+}  // namespace
+}  // namespace fa
