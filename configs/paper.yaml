@@ -19,9 +19,12 @@ parameterizer:
 
 # Packer (Registry<Packer>): the paper's is `grid` (section 5).
 packer:
-  name: shelf
-  resolution: 1024
-  gutter: 2
+  name: grid
+  resolution: 1024    # texels per side of the texture packed for
+  gutter: 2           # empty texels between charts
+  mirroring: false    # reflected charts would flip the UV winding
+  rotation: free      # free (minimum-area rectangle, then 90 degree steps) | quarter | none
+  chart_scale: uniform  # uniform (one texel density) | keep
 
 # What the pipeline measures and reports.
 quality:

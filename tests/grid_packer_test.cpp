@@ -4,11 +4,13 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <random>
 
 #include "apps/pipeline/builtin.hpp"
 #include "core/errors.hpp"
 #include "core/shapes.hpp"
 #include "core/triangle_raster.hpp"
+#include "solvers/shelf_packer.hpp"
 #include "tests/packing_fixtures.hpp"
 
 namespace fa {
@@ -144,6 +146,51 @@ TEST(GridPacker, EqualRectanglesReachTheOptimalSquare) {
   nlohmann::json report;
   packed(charts, options, &report);
   EXPECT_GT(report["efficiency"].get<double>(), 8.0 / 9.0 - 0.01);
+}
+
+//! A unit square cut recursively (guillotine cuts) into `count` rectangles: packed optimally
+//! they fill a square exactly.
+std::vector<ChartUV> guillotine_rectangles(int count, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> cut(0.3, 0.7);
+  std::vector<Eigen::Vector4d> pieces = {Eigen::Vector4d(0, 0, 1, 1)};  // x, y, w, h
+  while (static_cast<int>(pieces.size()) < count) {
+    // Split the largest piece across its longer side.
+    auto largest = std::max_element(pieces.begin(), pieces.end(),
+                                    [](const auto& p, const auto& q) { return p[2] * p[3] < q[2] * q[3]; });
+    Eigen::Vector4d piece = *largest, other = piece;
+    const double t = cut(random);
+    if (piece[2] >= piece[3]) {
+      piece[2] *= t, other[0] += piece[2], other[2] -= piece[2];
+    } else {
+      piece[3] *= t, other[1] += piece[3], other[3] -= piece[3];
+    }
+    *largest = piece;
+    pieces.push_back(other);
+  }
+  std::vector<ChartUV> charts;
+  for (const auto& piece : pieces) charts.push_back(fixtures::flat_chart(shapes::grid(2, 2, piece[2], piece[3]), 1.0, 0.0));
+  return charts;
+}
+
+TEST(GridPacker, PacksRectanglesAtLeastAsWellAsTheShelfPacker) {
+  const std::vector<std::vector<ChartUV>> sets = {guillotine_rectangles(4, 1), guillotine_rectangles(9, 2),
+                                                  guillotine_rectangles(16, 3), guillotine_rectangles(30, 4)};
+  Progress quiet;
+  for (size_t i = 0; i < sets.size(); ++i) {
+    std::vector<ChartUV> grid = sets[i], shelf = sets[i];
+    const double grid_efficiency = pack_charts_on_grid(grid, {}, quiet)["efficiency"].get<double>();
+    const double shelf_efficiency = shelf_pack(shelf, {}, quiet)["efficiency"].get<double>();
+    EXPECT_GE(grid_efficiency, shelf_efficiency) << "set " << i;
+    EXPECT_GT(grid_efficiency, 0.6) << "set " << i;  // the optimum is 1
+    RecordProperty("grid_vs_shelf_" + std::to_string(i),
+                   std::to_string(grid_efficiency) + " vs " + std::to_string(shelf_efficiency));
+    EXPECT_EQ(shared_pixels(grid, 2048, -1), 0);
+  }
+  // The assorted curved charts too.
+  std::vector<ChartUV> grid = fixtures::assorted_charts(40), shelf = grid;
+  EXPECT_GT(pack_charts_on_grid(grid, {}, quiet)["efficiency"].get<double>(),
+            shelf_pack(shelf, {}, quiet)["efficiency"].get<double>());
 }
 
 TEST(GridPacker, KeepsWindingUnlessMirroringIsAllowed) {

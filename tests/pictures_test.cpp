@@ -84,6 +84,21 @@ TEST(Pictures, CubeAtlasPicturesShowTheNormalsAndCharts) {
   EXPECT_GE(hues.size(), 3u);
 }
 
+TEST(Pictures, UnwrapWritesThemWithThePicturesFlag) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "featureatlas_pictures_cli";
+  std::filesystem::remove_all(dir);
+  const std::string command = std::string(FEATUREATLAS_CLI) + " --quiet unwrap " + FEATUREATLAS_DATA_DIR +
+                              "/hemisphere.off -o " + (dir / "out.obj").string() + " --pictures " +
+                              (dir / "pictures").string() + " --set quality.image_error.enabled=false";
+  std::filesystem::create_directories(dir);
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  for (const char* name : {"atlas_normal_map.png", "atlas_checker.png", "model_charts.png", "model_textured.png",
+                           "model_signal.png"}) {
+    const LoadedImage image = load((dir / "pictures" / name).string());
+    EXPECT_GT(image.width, 0) << name;
+  }
+}
+
 TEST(Pictures, UnwritableDirectoryIsAnError) {
   const Atlas atlas = fixtures::cube_atlas(2);
   EXPECT_THROW(write_pictures(atlas, "/proc/featureatlas/not_here"), InputError);

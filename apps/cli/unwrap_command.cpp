@@ -12,6 +12,7 @@
 
 #include "apps/cli/command.hpp"
 #include "apps/pipeline/default_config.hpp"
+#include "apps/pipeline/pictures.hpp"
 #include "apps/pipeline/pipeline.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
@@ -26,6 +27,7 @@ struct UnwrapArguments {
   std::vector<std::string> overrides;
   std::optional<std::uint64_t> seed;
   std::string report_file;
+  std::string pictures_dir;
   bool strict = false;
 };
 
@@ -117,6 +119,7 @@ void run_unwrap(const UnwrapArguments& arguments) {
       std::cerr << "featureatlas: warning: " << arguments.input << ": " << warning.get<std::string>() << "\n";
 
   write_obj(atlas, arguments.output);
+  if (!arguments.pictures_dir.empty()) write_pictures(atlas, arguments.pictures_dir);
   if (!arguments.report_file.empty()) {
     std::ofstream report(arguments.report_file);
     report << atlas.report.dump(2) << "\n";
@@ -139,6 +142,8 @@ const CommandRegistrar registrar([](CLI::App& program) {
   app->add_option("--seed", arguments.seed, "seed of every random choice (default: the configuration's seed)");
   app->add_option("--report", arguments.report_file, "write the JSON report to this file");
   app->add_flag("--strict", arguments.strict, "treat repairable mesh defects as errors");
+  app->add_option("--pictures", arguments.pictures_dir,
+                  "write PNG pictures of the atlas (normal map, checker texture, charts, textured model) here");
   command.app = app;
   command.run = [] { run_unwrap(arguments); };
   return command;
