@@ -43,10 +43,10 @@ class FastMarchingSolver : public GeodesicSolver {
   //! once under each of its two known vertices, so accepting a vertex touches only its own list.
   struct Propagation {
     int target = -1, other = -1;
-    double length_known = 0.0, length_other = 0.0;
-    double length_between = 0.0;  //!< |known other|; 0 for a degenerate triangle (edges only)
-    double dir_x = 0.0, dir_y = 0.0;  //!< unit vector from known to other (dir_y > 0)
+    double length_known = 0.0;
+    double other_x = 0.0, other_y = 0.0;  //!< other_y = 0 for a degenerate triangle (edges only)
   };
+
 
   //! Number of obtuse corners that could not be split (the unfolding hit a boundary or a
   //! non-manifold edge, or found no vertex in the section within its step limit); they use the
