@@ -1,0 +1,35 @@
+# featureatlas default configuration: the parameters of Zhang, Mischaikow & Turk 2005.
+# Built into the program (used when no --config is given); override single keys with
+# --set section.key=value.
+#
+# Until the paper's stages land on main, the stage sections name the baselines (segmenter
+# disk-cut, parameterizer floater, packer shelf); each stage's author switches its section
+# to the paper's implementation (feature / scaffold / grid) when it lands.
+
+seed: 1
+
+# Segmenter (Registry<Segmenter>): the paper's is `feature` (section 3-4).
+segmenter:
+  name: disk-cut
+
+# Parameterizer (Registry<Parameterizer>): the paper's is `scaffold` (Floater initial map,
+# virtual square boundary with scaffold triangles, Green-Lagrange stretch, random line search).
+parameterizer:
+  name: floater
+
+# Packer (Registry<Packer>): the paper's is `grid` (section 5).
+packer:
+  name: shelf
+  resolution: 1024
+  gutter: 2
+
+# What the pipeline measures and reports.
+quality:
+  stretch_metrics: [green-lagrange, sander-l2, sander-linf, sorkine, symmetric-dirichlet]
+  # Image-based error (paper 6.1): checkerboard period 1/16 of the largest bbox side, 20 views
+  # from the dodecahedron's vertices, texture sizes 2^i.
+  image_error:
+    enabled: true
+    sizes: [64, 128, 256, 512]
+    views: 20
+    image_size: 512
