@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <random>
 #include <set>
 
@@ -14,6 +15,7 @@
 #include "core/shapes.hpp"
 #include "core/shapes_protrusions.hpp"
 #include "core/topology.hpp"
+#include "core/validation.hpp"
 
 namespace fa {
 namespace {
@@ -163,6 +165,26 @@ TEST(Agd, OpenSurfacesKeepDistancesOnTheSurface) {
   // Through the surface (not across the open ends) a rim point is 3 away from the middle on
   // average in z; AGD_2 at the rim over AGD_2 in the middle is about sqrt(12 + r^2...) > 1.7.
   EXPECT_GT(maximum(agd), 1.7);
+}
+
+// The default source count is the one where AGD from K sources is within 1 % of AGD's range
+// of the all-vertex AGD (the table in bench/README.md; cow.off is one of its two meshes).
+TEST(Agd, DefaultSourceCountConvergesOnASharedMesh) {
+  const std::string path = std::string(FEATUREATLAS_SHARED_MESHES_DIR) + "/cow.off";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared meshes not found";
+  const Mesh mesh = load_mesh(path).mesh;
+  const FastMarchingSolver solver(mesh);
+  const std::vector<double> exact = average_geodesic_distance(mesh, solver, {.sources = 0});
+  const double range = maximum(exact) - minimum(exact);
+  const auto max_error = [&](int sources) {
+    const std::vector<double> agd = average_geodesic_distance(mesh, solver, {.sources = sources});
+    double error = 0.0;
+    for (int v = 0; v < mesh.num_vertices(); ++v) error = std::max(error, std::abs(agd[v] - exact[v]) / range);
+    return error;
+  };
+  const double coarse = max_error(16), fine = max_error(AgdOptions{}.sources);
+  EXPECT_LE(fine, 0.01);
+  EXPECT_GT(coarse, 2.0 * fine);
 }
 
 TEST(Agd, RejectsBadOptionsAndInput) {
