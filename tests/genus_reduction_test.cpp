@@ -6,8 +6,11 @@
 #include "core/manifold_check.hpp"
 #include "core/shapes.hpp"
 #include "core/shapes_genus.hpp"
+#include "core/agd.hpp"
 #include "core/topology.hpp"
+#include "core/validation.hpp"
 #include "segmenters/genus_reduction.hpp"
+#include "tests/genus_meshes.hpp"
 
 namespace fa {
 namespace {
@@ -121,6 +124,20 @@ TEST(GenusReduction, BadInputNamesTheComponent) {
     EXPECT_NE(std::string(e.what()).find("component 1"), std::string::npos) << e.what();
   }
   EXPECT_THROW(reduce_genus(TrackedMesh::from_input(torus), std::vector<double>(3, 1.0)), InputError);
+}
+
+TEST(GenusReduction, SharedMeshesBecomeSpheres) {
+  if (!testing::shared_meshes_present()) GTEST_SKIP() << "no shared meshes";
+  for (const testing::GenusMesh& entry : testing::shared_genus_meshes()) {
+    SCOPED_TRACE(entry.file);
+    const Mesh mesh = load_mesh(testing::shared_mesh_path(entry.file).string()).mesh;
+    AgdOptions agd;
+    agd.sources = 16;
+    GenusReductionReport report;
+    const TrackedMesh reduced =
+        reduce_genus(TrackedMesh::from_input(mesh), average_geodesic_distance(mesh, agd), {}, &report);
+    expect_reduced(mesh, entry.genus, reduced, report);
+  }
 }
 
 }  // namespace

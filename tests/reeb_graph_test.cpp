@@ -9,6 +9,8 @@
 #include "core/shapes.hpp"
 #include "core/shapes_genus.hpp"
 #include "core/topology.hpp"
+#include "core/validation.hpp"
+#include "tests/genus_meshes.hpp"
 
 namespace fa {
 namespace {
@@ -185,6 +187,21 @@ TEST(ReebGraph, AlphaFilterTradeOffOnANoisySphere) {
   EXPECT_GE(2 * maxima[1.01], 3 * maxima[1.1]);
   EXPECT_LT(maxima[1.5], maxima[1.1]);
   EXPECT_GE(maxima[1.1], 3);  // the large bumps survive the paper's α
+}
+
+// Eq. 7 on every closed shared mesh of genus > 0, with AGD (16 sources keep the suite fast; the
+// equation holds for any function) and the paper's α.
+TEST(ReebGraph, Equation7OnSharedMeshes) {
+  if (!testing::shared_meshes_present()) GTEST_SKIP() << "no shared meshes";
+  for (const testing::GenusMesh& entry : testing::shared_genus_meshes()) {
+    SCOPED_TRACE(entry.file);
+    const Mesh mesh = load_mesh(testing::shared_mesh_path(entry.file).string()).mesh;
+    AgdOptions agd;
+    agd.sources = 16;
+    const ReebGraph graph = build_reeb_graph(mesh, average_geodesic_distance(mesh, agd));
+    expect_equation_7(graph, entry.genus);
+    expect_well_formed(mesh, graph);
+  }
 }
 
 }  // namespace

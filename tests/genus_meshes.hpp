@@ -1,0 +1,31 @@
+#pragma once
+// The closed shared meshes of genus > 0 (MANIFEST.md), for the Reeb graph and genus reduction
+// suites. Tests skip themselves when the shared set is absent.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace fa::testing {
+
+struct GenusMesh {
+  const char* file;
+  int genus;
+};
+
+inline const std::vector<GenusMesh>& shared_genus_meshes() {
+  static const std::vector<GenusMesh> meshes = {
+      {"tiny_torus.obj", 1}, {"torus.obj", 1},     {"double_torus.obj", 2}, {"3holes.off", 3},
+      {"eight.off", 2},      {"knot.obj", 1},      {"dragon.obj", 1},       {"buddha.obj", 6},
+      {"fertility.off", 4},  {"kitten.off", 1},    {"rocker_arm.obj", 1},   {"plate_holes.stl", 5},
+      {"kitten_106k.obj", 1}};
+  return meshes;
+}
+
+inline std::filesystem::path shared_mesh_path(const char* file) {
+  return std::filesystem::path(FEATUREATLAS_SHARED_MESHES_DIR) / file;
+}
+
+inline bool shared_meshes_present() { return std::filesystem::exists(FEATUREATLAS_SHARED_MESHES_DIR); }
+
+}  // namespace fa::testing
