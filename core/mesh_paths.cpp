@@ -30,7 +30,9 @@ EdgePaths shortest_edge_paths(const Mesh& mesh, const Topology& topology, std::s
     }
   }
   const auto edge_allowed = [&](int e) {
-    if (options.allowed_faces.empty()) return true;
+    if (options.allowed_faces.empty() && options.allowed_edges.empty()) return true;
+    if (!options.allowed_edges.empty() && options.allowed_edges[e]) return true;
+    if (options.allowed_faces.empty()) return false;
     for (int f : topology.edge_faces.row(e))
       if (options.allowed_faces[f]) return true;
     return false;

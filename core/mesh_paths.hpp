@@ -12,8 +12,10 @@
 namespace fa {
 
 struct EdgePathOptions {
-  //! #F flags, or empty for all faces: an edge may be walked only if one of its faces is allowed.
+  //! #F flags and #E flags (Topology edge order); with both empty every edge may be walked,
+  //! otherwise only an edge that is flagged itself or has a flagged face.
   std::span<const char> allowed_faces;
+  std::span<const char> allowed_edges;
   //! #V flags, or empty for all vertices: a path may only pass through allowed vertices (the
   //! sources are always allowed).
   std::span<const char> allowed_vertices;

@@ -215,6 +215,17 @@ class RegionGrowth {
     graph_.nodes[child].in_arcs.push_back(arc);
   }
 
+  // Stores the vertices of the loop through half-edge h as its arc's starting front.
+  void record_front(int loop, int h) {
+    std::vector<int>& front = graph_.arcs[loops_[loop].arc].start_front;
+    int g = h;
+    do {
+      front.push_back(mesh_.faces[face_of(g)][g % 3]);
+      if (front.size() > next_.size()) fail("a boundary loop does not close");
+      g = next_[g];
+    } while (g != h);
+  }
+
   // Relabels the run of boundary half-edges from `from` up to (not including) `until`.
   int relabel_run(int from, int until, int loop) {
     int count = 0;
@@ -290,6 +301,7 @@ class RegionGrowth {
         const int loop = new_loop(3);
         for (int h : fresh) loop_of_[h] = loop;
         loops_[loop].arc = new_arc(node);
+        record_front(loop, fresh[0]);
         break;
       }
       case CriticalKind::Maximum:
@@ -321,6 +333,7 @@ class RegionGrowth {
         end_arc(loops_[keep].arc, node);
         end_arc(loops_[gone].arc, node);
         loops_[keep].arc = new_arc(node);
+        record_front(keep, into_apex);
         break;
       }
       case CriticalKind::SplittingSaddle: {
@@ -343,6 +356,8 @@ class RegionGrowth {
         end_arc(loops_[shared_loop].arc, node);
         loops_[shared_loop].arc = new_arc(node);
         loops_[split_off].arc = new_arc(node);
+        record_front(shared_loop, small_start == into_apex ? out_of_apex : into_apex);
+        record_front(split_off, small_start);
         break;
       }
     }
@@ -375,31 +390,34 @@ class RegionGrowth {
 };
 
 void embed_arc_paths(const Mesh& mesh, const Topology& topo, ReebGraph& graph) {
-  std::vector<char> allowed(mesh.num_faces(), 0);
+  std::vector<char> allowed_faces(mesh.num_faces(), 0);
+  std::vector<char> allowed_edges(topo.num_edges(), 0);
   for (ReebArc& arc : graph.arcs) {
     const ReebNode& parent = graph.nodes[arc.parent];
     const ReebNode& child = graph.nodes[arc.child];
-    const Face& from = mesh.faces[parent.face];
-    const Face& to = mesh.faces[child.face];
     EdgePathOptions options;
-    options.allowed_faces = allowed;
-    options.targets = to;
+    options.allowed_faces = allowed_faces;
+    options.targets = mesh.faces[child.face];
     const auto run = [&] {
-      const EdgePaths paths = shortest_edge_paths(mesh, topo, from, options);
+      const EdgePaths paths = shortest_edge_paths(mesh, topo, mesh.faces[parent.face], options);
       return extract_edge_path(paths, paths.reached_target);
     };
-    allowed[parent.face] = allowed[child.face] = 1;
-    for (int f : arc.faces) allowed[f] = 1;
+    allowed_faces[parent.face] = allowed_faces[child.face] = 1;
+    for (int f : arc.faces) allowed_faces[f] = 1;
     arc.path = run();
-    allowed[parent.face] = allowed[child.face] = 0;
-    for (int f : arc.faces) allowed[f] = 0;
     if (arc.path.empty()) {
-      // The sublevel region up to the child is connected and holds both triangles.
       arc.path_in_region = false;
-      for (int i = 0; i <= child.visit; ++i) allowed[graph.visit_order[i]] = 1;
+      const std::vector<int>& front = arc.start_front;
+      for (size_t i = 0; i < front.size(); ++i) allowed_edges[topo.find_edge(front[i], front[(i + 1) % front.size()])] = 1;
+      options.allowed_edges = allowed_edges;
       arc.path = run();
-      for (int i = 0; i <= child.visit; ++i) allowed[graph.visit_order[i]] = 0;
+      for (size_t i = 0; i < front.size(); ++i) allowed_edges[topo.find_edge(front[i], front[(i + 1) % front.size()])] = 0;
+      if (arc.path.empty())
+        throw TopologyError("Reeb graph: component " + std::to_string(parent.component) +
+                            ": an arc's region does not connect its critical triangles");
     }
+    allowed_faces[parent.face] = allowed_faces[child.face] = 0;
+    for (int f : arc.faces) allowed_faces[f] = 0;
     arc.length = polyline_length(mesh, arc.path, false);
   }
 }

@@ -49,12 +49,14 @@ struct ReebNode {
 struct ReebArc {
   int parent = -1, child = -1;  //!< node indices
   std::vector<int> faces;       //!< the regular triangles of the region, in visiting order
+  std::vector<int> start_front; //!< the loop (closed vertex sequence) the region grew from, at the parent
   //! Shortest edge path from a vertex of the parent triangle to a vertex of the child's, along
   //! edges of the two triangles and the region (vertex indices).
   std::vector<int> path;
   double length = 0.0;
-  //! False when the region alone does not connect the two triangles (it can happen on coarse
-  //! meshes): the path then runs through all faces visited up to the child.
+  //! False when the region alone does not connect the two triangles (it happens on coarse
+  //! meshes, where a region's triangles touch earlier faces only): the path may then also use the
+  //! edges of start_front, which always connects them within the same cylinder.
   bool path_in_region = true;
 };
 
