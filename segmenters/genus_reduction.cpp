@@ -200,62 +200,73 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
   }
   std::vector<char> on_rho_vertex(mesh.num_vertices(), 0);
   for (int v : result.rho) on_rho_vertex[v] = 1;
-  // r: where the fronts first meet away from ρ (a meeting right at ρ gives no cycle), the
-  // meeting vertex nearer to p.
-  int r = -1;
-  std::vector<char> expanded(mesh.num_faces(), 0);
-  while (!queue.empty() && r < 0) {
+
+  // γ from a meeting vertex r: r to ρ inside side 1, back from ρ to r inside side 2, joined at the
+  // ρ vertex c where the two paths are shortest together. Near r both paths may take the same
+  // edge to ρ; then the next best joining vertex is tried. Empty when nothing gives a
+  // nonseparating simple cycle.
+  const auto cycle_from = [&](int r) {
+    std::vector<char> side1(mesh.num_faces()), side2(mesh.num_faces());
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+      side1[f] = side[f] == 1;
+      side2[f] = side[f] == 2;
+    }
+    const int source[1] = {r};
+    EdgePathOptions options1, options2;
+    options1.allowed_faces = side1;
+    options2.allowed_faces = side2;
+    const EdgePaths paths1 = shortest_edge_paths(mesh, topo, source, options1);
+    const EdgePaths paths2 = shortest_edge_paths(mesh, topo, source, options2);
+    std::vector<std::pair<double, int>> joins;
+    for (int v : result.rho)
+      if (paths1.distance[v] + paths2.distance[v] < kInfinity)
+        joins.emplace_back(paths1.distance[v] + paths2.distance[v], v);
+    std::sort(joins.begin(), joins.end());
+    constexpr size_t kJoinAttempts = 8;
+    for (size_t i = 0; i < std::min(joins.size(), kJoinAttempts); ++i) {
+      std::vector<int> gamma = extract_edge_path(paths1, joins[i].second);
+      std::vector<int> back = extract_edge_path(paths2, joins[i].second);
+      std::reverse(back.begin(), back.end());
+      if (back.size() >= 2) gamma.insert(gamma.end(), back.begin() + 1, back.end() - 1);
+      std::vector<int> cycle = best_nonseparating(mesh, topo, labels, component, gamma);
+      if (!cycle.empty()) return cycle;
+    }
+    return std::vector<int>();
+  };
+
+  // Grow until the fronts meet at a vertex r off ρ (the meeting vertex nearer to p) that gives
+  // a cycle. Fronts touching right beside ρ (where its two strands run close) give none; growth
+  // then goes on to the next meeting, a bounded number of times.
+  constexpr int kMeetingAttempts = 16;
+  int attempts = 0;
+  std::vector<char> expanded(mesh.num_faces(), 0), tried(mesh.num_vertices(), 0);
+  while (!queue.empty() && attempts < kMeetingAttempts) {
     const auto [k, f, s] = queue.top();
     queue.pop();
     if (expanded[f] || (side[f] != 0 && side[f] != s)) continue;
     side[f] = static_cast<char>(s);
     expanded[f] = 1;
-    for (int j = 0; j < 3 && r < 0; ++j) {
+    for (int j = 0; j < 3; ++j) {
       if (on_rho[topo.face_edges[f][j]]) continue;
       const int g = topo.face_neighbors[f][j];
       if (g < 0) continue;
       if (side[g] == 0) {
         queue.emplace(key(g), g, s);
-      } else if (side[g] != s) {
-        int a = mesh.faces[f][j], b = mesh.faces[f][(j + 1) % 3];
-        if (on_rho_vertex[a] || (!on_rho_vertex[b] && from_p[b] < from_p[a])) std::swap(a, b);
-        if (!on_rho_vertex[a]) r = a;
+        continue;
       }
-    }
-  }
-  if (r < 0) return result;
-  result.r_vertex = r;
-
-  // γ: r to ρ inside side 1, back from ρ to r inside side 2, joined at the ρ vertex c where the
-  // two paths are shortest together.
-  std::vector<char> side1(mesh.num_faces()), side2(mesh.num_faces());
-  for (int f = 0; f < mesh.num_faces(); ++f) {
-    side1[f] = side[f] == 1;
-    side2[f] = side[f] == 2;
-  }
-  const int source[1] = {r};
-  EdgePathOptions options1, options2;
-  options1.allowed_faces = side1;
-  options2.allowed_faces = side2;
-  const EdgePaths paths1 = shortest_edge_paths(mesh, topo, source, options1);
-  const EdgePaths paths2 = shortest_edge_paths(mesh, topo, source, options2);
-  // Near r both paths may take the same edge to ρ; then the next best joining vertex is tried.
-  std::vector<std::pair<double, int>> joins;
-  for (int v : result.rho)
-    if (paths1.distance[v] + paths2.distance[v] < kInfinity) joins.emplace_back(paths1.distance[v] + paths2.distance[v], v);
-  std::sort(joins.begin(), joins.end());
-  constexpr size_t kJoinAttempts = 8;
-  for (size_t i = 0; i < std::min(joins.size(), kJoinAttempts); ++i) {
-    const int c = joins[i].second;
-    std::vector<int> gamma = extract_edge_path(paths1, c);
-    std::vector<int> back = extract_edge_path(paths2, c);
-    std::reverse(back.begin(), back.end());
-    if (back.size() >= 2) gamma.insert(gamma.end(), back.begin() + 1, back.end() - 1);
-    std::vector<int> cycle = best_nonseparating(mesh, topo, labels, component, gamma);
-    if (!cycle.empty()) {
-      result.gamma = std::move(cycle);
-      result.from_fronts = true;
-      break;
+      if (side[g] == s) continue;
+      int a = mesh.faces[f][j], b = mesh.faces[f][(j + 1) % 3];
+      if (on_rho_vertex[a] || (!on_rho_vertex[b] && from_p[b] < from_p[a])) std::swap(a, b);
+      if (on_rho_vertex[a] || tried[a]) continue;
+      tried[a] = 1;
+      ++attempts;
+      std::vector<int> cycle = cycle_from(a);
+      if (!cycle.empty()) {
+        result.gamma = std::move(cycle);
+        result.r_vertex = a;
+        result.from_fronts = true;
+        return result;
+      }
     }
   }
   return result;
