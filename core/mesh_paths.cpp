@@ -47,6 +47,7 @@ EdgePaths shortest_edge_paths(const Mesh& mesh, const Topology& topology, std::s
       paths.reached_target = v;
       break;
     }
+    if (!options.terminal_vertices.empty() && options.terminal_vertices[v] && paths.predecessor[v] >= 0) continue;
     const auto neighbors = topology.vertex_neighbors.row(v);
     const auto edges = topology.vertex_edges.row(v);
     for (size_t i = 0; i < neighbors.size(); ++i) {

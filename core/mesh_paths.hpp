@@ -19,6 +19,8 @@ struct EdgePathOptions {
   //! #V flags, or empty for all vertices: a path may only pass through allowed vertices (the
   //! sources are always allowed).
   std::span<const char> allowed_vertices;
+  //! #V flags, or empty: vertices a path may end at but not pass through (never expanded).
+  std::span<const char> terminal_vertices;
   //! Vertices at which to stop: the search ends once the first of them is settled (empty: run
   //! until every reachable vertex is settled).
   std::span<const int> targets;

@@ -212,9 +212,11 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
       side2[f] = side[f] == 2;
     }
     const int source[1] = {r};
+    // The paths touch ρ only where they end, so γ crosses it once.
     EdgePathOptions options1, options2;
     options1.allowed_faces = side1;
     options2.allowed_faces = side2;
+    options1.terminal_vertices = options2.terminal_vertices = on_rho_vertex;
     const EdgePaths paths1 = shortest_edge_paths(mesh, topo, source, options1);
     const EdgePaths paths2 = shortest_edge_paths(mesh, topo, source, options2);
     std::vector<std::pair<double, int>> joins;

@@ -85,5 +85,19 @@ TEST(MeshPaths, StopsAtTheFirstTarget) {
   EXPECT_EQ(paths.reached_target, 3);
 }
 
+TEST(MeshPaths, TerminalVerticesAreReachedButNotCrossed) {
+  const Mesh grid = shapes::grid(4, 1, 4.0, 1.0);  // bottom row 0..4, top row 5..9
+  const Topology topo = build_topology(grid);
+  std::vector<char> terminal(grid.num_vertices(), 0);
+  terminal[2] = terminal[7] = 1;  // the column x = 2 is a wall that can be reached only
+  EdgePathOptions options;
+  options.terminal_vertices = terminal;
+  const int source[1] = {0};
+  const EdgePaths paths = shortest_edge_paths(grid, topo, source, options);
+  EXPECT_NEAR(paths.distance[2], 2.0, 1e-12);
+  EXPECT_TRUE(std::isfinite(paths.distance[7]));
+  for (int v : {3, 4, 8, 9}) EXPECT_FALSE(std::isfinite(paths.distance[v])) << v;
+}
+
 }  // namespace
 }  // namespace fa
