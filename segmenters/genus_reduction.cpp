@@ -100,6 +100,30 @@ std::vector<int> best_nonseparating(const Mesh& mesh, const Topology& topo, cons
   return best;
 }
 
+// Removes the ears of a simple cycle: a vertex c between a and b where a, c, b is a face gets
+// replaced by the edge a-b. The cycle moves across that face only, so it stays in its homotopy
+// class, and afterwards each of its vertices has at least two faces on either side.
+void tighten(const Mesh& mesh, const Topology& topo, std::vector<int>& cycle) {
+  const auto is_face = [&](int a, int b, int c) {
+    for (int f : topo.vertex_faces.row(a)) {
+      const Face& t = mesh.faces[f];
+      if (std::find(t.begin(), t.end(), b) != t.end() && std::find(t.begin(), t.end(), c) != t.end()) return true;
+    }
+    return false;
+  };
+  for (bool changed = true; changed && cycle.size() > 3;) {
+    changed = false;
+    for (size_t i = 0; i < cycle.size() && cycle.size() > 3; ++i) {
+      const size_t n = cycle.size();
+      const int a = cycle[(i + n - 1) % n], c = cycle[i], b = cycle[(i + 1) % n];
+      if (is_face(a, b, c)) {
+        cycle.erase(cycle.begin() + static_cast<long>(i));
+        changed = true;
+      }
+    }
+  }
+}
+
 // Shortest backward distances in the Reeb graph from `start` towards the minimum, with the arc
 // each ancestor takes on its way down to `start`.
 struct Ancestry {
@@ -169,6 +193,7 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
   result.p_face = graph.nodes[p].face;
   result.q_face = merge.face;
   if (result.rho.empty()) return result;
+  tighten(mesh, topo, result.rho);
   result.gamma = result.rho;
 
   // Geodesic distance from p (the function the paper also uses for feature identification).
@@ -179,24 +204,39 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
     return (from_p[t[0]] + from_p[t[1]] + from_p[t[2]]) / 3.0;
   };
 
-  // The two sides of ρ: faces left of its edges (side 1) and right of them (side 2).
+  // The two sides of ρ: around each of its vertices c (between a and b), the fan of faces left of
+  // a→c→b (side 1) and the fan right of it (side 2).
   const int n = static_cast<int>(result.rho.size());
   std::vector<char> on_rho(topo.num_edges(), 0);
   std::vector<char> side(mesh.num_faces(), 0);
   using Entry = std::tuple<double, int, int>;  // key, face, side
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-  for (int i = 0; i < n; ++i) {
-    const int a = result.rho[i], b = result.rho[(i + 1) % n];
-    on_rho[topo.find_edge(a, b)] = 1;
-    for (int f : topo.vertex_faces.row(a))
-      for (int k = 0; k < 3; ++k) {
-        if (mesh.faces[f][k] != a) continue;
-        const int s = mesh.faces[f][(k + 1) % 3] == b ? 1 : mesh.faces[f][(k + 2) % 3] == b ? 2 : 0;
-        if (s == 0) continue;
-        if (side[f] != 0 && side[f] != s) return result;  // a face between two strands of ρ
-        side[f] = static_cast<char>(s);
+  const auto face_with = [&](int from, int to) {
+    for (int f : topo.vertex_faces.row(from))
+      for (int k = 0; k < 3; ++k)
+        if (mesh.faces[f][k] == from && mesh.faces[f][(k + 1) % 3] == to) return f;
+    return -1;
+  };
+  // Rotates around c from face f (which leaves c along an edge) across the edges entering c,
+  // until the face whose edge into c comes from `last`; false when the fan meets the other side.
+  const auto label_fan = [&](int f, int c, int last, char s) {
+    for (int turn = 0; f >= 0 && turn <= topo.vertex_faces.row_size(c); ++turn) {
+      if (side[f] != 0 && side[f] != s) return false;
+      if (side[f] == 0) {
+        side[f] = s;
         queue.emplace(key(f), f, s);
       }
+      int k = 0;
+      while (mesh.faces[f][k] != c) ++k;
+      if (mesh.faces[f][(k + 2) % 3] == last) return true;
+      f = topo.face_neighbors[f][(k + 2) % 3];
+    }
+    return false;
+  };
+  for (int i = 0; i < n; ++i) {
+    const int a = result.rho[(i + n - 1) % n], c = result.rho[i], b = result.rho[(i + 1) % n];
+    on_rho[topo.find_edge(c, b)] = 1;
+    if (!label_fan(face_with(c, b), c, a, 1) || !label_fan(face_with(c, a), c, b, 2)) return result;
   }
   std::vector<char> on_rho_vertex(mesh.num_vertices(), 0);
   for (int v : result.rho) on_rho_vertex[v] = 1;
