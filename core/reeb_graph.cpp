@@ -318,7 +318,7 @@ class RegionGrowth {
         break;
       }
       case CriticalKind::MergingSaddle: {
-        // fresh = {v→apex, apex→u} in corner order after the shared edge u→v... find which is which.
+        // The shared edge runs u→v in t; t's new front edges are v→apex and apex→u.
         const int into_apex = 3 * t + (step.corner + 1) % 3, out_of_apex = 3 * t + (step.corner + 2) % 3;
         int keep = shared_loop, gone = apex_loop;
         if (loops_[apex_loop].size > loops_[shared_loop].size) std::swap(keep, gone);
