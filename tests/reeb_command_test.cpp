@@ -31,7 +31,7 @@ void write_obj(const Mesh& mesh, const fs::path& path) {
 }
 
 int run(const std::string& arguments, const fs::path& log) {
-  const std::string command = std::string(FEATUREATLAS_CLI) + " --quiet " + arguments + " > " + log.string() + " 2>&1";
+  const std::string command = std::string(FEATUREATLAS_CLI) + " --quiet reeb " + arguments + " > " + log.string() + " 2>&1";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
