@@ -1,14 +1,20 @@
 // Embedded Reeb graph construction (region growing with the eq. 8 filter and arc paths) and genus
-// reduction, on AGD of generated tori of about 10k and 100k faces.
+// reduction, on AGD of generated tori of about 10k and 100k faces, and genus reduction on every
+// closed shared mesh of genus > 0 (skipped when the shared set is absent), with the figures of
+// the cuts as counters: genus, cuts, total cut length / sqrt(surface area).
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
+#include <string>
 
 #include "core/agd.hpp"
 #include "core/reeb_graph.hpp"
 #include "core/shapes.hpp"
+#include "core/topology.hpp"
+#include "core/validation.hpp"
 #include "segmenters/genus_reduction.hpp"
 
 namespace {
@@ -63,6 +69,38 @@ void BM_GenusReduction(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_GenusReduction)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+// The closed shared meshes of genus > 0 (MANIFEST.md).
+const std::vector<std::string> kSharedGenusMeshes = {
+    "tiny_torus.obj", "torus.obj",      "double_torus.obj", "3holes.off",     "eight.off",
+    "knot.obj",       "dragon.obj",     "buddha.obj",       "fertility.off",  "kitten.off",
+    "rocker_arm.obj", "plate_holes.stl", "kitten_106k.obj"};
+
+void BM_GenusReductionSharedMesh(benchmark::State& state) {
+  const std::filesystem::path path =
+      std::filesystem::path(FEATUREATLAS_SHARED_MESHES_DIR) / kSharedGenusMeshes[state.range(0)];
+  if (!std::filesystem::exists(path)) {
+    state.SkipWithError("no shared meshes");
+    return;
+  }
+  state.SetLabel(kSharedGenusMeshes[state.range(0)]);
+  const fa::Mesh mesh = fa::load_mesh(path.string()).mesh;
+  const std::vector<double> agd = fa::average_geodesic_distance(mesh);
+  fa::GenusReductionReport report;
+  for (auto _ : state) {
+    const fa::TrackedMesh reduced = fa::reduce_genus(fa::TrackedMesh::from_input(mesh), agd, {}, &report);
+    benchmark::DoNotOptimize(reduced.mesh.faces.data());
+  }
+  double length = 0.0;
+  for (const fa::GenusCut& cut : report.cuts) length += cut.length;
+  state.counters["faces"] = mesh.num_faces();
+  state.counters["genus"] = report.initial_genus.empty() ? 0 : report.initial_genus[0];
+  state.counters["cuts"] = static_cast<double>(report.cuts.size());
+  state.counters["cut_length/sqrt(area)"] = length / std::sqrt(fa::surface_area(mesh));
+}
+BENCHMARK(BM_GenusReductionSharedMesh)
+    ->DenseRange(0, static_cast<int>(kSharedGenusMeshes.size()) - 1)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
