@@ -416,6 +416,7 @@ TrackedMesh reduce_genus(TrackedMesh mesh, const std::vector<double>& input_valu
     out.cuts.push_back(std::move(record));
   }
   progress.report("genus reduction", 1.0);
+  out.values = std::move(values);
   return mesh;
 }
 

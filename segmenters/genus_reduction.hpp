@@ -40,6 +40,7 @@ struct GenusCut {
 struct GenusReductionReport {
   std::vector<int> initial_genus;  //!< per component of the input
   std::vector<GenusCut> cuts;      //!< in the order they were made
+  std::vector<double> values;      //!< #V of the result: the function carried over (see reduce_genus)
 };
 
 //! Cuts `mesh` until every component has genus 0 and fills every hole. Open input is closed

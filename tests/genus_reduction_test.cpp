@@ -56,6 +56,7 @@ void expect_reduced(const Mesh& input, int genus, const TrackedMesh& reduced, co
     EXPECT_GT(cut.length, 0.0);
   }
   expect_input_faces_kept(input, reduced);
+  EXPECT_EQ(report.values.size(), reduced.mesh.positions.size());
 }
 
 struct Surface {
