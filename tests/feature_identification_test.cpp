@@ -1,0 +1,86 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/shapes.hpp"
+#include "core/shapes_protrusions.hpp"
+#include "core/shapes_revolution.hpp"
+#include "core/topology.hpp"
+#include "segmenters/feature_identification.hpp"
+
+namespace fa {
+namespace {
+
+Mesh scaled_sphere(double sx, double sy, double sz, int subdivisions = 4) {
+  Mesh mesh = shapes::icosphere(subdivisions);
+  for (Vec3& p : mesh.positions) p = Vec3(sx * p.x(), sy * p.y(), sz * p.z());
+  return mesh;
+}
+
+FeatureIdentificationReport run(const Mesh& mesh, std::vector<FeatureRegion>& regions) {
+  FeatureIdentificationReport report;
+  regions = identify_features(TrackedMesh::from_input(mesh), {}, report);
+  return report;
+}
+
+void expect_closed_genus_zero(const std::vector<FeatureRegion>& regions, int input_faces) {
+  std::vector<int> seen(input_faces, 0);
+  for (const FeatureRegion& region : regions) {
+    const std::vector<ComponentInfo> info = component_info(region.surface.mesh);
+    ASSERT_EQ(info.size(), 1u);
+    EXPECT_TRUE(info[0].closed());
+    EXPECT_EQ(info[0].genus, 0);
+    for (int f : region.surface.face_source)
+      if (f >= 0) ++seen[f];
+  }
+  for (int count : seen) EXPECT_EQ(count, 1);
+}
+
+TEST(FeatureIdentification, SmoothConvexShapesHaveNoFeature) {
+  for (const Mesh& mesh : {scaled_sphere(1, 1, 3), scaled_sphere(2, 2, 0.5), scaled_sphere(1, 1, 1),
+                           shapes::capsule(1.0, 4.0, 48, 40, 12)}) {
+    std::vector<FeatureRegion> regions;
+    const FeatureIdentificationReport report = run(mesh, regions);
+    EXPECT_EQ(report.cuts, 0);
+    EXPECT_EQ(regions.size(), 1u);
+    EXPECT_TRUE(report.warnings.empty());
+  }
+}
+
+TEST(FeatureIdentification, SphereWithFourArmsGivesFiveRegions) {
+  const shapes::ProtrusionShape shape = shapes::sphere_with_four_arms();
+  std::vector<FeatureRegion> regions;
+  const FeatureIdentificationReport report = run(shape.mesh, regions);
+  EXPECT_EQ(report.cuts, 4);
+  ASSERT_EQ(regions.size(), 5u);
+  EXPECT_TRUE(report.warnings.empty());
+  expect_closed_genus_zero(regions, shape.mesh.num_faces());
+  // Each arm tip lies in a region of its own, cut off at that tip; the body holds no tip.
+  std::vector<int> tip_regions;
+  for (int tip : shape.tips) {
+    for (int r = 0; r < static_cast<int>(regions.size()); ++r) {
+      const std::vector<int>& sources = regions[r].surface.vertex_source;
+      if (std::find(sources.begin(), sources.end(), tip) != sources.end()) tip_regions.push_back(r);
+    }
+  }
+  ASSERT_EQ(tip_regions.size(), 4u);
+  std::sort(tip_regions.begin(), tip_regions.end());
+  EXPECT_EQ(std::unique(tip_regions.begin(), tip_regions.end()), tip_regions.end());
+  for (int r : tip_regions) EXPECT_NE(regions[r].tip_source, -1);
+  // An arm region is the arm: its input faces lie beyond the sphere (|x| or |y| > 0.9 radius).
+  for (int r : tip_regions) {
+    const TrackedMesh& arm = regions[r].surface;
+    int outside = 0, input = 0;
+    for (int f = 0; f < arm.mesh.num_faces(); ++f) {
+      if (arm.is_filler(f)) continue;
+      ++input;
+      const Vec3 p = shape.mesh.positions[shape.mesh.faces[arm.face_source[f]][0]];
+      if (std::max(std::abs(p.x()), std::abs(p.y())) > 0.9) ++outside;
+    }
+    EXPECT_GT(outside, 0.95 * input);
+  }
+}
+
+}  // namespace
+}  // namespace fa
