@@ -135,8 +135,15 @@ TEST_F(UnwrapCli, ManyComponentsAndPolygonsWithTheDefaultConfig) {
 TEST_F(UnwrapCli, SameSeedSameAtlasForAnyThreadCount) {
   const std::string input = std::string(FEATUREATLAS_DATA_DIR) + "/bunny.obj";
   const fs::path one = dir_ / "one.obj", two = dir_ / "two.obj";
-  ASSERT_EQ(run_cli("unwrap " + input + " -o " + one.string() + " --threads 1 --seed 7 --quiet" + kNoImageError, dir_).exit_code, 0);
-  ASSERT_EQ(run_cli("--threads 2 unwrap " + input + " -o " + two.string() + " --seed 7 --quiet" + kNoImageError, dir_).exit_code, 0);
+  ASSERT_EQ(run_cli("unwrap " + input + " -o " + one.string() + " --threads 1 --seed 7 --quiet" + kNoImageError +
+                        " --set packer.gutter=2 --set packer.resolution=1024",
+                    dir_).exit_code, 0);
+  // Global option before the command, repeated --set before the input.
+  ASSERT_EQ(run_cli("--threads 2 unwrap --set packer.gutter=2 --set packer.resolution=1024 " + input + " -o " +
+                        two.string() + " --seed 7 --quiet" + kNoImageError,
+                    dir_)
+                .exit_code,
+            0);
   std::ifstream a(one), b(two);
   std::stringstream text_a, text_b;
   text_a << a.rdbuf();

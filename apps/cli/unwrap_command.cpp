@@ -135,6 +135,7 @@ const CommandRegistrar registrar([](CLI::App& program) {
   app->add_option("-o,--output", arguments.output, "output OBJ with texture coordinates")->required();
   app->add_option("--config", arguments.config_file, "YAML configuration (default: the built-in configs/paper.yaml)");
   app->add_option("--set", arguments.overrides, "override one configuration key: section.key=value (repeatable)")
+      ->allow_extra_args(false)
       ->take_all();
   app->add_option("--seed", arguments.seed, "seed of every random choice (default: the configuration's seed)");
   app->add_option("--report", arguments.report_file, "write the JSON report to this file");
