@@ -100,6 +100,30 @@ std::vector<int> best_nonseparating(const Mesh& mesh, const Topology& topo, cons
   return best;
 }
 
+// Removes the ears of a simple cycle: a vertex c between a and b where a, c, b is a face gets
+// replaced by the edge a-b. The cycle moves across that face only, so it stays in its homotopy
+// class, and afterwards each of its vertices has at least two faces on either side.
+void tighten(const Mesh& mesh, const Topology& topo, std::vector<int>& cycle) {
+  const auto is_face = [&](int a, int b, int c) {
+    for (int f : topo.vertex_faces.row(a)) {
+      const Face& t = mesh.faces[f];
+      if (std::find(t.begin(), t.end(), b) != t.end() && std::find(t.begin(), t.end(), c) != t.end()) return true;
+    }
+    return false;
+  };
+  for (bool changed = true; changed && cycle.size() > 3;) {
+    changed = false;
+    for (size_t i = 0; i < cycle.size() && cycle.size() > 3; ++i) {
+      const size_t n = cycle.size();
+      const int a = cycle[(i + n - 1) % n], c = cycle[i], b = cycle[(i + 1) % n];
+      if (is_face(a, b, c)) {
+        cycle.erase(cycle.begin() + static_cast<long>(i));
+        changed = true;
+      }
+    }
+  }
+}
+
 // Shortest backward distances in the Reeb graph from `start` towards the minimum, with the arc
 // each ancestor takes on its way down to `start`.
 struct Ancestry {
@@ -169,6 +193,7 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
   result.p_face = graph.nodes[p].face;
   result.q_face = merge.face;
   if (result.rho.empty()) return result;
+  tighten(mesh, topo, result.rho);
   result.gamma = result.rho;
 
   // Geodesic distance from p (the function the paper also uses for feature identification).
@@ -179,83 +204,111 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
     return (from_p[t[0]] + from_p[t[1]] + from_p[t[2]]) / 3.0;
   };
 
-  // The two sides of ρ: faces left of its edges (side 1) and right of them (side 2).
+  // The two sides of ρ: around each of its vertices c (between a and b), the fan of faces left of
+  // a→c→b (side 1) and the fan right of it (side 2).
   const int n = static_cast<int>(result.rho.size());
   std::vector<char> on_rho(topo.num_edges(), 0);
   std::vector<char> side(mesh.num_faces(), 0);
   using Entry = std::tuple<double, int, int>;  // key, face, side
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-  for (int i = 0; i < n; ++i) {
-    const int a = result.rho[i], b = result.rho[(i + 1) % n];
-    on_rho[topo.find_edge(a, b)] = 1;
-    for (int f : topo.vertex_faces.row(a))
-      for (int k = 0; k < 3; ++k) {
-        if (mesh.faces[f][k] != a) continue;
-        const int s = mesh.faces[f][(k + 1) % 3] == b ? 1 : mesh.faces[f][(k + 2) % 3] == b ? 2 : 0;
-        if (s == 0) continue;
-        if (side[f] != 0 && side[f] != s) return result;  // a face between two strands of ρ
-        side[f] = static_cast<char>(s);
+  const auto face_with = [&](int from, int to) {
+    for (int f : topo.vertex_faces.row(from))
+      for (int k = 0; k < 3; ++k)
+        if (mesh.faces[f][k] == from && mesh.faces[f][(k + 1) % 3] == to) return f;
+    return -1;
+  };
+  // Rotates around c from face f (which leaves c along an edge) across the edges entering c,
+  // until the face whose edge into c comes from `last`; false when the fan meets the other side.
+  const auto label_fan = [&](int f, int c, int last, char s) {
+    for (int turn = 0; f >= 0 && turn <= topo.vertex_faces.row_size(c); ++turn) {
+      if (side[f] != 0 && side[f] != s) return false;
+      if (side[f] == 0) {
+        side[f] = s;
         queue.emplace(key(f), f, s);
       }
+      int k = 0;
+      while (mesh.faces[f][k] != c) ++k;
+      if (mesh.faces[f][(k + 2) % 3] == last) return true;
+      f = topo.face_neighbors[f][(k + 2) % 3];
+    }
+    return false;
+  };
+  for (int i = 0; i < n; ++i) {
+    const int a = result.rho[(i + n - 1) % n], c = result.rho[i], b = result.rho[(i + 1) % n];
+    on_rho[topo.find_edge(c, b)] = 1;
+    if (!label_fan(face_with(c, b), c, a, 1) || !label_fan(face_with(c, a), c, b, 2)) return result;
   }
   std::vector<char> on_rho_vertex(mesh.num_vertices(), 0);
   for (int v : result.rho) on_rho_vertex[v] = 1;
-  // r: where the fronts first meet away from ρ (a meeting right at ρ gives no cycle), the
-  // meeting vertex nearer to p.
-  int r = -1;
-  std::vector<char> expanded(mesh.num_faces(), 0);
-  while (!queue.empty() && r < 0) {
+
+  // γ from a meeting vertex r: r to ρ inside side 1, back from ρ to r inside side 2, joined at the
+  // ρ vertex c where the two paths are shortest together. Near r both paths may take the same
+  // edge to ρ; then the next best joining vertex is tried. Empty when nothing gives a
+  // nonseparating simple cycle.
+  const auto cycle_from = [&](int r) {
+    std::vector<char> side1(mesh.num_faces()), side2(mesh.num_faces());
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+      side1[f] = side[f] == 1;
+      side2[f] = side[f] == 2;
+    }
+    const int source[1] = {r};
+    // The paths touch ρ only where they end, so γ crosses it once.
+    EdgePathOptions options1, options2;
+    options1.allowed_faces = side1;
+    options2.allowed_faces = side2;
+    options1.terminal_vertices = options2.terminal_vertices = on_rho_vertex;
+    const EdgePaths paths1 = shortest_edge_paths(mesh, topo, source, options1);
+    const EdgePaths paths2 = shortest_edge_paths(mesh, topo, source, options2);
+    std::vector<std::pair<double, int>> joins;
+    for (int v : result.rho)
+      if (paths1.distance[v] + paths2.distance[v] < kInfinity)
+        joins.emplace_back(paths1.distance[v] + paths2.distance[v], v);
+    std::sort(joins.begin(), joins.end());
+    constexpr size_t kJoinAttempts = 8;
+    for (size_t i = 0; i < std::min(joins.size(), kJoinAttempts); ++i) {
+      std::vector<int> gamma = extract_edge_path(paths1, joins[i].second);
+      std::vector<int> back = extract_edge_path(paths2, joins[i].second);
+      std::reverse(back.begin(), back.end());
+      if (back.size() >= 2) gamma.insert(gamma.end(), back.begin() + 1, back.end() - 1);
+      std::vector<int> cycle = best_nonseparating(mesh, topo, labels, component, gamma);
+      if (!cycle.empty()) return cycle;
+    }
+    return std::vector<int>();
+  };
+
+  // Grow until the fronts meet at a vertex r off ρ (the meeting vertex nearer to p) that gives
+  // a cycle. Fronts touching right beside ρ (where its two strands run close) give none; growth
+  // then goes on to the next meeting, a bounded number of times.
+  constexpr int kMeetingAttempts = 16;
+  int attempts = 0;
+  std::vector<char> expanded(mesh.num_faces(), 0), tried(mesh.num_vertices(), 0);
+  while (!queue.empty() && attempts < kMeetingAttempts) {
     const auto [k, f, s] = queue.top();
     queue.pop();
     if (expanded[f] || (side[f] != 0 && side[f] != s)) continue;
     side[f] = static_cast<char>(s);
     expanded[f] = 1;
-    for (int j = 0; j < 3 && r < 0; ++j) {
+    for (int j = 0; j < 3; ++j) {
       if (on_rho[topo.face_edges[f][j]]) continue;
       const int g = topo.face_neighbors[f][j];
       if (g < 0) continue;
       if (side[g] == 0) {
         queue.emplace(key(g), g, s);
-      } else if (side[g] != s) {
-        int a = mesh.faces[f][j], b = mesh.faces[f][(j + 1) % 3];
-        if (on_rho_vertex[a] || (!on_rho_vertex[b] && from_p[b] < from_p[a])) std::swap(a, b);
-        if (!on_rho_vertex[a]) r = a;
+        continue;
       }
-    }
-  }
-  if (r < 0) return result;
-  result.r_vertex = r;
-
-  // γ: r to ρ inside side 1, back from ρ to r inside side 2, joined at the ρ vertex c where the
-  // two paths are shortest together.
-  std::vector<char> side1(mesh.num_faces()), side2(mesh.num_faces());
-  for (int f = 0; f < mesh.num_faces(); ++f) {
-    side1[f] = side[f] == 1;
-    side2[f] = side[f] == 2;
-  }
-  const int source[1] = {r};
-  EdgePathOptions options1, options2;
-  options1.allowed_faces = side1;
-  options2.allowed_faces = side2;
-  const EdgePaths paths1 = shortest_edge_paths(mesh, topo, source, options1);
-  const EdgePaths paths2 = shortest_edge_paths(mesh, topo, source, options2);
-  // Near r both paths may take the same edge to ρ; then the next best joining vertex is tried.
-  std::vector<std::pair<double, int>> joins;
-  for (int v : result.rho)
-    if (paths1.distance[v] + paths2.distance[v] < kInfinity) joins.emplace_back(paths1.distance[v] + paths2.distance[v], v);
-  std::sort(joins.begin(), joins.end());
-  constexpr size_t kJoinAttempts = 8;
-  for (size_t i = 0; i < std::min(joins.size(), kJoinAttempts); ++i) {
-    const int c = joins[i].second;
-    std::vector<int> gamma = extract_edge_path(paths1, c);
-    std::vector<int> back = extract_edge_path(paths2, c);
-    std::reverse(back.begin(), back.end());
-    if (back.size() >= 2) gamma.insert(gamma.end(), back.begin() + 1, back.end() - 1);
-    std::vector<int> cycle = best_nonseparating(mesh, topo, labels, component, gamma);
-    if (!cycle.empty()) {
-      result.gamma = std::move(cycle);
-      result.from_fronts = true;
-      break;
+      if (side[g] == s) continue;
+      int a = mesh.faces[f][j], b = mesh.faces[f][(j + 1) % 3];
+      if (on_rho_vertex[a] || (!on_rho_vertex[b] && from_p[b] < from_p[a])) std::swap(a, b);
+      if (on_rho_vertex[a] || tried[a]) continue;
+      tried[a] = 1;
+      ++attempts;
+      std::vector<int> cycle = cycle_from(a);
+      if (!cycle.empty()) {
+        result.gamma = std::move(cycle);
+        result.r_vertex = a;
+        result.from_fronts = true;
+        return result;
+      }
     }
   }
   return result;
@@ -363,6 +416,7 @@ TrackedMesh reduce_genus(TrackedMesh mesh, const std::vector<double>& input_valu
     out.cuts.push_back(std::move(record));
   }
   progress.report("genus reduction", 1.0);
+  out.values = std::move(values);
   return mesh;
 }
 
