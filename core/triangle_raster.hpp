@@ -39,43 +39,60 @@ void rasterize_pixel_centres(const Vec2& a, const Vec2& b, const Vec2& c, int wi
 }
 
 //! Calls visit(x, y) for every cell of a width x height grid that the closed triangle abc
-//! intersects (conservative rasterization: a cell the triangle merely touches counts). Works for
-//! degenerate triangles too (a segment or a point still occupies the cells it touches).
+//! intersects (conservative rasterization: a cell the triangle merely touches counts; rounding
+//! may add a cell, never lose one). Works for degenerate triangles too (a segment or a point still
+//! occupies the cells it touches).
 template <class Visit>
-void rasterize_conservative(const Vec2& a, const Vec2& b, const Vec2& c, int width, int height,
-                            Visit&& visit) {
+void rasterize_conservative(Vec2 a, Vec2 b, Vec2 c, int width, int height, Visit&& visit) {
   const Vec2 lo = a.cwiseMin(b).cwiseMin(c);
   const Vec2 hi = a.cwiseMax(b).cwiseMax(c);
-  const int x0 = std::max(0, static_cast<int>(std::floor(lo.x())) - 1);
+  // Cells [x, x+1] x [y, y+1] overlapping the bounding box.
+  const int x0 = std::max(0, static_cast<int>(std::ceil(lo.x() - 1.0)));
   const int x1 = std::min(width - 1, static_cast<int>(std::floor(hi.x())));
-  const int y0 = std::max(0, static_cast<int>(std::floor(lo.y())) - 1);
+  const int y0 = std::max(0, static_cast<int>(std::ceil(lo.y() - 1.0)));
   const int y1 = std::min(height - 1, static_cast<int>(std::floor(hi.y())));
+  if (x0 > x1 || y0 > y1) return;
+  const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+  if (area2 < 0.0) std::swap(b, c);
   const Vec2 corners[3] = {a, b, c};
+  constexpr double kSlack = 1e-9;
   for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
-      // Separating axis test between the closed cell and the triangle: the cell's two axes
-      // (bounding boxes overlap) and the three edge normals.
-      if (hi.x() < x || lo.x() > x + 1 || hi.y() < y || lo.y() > y + 1) continue;
-      bool separated = false;
-      for (int e = 0; e < 3 && !separated; ++e) {
-        const Vec2& p = corners[e];
-        const Vec2& q = corners[(e + 1) % 3];
-        const Vec2 normal(q.y() - p.y(), p.x() - q.x());
-        if (normal.squaredNorm() == 0.0) continue;
-        const double offset = normal.dot(p);
-        const double third = normal.dot(corners[(e + 2) % 3]) - offset;
-        // Project the cell onto the normal; separated if the whole cell lies on the far side.
-        const double c0 = normal.dot(Vec2(x, y)) - offset;
-        const double c1 = normal.dot(Vec2(x + 1, y)) - offset;
-        const double c2 = normal.dot(Vec2(x, y + 1)) - offset;
-        const double c3 = normal.dot(Vec2(x + 1, y + 1)) - offset;
-        const double cmin = std::min({c0, c1, c2, c3});
-        const double cmax = std::max({c0, c1, c2, c3});
-        if (third >= 0.0 ? cmax < 0.0 : cmin > 0.0) separated = true;
-        if (third == 0.0 && (cmax < 0.0 || cmin > 0.0)) separated = true;
+    // Separating axis test between the cell and the triangle along each edge normal, solved for
+    // the range of x: the cell is on the inner side of edge p->q (inward normal n) unless even
+    // its corner farthest along n is outside, i.e. n·(x, y) + max(n_x, 0) + max(n_y, 0) - n·p >= 0.
+    double from = x0, to = x1;
+    for (int e = 0; e < 3 && from <= to; ++e) {
+      const Vec2& p = corners[e];
+      const Vec2& q = corners[(e + 1) % 3];
+      Vec2 normal(p.y() - q.y(), q.x() - p.x());
+      if (normal.squaredNorm() == 0.0) continue;
+      const double scale = 1.0 / normal.cwiseAbs().maxCoeff();
+      normal *= scale;
+      const double constant = normal.y() * y + std::max(normal.x(), 0.0) + std::max(normal.y(), 0.0) - normal.dot(p);
+      if (area2 == 0.0) {
+        // A segment: the cell must touch its line, i.e. lie on neither side strictly.
+        const double low = normal.y() * y + std::min(normal.x(), 0.0) + std::min(normal.y(), 0.0) - normal.dot(p);
+        // low + n_x x <= 0 <= constant + n_x x
+        if (normal.x() > 0.0) {
+          from = std::max(from, std::ceil(-constant / normal.x() - kSlack));
+          to = std::min(to, std::floor(-low / normal.x() + kSlack));
+        } else if (normal.x() < 0.0) {
+          from = std::max(from, std::ceil(-low / normal.x() - kSlack));
+          to = std::min(to, std::floor(-constant / normal.x() + kSlack));
+        } else if (constant < -kSlack || low > kSlack) {
+          to = from - 1;
+        }
+        continue;
       }
-      if (!separated) visit(x, y);
+      if (normal.x() > 0.0) {
+        from = std::max(from, std::ceil(-constant / normal.x() - kSlack));
+      } else if (normal.x() < 0.0) {
+        to = std::min(to, std::floor(-constant / normal.x() + kSlack));
+      } else if (constant < -kSlack) {
+        to = from - 1;
+      }
     }
+    for (int x = static_cast<int>(from); x <= static_cast<int>(to); ++x) visit(x, y);
   }
 }
 

@@ -8,6 +8,40 @@
 namespace fa {
 namespace {
 
+//! Reference: separating axis test of the closed cell against the closed triangle (cell axes and
+//! the three edge normals), cell by cell.
+bool cell_touches_triangle(int x, int y, const Vec2& a, const Vec2& b, const Vec2& c) {
+  const Vec2 corners[3] = {a, b, c};
+  const Vec2 cell[4] = {Vec2(x, y), Vec2(x + 1, y), Vec2(x, y + 1), Vec2(x + 1, y + 1)};
+  auto separated = [&](const Vec2& axis) {
+    double tmin = 1e300, tmax = -1e300, cmin = 1e300, cmax = -1e300;
+    for (const Vec2& p : corners) tmin = std::min(tmin, axis.dot(p)), tmax = std::max(tmax, axis.dot(p));
+    for (const Vec2& p : cell) cmin = std::min(cmin, axis.dot(p)), cmax = std::max(cmax, axis.dot(p));
+    return tmax < cmin || cmax < tmin;
+  };
+  if (separated(Vec2(1, 0)) || separated(Vec2(0, 1))) return false;
+  for (int e = 0; e < 3; ++e) {
+    const Vec2 d = corners[(e + 1) % 3] - corners[e];
+    if (d.squaredNorm() > 0 && separated(Vec2(-d.y(), d.x()))) return false;
+  }
+  return true;
+}
+
+TEST(TriangleRaster, ConservativeCellsAreExactlyTheCellsTouched) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> coordinate(-3.0, 20.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    const Vec2 a(coordinate(random), coordinate(random)), b(coordinate(random), coordinate(random));
+    const Vec2 c = trial % 10 == 0 ? Vec2(a + 0.7 * (b - a)) : Vec2(coordinate(random), coordinate(random));
+    std::set<std::pair<int, int>> cells, expected;
+    rasterize_conservative(a, b, c, 16, 16, [&](int x, int y) { cells.insert({x, y}); });
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x)
+        if (cell_touches_triangle(x, y, a, b, c)) expected.insert({x, y});
+    EXPECT_EQ(cells, expected) << trial;
+  }
+}
+
 TEST(TriangleRaster, ConservativeCellsContainEveryPointOfTheTriangle) {
   std::mt19937 random(3);
   std::uniform_real_distribution<double> coordinate(-2.0, 34.0), unit(0.0, 1.0);
