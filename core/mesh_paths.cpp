@@ -30,7 +30,9 @@ EdgePaths shortest_edge_paths(const Mesh& mesh, const Topology& topology, std::s
     }
   }
   const auto edge_allowed = [&](int e) {
-    if (options.allowed_faces.empty()) return true;
+    if (options.allowed_faces.empty() && options.allowed_edges.empty()) return true;
+    if (!options.allowed_edges.empty() && options.allowed_edges[e]) return true;
+    if (options.allowed_faces.empty()) return false;
     for (int f : topology.edge_faces.row(e))
       if (options.allowed_faces[f]) return true;
     return false;
@@ -45,6 +47,7 @@ EdgePaths shortest_edge_paths(const Mesh& mesh, const Topology& topology, std::s
       paths.reached_target = v;
       break;
     }
+    if (!options.terminal_vertices.empty() && options.terminal_vertices[v] && paths.predecessor[v] >= 0) continue;
     const auto neighbors = topology.vertex_neighbors.row(v);
     const auto edges = topology.vertex_edges.row(v);
     for (size_t i = 0; i < neighbors.size(); ++i) {
