@@ -90,6 +90,18 @@ TEST(GenusReduction, TorusCutIsShort) {
   EXPECT_LT(report.cuts[0].length, 1.3 * 2.0 * M_PI * 0.5);
 }
 
+TEST(GenusReduction, IsDeterministic) {
+  const Mesh plate = shapes::genus3_plate(4);
+  const std::vector<double> values = distance_from(plate, plate.positions[3]);
+  GenusReductionReport first, second;
+  const TrackedMesh a = reduce_genus(TrackedMesh::from_input(plate), values, {}, &first);
+  const TrackedMesh b = reduce_genus(TrackedMesh::from_input(plate), values, {}, &second);
+  EXPECT_EQ(a.mesh.faces, b.mesh.faces);
+  EXPECT_EQ(a.mesh.positions, b.mesh.positions);
+  ASSERT_EQ(first.cuts.size(), second.cuts.size());
+  for (size_t i = 0; i < first.cuts.size(); ++i) EXPECT_EQ(first.cuts[i].cycle, second.cuts[i].cycle);
+}
+
 TEST(GenusReduction, SphereIsLeftAlone) {
   const Mesh sphere = shapes::icosphere(2);
   GenusReductionReport report;
