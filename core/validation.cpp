@@ -1,9 +1,7 @@
 #include "core/validation.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <numeric>
-#include <queue>
 #include <sstream>
 #include <tuple>
 

@@ -101,7 +101,7 @@ void expect_faithful_atlas(const std::string& input, const fs::path& output) {
 
 TEST_F(UnwrapCli, BundledBunnyGivesAFaithfulAtlasAndReport) {
   const std::string input = std::string(FEATUREATLAS_DATA_DIR) + "/bunny.obj";
-  const fs::path output = dir_ / "sub" / "bunny_atlas.obj", report = dir_ / "bunny.json";
+  const fs::path output = dir_ / "sub" / "bunny_atlas.obj", report = dir_ / "reports" / "bunny.json";
   const CliRun run = run_cli("unwrap " + input + " -o " + output.string() + " --report " + report.string() +
                               " --config " + FEATUREATLAS_SOURCE_DIR "/configs/baseline.yaml",
                           dir_);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <mutex>
@@ -121,6 +122,9 @@ void run_unwrap(const UnwrapArguments& arguments) {
   write_obj(atlas, arguments.output);
   if (!arguments.pictures_dir.empty()) write_pictures(atlas, arguments.pictures_dir);
   if (!arguments.report_file.empty()) {
+    const std::filesystem::path parent = std::filesystem::path(arguments.report_file).parent_path();
+    std::error_code ignored;  // a failure shows when the file cannot be opened
+    if (!parent.empty()) std::filesystem::create_directories(parent, ignored);
     std::ofstream report(arguments.report_file);
     report << atlas.report.dump(2) << "\n";
     if (!report) throw InputError(arguments.report_file + ": cannot write the report");

@@ -1,5 +1,6 @@
 #include "apps/pipeline/pipeline.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
