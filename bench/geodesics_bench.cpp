@@ -7,6 +7,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -75,7 +76,12 @@ void agd(benchmark::State& state, const std::string& file, GeodesicBackend backe
   const tbb::global_control threads(tbb::global_control::max_allowed_parallelism, state.range(0));
   AgdOptions options;
   options.backend = backend;
+  // The process CPU time (all threads): on this shared machine wall time also counts waiting for
+  // a core, so both are reported.
+  const std::clock_t start = std::clock();
   for (auto _ : state) benchmark::DoNotOptimize(average_geodesic_distance(*mesh, options).data());
+  state.counters["process_cpu_ms"] =
+      1000.0 * static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / static_cast<double>(state.iterations());
   add_counters(state, *mesh);
   state.counters["sources"] = options.sources;
 }

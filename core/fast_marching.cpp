@@ -250,17 +250,34 @@ FastMarchingSolver::FastMarchingSolver(const Mesh& mesh, const Topology& topolog
       }
     }
   };
+  // The march works on vertices renumbered in breadth-first order, so that the lists and states
+  // it touches one after the other lie close in memory (input meshes often come in no useful order).
+  internal_index_.assign(num_vertices, -1);
+  vertex_order_.clear();
+  vertex_order_.reserve(num_vertices);
+  for (int seed = 0; seed < num_vertices; ++seed) {
+    if (internal_index_[seed] >= 0) continue;
+    internal_index_[seed] = static_cast<int>(vertex_order_.size());
+    vertex_order_.push_back(seed);
+    for (size_t next = vertex_order_.size() - 1; next < vertex_order_.size(); ++next)
+      for (const int u : topology.vertex_neighbors.row(vertex_order_[next]))
+        if (internal_index_[u] < 0) {
+          internal_index_[u] = static_cast<int>(vertex_order_.size());
+          vertex_order_.push_back(u);
+        }
+  }
+  const std::vector<int>& rank = internal_index_;
   propagation_offsets_.assign(num_vertices + 1, 0);
   for_each_triangle([&](int, int p, int q, const Vec2&, const Vec2&) {
-    ++propagation_offsets_[p + 1];
-    ++propagation_offsets_[q + 1];
+    ++propagation_offsets_[rank[p] + 1];
+    ++propagation_offsets_[rank[q] + 1];
   });
   for (int v = 0; v < num_vertices; ++v) propagation_offsets_[v + 1] += propagation_offsets_[v];
   propagations_.resize(propagation_offsets_.back());
   std::vector<int> fill(propagation_offsets_.begin(), propagation_offsets_.end() - 1);
   for_each_triangle([&](int c, int p, int q, const Vec2& p_pos, const Vec2& q_pos) {
-    propagations_[fill[p]++] = make_propagation(c, q, p_pos, q_pos);
-    propagations_[fill[q]++] = make_propagation(c, p, q_pos, p_pos);
+    propagations_[fill[rank[p]]++] = make_propagation(rank[c], rank[q], p_pos, q_pos);
+    propagations_[fill[rank[q]]++] = make_propagation(rank[c], rank[p], q_pos, p_pos);
   });
   for (const Corner& corner : corners) unsplit_obtuse_corners_ += corner.unsplit_obtuse;
 }
@@ -271,11 +288,12 @@ void FastMarchingSolver::march(std::span<const int> sources, std::vector<double>
   Front front(n);
   // Each value remembers its source: a planar update through two vertices reached from
   // different sources would place a virtual source that is neither, and undershoot.
-  for (size_t i = 0; i < sources.size(); ++i) front.offer(sources[i], 0.0, static_cast<int>(i));
+  for (size_t i = 0; i < sources.size(); ++i)
+    front.offer(internal_index_[sources[i]], 0.0, static_cast<int>(i));
   while (!front.empty()) {
     const int v = front.accept_nearest();
     const double tv = front[v].distance;
-    if (bound && tv >= (*bound)[v]) continue;  // another source is nearer: the front stops here
+    if (bound && tv >= (*bound)[vertex_order_[v]]) continue;  // another source is nearer: the front stops here
     const int from = front[v].origin;
     for (int i = propagation_offsets_[v]; i < propagation_offsets_[v + 1]; ++i) {
       const Propagation& p = propagations_[i];
@@ -289,7 +307,7 @@ void FastMarchingSolver::march(std::span<const int> sources, std::vector<double>
     }
   }
   distance.resize(n);
-  for (int v = 0; v < n; ++v) distance[v] = front[v].distance;
+  for (int v = 0; v < n; ++v) distance[vertex_order_[v]] = front[v].distance;
 }
 
 std::vector<double> FastMarchingSolver::distances(std::span<const int> sources) const {

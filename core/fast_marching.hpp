@@ -57,7 +57,10 @@ class FastMarchingSolver : public GeodesicSolver {
   void march(std::span<const int> sources, std::vector<double>& distance,
              const std::vector<double>* bound) const;
 
-  std::vector<int> propagation_offsets_;  //!< #V + 1: the propagations of known vertex v
+  // Propagations and the march use internal vertex numbers (breadth-first order).
+  std::vector<int> internal_index_;       //!< #V: input vertex -> internal number
+  std::vector<int> vertex_order_;         //!< #V: internal number -> input vertex
+  std::vector<int> propagation_offsets_;  //!< #V + 1: the propagations of internal vertex v
   std::vector<Propagation> propagations_;
   std::vector<char> isolated_;  //!< #V: no incident face
   int unsplit_obtuse_corners_ = 0;
