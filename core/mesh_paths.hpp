@@ -12,11 +12,15 @@
 namespace fa {
 
 struct EdgePathOptions {
-  //! #F flags, or empty for all faces: an edge may be walked only if one of its faces is allowed.
+  //! #F flags and #E flags (Topology edge order); with both empty every edge may be walked,
+  //! otherwise only an edge that is flagged itself or has a flagged face.
   std::span<const char> allowed_faces;
+  std::span<const char> allowed_edges;
   //! #V flags, or empty for all vertices: a path may only pass through allowed vertices (the
   //! sources are always allowed).
   std::span<const char> allowed_vertices;
+  //! #V flags, or empty: vertices a path may end at but not pass through (never expanded).
+  std::span<const char> terminal_vertices;
   //! Vertices at which to stop: the search ends once the first of them is settled (empty: run
   //! until every reachable vertex is settled).
   std::span<const int> targets;
