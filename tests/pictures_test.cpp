@@ -1,6 +1,7 @@
 #include "apps/pipeline/pictures.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -30,6 +31,12 @@ struct LoadedImage {
   }
 };
 
+//! A directory of this process alone: several checkouts run these tests at the same time.
+std::filesystem::path scratch_directory(const std::string& name) {
+  return std::filesystem::temp_directory_path() /
+         ("featureatlas_pictures_" + name + "_" + std::to_string(::getpid()));
+}
+
 LoadedImage load(const std::string& path) {
   LoadedImage image;
   int channels = 0;
@@ -42,7 +49,7 @@ LoadedImage load(const std::string& path) {
 
 TEST(Pictures, CubeAtlasPicturesShowTheNormalsAndCharts) {
   const Atlas atlas = fixtures::cube_atlas(6);
-  const std::string dir = (std::filesystem::temp_directory_path() / "featureatlas_pictures_test").string();
+  const std::string dir = scratch_directory("cube").string();
   std::filesystem::remove_all(dir);
   PictureOptions options;
   options.texture_size = 256;
@@ -82,10 +89,11 @@ TEST(Pictures, CubeAtlasPicturesShowTheNormalsAndCharts) {
         hues.push_back(hue);
     }
   EXPECT_GE(hues.size(), 3u);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Pictures, UnwrapWritesThemWithThePicturesFlag) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "featureatlas_pictures_cli";
+  const std::filesystem::path dir = scratch_directory("cli");
   std::filesystem::remove_all(dir);
   const std::string command = std::string(FEATUREATLAS_CLI) + " --quiet unwrap " + FEATUREATLAS_DATA_DIR +
                               "/hemisphere.off -o " + (dir / "out.obj").string() + " --pictures " +
@@ -97,6 +105,7 @@ TEST(Pictures, UnwrapWritesThemWithThePicturesFlag) {
     const LoadedImage image = load((dir / "pictures" / name).string());
     EXPECT_GT(image.width, 0) << name;
   }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Pictures, UnwritableDirectoryIsAnError) {
