@@ -65,7 +65,9 @@ void BM_PaperModel(benchmark::State& state, const std::string& file) {
 }
 BENCHMARK_CAPTURE(BM_PaperModel, bunny, std::string("bunny.obj"))->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(BM_PaperModel, cow, std::string("cow.off"))->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_PaperModel, dinosaur_4k, std::string("dinosaur_4k.obj"))->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_PaperModel, dinosaur_4k, std::string("dinosaur_4k.obj"))
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(BM_PaperModel, dragon, std::string("dragon.obj"))->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(BM_PaperModel, buddha, std::string("buddha.obj"))->Iterations(1)->Unit(benchmark::kSecond);
 

@@ -68,10 +68,12 @@ void rasterize_conservative(Vec2 a, Vec2 b, Vec2 c, int width, int height, Visit
       if (normal.squaredNorm() == 0.0) continue;
       const double scale = 1.0 / normal.cwiseAbs().maxCoeff();
       normal *= scale;
-      const double constant = normal.y() * y + std::max(normal.x(), 0.0) + std::max(normal.y(), 0.0) - normal.dot(p);
+      const double constant =
+          normal.y() * y + std::max(normal.x(), 0.0) + std::max(normal.y(), 0.0) - normal.dot(p);
       if (area2 == 0.0) {
         // A segment: the cell must touch its line, i.e. lie on neither side strictly.
-        const double low = normal.y() * y + std::min(normal.x(), 0.0) + std::min(normal.y(), 0.0) - normal.dot(p);
+        const double low =
+            normal.y() * y + std::min(normal.x(), 0.0) + std::min(normal.y(), 0.0) - normal.dot(p);
         // low + n_x x <= 0 <= constant + n_x x
         if (normal.x() > 0.0) {
           from = std::max(from, std::ceil(-constant / normal.x() - kSlack));

@@ -52,13 +52,19 @@ Vec2 uv_on(const std::vector<Vec2>& uv, const std::vector<Face>& uv_faces, int f
   return w[0] * uv[f[0]] + w[1] * uv[f[1]] + w[2] * uv[f[2]];
 }
 
-double squared_distance(const Vec3& a, const Vec3& b) { return (a - b).squaredNorm() / 3.0; }
+double squared_distance(const Vec3& a, const Vec3& b) {
+  return (a - b).squaredNorm() / 3.0;
+}
 
 }  // namespace
 
-double colour_distance(const Vec3& a, const Vec3& b) { return std::sqrt(squared_distance(a, b)); }
+double colour_distance(const Vec3& a, const Vec3& b) {
+  return std::sqrt(squared_distance(a, b));
+}
 
-double percent_difference(double error, double reference) { return 100.0 * (error - reference) / reference; }
+double percent_difference(double error, double reference) {
+  return 100.0 * (error - reference) / reference;
+}
 
 nlohmann::json ImageErrorReport::to_json() const {
   nlohmann::json json = {{"views", views},
@@ -111,7 +117,8 @@ ImageErrorReport measure_image_error(const Mesh& mesh, const std::vector<Vec2>& 
 
   const std::vector<SurfaceSample> samples = sample_surface(mesh, options.surface_samples, options.seed);
   std::vector<Vec3> sample_points(samples.size());
-  for (size_t s = 0; s < samples.size(); ++s) sample_points[s] = point_on(mesh, samples[s].face, samples[s].barycentric);
+  for (size_t s = 0; s < samples.size(); ++s)
+    sample_points[s] = point_on(mesh, samples[s].face, samples[s].barycentric);
   const std::vector<Vec3> directions = view_directions(options.views);
   const int views = static_cast<int>(directions.size());
   std::vector<std::vector<double>> view_error(views, std::vector<double>(count, 0.0));
@@ -119,7 +126,8 @@ ImageErrorReport measure_image_error(const Mesh& mesh, const std::vector<Vec2>& 
   std::vector<std::vector<std::uint8_t>> sample_visible(views);
   std::atomic<int> done{0};
   tbb::parallel_for(0, views, [&](int n) {
-    const ViewBuffer view = render_view(mesh, OrthographicCamera::looking_at(mesh, directions[n], options.image_size));
+    const ViewBuffer view =
+        render_view(mesh, OrthographicCamera::looking_at(mesh, directions[n], options.image_size));
     for (size_t i = 0; i < view.face.size(); ++i) {
       if (view.face[i] < 0) continue;
       ++view_pixels[n];
@@ -150,7 +158,8 @@ ImageErrorReport measure_image_error(const Mesh& mesh, const std::vector<Vec2>& 
     std::vector<double> weighted, plain;
     double visibility = 0.0;
   };
-  std::vector<Sums> chunk_sums(chunks, Sums{std::vector<double>(count, 0.0), std::vector<double>(count, 0.0)});
+  std::vector<Sums> chunk_sums(chunks,
+                               Sums{std::vector<double>(count, 0.0), std::vector<double>(count, 0.0)});
   tbb::parallel_for(size_t{0}, chunks, [&](size_t c) {
     Sums& sums = chunk_sums[c];
     for (size_t s = c * kChunk; s < std::min(samples.size(), (c + 1) * kChunk); ++s) {

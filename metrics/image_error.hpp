@@ -6,9 +6,8 @@
 // colour distance of eq. 23. README.md, section "Image error", writes down every figure.
 
 #include <cstdint>
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "core/mesh.hpp"
 #include "core/progress.hpp"
@@ -17,12 +16,12 @@ namespace fa {
 
 struct ImageErrorOptions {
   std::vector<int> sizes = {64, 128, 256, 512};  //!< texture sizes (texels per side)
-  int views = 20;          //!< 20: the dodecahedron's vertices; otherwise a Fibonacci spiral
-  int image_size = 512;    //!< pixels per side of every rendered view
-  int padding_passes = 4;  //!< 8-neighbour padding passes after baking (texture_bake.hpp)
+  int views = 20;                //!< 20: the dodecahedron's vertices; otherwise a Fibonacci spiral
+  int image_size = 512;          //!< pixels per side of every rendered view
+  int padding_passes = 4;        //!< 8-neighbour padding passes after baking (texture_bake.hpp)
   int surface_samples = 200000;  //!< area-uniform samples for eq. 22 and the PEERS figure
-  int periods = 16;        //!< hats along the longest side of the bounding box
-  std::uint64_t seed = 1;  //!< of the surface samples
+  int periods = 16;              //!< hats along the longest side of the bounding box
+  std::uint64_t seed = 1;        //!< of the surface samples
 };
 
 //! The figures for one texture size.

@@ -30,7 +30,8 @@ Vec3 Texture::bilinear(const Vec2& uv) const {
     return at(cx, cy).cast<double>();
   };
   // Clamp the integer part far outside so the int conversion cannot overflow.
-  const double x0 = std::clamp(fx, -1.0, static_cast<double>(size)), y0 = std::clamp(fy, -1.0, static_cast<double>(size));
+  const double x0 = std::clamp(fx, -1.0, static_cast<double>(size)),
+               y0 = std::clamp(fy, -1.0, static_cast<double>(size));
   return (1 - wy) * ((1 - wx) * texel(x0, y0) + wx * texel(x0 + 1, y0)) +
          wy * ((1 - wx) * texel(x0, y0 + 1) + wx * texel(x0 + 1, y0 + 1));
 }
@@ -80,7 +81,8 @@ Texture bake_texture(const Mesh& mesh, const std::vector<Vec2>& uv, const std::v
     Vec2 t[3];
     for (int k = 0; k < 3; ++k) t[k] = (uv.at(corners[k]) - options.frame.origin) * scale;
     rasterize_pixel_centres(t[0], t[1], t[2], options.size, options.size, [&](int x, int y, const Vec3& w) {
-      const Vec3 p = w[0] * mesh.positions[face[0]] + w[1] * mesh.positions[face[1]] + w[2] * mesh.positions[face[2]];
+      const Vec3 p =
+          w[0] * mesh.positions[face[0]] + w[1] * mesh.positions[face[1]] + w[2] * mesh.positions[face[2]];
       texture.at(x, y) = signal(p).cast<float>();
       texture.covered[static_cast<size_t>(y) * options.size + x] = 1;
     });

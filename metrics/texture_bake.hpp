@@ -4,10 +4,10 @@
 // there; then the colours are dilated into the empty texels around the charts (the gutter), so
 // that bilinear lookups near a chart's border do not mix in the background.
 
+#include <Eigen/Core>
+#include <cstdint>
 #include <functional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/mesh.hpp"
 

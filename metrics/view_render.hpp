@@ -36,8 +36,8 @@ struct OrthographicCamera {
 //! Per pixel: the face seen (or -1) and the barycentric coordinates of the point seen on it.
 struct ViewBuffer {
   OrthographicCamera camera;
-  std::vector<int> face;       //!< size^2, row-major from the bottom row
-  std::vector<double> depth;   //!< size^2
+  std::vector<int> face;          //!< size^2, row-major from the bottom row
+  std::vector<double> depth;      //!< size^2
   std::vector<Vec3> barycentric;  //!< size^2
 };
 

@@ -132,7 +132,9 @@ constexpr int kCoordinateBits = 20;
 std::uint64_t placement_key(int k, int variation, int b, int a) {
   return ((((static_cast<std::uint64_t>(k) << 3) | variation) << kCoordinateBits | b) << kCoordinateBits) | a;
 }
-int key_extent(std::uint64_t key) { return static_cast<int>(key >> (3 + 2 * kCoordinateBits)); }
+int key_extent(std::uint64_t key) {
+  return static_cast<int>(key >> (3 + 2 * kCoordinateBits));
+}
 
 //! -1 if `mask` fits at (a, b), else the next a worth testing on this row.
 int test_position(const Canvas& canvas, const CellMask& mask, int a, int b, size_t& hint) {
@@ -175,8 +177,7 @@ std::optional<std::uint64_t> best_placement(const Canvas& canvas, const std::vec
             a = next;
             continue;
           }
-          const std::uint64_t key =
-              placement_key(std::max(a + mask.width, b + mask.height), variation, b, a);
+          const std::uint64_t key = placement_key(std::max(a + mask.width, b + mask.height), variation, b, a);
           std::uint64_t seen = best.load(std::memory_order_relaxed);
           while (key < seen && !best.compare_exchange_weak(seen, key, std::memory_order_relaxed)) {
           }
@@ -296,7 +297,7 @@ struct Placement {
 
 struct Attempt {
   bool fits = false;
-  int used = 0;  //!< M: the side of the occupied square
+  int used = 0;                       //!< M: the side of the occupied square
   std::vector<Placement> placements;  //!< per prepared chart
 };
 
@@ -309,8 +310,8 @@ Attempt pack_at_scale(const std::vector<ChartUV>& charts, const std::vector<Prep
   for (size_t rank = 0; rank < order.size(); ++rank) {
     const int i = order[rank];
     Placement& placement = attempt.placements[i];
-    const std::vector<std::uint8_t> cells =
-        rasterize_chart(charts[prepared[i].index], prepared[i], scale, placement.base_width, placement.base_height);
+    const std::vector<std::uint8_t> cells = rasterize_chart(charts[prepared[i].index], prepared[i], scale,
+                                                            placement.base_width, placement.base_height);
     std::vector<CellMask> masks(8);
     for (int variation : variations)
       masks[variation] = make_mask(cells, placement.base_width, placement.base_height, variation);
@@ -380,11 +381,12 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
   if (charts.empty()) throw InputError("grid packer: the atlas has no charts to pack");
   for (size_t c = 0; c < charts.size(); ++c) {
     if (charts[c].uv.size() != charts[c].chart.mesh.positions.size())
-      throw InputError("grid packer: chart " + std::to_string(c) + " has " + std::to_string(charts[c].uv.size()) +
-                       " texture coordinates for " + std::to_string(charts[c].chart.mesh.num_vertices()) +
-                       " vertices");
+      throw InputError("grid packer: chart " + std::to_string(c) + " has " +
+                       std::to_string(charts[c].uv.size()) + " texture coordinates for " +
+                       std::to_string(charts[c].chart.mesh.num_vertices()) + " vertices");
     for (const Vec2& uv : charts[c].uv)
-      if (!uv.allFinite()) throw InputError("grid packer: chart " + std::to_string(c) + " has a non-finite uv");
+      if (!uv.allFinite())
+        throw InputError("grid packer: chart " + std::to_string(c) + " has a non-finite uv");
   }
 
   std::vector<PreparedChart> prepared;
@@ -439,8 +441,8 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
     }
   }
   if (!prepared.empty() && !best.fits)
-    throw InputError("grid packer: could not fit " + std::to_string(prepared.size()) + " charts at resolution " +
-                     std::to_string(options.resolution));
+    throw InputError("grid packer: could not fit " + std::to_string(prepared.size()) +
+                     " charts at resolution " + std::to_string(options.resolution));
 
   const double used = std::max(1, best.used);
   int mirrored = 0, turned = 0;
@@ -452,7 +454,8 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
     turned += placement.variation % 4 != 0 || chart.rotated;
     for (Vec2& uv : charts[chart.index].uv) {
       const Vec2 local = (chart.linear * uv - chart.origin) * best_scale;
-      const Vec2 cell = transform_point(placement.variation, local, placement.base_width, placement.base_height);
+      const Vec2 cell =
+          transform_point(placement.variation, local, placement.base_width, placement.base_height);
       uv = ((cell + Vec2(placement.a, placement.b)) / used).cwiseMax(0.0).cwiseMin(1.0);
     }
     placed[chart.index] = true;

@@ -4,10 +4,9 @@
 // position that keeps it closest to the lower-left corner (minimizing max(a + m, b + n)); one
 // uniform scale then maps the occupied M x M square onto [0,1]^2.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/chart.hpp"
 #include "core/options.hpp"

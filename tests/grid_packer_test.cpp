@@ -39,7 +39,8 @@ int shared_pixels(const std::vector<ChartUV>& charts, int resolution, int grow) 
       const Vec2 a = charts[c].uv[face[0]] * resolution, b = charts[c].uv[face[1]] * resolution,
                  d = charts[c].uv[face[2]] * resolution;
       if (grow < 0)
-        rasterize_pixel_centres(a, b, d, resolution, resolution, [&](int x, int y, const Vec3&) { mark(x, y); });
+        rasterize_pixel_centres(a, b, d, resolution, resolution,
+                                [&](int x, int y, const Vec3&) { mark(x, y); });
       else
         rasterize_conservative(a, b, d, resolution, resolution, mark);
     }
@@ -125,7 +126,8 @@ TEST(GridPacker, SameResultForOneAndTwoThreads) {
 TEST(GridPacker, RectanglesWithAKnownOptimumPackNearlyPerfectly) {
   std::vector<ChartUV> charts;
   const double sizes[4][2] = {{2, 2}, {1, 2}, {2, 1}, {1, 1}};
-  for (const auto& size : sizes) charts.push_back(fixtures::flat_chart(shapes::grid(2, 2, size[0], size[1]), 1.0, 0.0));
+  for (const auto& size : sizes)
+    charts.push_back(fixtures::flat_chart(shapes::grid(2, 2, size[0], size[1]), 1.0, 0.0));
   GridPackerOptions options;
   options.gutter = 0;
   options.rotation = ChartRotation::Quarter;
@@ -140,7 +142,8 @@ TEST(GridPacker, RectanglesWithAKnownOptimumPackNearlyPerfectly) {
 // 8/9; side by side they need 4 x 4, 0.5). Greedy lower-left placement finds the optimum.
 TEST(GridPacker, EqualRectanglesReachTheOptimalSquare) {
   std::vector<ChartUV> charts;
-  for (int i = 0; i < 4; ++i) charts.push_back(fixtures::flat_chart(shapes::grid(2, 1, 2.0, 1.0), 1.0, 0.3 * i));
+  for (int i = 0; i < 4; ++i)
+    charts.push_back(fixtures::flat_chart(shapes::grid(2, 1, 2.0, 1.0), 1.0, 0.3 * i));
   GridPackerOptions options;
   options.gutter = 0;
   nlohmann::json report;
@@ -169,7 +172,8 @@ std::vector<ChartUV> guillotine_rectangles(int count, unsigned seed) {
     pieces.push_back(other);
   }
   std::vector<ChartUV> charts;
-  for (const auto& piece : pieces) charts.push_back(fixtures::flat_chart(shapes::grid(2, 2, piece[2], piece[3]), 1.0, 0.0));
+  for (const auto& piece : pieces)
+    charts.push_back(fixtures::flat_chart(shapes::grid(2, 2, piece[2], piece[3]), 1.0, 0.0));
   return charts;
 }
 
@@ -254,7 +258,8 @@ TEST(GridPacker, DegenerateChartsArePlacedToo) {
   nlohmann::json report;
   const std::vector<ChartUV> result = packed(charts, options, &report);
   for (const ChartUV& chart : result)
-    for (const Vec2& uv : chart.uv) ASSERT_TRUE(uv.allFinite() && uv.minCoeff() >= 0.0 && uv.maxCoeff() <= 1.0);
+    for (const Vec2& uv : chart.uv)
+      ASSERT_TRUE(uv.allFinite() && uv.minCoeff() >= 0.0 && uv.maxCoeff() <= 1.0);
   // Even the collapsed charts got cells of their own: growing every chart's cells by one texel
   // at the packing resolution (gutter 2) still separates all of them.
   EXPECT_EQ(shared_pixels(result, 256, 0), 0);
@@ -278,10 +283,12 @@ TEST(GridPacker, RegisteredWithStrictOptions) {
   const auto packer = PackerRegistry::instance().create(
       YAML::Load("{name: grid, resolution: 512, gutter: 4, mirroring: true, rotation: quarter}"), "packer");
   EXPECT_EQ(packer->name(), "grid");
-  EXPECT_THROW(PackerRegistry::instance().create(YAML::Load("{name: grid, gutterr: 4}"), "packer"), ConfigError);
+  EXPECT_THROW(PackerRegistry::instance().create(YAML::Load("{name: grid, gutterr: 4}"), "packer"),
+               ConfigError);
   EXPECT_THROW(PackerRegistry::instance().create(YAML::Load("{name: grid, rotation: sideways}"), "packer"),
                ConfigError);
-  EXPECT_THROW(PackerRegistry::instance().create(YAML::Load("{name: grid, resolution: 2}"), "packer"), ConfigError);
+  EXPECT_THROW(PackerRegistry::instance().create(YAML::Load("{name: grid, resolution: 2}"), "packer"),
+               ConfigError);
 }
 
 }  // namespace

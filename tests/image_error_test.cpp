@@ -75,7 +75,8 @@ TEST(TextureBake, TexelCentresCarryTheSignalAndPaddingFillsTheGutter) {
   const CheckerSignal checker(bounding_box(plane));
   BakeOptions options;
   options.size = 32;
-  const Texture texture = bake_texture(plane, uv, plane.faces, [&](const Vec3& p) { return checker(p); }, options);
+  const Texture texture = bake_texture(
+      plane, uv, plane.faces, [&](const Vec3& p) { return checker(p); }, options);
   for (int y = 0; y < 32; ++y)
     for (int x = 0; x < 32; ++x) {
       ASSERT_TRUE(texture.covered[y * 32 + x]);
@@ -85,7 +86,8 @@ TEST(TextureBake, TexelCentresCarryTheSignalAndPaddingFillsTheGutter) {
   // Only the lower-left quarter mapped: 4 padding passes reach exactly 4 texels further.
   std::vector<Vec2> quarter;
   for (const Vec2& t : uv) quarter.push_back(0.5 * t);
-  const Texture padded = bake_texture(plane, quarter, plane.faces, [](const Vec3&) { return Vec3(1, 1, 1); }, options);
+  const Texture padded = bake_texture(
+      plane, quarter, plane.faces, [](const Vec3&) { return Vec3(1, 1, 1); }, options);
   EXPECT_FLOAT_EQ(padded.at(19, 5).x(), 1.0f);
   EXPECT_FLOAT_EQ(padded.at(20, 5).x(), 0.0f);
   EXPECT_FLOAT_EQ(padded.at(19, 19).x(), 1.0f);
@@ -156,7 +158,8 @@ TEST_F(SphereAtlas, ScrambledAtlasIsWorse) {
   const ImageErrorReport good = measure_image_error(sphere, uv, uv_faces, options, quiet);
   std::vector<Face> scrambled = uv_faces;
   for (size_t f = 0; f + 1 < scrambled.size(); f += 2) std::swap(scrambled[f], scrambled[f + 1]);
-  for (size_t f = 0; f < scrambled.size(); f += 7) std::swap(scrambled[f], scrambled[scrambled.size() - 1 - f]);
+  for (size_t f = 0; f < scrambled.size(); f += 7)
+    std::swap(scrambled[f], scrambled[scrambled.size() - 1 - f]);
   const ImageErrorReport bad = measure_image_error(sphere, uv, scrambled, options, quiet);
   EXPECT_GT(bad.sizes[3].rendered_rms, 3.0 * good.sizes[3].rendered_rms);
   EXPECT_GT(percent_difference(bad.sizes[3].surface_rms, good.sizes[3].surface_rms), 100.0);

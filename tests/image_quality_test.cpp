@@ -9,7 +9,8 @@ namespace fa {
 namespace {
 
 TEST(ImageQuality, SectionIsReadStrictly) {
-  OptionReader reader(YAML::Load("{sizes: [32, 64], views: 12, image_size: 128, samples: 1000}"), "quality.image_error");
+  OptionReader reader(YAML::Load("{sizes: [32, 64], views: 12, image_size: 128, samples: 1000}"),
+                      "quality.image_error");
   const ImageQualityOptions options = read_image_quality_options(reader);
   reader.finish();
   EXPECT_EQ(options.error.sizes, (std::vector<int>{32, 64}));

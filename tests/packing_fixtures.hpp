@@ -41,7 +41,8 @@ inline std::vector<ChartUV> assorted_charts(int count, unsigned seed = 7) {
       case 1: {  // L shape: a grid with one quadrant's faces removed
         Mesh grid = shapes::grid(8, 8, size * aspect, size);
         for (const Face& face : grid.faces) {
-          const Vec3 centre = (grid.positions[face[0]] + grid.positions[face[1]] + grid.positions[face[2]]) / 3.0;
+          const Vec3 centre =
+              (grid.positions[face[0]] + grid.positions[face[1]] + grid.positions[face[2]]) / 3.0;
           if (!(centre.x() > 0.5 * size * aspect && centre.y() > 0.5 * size)) mesh.faces.push_back(face);
         }
         mesh.positions = grid.positions;
@@ -57,7 +58,8 @@ inline std::vector<ChartUV> assorted_charts(int count, unsigned seed = 7) {
         break;
       }
     }
-    charts.push_back(flat_chart(std::move(mesh), 0.1 + 5.0 * unit(random), 2.0 * std::numbers::pi * unit(random)));
+    charts.push_back(
+        flat_chart(std::move(mesh), 0.1 + 5.0 * unit(random), 2.0 * std::numbers::pi * unit(random)));
   }
   return charts;
 }

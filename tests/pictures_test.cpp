@@ -100,8 +100,8 @@ TEST(Pictures, UnwrapWritesThemWithThePicturesFlag) {
                               (dir / "pictures").string() + " --set quality.image_error.enabled=false";
   std::filesystem::create_directories(dir);
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  for (const char* name : {"atlas_normal_map.png", "atlas_checker.png", "model_charts.png", "model_textured.png",
-                           "model_signal.png"}) {
+  for (const char* name : {"atlas_normal_map.png", "atlas_checker.png", "model_charts.png",
+                           "model_textured.png", "model_signal.png"}) {
     const LoadedImage image = load((dir / "pictures" / name).string());
     EXPECT_GT(image.width, 0) << name;
   }

@@ -18,8 +18,8 @@ ImageQualityOptions read_image_quality_options(OptionReader& reader) {
   return options;
 }
 
-nlohmann::json measure_image_quality(const Atlas& atlas, const ImageQualityOptions& options, std::uint64_t seed,
-                                     Progress& progress) {
+nlohmann::json measure_image_quality(const Atlas& atlas, const ImageQualityOptions& options,
+                                     std::uint64_t seed, Progress& progress) {
   if (!options.enabled) return nlohmann::json::object();
   ImageErrorOptions error = options.error;
   error.seed = seed;

@@ -3,10 +3,10 @@
 // `quality.image_error` section: {sizes: [64, 128, 256, 512], views: 20, image_size: 512,
 // samples: 200000, padding: 4} (the defaults of ImageErrorOptions; `enabled: false` skips it).
 
-#include <cstdint>
-
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
 
 #include "apps/pipeline/pipeline.hpp"
 #include "core/options.hpp"
@@ -24,7 +24,7 @@ ImageQualityOptions read_image_quality_options(OptionReader& reader);
 
 //! The report section: ImageErrorReport::to_json() of the atlas, the surface samples seeded by
 //! `seed`; empty when disabled.
-nlohmann::json measure_image_quality(const Atlas& atlas, const ImageQualityOptions& options, std::uint64_t seed,
-                                     Progress& progress);
+nlohmann::json measure_image_quality(const Atlas& atlas, const ImageQualityOptions& options,
+                                     std::uint64_t seed, Progress& progress);
 
 }  // namespace fa

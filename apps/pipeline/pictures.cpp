@@ -43,7 +43,8 @@ void write_png(const Image& image, const std::string& path) {
 std::vector<Vec3> vertex_normals(const Mesh& mesh) {
   std::vector<Vec3> normals(mesh.positions.size(), Vec3::Zero());
   for (const Face& f : mesh.faces) {
-    const Vec3 n = (mesh.positions[f[1]] - mesh.positions[f[0]]).cross(mesh.positions[f[2]] - mesh.positions[f[0]]);
+    const Vec3 n =
+        (mesh.positions[f[1]] - mesh.positions[f[0]]).cross(mesh.positions[f[2]] - mesh.positions[f[0]]);
     for (int v : f) normals[v] += n;
   }
   for (Vec3& n : normals)
@@ -113,7 +114,8 @@ Image model_image(const Mesh& mesh, const std::vector<Vec3>& normals, const Pict
         if (view.face[i] < 0) continue;
         const Vec3 n = normal_at(mesh, normals, view.face[i], view.barycentric[i]);
         const double light = 0.3 + 0.7 * std::abs(n.dot(view.camera.direction));
-        image.set(static_cast<int>(v) * size + x, size - 1 - y, light * colour(view.face[i], view.barycentric[i]));
+        image.set(static_cast<int>(v) * size + x, size - 1 - y,
+                  light * colour(view.face[i], view.barycentric[i]));
       }
   }
   return image;
@@ -134,7 +136,8 @@ std::vector<std::string> write_pictures(const Atlas& atlas, const std::string& d
   const CheckerSignal checker(bounding_box(mesh));
   BakeOptions bake;
   bake.size = options.texture_size;
-  const Texture texture = bake_texture(mesh, atlas.uv, atlas.uv_faces, [&](const Vec3& p) { return checker(p); }, bake);
+  const Texture texture = bake_texture(
+      mesh, atlas.uv, atlas.uv_faces, [&](const Vec3& p) { return checker(p); }, bake);
   auto point = [&](int face, const Vec3& w) {
     const Face& f = mesh.faces[face];
     return Vec3(w[0] * mesh.positions[f[0]] + w[1] * mesh.positions[f[1]] + w[2] * mesh.positions[f[2]]);
@@ -150,15 +153,19 @@ std::vector<std::string> write_pictures(const Atlas& atlas, const std::string& d
     written.push_back((dir / name).string());
     write_png(image, written.back());
   };
-  save(atlas_image(atlas, options.texture_size,
-                   [&](int f, const Vec3& w) { return Vec3(0.5 * (normal_at(mesh, normals, f, w) + Vec3::Ones())); }),
+  save(atlas_image(
+           atlas, options.texture_size,
+           [&](int f, const Vec3& w) { return Vec3(0.5 * (normal_at(mesh, normals, f, w) + Vec3::Ones())); }),
        "atlas_normal_map.png");
   Image checker_image(options.texture_size, options.texture_size, 0);
   for (int y = 0; y < texture.size; ++y)
-    for (int x = 0; x < texture.size; ++x) checker_image.set(x, texture.size - 1 - y, texture.at(x, y).cast<double>());
+    for (int x = 0; x < texture.size; ++x)
+      checker_image.set(x, texture.size - 1 - y, texture.at(x, y).cast<double>());
   save(checker_image, "atlas_checker.png");
   save(model_image(mesh, normals, options,
-                   [&](int f, const Vec3&) { return chart_colour(atlas.face_chart.empty() ? 0 : atlas.face_chart[f]); }),
+                   [&](int f, const Vec3&) {
+                     return chart_colour(atlas.face_chart.empty() ? 0 : atlas.face_chart[f]);
+                   }),
        "model_charts.png");
   save(model_image(mesh, normals, options, [&](int f, const Vec3& w) { return texture.bilinear(uv(f, w)); }),
        "model_textured.png");
