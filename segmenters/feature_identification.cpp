@@ -128,7 +128,10 @@ SeparatingCycleSearch find_separating_cycle(const Mesh& mesh, const Topology& to
                                             int tip, const FeatureIdentificationOptions& options) {
   SeparatingCycleSearch search;
   const std::vector<double> f = normalized_distances(mesh, distance);
-  search.level = find_separating_level(mesh, f, options.region);
+  double tip_ring = 0.0;  // the largest f on the tip's faces
+  for (int face : topology.vertex_faces.row(tip))
+    for (int v : mesh.faces[face]) tip_ring = std::max(tip_ring, f[v]);
+  search.level = find_separating_level(mesh, f, options.region, tip_ring);
   if (search.level.band < 0) {
     search.failure = "no jump";
     return search;
@@ -168,6 +171,7 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureI
   struct Pending {
     TrackedMesh surface;
     int tip_source = -1;
+    bool cut_off = false;  // a feature cut off an earlier surface
   };
   std::deque<Pending> work;
   work.push_back({std::move(surface), -1});
@@ -182,6 +186,10 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureI
     const Topology topology = build_topology(mesh);
     const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(mesh, options.agd.backend);
     std::vector<double> agd = average_geodesic_distance(mesh, *solver, options.agd);
+    if (piece.cut_off && !options.recut_features) {
+      done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});
+      continue;
+    }
     if (report.cuts >= options.max_features) {
       if (!warned_bound)
         report.warnings.push_back("feature identification stopped after max_features = " +
@@ -240,8 +248,8 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureI
                                        extract_tracked_submesh(cut.mesh, faces[1])};
       for (TrackedMesh& part : parts) close_boundaries(part, options.filling);
       ++report.cuts;
-      work.push_back({std::move(parts[1]), piece.tip_source});
-      work.push_back({std::move(parts[0]), piece.surface.vertex_source[tip]});
+      work.push_back({std::move(parts[1]), piece.tip_source, piece.cut_off});
+      work.push_back({std::move(parts[0]), piece.surface.vertex_source[tip], true});
       was_cut = true;
       break;
     }

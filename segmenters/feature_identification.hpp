@@ -29,6 +29,12 @@ struct FeatureIdentificationOptions {
   //! feature is a protrusion, not the body.
   double max_feature_area = 0.5;
   int min_faces = 20;     //!< both sides of a cut need at least this many faces
+  //! Whether a feature that was cut off is searched for features of its own. The paper repeats
+  //! the identification "for the resulting surfaces"; on limbs with joints (the dinosaur's arms)
+  //! that cuts every limb into several pieces, far more patches than the paper's Table I, so by
+  //! default only the rest of the body is searched again. Each AGD maximum on the body is still
+  //! cut at its own nearest junction, so nested features (ears on a head) come off one by one.
+  bool recut_features = false;
   int max_features = 64;  //!< at most this many cuts in all (a bound, never reached on sane input)
   AgdOptions agd;          //!< AGD of every surface on the way
   HoleFillingOptions filling;

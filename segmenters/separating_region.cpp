@@ -67,7 +67,7 @@ std::vector<double> second_derivative(const std::vector<double>& values) {
 }
 
 SeparatingLevel find_separating_level(const Mesh& mesh, const std::vector<double>& f,
-                                      const SeparatingRegionOptions& options) {
+                                      const SeparatingRegionOptions& options, double min_level) {
   if (options.bands < 3) throw ConfigError("separating region: 'bands' must be at least 3");
   if (options.smoothing_passes < 0) throw ConfigError("separating region: 'smoothing_passes' must be >= 0");
   SeparatingLevel result;
@@ -83,7 +83,7 @@ SeparatingLevel find_separating_level(const Mesh& mesh, const std::vector<double
     const double value = curvature[i] / largest;
     const bool rising = result.smoothed[i + 1] > result.smoothed[i - 1];
     const bool peak = curvature[i] >= curvature[i - 1] && curvature[i] > curvature[i + 1];
-    if (!rising || !peak) continue;
+    if (!rising || !peak || (i + 0.5) / options.bands - options.half_width <= min_level) continue;
     if (value < options.min_jump) {
       if (result.band < 0) result.curvature = std::max(result.curvature, value);
       continue;

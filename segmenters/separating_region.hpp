@@ -17,7 +17,7 @@ struct SeparatingRegionOptions {
   //! area must reach this. A smooth convex shape (an ellipsoid, a capsule) has A'' <= 0 everywhere,
   //! so its AGD maxima are not features. (Not in the paper, which relies on the AGD threshold
   //! alone; 0 accepts any positive peak.)
-  double min_jump = 0.002;
+  double min_jump = 0.001;
   //! true: m is the first peak of A'' from the tip (nearest junction); false: the paper's global
   //! maximum. Where several features join the body at one distance from the tip (the far side of
   //! a symmetric body), the global maximum lies beyond the tip's own junction and the cut would
@@ -54,9 +54,11 @@ struct SeparatingLevel {
   std::vector<double> smoothed;  //!< A_i after N passes
 };
 
-//! Finds m for the normalized distance field f of a tip (f(p) = 0, max f = 1).
+//! Finds m for the normalized distance field f of a tip (f(p) = 0, max f = 1). Only levels with
+//! m - eps > min_level qualify: pass the largest f on the tip's faces so that R never holds the
+//! tip (on a coarse mesh the first ring of faces can reach past eps).
 SeparatingLevel find_separating_level(const Mesh& mesh, const std::vector<double>& f,
-                                      const SeparatingRegionOptions& options);
+                                      const SeparatingRegionOptions& options, double min_level = 0.0);
 
 //! The faces of the separating region R: those whose range of f meets [m - eps, m + eps]. Because
 //! f is continuous, R then contains the whole level set f = m and so separates the tip from every
