@@ -173,6 +173,7 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureI
     int tip_source = -1;
     bool cut_off = false;  // a feature cut off an earlier surface
   };
+  const double whole_area = surface_area(surface.mesh);
   std::deque<Pending> work;
   work.push_back({std::move(surface), -1});
   std::vector<FeatureRegion> done;
@@ -240,7 +241,8 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureI
         ++report.rejected_too_large;
         continue;
       }
-      if (static_cast<int>(std::min(faces[0].size(), faces[1].size())) < options.min_faces) {
+      if (static_cast<int>(std::min(faces[0].size(), faces[1].size())) < options.min_faces ||
+          feature_area < options.min_feature_area * whole_area) {
         ++report.rejected_too_small;
         continue;
       }

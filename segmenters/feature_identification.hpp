@@ -28,6 +28,11 @@ struct FeatureIdentificationOptions {
   //! The tip's side of the cycle must not be larger than this fraction of the surface's area: a
   //! feature is a protrusion, not the body.
   double max_feature_area = 0.5;
+  //! A feature smaller than this fraction of the whole surface's area is not cut off: the AGD
+  //! threshold measures how far a tip is from the rest, not how big its protrusion is, and a
+  //! scanned model (the dragon's claws and scales) has many tiny spikes far from the centre.
+  //! (Not in the paper; 0 turns it off.)
+  double min_feature_area = 0.001;
   int min_faces = 20;     //!< both sides of a cut need at least this many faces
   //! Whether a feature that was cut off is searched for features of its own. The paper repeats
   //! the identification "for the resulting surfaces"; on limbs with joints (the dinosaur's arms)
@@ -52,7 +57,8 @@ struct FeatureIdentificationReport {
   int tips_examined = 0;          //!< tips for which a separating cycle was sought
   int rejected_no_jump = 0;       //!< tips whose band areas have no significant jump
   int rejected_too_large = 0;     //!< cycles whose tip side was larger than max_feature_area
-  int rejected_too_small = 0;     //!< cycles with a side of fewer than min_faces faces
+  int rejected_too_small = 0;     //!< cycles with a side of fewer than min_faces faces or a feature
+                                  //!< below min_feature_area
   int no_cycle = 0;               //!< tips whose separating cycle could not be found (left uncut)
   int smoothing_skipped = 0;      //!< t1/t2 rounds that could not improve the cycle (rho kept)
   std::vector<std::string> warnings;

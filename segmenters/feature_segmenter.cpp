@@ -29,8 +29,10 @@ FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
   reader.read("min_jump", features.region.min_jump);
   reader.read("first_peak", features.region.first_peak);
   reader.read("max_feature_area", features.max_feature_area);
+  reader.read("min_feature_area", features.min_feature_area);
   reader.read("min_faces", features.min_faces);
   reader.read("max_features", features.max_features);
+  reader.read("recut_features", features.recut_features);
   reader.read("alpha", options.alpha);
   reader.read("baseball", options.patches.baseball);
 
@@ -99,6 +101,7 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
   const std::vector<FilledHole> holes = close_boundaries(surface, options.filling);
   diagnostics["holes_closed"] = holes.size();
 
+  std::vector<std::string> warnings;
   const int genus = component_info(surface.mesh).front().genus;
   diagnostics["genus"] = genus;
   if (genus > 0) {
@@ -106,13 +109,31 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
     progress.report("genus reduction", 0.0);
     const std::vector<double> agd = average_geodesic_distance(surface.mesh, options.agd);
     GenusReductionOptions genus_options;
-    genus_options.reeb.alpha = options.alpha;
     genus_options.filling = options.filling;
     GenusReductionReport genus_report;
-    surface = reduce_genus(std::move(surface), agd, genus_options, &genus_report, progress);
+    // Where the Reeb graph at alpha yields no usable handle loop, another filter strength may:
+    // retry within the paper's range [1.1, 1.3] and then nearly unfiltered (1.01, the paper's
+    // Fig. 5 left) before giving up, and say so in the warnings.
+    std::vector<double> alphas{options.alpha};
+    for (double a : {1.2, 1.3, 1.01})
+      if (a != options.alpha) alphas.push_back(a);
+    for (size_t attempt = 0; attempt < alphas.size(); ++attempt) {
+      genus_options.reeb.alpha = alphas[attempt];
+      genus_report = {};
+      try {
+        surface = reduce_genus(surface, agd, genus_options, &genus_report, progress);
+        break;
+      } catch (const TopologyError& e) {
+        if (attempt + 1 == alphas.size()) throw;
+        warnings.push_back("genus reduction at alpha = " + std::to_string(alphas[attempt]) + " failed (" + e.what() +
+                           "); retrying at alpha = " + std::to_string(alphas[attempt + 1]));
+      }
+    }
     int fallbacks = 0;
     for (const GenusCut& cut : genus_report.cuts) fallbacks += cut.from_fronts ? 0 : 1;
-    diagnostics["genus_reduction"] = {{"cuts", genus_report.cuts.size()}, {"cycles_from_basis_loop", fallbacks}};
+    diagnostics["genus_reduction"] = {{"cuts", genus_report.cuts.size()},
+                                      {"alpha", genus_options.reeb.alpha},
+                                      {"cycles_from_basis_loop", fallbacks}};
     diagnostics["seconds_genus_reduction"] = seconds_since(stage);
   }
 
@@ -137,7 +158,7 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
 
   segmentation.cut_edges = chart_seams(component, segmentation.charts);
   diagnostics["cut_edges"] = segmentation.cut_edges.size();
-  std::vector<std::string> warnings = feature_report.warnings;
+  warnings.insert(warnings.end(), feature_report.warnings.begin(), feature_report.warnings.end());
   diagnostics["warnings"] = warnings;
   diagnostics["seconds"] = seconds_since(start);
   return segmentation;

@@ -25,7 +25,8 @@ struct FeatureSegmenterOptions {
   HoleFillingOptions filling;            //!< filler: subdivided twice, then Laplacian smoothing
 
   //! Reads the YAML `segmenter` section: feature_threshold, bands, gaussian_passes, epsilon,
-  //! smoothing_rounds, min_jump, max_feature_area, min_faces, max_features, alpha, baseball,
+  //! smoothing_rounds, min_jump, first_peak, max_feature_area, min_feature_area, min_faces, max_features,
+  //! recut_features, alpha, baseball,
   //! agd: {n, sources, solver}, filler: {subdivisions, smoothing_iterations}.
   static FeatureSegmenterOptions read(OptionReader& reader);
 };

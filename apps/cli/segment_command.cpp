@@ -1,0 +1,116 @@
+// `featureatlas segment IN -o OUT.ply [--regions] [--png OUT.png]`: runs only the configured
+// segmenter and writes the input mesh coloured by chart (or by feature region), so that a person can
+// look at the segmentation.
+
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "apps/cli/command.hpp"
+#include "apps/pipeline/default_config.hpp"
+#include "apps/pipeline/segmentation_pictures.hpp"
+#include "core/errors.hpp"
+#include "core/options.hpp"
+#include "core/topology.hpp"
+#include "core/validation.hpp"
+#include "segmenters/segmenter.hpp"
+
+namespace fa::cli {
+namespace {
+
+struct SegmentArguments {
+  std::string input;
+  std::string output;
+  std::string picture;
+  std::string config_file;
+  std::vector<std::string> overrides;
+  std::string report_file;
+  bool regions = false;
+};
+
+void run_segment(const SegmentArguments& arguments) {
+  const std::string config_name = arguments.config_file.empty() ? std::string(kDefaultConfigName) : arguments.config_file;
+  YAML::Node config;
+  try {
+    config = arguments.config_file.empty() ? YAML::Load(std::string(kDefaultConfigYaml))
+                                           : load_yaml_file(arguments.config_file);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(config_name + ": " + e.what());
+  }
+  for (const std::string& assignment : arguments.overrides) apply_override(config, assignment);
+  std::unique_ptr<Segmenter> segmenter;
+  try {
+    segmenter = SegmenterRegistry::instance().create(config["segmenter"], "segmenter");
+  } catch (const ConfigError& e) {
+    throw ConfigError(config_name + ": " + e.what());
+  }
+
+  const ValidatedMesh input = load_mesh(arguments.input);
+  const ComponentLabels components = connected_components(input.mesh);
+  std::vector<std::vector<int>> component_faces(components.count);
+  for (int f = 0; f < input.mesh.num_faces(); ++f) component_faces[components.face_component[f]].push_back(f);
+
+  // Labels over the input faces: chart numbers, or feature regions numbered across components.
+  std::vector<int> chart_label(input.mesh.num_faces(), -1), region_label(input.mesh.num_faces(), -1);
+  int charts = 0, regions = 0;
+  nlohmann::json report = {{"input", arguments.input}, {"segmenter", segmenter->name()}};
+  Progress progress;
+  for (int c = 0; c < components.count; ++c) {
+    const Submesh part = extract_submesh(input.mesh, component_faces[c]);
+    Segmentation segmentation;
+    try {
+      segmentation = segmenter->segment(part.mesh, progress);
+    } catch (const Error& e) {
+      throw TopologyError(arguments.input + ": component " + std::to_string(c) + ": " + e.what());
+    }
+    int component_regions = 0;
+    for (const Chart& chart : segmentation.charts) {
+      for (int f = 0; f < chart.mesh.num_faces(); ++f) {
+        if (chart.is_filler(f)) continue;
+        const int face = part.face_source[chart.face_source[f]];
+        chart_label[face] = charts;
+        region_label[face] = chart.region >= 0 ? regions + chart.region : -1;
+      }
+      component_regions = std::max(component_regions, chart.region + 1);
+      ++charts;
+    }
+    regions += component_regions;
+    report["components"].push_back(segmentation.diagnostics);
+  }
+  report["charts"] = charts;
+  report["regions"] = regions;
+
+  const std::vector<int>& labels = arguments.regions ? region_label : chart_label;
+  write_labelled_ply(input.mesh, labels, arguments.output);
+  if (!arguments.picture.empty()) write_labelled_views_png(input.mesh, labels, arguments.picture);
+  if (!arguments.report_file.empty()) {
+    std::ofstream out(arguments.report_file);
+    out << report.dump(2) << "\n";
+    if (!out) throw InputError(arguments.report_file + ": cannot write the report");
+  }
+  if (!global_options().quiet)
+    std::cerr << "featureatlas: " << arguments.output << ": " << charts << " charts, " << regions
+              << " feature regions, " << components.count << " components\n";
+}
+
+const CommandRegistrar registrar([](CLI::App& program) {
+  static SegmentArguments arguments;
+  Command command;
+  CLI::App* app = program.add_subcommand("segment", "Segment a mesh into charts and write it coloured by chart");
+  app->add_option("input", arguments.input, "input mesh file")->required();
+  app->add_option("-o,--output", arguments.output, "output PLY with a colour per chart (per region with --regions)")
+      ->required();
+  app->add_flag("--regions", arguments.regions, "colour by feature region instead of by chart");
+  app->add_option("--png", arguments.picture, "also write a PNG of five orthographic views");
+  app->add_option("--config", arguments.config_file, "YAML configuration (default: the built-in configs/paper.yaml)");
+  app->add_option("--set", arguments.overrides, "override one configuration key: section.key=value (repeatable)")
+      ->take_all();
+  app->add_option("--report", arguments.report_file, "write the segmentation diagnostics (JSON) to this file");
+  command.app = app;
+  command.run = [] { run_segment(arguments); };
+  return command;
+});
+
+}  // namespace
+}  // namespace fa::cli
