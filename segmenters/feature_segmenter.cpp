@@ -149,7 +149,9 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
   for (int r = 0; r < static_cast<int>(regions.size()); ++r) {
     progress.report("patch creation", static_cast<double>(r) / static_cast<double>(regions.size()));
     std::vector<Chart> charts = create_patches(regions[r], r, options.patches, patch_report);
-    for (Chart& chart : charts) segmentation.charts.push_back(std::move(chart));
+    // A chart of filler faces only (a patch inside a filled hole) has nothing to parameterize.
+    for (Chart& chart : charts)
+      if (chart.num_input_faces() > 0) segmentation.charts.push_back(std::move(chart));
   }
   progress.report("patch creation", 1.0);
   diagnostics["patch_creation"] = patch_report.to_json();

@@ -26,6 +26,7 @@ struct SegmentArguments {
   std::string config_file;
   std::vector<std::string> overrides;
   std::string report_file;
+  std::string segmenter = "feature";
   bool regions = false;
 };
 
@@ -39,9 +40,15 @@ void run_segment(const SegmentArguments& arguments) {
     throw ConfigError(config_name + ": " + e.what());
   }
   for (const std::string& assignment : arguments.overrides) apply_override(config, assignment);
+  // The configuration's segmenter section when it names the requested segmenter, else its defaults.
+  YAML::Node section = config["segmenter"];
+  const bool named = section && ((section.IsScalar() && section.as<std::string>() == arguments.segmenter) ||
+                                 (section.IsMap() && section["name"] &&
+                                  section["name"].as<std::string>() == arguments.segmenter));
+  if (!named) section = YAML::Load("{name: " + arguments.segmenter + "}");
   std::unique_ptr<Segmenter> segmenter;
   try {
-    segmenter = SegmenterRegistry::instance().create(config["segmenter"], "segmenter");
+    segmenter = SegmenterRegistry::instance().create(section, "segmenter");
   } catch (const ConfigError& e) {
     throw ConfigError(config_name + ": " + e.what());
   }
@@ -102,6 +109,8 @@ const CommandRegistrar registrar([](CLI::App& program) {
   app->add_option("-o,--output", arguments.output, "output PLY with a colour per chart (per region with --regions)")
       ->required();
   app->add_flag("--regions", arguments.regions, "colour by feature region instead of by chart");
+  app->add_option("--segmenter", arguments.segmenter,
+                  "segmenter to run (default feature; its parameters come from the configuration when it names it)");
   app->add_option("--png", arguments.picture, "also write a PNG of five orthographic views");
   app->add_option("--config", arguments.config_file, "YAML configuration (default: the built-in configs/paper.yaml)");
   app->add_option("--set", arguments.overrides, "override one configuration key: section.key=value (repeatable)")
