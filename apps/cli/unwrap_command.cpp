@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <mutex>
@@ -121,6 +122,9 @@ void run_unwrap(const UnwrapArguments& arguments) {
   write_obj(atlas, arguments.output);
   if (!arguments.pictures_dir.empty()) write_pictures(atlas, arguments.pictures_dir);
   if (!arguments.report_file.empty()) {
+    const std::filesystem::path parent = std::filesystem::path(arguments.report_file).parent_path();
+    std::error_code ignored;  // a failure shows when the file cannot be opened
+    if (!parent.empty()) std::filesystem::create_directories(parent, ignored);
     std::ofstream report(arguments.report_file);
     report << atlas.report.dump(2) << "\n";
     if (!report) throw InputError(arguments.report_file + ": cannot write the report");
@@ -138,6 +142,7 @@ const CommandRegistrar registrar([](CLI::App& program) {
   app->add_option("-o,--output", arguments.output, "output OBJ with texture coordinates")->required();
   app->add_option("--config", arguments.config_file, "YAML configuration (default: the built-in configs/paper.yaml)");
   app->add_option("--set", arguments.overrides, "override one configuration key: section.key=value (repeatable)")
+      ->allow_extra_args(false)
       ->take_all();
   app->add_option("--seed", arguments.seed, "seed of every random choice (default: the configuration's seed)");
   app->add_option("--report", arguments.report_file, "write the JSON report to this file");
