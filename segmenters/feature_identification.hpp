@@ -28,7 +28,18 @@ struct FeatureIdentificationOptions {
   //! The tip's side of the cycle must not be larger than this fraction of the surface's area: a
   //! feature is a protrusion, not the body.
   double max_feature_area = 0.5;
+  //! A feature smaller than this fraction of the whole surface's area is not cut off: the AGD
+  //! threshold measures how far a tip is from the rest, not how big its protrusion is, and a
+  //! scanned model (the dragon's claws and scales) has many tiny spikes far from the centre.
+  //! (Not in the paper; 0 turns it off.)
+  double min_feature_area = 0.001;
   int min_faces = 20;     //!< both sides of a cut need at least this many faces
+  //! Whether a feature that was cut off is searched for features of its own. The paper repeats
+  //! the identification "for the resulting surfaces"; on limbs with joints (the dinosaur's arms)
+  //! that cuts every limb into several pieces, far more patches than the paper's Table I, so by
+  //! default only the rest of the body is searched again. Each AGD maximum on the body is still
+  //! cut at its own nearest junction, so nested features (ears on a head) come off one by one.
+  bool recut_features = false;
   int max_features = 64;  //!< at most this many cuts in all (a bound, never reached on sane input)
   AgdOptions agd;          //!< AGD of every surface on the way
   HoleFillingOptions filling;
@@ -46,7 +57,8 @@ struct FeatureIdentificationReport {
   int tips_examined = 0;          //!< tips for which a separating cycle was sought
   int rejected_no_jump = 0;       //!< tips whose band areas have no significant jump
   int rejected_too_large = 0;     //!< cycles whose tip side was larger than max_feature_area
-  int rejected_too_small = 0;     //!< cycles with a side of fewer than min_faces faces
+  int rejected_too_small = 0;     //!< cycles with a side of fewer than min_faces faces or a feature
+                                  //!< below min_feature_area
   int no_cycle = 0;               //!< tips whose separating cycle could not be found (left uncut)
   int smoothing_skipped = 0;      //!< t1/t2 rounds that could not improve the cycle (rho kept)
   std::vector<std::string> warnings;
