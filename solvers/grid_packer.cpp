@@ -256,8 +256,19 @@ PreparedChart prepare_chart(const ChartUV& chart, int index, const GridPackerOpt
   }
   if (points.empty()) return prepared;
   double scale = 1.0;
-  if (options.chart_scale == ChartScale::Uniform && uv_area > 0.0 && surface > 0.0)
+  if (options.chart_scale == ChartScale::Uniform && uv_area > 0.0 && surface > 0.0) {
     scale = std::sqrt(surface / uv_area);
+    // A chart whose map nearly collapses its triangles would be blown up without bound by the
+    // area ratio; no chart needs to be wider in the texture than its own 3D extent.
+    Vec2 uv_lo = points.front(), uv_hi = points.front();
+    for (const Vec2& p : points) {
+      uv_lo = uv_lo.cwiseMin(p);
+      uv_hi = uv_hi.cwiseMax(p);
+    }
+    const double uv_extent = (uv_hi - uv_lo).maxCoeff();
+    const double surface_extent = bounding_box(mesh).diagonal();
+    if (uv_extent > 0.0 && surface_extent > 0.0) scale = std::min(scale, surface_extent / uv_extent);
+  }
   Eigen::Matrix2d rotation = Eigen::Matrix2d::Identity();
   if (options.rotation == ChartRotation::Free) {
     rotation = minimum_rectangle_rotation(points);
@@ -412,6 +423,9 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
   for (const PreparedChart& chart : prepared) total_area += chart.area;
   const double n = options.resolution;
   double scale = total_area > 0.0 ? std::sqrt(0.5 * n * n / total_area) : 1.0;
+  // Thin charts have little area for their extent: start where the widest one fits the canvas.
+  for (const PreparedChart& chart : prepared)
+    if (chart.extent.maxCoeff() > 0.0) scale = std::min(scale, n / chart.extent.maxCoeff());
   Attempt best;
   double best_scale = 0.0, failed_scale = std::numeric_limits<double>::infinity();
   int attempts = 0;
