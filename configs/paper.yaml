@@ -14,33 +14,35 @@ seed: 1
 # (a one-triangle input, closed by filler), so the default stays disk-cut for now. To use it:
 # --config with this section, or --set segmenter.name=feature (the values below are its defaults).
 segmenter:
-  name: disk-cut
-# segmenter:
-#   name: feature
-#   feature_threshold: 1.4  # AGD maxima above it are feature tips (paper: 1.4, range 1.3-1.5)
-#   bands: 100              # k, equal bands of the distance from a tip
-#   gaussian_passes: 30     # N, low-pass passes over the band areas
-#   epsilon: 0.02           # half width of the separating region around m
-#   smoothing_rounds: 2     # t1/t2 shortening of the separating cycle (Fig. 7), twice
-#   alpha: 1.1              # Reeb graph filter (eq. 8) for genus reduction
-#   baseball: true          # spheres get the baseball decomposition
-#   # Not in the paper (see segmenters/separating_region.hpp and feature_identification.hpp):
-#   min_jump: 0.001         # least A''(m) / max A for a junction; 0 accepts any positive peak
-#   first_peak: true        # the A'' peak nearest the tip; false: the paper's global maximum
-#   recut_features: false   # search features that were cut off for features of their own
-#   min_feature_area: 0.001 # features below this fraction of the surface area stay on the body
-#   agd:
-#     n: 2                  # AGD_2
-#     sources: 64           # evenly spaced fast-marching sources
-#     solver: fast-marching
-#   filler:
-#     subdivisions: 2       # filler fans subdivided twice
-#     smoothing_iterations: 20
+  name: feature
+  feature_threshold: 1.4  # AGD maxima above it are feature tips (paper: 1.4, range 1.3-1.5)
+  bands: 100              # k, equal bands of the distance from a tip
+  gaussian_passes: 30     # N, low-pass passes over the band areas
+  epsilon: 0.02           # half width of the separating region around m
+  smoothing_rounds: 2     # t1/t2 shortening of the separating cycle (Fig. 7), twice
+  alpha: 1.1              # Reeb graph filter (eq. 8) for genus reduction
+  baseball: true          # spheres get the baseball decomposition
+  min_component_faces: 64 # smaller components are cut by the disk-cut baseline (no features)
+  # Not in the paper (see segmenters/separating_region.hpp and feature_identification.hpp):
+  min_jump: 0.001         # least A''(m) / max A for a junction; 0 accepts any positive peak
+  first_peak: true        # the A'' peak nearest the tip; false: the paper's global maximum
+  recut_features: false   # search features that were cut off for features of their own
+  min_feature_area: 0.001 # features below this fraction of the surface area stay on the body
+  agd:
+    n: 2                  # AGD_2
+    sources: 64           # evenly spaced fast-marching sources
+    solver: fast-marching
+  filler:
+    subdivisions: 2       # filler fans subdivided twice
+    smoothing_iterations: 20
 
 # Parameterizer (Registry<Parameterizer>): the paper's is `scaffold` (Floater initial map,
 # virtual square boundary with scaffold triangles, Green-Lagrange stretch, random line search).
 parameterizer:
-  name: floater
+  name: scaffold
+  metric: green-lagrange   # eq. 19
+  initializer: floater     # Floater 1997, boundary on a circle
+  scaffold: true           # virtual square boundary + scaffold triangles (section 4.2)
 
 # Packer (Registry<Packer>): the paper's is `grid` (section 5).
 packer:

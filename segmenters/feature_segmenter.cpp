@@ -7,6 +7,7 @@
 #include "core/close_boundaries.hpp"
 #include "core/errors.hpp"
 #include "core/topology.hpp"
+#include "segmenters/disk_cut.hpp"
 #include "segmenters/genus_reduction.hpp"
 
 namespace fa {
@@ -35,6 +36,7 @@ FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
   reader.read("recut_features", features.recut_features);
   reader.read("alpha", options.alpha);
   reader.read("baseball", options.patches.baseball);
+  reader.read("min_component_faces", options.min_component_faces);
 
   OptionReader agd(reader.child("agd"), reader.where() + ".agd");
   agd.read("n", options.agd.n);
@@ -94,6 +96,15 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
     const std::vector<ComponentInfo> info = component_info(component);
     if (info.size() != 1)
       throw TopologyError("feature segmenter: expected one connected component, got " + std::to_string(info.size()));
+  }
+
+  if (component.num_faces() < options.min_component_faces) {
+    Progress quiet;
+    segmentation = DiskCutSegmenter().segment(component, quiet);
+    diagnostics["too_small_for_features"] = true;
+    diagnostics["charts"] = segmentation.charts.size();
+    diagnostics["seconds"] = seconds_since(start);
+    return segmentation;
   }
 
   TrackedMesh surface = TrackedMesh::from_input(component);

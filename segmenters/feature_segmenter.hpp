@@ -23,10 +23,14 @@ struct FeatureSegmenterOptions {
   FeatureIdentificationOptions features;  //!< threshold 1.4, k = 100, N = 30, eps = 0.02
   PatchCreationOptions patches;
   HoleFillingOptions filling;            //!< filler: subdivided twice, then Laplacian smoothing
+  //! Components with fewer faces have no features to find (AGD and the band analysis need a
+  //! surface, not a handful of triangles): they are cut by the `disk-cut` baseline into one
+  //! chart, and the diagnostics say so. Pieces of a soup or of a cracked scan are the usual case.
+  int min_component_faces = 64;
 
   //! Reads the YAML `segmenter` section: feature_threshold, bands, gaussian_passes, epsilon,
   //! smoothing_rounds, min_jump, first_peak, max_feature_area, min_feature_area, min_faces, max_features,
-  //! recut_features, alpha, baseball,
+  //! recut_features, alpha, baseball, min_component_faces,
   //! agd: {n, sources, solver}, filler: {subdivisions, smoothing_iterations}.
   static FeatureSegmenterOptions read(OptionReader& reader);
 };
