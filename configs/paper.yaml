@@ -12,10 +12,16 @@ seed: 1
 segmenter:
   name: disk-cut
 
-# Parameterizer (Registry<Parameterizer>): the paper's is `scaffold` (Floater initial map,
-# virtual square boundary with scaffold triangles, Green-Lagrange stretch, random line search).
+# Parameterizer (Registry<Parameterizer>): the paper's `scaffold` (section 4): Floater initial map,
+# virtual square boundary with scaffold triangles, Green-Lagrange stretch. The paper's optimizer is
+# `random-line-search`; `projected-newton` (the default here) reaches lower stretch far sooner.
 parameterizer:
-  name: floater
+  name: scaffold
+  metric: green-lagrange
+  initializer: floater
+  scaffold: true
+  optimizer:
+    name: projected-newton
 
 # Packer (Registry<Packer>): the paper's is `grid` (section 5).
 packer:

@@ -30,7 +30,7 @@ class ChartTriangleCost : public ceres::CostFunction {
   }
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
     const UVTriangle uv = corners(parameters);
-    if (!(signed_area(uv) > 0.0)) return false;
+    if (!is_well_oriented(uv)) return false;
     const int n = num_residuals();
     double jacobian[48];
     metric_.residuals(surface_, uv, residuals, jacobians ? jacobian : nullptr);
@@ -58,7 +58,7 @@ class ChartTriangleCost : public ceres::CostFunction {
 class ScaffoldTriangleCost : public ceres::SizedCostFunction<1, 2, 2, 2> {
  public:
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    if (!(signed_area(corners(parameters)) > 0.0)) return false;
+    if (!is_well_oriented(corners(parameters))) return false;
     residuals[0] = 0.0;
     if (jacobians)
       for (int k = 0; k < 3; ++k)

@@ -4,25 +4,20 @@
 #include <cmath>
 #include <numeric>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/intersections.h>
+
 #include "core/topology.hpp"
 
 namespace fa {
 namespace {
 
-double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-}
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-bool on_segment(const Vec2& a, const Vec2& b, const Vec2& p) {
-  return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) && std::min(a.y(), b.y()) <= p.y() &&
-         p.y() <= std::max(a.y(), b.y());
-}
-
+// Exact, like the scaffold's triangulation: a double-precision test misreads nearly touching edges.
 bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const double d1 = orient(c, d, a), d2 = orient(c, d, b), d3 = orient(a, b, c), d4 = orient(a, b, d);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
-  return (d1 == 0 && on_segment(c, d, a)) || (d2 == 0 && on_segment(c, d, b)) || (d3 == 0 && on_segment(a, b, c)) ||
-         (d4 == 0 && on_segment(a, b, d));
+  return CGAL::do_intersect(Kernel::Segment_2({a.x(), a.y()}, {b.x(), b.y()}),
+                            Kernel::Segment_2({c.x(), c.y()}, {d.x(), d.y()}));
 }
 
 }  // namespace
@@ -33,7 +28,10 @@ std::string EmbeddingCheck::describe() const {
          std::to_string(boundary_crossings) + " boundary crossings";
 }
 
-double signed_uv_area(const std::vector<Vec2>& uv, const Face& t) { return 0.5 * orient(uv[t[0]], uv[t[1]], uv[t[2]]); }
+double signed_uv_area(const std::vector<Vec2>& uv, const Face& t) {
+  const Vec2 a = uv[t[1]] - uv[t[0]], b = uv[t[2]] - uv[t[0]];
+  return 0.5 * (a.x() * b.y() - a.y() * b.x());
+}
 
 int count_segment_crossings(const std::vector<Vec2>& points, const std::vector<std::array<int, 2>>& segments) {
   const int n = static_cast<int>(segments.size());
@@ -66,9 +64,12 @@ EmbeddingCheck check_embedding(const TrackedMesh& chart, const std::vector<Vec2>
   for (int f = 0; f < chart.mesh.num_faces(); ++f) {
     if (chart.is_filler(f)) continue;
     input.faces.push_back(chart.mesh.faces[f]);
-    const double area = signed_uv_area(uv, chart.mesh.faces[f]);
-    if (area < 0.0) ++check.flipped_triangles;
-    if (area == 0.0) ++check.degenerate_triangles;
+    const Face& t = chart.mesh.faces[f];
+    const CGAL::Orientation orientation =
+        CGAL::orientation(Kernel::Point_2(uv[t[0]].x(), uv[t[0]].y()), Kernel::Point_2(uv[t[1]].x(), uv[t[1]].y()),
+                          Kernel::Point_2(uv[t[2]].x(), uv[t[2]].y()));
+    if (orientation == CGAL::RIGHT_TURN) ++check.flipped_triangles;
+    if (orientation == CGAL::COLLINEAR) ++check.degenerate_triangles;
   }
   const Topology topology = build_topology(input);
   std::vector<std::array<int, 2>> boundary;

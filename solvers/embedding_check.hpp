@@ -12,8 +12,8 @@ namespace fa {
 
 struct EmbeddingCheck {
   int non_finite_vertices = 0;   //!< vertices with a NaN or infinite coordinate
-  int flipped_triangles = 0;     //!< input (non-filler) faces with negative signed UV area
-  int degenerate_triangles = 0;  //!< input faces with zero signed UV area
+  int flipped_triangles = 0;     //!< input (non-filler) faces turning clockwise in UV (exact test)
+  int degenerate_triangles = 0;  //!< input faces with collinear UV corners (exact test)
   int boundary_crossings = 0;    //!< pairs of non-adjacent boundary edges that intersect
   bool ok() const {
     return non_finite_vertices == 0 && flipped_triangles == 0 && degenerate_triangles == 0 && boundary_crossings == 0;
@@ -29,7 +29,7 @@ double signed_uv_area(const std::vector<Vec2>& uv, const Face& t);
 EmbeddingCheck check_embedding(const TrackedMesh& chart, const std::vector<Vec2>& uv);
 
 //! Pairs of non-adjacent segments that intersect (touching counts), among `segments` given as
-//! vertex pairs into `points`. O(n log n + k) by a sweep over x.
+//! vertex pairs into `points`, by exact predicates. O(n log n + k) by a sweep over x.
 int count_segment_crossings(const std::vector<Vec2>& points, const std::vector<std::array<int, 2>>& segments);
 
 }  // namespace fa

@@ -62,22 +62,25 @@ bool newton_step(UnfoldingDomain& domain, const UnfoldingObjective& objective, c
 
 }  // namespace
 
+void parallel_newton_sweep(UnfoldingDomain& domain, const UnfoldingObjective& objective,
+                           const ParallelNewtonOptions& options) {
+  for (int step = 0; step < options.steps_per_sweep; ++step)
+    for (const std::vector<int>& vertices : domain.colour_classes) {
+      // The global sums matter only to ρ-scaled metrics; a fixed snapshot per class keeps the
+      // moves independent of each other and of the schedule.
+      const UnfoldingObjective::Sums global =
+          objective.uses_global_scale() ? objective.sums() : UnfoldingObjective::Sums{};
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, vertices.size(), options.grain_size),
+                        [&](const tbb::blocked_range<size_t>& range) {
+                          for (size_t i = range.begin(); i != range.end(); ++i)
+                            newton_step(domain, objective, global, vertices[i], options);
+                        });
+    }
+}
+
 OptimizationReport ParallelNewtonOptimizer::optimize(UnfoldingDomain& domain, const StretchMetric& metric,
                                                      std::uint64_t, Progress& progress) const {
-  auto sweep = [&](int, const UnfoldingObjective& objective) {
-    for (int step = 0; step < options_.steps_per_sweep; ++step)
-      for (const std::vector<int>& vertices : domain.colour_classes) {
-        // The global sums matter only to ρ-scaled metrics; a fixed snapshot per class keeps the
-        // moves independent of each other and of the schedule.
-        const UnfoldingObjective::Sums global =
-            objective.uses_global_scale() ? objective.sums() : UnfoldingObjective::Sums{};
-        tbb::parallel_for(tbb::blocked_range<size_t>(0, vertices.size(), options_.grain_size),
-                          [&](const tbb::blocked_range<size_t>& range) {
-                            for (size_t i = range.begin(); i != range.end(); ++i)
-                              newton_step(domain, objective, global, vertices[i], options_);
-                          });
-      }
-  };
+  auto sweep = [&](int, const UnfoldingObjective& objective) { parallel_newton_sweep(domain, objective, options_); };
   return run_sweeps(domain, metric, options_.sweeps, sweep, "parallel-newton", progress);
 }
 

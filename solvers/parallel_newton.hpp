@@ -30,4 +30,8 @@ class ParallelNewtonOptimizer : public Optimizer {
   ParallelNewtonOptions options_;
 };
 
+//! One sweep of the vertex-local moves over all colour classes (steps_per_sweep times).
+void parallel_newton_sweep(UnfoldingDomain& domain, const UnfoldingObjective& objective,
+                           const ParallelNewtonOptions& options);
+
 }  // namespace fa

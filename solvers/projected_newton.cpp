@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/errors.hpp"
+#include "solvers/parallel_newton.hpp"
 
 namespace fa {
 
@@ -93,6 +94,11 @@ Matrix6 triangle_hessian(const UnfoldingDomain& domain, const StretchMetric& met
 
 OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, const StretchMetric& metric,
                                                       std::uint64_t, Progress& progress) const {
+  // Buffers kept across iterations: reallocating them each time costs more than the assembly.
+  std::vector<Matrix6> blocks;
+  std::vector<Eigen::Triplet<double>> triplets;
+  std::vector<double> gradient, direction;
+  std::vector<Vec2> start;
   auto iteration = [&](int, const UnfoldingObjective& objective) {
     const int num_uv = static_cast<int>(domain.uv.size());
     std::vector<int> variable(num_uv, -1);
@@ -100,16 +106,15 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
     for (int v = 0; v < num_uv; ++v)
       if (domain.movable[v] && domain.vertex_triangles.row_size(v) > 0) variable[v] = count++;
     if (count == 0) return;
-    std::vector<double> gradient;
     const double energy = objective.gradient(gradient);
     if (!std::isfinite(energy)) return;
     const UnfoldingObjective::Sums sums = objective.sums();
     const double hessian_scale = objective.uses_global_scale() ? sums.uv_area / domain.surface_area : 1.0;
 
-    std::vector<Matrix6> blocks(domain.num_chart_triangles);
+    blocks.resize(domain.num_chart_triangles);
     tbb::parallel_for(0, domain.num_chart_triangles, [&](int t) { blocks[t] = triangle_hessian(domain, metric, t); });
 
-    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.clear();
     triplets.reserve(36 * static_cast<size_t>(domain.num_chart_triangles) + 4 * count);
     std::vector<double> diagonal(2 * count, 0.0);
     for (int t = 0; t < domain.num_chart_triangles; ++t) {
@@ -159,22 +164,25 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
     Eigen::VectorXd step = solver.info() == Eigen::Success ? Eigen::VectorXd(solver.solve(rhs)) : rhs;
     if (!step.allFinite() || step.dot(rhs) <= 0.0) step = rhs / mean_diagonal;
 
-    std::vector<double> direction(2 * num_uv, 0.0);
+    direction.assign(2 * num_uv, 0.0);
     for (int v = 0; v < num_uv; ++v)
       if (variable[v] >= 0) {
         direction[2 * v] = step[2 * variable[v]];
         direction[2 * v + 1] = step[2 * variable[v] + 1];
       }
     double t = std::min(1.0, options_.kernel_fraction * flip_free_step(domain, direction));
-    const std::vector<Vec2> start = domain.uv;
+    start = domain.uv;
     const double slope = -step.dot(rhs);
     for (int k = 0; k <= options_.backtracking_steps; ++k, t *= 0.5) {
       for (int v = 0; v < num_uv; ++v)
         if (variable[v] >= 0) domain.uv[v] = start[v] + t * Vec2(direction[2 * v], direction[2 * v + 1]);
       const double trial = objective.total();
-      if (trial < energy && trial <= energy + 1e-4 * t * slope) return;
+      if (trial < energy && trial <= energy + 1e-4 * t * slope) break;
+      if (k == options_.backtracking_steps) domain.uv = start;
     }
-    domain.uv = start;
+    // Where the flip-free bound stalls the global step (thin triangles near the boundary),
+    // vertex-local moves still make progress: one sweep of them after every global step.
+    parallel_newton_sweep(domain, objective, ParallelNewtonOptions{});
   };
   return run_sweeps(domain, metric, options_.sweeps, iteration, "projected-newton", progress);
 }

@@ -7,16 +7,18 @@
 // Laplacian over the scaffold edges lets vertices without energy (filler, boundary side of the
 // scaffold) follow their neighbours. The step is bounded by the largest step at which no
 // triangle (chart or scaffold) flips, then backtracked on the true objective. The scaffold is
-// rebuilt after every iteration. Deterministic for any thread count.
+// rebuilt after every iteration. Each iteration ends with one sweep of parallel-newton's
+// vertex-local moves, which progress where the flip-free bound stalls the global step.
+// Deterministic for any thread count.
 
 #include "solvers/optimizer.hpp"
 
 namespace fa {
 
 struct ProjectedNewtonOptions {
-  SweepOptions sweeps = {100, 1e-7};  //!< iterations (default 100) and relative tolerance 1e-7
-  //! Weight of the scaffold Laplacian relative to the mean diagonal of the Hessian (default 1e-3).
-  double scaffold_stiffness = 1e-3;
+  SweepOptions sweeps = {100, 1e-6};  //!< iterations (default 100) and relative tolerance 1e-6
+  //! Weight of the scaffold Laplacian relative to the mean diagonal of the Hessian (default 1e-6).
+  double scaffold_stiffness = 1e-6;
   //! Fraction of the flip-free step taken at most (default 0.9).
   double kernel_fraction = 0.9;
   int backtracking_steps = 30;  //!< halvings before giving up on an iteration (default 30)

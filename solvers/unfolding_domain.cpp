@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
 #include "core/errors.hpp"
 #include "solvers/embedding_check.hpp"
 #include "solvers/scaffold.hpp"
@@ -40,11 +42,17 @@ void UnfoldingDomain::update_connectivity() {
   }
 }
 
+bool is_well_oriented(const UVTriangle& uv) {
+  using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_2;
+  return CGAL::orientation(Point(uv[0].x(), uv[0].y()), Point(uv[1].x(), uv[1].y()), Point(uv[2].x(), uv[2].y())) ==
+         CGAL::LEFT_TURN;
+}
+
 bool domain_is_embedded(const UnfoldingDomain& domain) {
   for (const Vec2& p : domain.uv)
     if (!p.allFinite()) return false;
   for (const Face& t : domain.triangles)
-    if (!(signed_uv_area(domain.uv, t) > 0.0)) return false;
+    if (!is_well_oriented({domain.uv[t[0]], domain.uv[t[1]], domain.uv[t[2]]})) return false;
   return true;
 }
 
@@ -104,7 +112,8 @@ UnfoldingDomain make_unfolding_domain(const Chart& chart, const std::vector<Vec2
     domain.triangles.insert(domain.triangles.end(), filler.begin(), filler.end());
   }
   for (int t = 0; t < domain.num_chart_triangles; ++t)
-    if (!(signed_uv_area(domain.uv, domain.triangles[t]) > 0.0))
+    if (!is_well_oriented({domain.uv[domain.triangles[t][0]], domain.uv[domain.triangles[t][1]],
+                           domain.uv[domain.triangles[t][2]]}))
       throw SolverError("chart '" + chart_name + "': the initial map flips or collapses triangle " + std::to_string(t));
   retriangulate_scaffold(domain);
   if (!options.enabled) domain.update_connectivity();

@@ -64,8 +64,13 @@ UnfoldingDomain make_unfolding_domain(const Chart& chart, const std::vector<Vec2
 //! connectivity. Called after each sweep so that the scaffold never pins the boundary.
 void retriangulate_scaffold(UnfoldingDomain& domain);
 
-//! True when no triangle (chart or scaffold) has a non-positive signed UV area and all UVs are
-//! finite.
+//! The orientation test of every optimizer: counter-clockwise by CGAL's exact (filtered)
+//! orientation predicate. A sign computed in plain double precision can be wrong for a
+//! near-degenerate triangle, and the scaffold's triangulation, which uses the exact predicates,
+//! would then see the boundary cross itself.
+bool is_well_oriented(const UVTriangle& uv);
+
+//! True when every triangle (chart or scaffold) is_well_oriented and all UVs are finite.
 bool domain_is_embedded(const UnfoldingDomain& domain);
 
 }  // namespace fa

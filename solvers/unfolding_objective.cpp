@@ -36,7 +36,7 @@ UnfoldingObjective::Sums UnfoldingObjective::sums() const {
     const Face& f = domain_.triangles[t];
     const UVTriangle uv = {domain_.uv[f[0]], domain_.uv[f[1]], domain_.uv[f[2]]};
     const double area = signed_area(uv);
-    if (!(area > 0.0)) return {kInfinity, kInfinity};
+    if (!is_well_oriented(uv)) return {kInfinity, kInfinity};
     if (!domain_.is_chart_triangle(t)) continue;
     s.uv_area += area;
     if (domain_.surface[t].area > 0.0) s.stretch += domain_.surface[t].area * metric_.energy(domain_.surface[t], uv);
@@ -54,7 +54,7 @@ UnfoldingObjective::Sums UnfoldingObjective::local(int v, const Vec2& p) const {
   for (int t : domain_.vertex_triangles.row(v)) {
     const UVTriangle uv = triangle_uv(t, v, p);
     const double area = signed_area(uv);
-    if (!(area > 0.0)) return {kInfinity, kInfinity};
+    if (!is_well_oriented(uv)) return {kInfinity, kInfinity};
     if (!domain_.is_chart_triangle(t)) continue;
     s.uv_area += area;
     if (domain_.surface[t].area > 0.0) s.stretch += domain_.surface[t].area * metric_.energy(domain_.surface[t], uv);
@@ -135,7 +135,7 @@ double UnfoldingObjective::gradient(std::vector<double>& gradient) const {
     const Face& f = domain_.triangles[t];
     const UVTriangle uv = {domain_.uv[f[0]], domain_.uv[f[1]], domain_.uv[f[2]]};
     const double area = signed_area(uv);
-    if (!(area > 0.0)) return kInfinity;
+    if (!is_well_oriented(uv)) return kInfinity;
     if (!domain_.is_chart_triangle(t)) continue;
     s.uv_area += area;
     if (!(domain_.surface[t].area > 0.0)) continue;

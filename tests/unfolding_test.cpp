@@ -15,15 +15,12 @@
 #include "solvers/lscm.hpp"
 #include "solvers/packer.hpp"
 #include "solvers/scaffold_parameterizer.hpp"
+#include "tests/unfolding_fixtures.hpp"
 
 namespace fa {
 namespace {
 
-Chart chart_of(const Mesh& mesh) {
-  Chart chart;
-  static_cast<TrackedMesh&>(chart) = TrackedMesh::from_input(mesh);
-  return chart;
-}
+using namespace fixtures;
 
 std::unique_ptr<Parameterizer> make_scaffold(const std::string& optimizer, bool scaffold = true,
                                              const std::string& metric = "green-lagrange",
@@ -45,57 +42,6 @@ ChartUV floater_chart(const Chart& chart) {
   result.chart = chart;
   result.uv = floater_parameterization(chart.mesh, "floater");
   return result;
-}
-
-// Two adjacent faces of a cube (paper Fig. 12): developable, but not with a convex boundary.
-Mesh two_cube_faces(int n) {
-  const Mesh cube = shapes::cube(n);
-  std::vector<int> faces;
-  for (int f = 0; f < cube.num_faces(); ++f) {
-    Vec3 centroid = Vec3::Zero();
-    for (int v : cube.faces[f]) centroid += cube.positions[v] / 3.0;
-    if (centroid.x() > 0.999 || centroid.y() > 0.999) faces.push_back(f);
-  }
-  return extract_submesh(cube, faces).mesh;
-}
-
-// A cylinder (radius 1, height 2) cut open along a vertical line: the seam's vertices are doubled.
-Mesh cut_cylinder(int around, int up) {
-  Mesh mesh = shapes::grid(around, up, 2.0 * std::numbers::pi, 2.0);
-  for (Vec3& p : mesh.positions) p = Vec3(std::cos(p.x()), std::sin(p.x()), p.y());
-  return mesh;
-}
-
-// A cone (base radius 1, height 1.5) cut open along a line from the apex to the base.
-Mesh cut_cone(int around, int rings) {
-  Mesh mesh;
-  mesh.positions.emplace_back(0.0, 0.0, 1.5);
-  for (int r = 1; r <= rings; ++r)
-    for (int s = 0; s <= around; ++s) {
-      const double t = static_cast<double>(r) / rings, angle = 2.0 * std::numbers::pi * s / around;
-      mesh.positions.emplace_back(t * std::cos(angle), t * std::sin(angle), 1.5 * (1.0 - t));
-    }
-  auto index = [&](int r, int s) { return 1 + (r - 1) * (around + 1) + s; };
-  for (int s = 0; s < around; ++s) mesh.faces.push_back({0, index(1, s), index(1, s + 1)});
-  for (int r = 1; r < rings; ++r)
-    for (int s = 0; s < around; ++s) {
-      mesh.faces.push_back({index(r, s), index(r + 1, s), index(r + 1, s + 1)});
-      mesh.faces.push_back({index(r, s), index(r + 1, s + 1), index(r, s + 1)});
-    }
-  return mesh;
-}
-
-// A curved patch with a hole filled by filler faces (face_source = -1), as segmentation leaves it.
-Chart wavy_patch_with_filled_hole() {
-  Mesh mesh = shapes::grid(24, 24, 2.0, 2.0);
-  for (Vec3& p : mesh.positions) p.z() = 0.5 * std::sin(2.0 * p.x()) * std::sin(1.5 * p.y()) + 0.3 * p.x() * p.x();
-  Chart chart = chart_of(mesh);
-  for (int f = 0; f < mesh.num_faces(); ++f) {
-    Vec3 centroid = Vec3::Zero();
-    for (int v : mesh.faces[f]) centroid += mesh.positions[v] / 3.0;
-    if ((centroid.head<2>() - Eigen::Vector2d(1.2, 0.9)).norm() < 0.35) chart.face_source[f] = -1;
-  }
-  return chart;
 }
 
 const char* const kOptimizers[] = {"random-line-search", "parallel-newton", "projected-newton", "ceres"};
