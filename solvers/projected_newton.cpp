@@ -9,7 +9,6 @@
 #include <tbb/parallel_for.h>
 
 #include "core/errors.hpp"
-#include "solvers/parallel_newton.hpp"
 
 namespace fa {
 
@@ -177,12 +176,9 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       for (int v = 0; v < num_uv; ++v)
         if (variable[v] >= 0) domain.uv[v] = start[v] + t * Vec2(direction[2 * v], direction[2 * v + 1]);
       const double trial = objective.total();
-      if (trial < energy && trial <= energy + 1e-4 * t * slope) break;
-      if (k == options_.backtracking_steps) domain.uv = start;
+      if (trial < energy && trial <= energy + 1e-4 * t * slope) return;
     }
-    // Where the flip-free bound stalls the global step (thin triangles near the boundary),
-    // vertex-local moves still make progress: one sweep of them after every global step.
-    parallel_newton_sweep(domain, objective, ParallelNewtonOptions{});
+    domain.uv = start;
   };
   return run_sweeps(domain, metric, options_.sweeps, iteration, "projected-newton", progress);
 }

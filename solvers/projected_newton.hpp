@@ -7,9 +7,7 @@
 // Laplacian over the scaffold edges lets vertices without energy (filler, boundary side of the
 // scaffold) follow their neighbours. The step is bounded by the largest step at which no
 // triangle (chart or scaffold) flips, then backtracked on the true objective. The scaffold is
-// rebuilt after every iteration. Each iteration ends with one sweep of parallel-newton's
-// vertex-local moves, which progress where the flip-free bound stalls the global step.
-// Deterministic for any thread count.
+// rebuilt after every iteration. Deterministic for any thread count.
 
 #include "solvers/optimizer.hpp"
 
