@@ -2,9 +2,8 @@
 # Built into the program (used when no --config is given); override single keys with
 # --set section.key=value.
 #
-# Until the paper's stages land on main, the stage sections name the baselines (segmenter
-# disk-cut, parameterizer floater, packer shelf); each stage's author switches its section
-# to the paper's implementation (feature / scaffold / grid) when it lands.
+# The baselines (segmenter disk-cut, parameterizer floater, packer shelf) are in
+# configs/baseline.yaml.
 
 seed: 1
 
@@ -36,13 +35,16 @@ segmenter:
     subdivisions: 2       # filler fans subdivided twice
     smoothing_iterations: 20
 
-# Parameterizer (Registry<Parameterizer>): the paper's is `scaffold` (Floater initial map,
-# virtual square boundary with scaffold triangles, Green-Lagrange stretch, random line search).
+# Parameterizer (Registry<Parameterizer>): the paper's `scaffold` (section 4): Floater initial map,
+# virtual square boundary with scaffold triangles, Green-Lagrange stretch. The paper's optimizer is
+# `random-line-search`; `projected-newton` (the default here) reaches lower stretch far sooner.
 parameterizer:
   name: scaffold
   metric: green-lagrange   # eq. 19
   initializer: floater     # Floater 1997, boundary on a circle
   scaffold: true           # virtual square boundary + scaffold triangles (section 4.2)
+  optimizer:
+    name: projected-newton # global Newton steps that never flip (the paper's is random-line-search)
 
 # Packer (Registry<Packer>): the paper's is `grid` (section 5).
 packer:

@@ -14,9 +14,9 @@
 namespace fa {
 
 struct ProjectedNewtonOptions {
-  SweepOptions sweeps = {100, 1e-7};  //!< iterations (default 100) and relative tolerance 1e-7
-  //! Weight of the scaffold Laplacian relative to the mean diagonal of the Hessian (default 1e-3).
-  double scaffold_stiffness = 1e-3;
+  SweepOptions sweeps = {100, 1e-6};  //!< iterations (default 100) and relative tolerance 1e-6
+  //! Weight of the scaffold Laplacian relative to the mean diagonal of the Hessian (default 1e-6).
+  double scaffold_stiffness = 1e-6;
   //! Fraction of the flip-free step taken at most (default 0.9).
   double kernel_fraction = 0.9;
   int backtracking_steps = 30;  //!< halvings before giving up on an iteration (default 30)
