@@ -47,6 +47,7 @@ struct Segmentation {
 struct ChartUV {
   Chart chart;
   std::vector<Vec2> uv;  //!< #V of chart.mesh
+  std::vector<std::string> warnings;  //!< what the parameterizer had to give up on, for the report
 };
 
 }  // namespace fa

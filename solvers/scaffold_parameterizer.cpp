@@ -40,15 +40,28 @@ ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::strin
                                             Progress& progress, OptimizationReport& report) const {
   const std::vector<Vec2> initial = options_.initializer == "lscm" ? lscm_parameterization(chart.mesh, chart_name)
                                                                    : floater_parameterization(chart.mesh, chart_name);
-  UnfoldingDomain domain = make_unfolding_domain(chart, initial, options_.scaffold, chart_name);
-  report = optimizer_->optimize(domain, *metric_, seed, progress);
   ChartUV result;
   result.chart = chart;
-  result.uv.assign(domain.uv.begin(), domain.uv.begin() + domain.num_chart_vertices);
-  const EmbeddingCheck check = check_embedding(chart, result.uv);
-  if (!check.ok())
-    throw SolverError("chart '" + chart_name + "': optimizer '" + optimizer_->name() +
-                      "' left an invalid map: " + check.describe());
+  std::string failure;
+  try {
+    UnfoldingDomain domain = make_unfolding_domain(chart, initial, options_.scaffold, chart_name);
+    report = optimizer_->optimize(domain, *metric_, seed, progress);
+    result.uv.assign(domain.uv.begin(), domain.uv.begin() + domain.num_chart_vertices);
+    const EmbeddingCheck check = check_embedding(chart, result.uv);
+    if (check.ok()) return result;
+    failure = "optimizer '" + optimizer_->name() + "' left an invalid map: " + check.describe();
+  } catch (const SolverError& e) {
+    failure = e.what();
+  }
+  // The initial map is an embedding whenever the solve succeeded: keep it rather than lose the
+  // whole atlas, and say so. Only when it is invalid too is the chart an error.
+  result.uv = initial;
+  const EmbeddingCheck initial_check = check_embedding(chart, result.uv);
+  if (!initial_check.ok())
+    throw SolverError("chart '" + chart_name + "': " + failure + "; the initial map is invalid too: " +
+                      initial_check.describe());
+  result.warnings.push_back("chart '" + chart_name + "': " + failure + "; kept the initial " + options_.initializer +
+                            " map");
   return result;
 }
 

@@ -176,6 +176,10 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
   });
   for (int c = 0; c < num_charts; ++c)
     if (!failures[c].empty()) throw SolverError(failures[c]);
+  nlohmann::json parameterize_warnings = nlohmann::json::array();
+  for (const ChartUV& chart : unfolded)
+    for (const std::string& warning : chart.warnings) parameterize_warnings.push_back(warning);
+  report["parameterize_warnings"] = parameterize_warnings;
   stages["parameterize"] = seconds_since(start);
 
   // Pack all charts into one atlas.
