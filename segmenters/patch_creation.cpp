@@ -146,7 +146,7 @@ std::vector<Chart> create_patches(const FeatureRegion& region, int region_id, co
   // Flat and sphere constructions need the antipodal points along principal axes through mu.
   std::vector<int> antipodal;
   if (profile != ShapeProfile::Linear) {
-    const bool inside = winding_number(mesh, covariance.mean) > 0.5;
+    const bool inside = std::abs(winding_number(mesh, covariance.mean)) > 0.5;
     const std::vector<int> axes = profile == ShapeProfile::Flat ? std::vector<int>{2} : std::vector<int>{0, 1, 2};
     for (int axis : axes) {
       if (!inside) break;

@@ -70,6 +70,16 @@ TEST(FeatureSegmenter, SphereIsTwoBaseballPatchesOfNearlyEqualArea) {
   EXPECT_NEAR(surface_area(s.charts[0].mesh) / surface_area(s.charts[1].mesh), 1.0, 0.1);
 }
 
+// Meshes oriented inward (the Stanford bunny is one) must not lose their sphere or flat profile:
+// the centre's winding number is -1 then.
+TEST(FeatureSegmenter, InwardOrientedSphereIsStillABaseball) {
+  Mesh mesh = scaled_sphere(1, 1.01, 0.99);
+  for (Face& face : mesh.faces) std::swap(face[1], face[2]);
+  const Segmentation s = segment(mesh);
+  ASSERT_EQ(s.charts.size(), 2u);
+  for (const Chart& chart : s.charts) EXPECT_EQ(chart.profile, "sphere");
+}
+
 TEST(FeatureSegmenter, CapsuleIsLinear) {
   const Segmentation s = segment(shapes::capsule(1.0, 4.0, 48, 40, 12));
   ASSERT_EQ(s.charts.size(), 1u);
