@@ -32,22 +32,30 @@ double signed_area(const UVTriangle& uv) {
   return 0.5 * (a.x() * b.y() - a.y() * b.x());
 }
 
-Matrix2 surface_jacobian(const SurfaceTriangle& surface, const UVTriangle& uv) {
-  Matrix2 x, u;
+Matrix2 surface_edges(const SurfaceTriangle& surface) {
+  Matrix2 x;
   x.col(0) = surface.q1;
   x.col(1) = surface.q2;
+  return x;
+}
+
+Matrix2 uv_edges(const UVTriangle& uv) {
+  Matrix2 u;
   u.col(0) = uv[1] - uv[0];
   u.col(1) = uv[2] - uv[0];
+  return u;
+}
+
+Matrix2 surface_jacobian(const SurfaceTriangle& surface, const UVTriangle& uv) {
+  const Matrix2 u = uv_edges(uv);
   const double det = u.determinant();
   if (det == 0.0) return Matrix2::Constant(std::numeric_limits<double>::infinity());
-  return x * u.inverse();
+  return surface_edges(surface) * u.inverse();
 }
 
 Vector6 uv_gradient(const SurfaceTriangle&, const UVTriangle& uv, const Matrix2& jacobian, const Matrix2& df_dj) {
   // J = X U⁻¹, so dJ = -J dU U⁻¹ and df/dU = -Jᵀ (df/dJ) U⁻ᵀ; u1, u2 enter U with +, u0 with -.
-  Matrix2 u;
-  u.col(0) = uv[1] - uv[0];
-  u.col(1) = uv[2] - uv[0];
+  const Matrix2 u = uv_edges(uv);
   const Matrix2 df_du = -jacobian.transpose() * df_dj * u.inverse().transpose();
   Vector6 g;
   g.segment<2>(2) = df_du.col(0);

@@ -39,6 +39,11 @@ SurfaceTriangle flatten_triangle(const Vec3& p0, const Vec3& p1, const Vec3& p2)
 
 using UVTriangle = std::array<Vec2, 3>;
 
+//! X = [q1 q2], the edges from corner 0 of the 3D triangle in its frame, as columns.
+Matrix2 surface_edges(const SurfaceTriangle& surface);
+//! U = [u1 − u0, u2 − u0], the edges from corner 0 of the UV triangle, as columns.
+Matrix2 uv_edges(const UVTriangle& uv);
+
 //! J of the map UV → surface frame: J = [q1 q2] · [u1-u0 u2-u0]⁻¹ (infinite for a degenerate UV
 //! triangle; det J < 0 for a flipped one).
 Matrix2 surface_jacobian(const SurfaceTriangle& surface, const UVTriangle& uv);

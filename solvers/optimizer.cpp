@@ -14,6 +14,14 @@ void SweepOptions::read(OptionReader& options) {
   if (!(tolerance >= 0.0)) throw ConfigError(options.where() + ": tolerance must be >= 0");
 }
 
+void LineSearchOptions::read(OptionReader& options) {
+  options.read("kernel_fraction", kernel_fraction);
+  options.read("backtracking_steps", backtracking_steps);
+  if (!(kernel_fraction > 0.0 && kernel_fraction < 1.0))
+    throw ConfigError(options.where() + ": kernel_fraction must be in (0, 1)");
+  if (backtracking_steps < 0) throw ConfigError(options.where() + ": backtracking_steps must be >= 0");
+}
+
 nlohmann::json OptimizationReport::to_json() const {
   return {{"sweeps", sweeps}, {"initial_energy", initial_energy}, {"final_energy", final_energy}};
 }

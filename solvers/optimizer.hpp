@@ -29,6 +29,14 @@ struct SweepOptions {
   void read(OptionReader& options);
 };
 
+//! How far a Newton step may go. Options `kernel_fraction`, `backtracking_steps`.
+struct LineSearchOptions {
+  //! A step goes at most this fraction of the way to the first flip (in (0, 1)).
+  double kernel_fraction = 0.9;
+  int backtracking_steps = 30;  //!< halvings of a step that does not lower the energy enough
+  void read(OptionReader& options);
+};
+
 struct OptimizationReport {
   int sweeps = 0;
   double initial_energy = 0.0;

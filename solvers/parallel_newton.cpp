@@ -12,14 +12,10 @@ namespace fa {
 
 void ParallelNewtonOptions::read(OptionReader& options) {
   sweeps.read(options);
+  line_search.read(options);
   options.read("steps_per_sweep", steps_per_sweep);
-  options.read("backtracking_steps", backtracking_steps);
-  options.read("kernel_fraction", kernel_fraction);
   options.read("grain_size", grain_size);
   if (steps_per_sweep < 1) throw ConfigError(options.where() + ": steps_per_sweep must be >= 1");
-  if (backtracking_steps < 0) throw ConfigError(options.where() + ": backtracking_steps must be >= 0");
-  if (!(kernel_fraction > 0.0 && kernel_fraction < 1.0))
-    throw ConfigError(options.where() + ": kernel_fraction must be in (0, 1)");
   if (grain_size < 1) throw ConfigError(options.where() + ": grain_size must be >= 1");
 }
 
@@ -44,13 +40,13 @@ bool newton_step(UnfoldingDomain& domain, const UnfoldingObjective& objective, c
     step = -0.1 * shortest * gradient.normalized();
   }
   const double kernel = kernel_interval(domain, v, step).first;
-  double t = std::min(1.0, options.kernel_fraction * kernel);
+  double t = std::min(1.0, options.line_search.kernel_fraction * kernel);
   if (!(t > 0.0)) return false;
   const Vec2 start = domain.uv[v];
   const UnfoldingObjective::Sums before = objective.local(v, start);
   const double current = objective.moved_value(global, before, before);
   const double slope = gradient.dot(step);
-  for (int k = 0; k <= options.backtracking_steps; ++k, t *= 0.5) {
+  for (int k = 0; k <= options.line_search.backtracking_steps; ++k, t *= 0.5) {
     const double energy = objective.moved_value(global, before, objective.local(v, start + t * step));
     if (energy <= current + 1e-4 * t * slope && energy < current) {
       domain.uv[v] = start + t * step;

@@ -11,10 +11,9 @@ namespace fa {
 
 struct ParallelNewtonOptions {
   SweepOptions sweeps;
-  int steps_per_sweep = 2;      //!< Newton steps per vertex and sweep (default 2)
-  int backtracking_steps = 12;  //!< halvings of a step that does not lower the energy (default 12)
-  //! A step goes at most this fraction of the way to the kernel's edge (default 0.8).
-  double kernel_fraction = 0.8;
+  int steps_per_sweep = 2;  //!< Newton steps per vertex and sweep (default 2)
+  //! A step goes at most 0.8 of the way to the kernel's edge, then halves up to 12 times.
+  LineSearchOptions line_search = {0.8, 12};
   int grain_size = 256;  //!< vertices per parallel task (default 256; does not change results)
   void read(OptionReader& options);
 };

@@ -3,24 +3,29 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include "core/errors.hpp"
+#include "metrics/symmetric_dirichlet.hpp"
+#include "solvers/projected_hessian.hpp"
 
 namespace fa {
 
 void ProjectedNewtonOptions::read(OptionReader& options) {
   sweeps.read(options);
-  options.read("scaffold_stiffness", scaffold_stiffness);
-  options.read("kernel_fraction", kernel_fraction);
-  options.read("backtracking_steps", backtracking_steps);
-  if (!(scaffold_stiffness >= 0.0)) throw ConfigError(options.where() + ": scaffold_stiffness must be >= 0");
-  if (!(kernel_fraction > 0.0 && kernel_fraction < 1.0))
-    throw ConfigError(options.where() + ": kernel_fraction must be in (0, 1)");
-  if (backtracking_steps < 0) throw ConfigError(options.where() + ": backtracking_steps must be >= 0");
+  line_search.read(options);
+  options.read("scaffold_weight", scaffold_weight);
+  options.read("extrapolation_armijo", extrapolation_armijo);
+  options.read("supernodal_min_unknowns", supernodal_min_unknowns);
+  options.read("pattern_rebuild_fraction", pattern_rebuild_fraction);
+  if (!(pattern_rebuild_fraction >= 0.0)) throw ConfigError(options.where() + ": pattern_rebuild_fraction must be >= 0");
+  if (!(scaffold_weight >= 0.0)) throw ConfigError(options.where() + ": scaffold_weight must be >= 0");
+  if (!(extrapolation_armijo > 0.0 && extrapolation_armijo < 1.0))
+    throw ConfigError(options.where() + ": extrapolation_armijo must be in (0, 1)");
 }
 
 double flip_free_step(const UnfoldingDomain& domain, const std::vector<double>& direction) {
@@ -53,49 +58,177 @@ double flip_free_step(const UnfoldingDomain& domain, const std::vector<double>& 
 
 namespace {
 
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
+using SparseMatrix = Eigen::SparseMatrix<double>;
 
-// A PSD Hessian block of A_t · density for chart triangle t (without the ρ factor).
-Matrix6 triangle_hessian(const UnfoldingDomain& domain, const StretchMetric& metric, int t) {
-  const Face& f = domain.triangles[t];
-  const SurfaceTriangle& surface = domain.surface[t];
-  const UVTriangle uv = {domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]};
-  Matrix6 hessian = Matrix6::Zero();
-  if (!(surface.area > 0.0)) return hessian;
-  if (metric.is_sum_of_squares()) {
-    const int n = metric.num_residuals();
-    double residuals[8];
-    Eigen::Matrix<double, 8, 6, Eigen::RowMajor> jacobian;
-    metric.residuals(surface, uv, residuals, jacobian.data());
-    hessian = 2.0 * surface.area * jacobian.topRows(n).transpose() * jacobian.topRows(n);
-    return hessian;
+
+// The scaffold triangles' shapes at the start of an iteration, which their barrier measures
+// against (the plane's own coordinates serve as the "surface" of each).
+std::vector<SurfaceTriangle> scaffold_rest_shapes(const UnfoldingDomain& domain) {
+  std::vector<SurfaceTriangle> rest(domain.triangles.size() - domain.num_chart_triangles);
+  for (size_t s = 0; s < rest.size(); ++s) {
+    const Face& f = domain.triangles[domain.num_chart_triangles + s];
+    auto lift = [&](int v) { return Vec3(domain.uv[v].x(), domain.uv[v].y(), 0.0); };
+    rest[s] = flatten_triangle(lift(f[0]), lift(f[1]), lift(f[2]));
   }
-  double scale = 0.0;
-  for (int k = 0; k < 3; ++k) scale = std::max(scale, (uv[(k + 1) % 3] - uv[k]).norm());
-  const double h = 1e-6 * scale;
-  for (int i = 0; i < 6; ++i) {
-    UVTriangle plus = uv, minus = uv;
-    plus[i / 2][i % 2] += h;
-    minus[i / 2][i % 2] -= h;
-    Vector6 gp, gm;
-    metric.energy(surface, plus, gp);
-    metric.energy(surface, minus, gm);
-    hessian.col(i) = surface.area * (gp - gm) / (2.0 * h);
-  }
-  hessian = 0.5 * (hessian + hessian.transpose()).eval();
-  const Eigen::SelfAdjointEigenSolver<Matrix6> eigen(hessian);
-  if (eigen.info() != Eigen::Success || !hessian.allFinite()) return Matrix6::Zero();
-  const Vector6 values = eigen.eigenvalues().cwiseMax(0.0);
-  return eigen.eigenvectors() * values.asDiagonal() * eigen.eigenvectors().transpose();
+  return rest;
 }
+
+// Σ rest area · symmetric Dirichlet of the scaffold triangles at the current UVs, in a fixed
+// order (+inf if one is degenerate or flipped).
+double scaffold_barrier(const UnfoldingDomain& domain, const std::vector<SurfaceTriangle>& rest,
+                        const StretchMetric& barrier) {
+  double sum = 0.0;
+  for (size_t s = 0; s < rest.size(); ++s) {
+    const Face& f = domain.triangles[domain.num_chart_triangles + s];
+    const UVTriangle uv = {domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]};
+    if (!(signed_area(uv) > 0.0)) return std::numeric_limits<double>::infinity();
+    sum += rest[s].area * barrier.energy(rest[s], uv);
+  }
+  return sum;
+}
+
+// The Newton system: its sparsity pattern, where each triangle's 6×6 block lands in the value
+// array, and the symbolic factorization (fill-reducing ordering, elimination tree). The chart's
+// triangles never change; the scaffold is rebuilt after every iteration. The pattern keeps every
+// vertex pair a scaffold triangle has joined when it was last rebuilt (explicit zeros where none
+// does now). It is rebuilt, with the current scaffold's pairs added, only when more than a few
+// scaffold triangles join vertices it does not couple; such a triangle otherwise contributes the
+// 2×2 diagonal blocks of its Hessian alone — still positive semi-definite, and still stiffening
+// each of its vertices against squeezing it. So the symbolic analysis is redone a few times while
+// the boundary travels and then kept.
+class NewtonSystem {
+ public:
+  //! Points the scaffold triangles at their slots, rebuilding the pattern when the variables
+  //! changed or more than `rebuild_fraction` of the scaffold triangles are not in it.
+  void prepare(const UnfoldingDomain& domain, const std::vector<int>& variable, int unknowns,
+               double rebuild_fraction) {
+    if (variable != variable_) {
+      variable_ = variable;
+      pairs_.clear();
+      rebuild(domain, unknowns);
+    }
+    slots_.resize(36 * domain.triangles.size());
+    std::vector<int> missing;
+    for (int t = domain.num_chart_triangles; t < static_cast<int>(domain.triangles.size()); ++t)
+      if (!locate(domain.triangles[t], &slots_[36 * static_cast<size_t>(t)], false)) missing.push_back(t);
+    const double scaffold = static_cast<double>(domain.triangles.size() - domain.num_chart_triangles);
+    if (missing.size() > rebuild_fraction * scaffold) {
+      rebuild(domain, unknowns);
+      missing.clear();
+      for (int t = domain.num_chart_triangles; t < static_cast<int>(domain.triangles.size()); ++t)
+        locate(domain.triangles[t], &slots_[36 * static_cast<size_t>(t)], false);
+    }
+    for (int t : missing) locate(domain.triangles[t], &slots_[36 * static_cast<size_t>(t)], true);
+  }
+
+  //! Sums the blocks (chart triangles, then scaffold, in order) into the matrix.
+  void assemble(const std::vector<Matrix6>& blocks) {
+    double* values = matrix_.valuePtr();
+    std::fill(values, values + matrix_.nonZeros(), 0.0);
+    for (size_t t = 0; t < blocks.size(); ++t) {
+      const int* slot = &slots_[36 * t];
+      for (int k = 0; k < 36; ++k)
+        if (slot[k] >= 0) values[slot[k]] += blocks[t](k / 6, k % 6);
+    }
+  }
+
+  double& diagonal(int unknown) { return matrix_.valuePtr()[diagonal_[unknown]]; }
+
+  //! Solves H x = rhs; false if the factorization fails. Large systems go to CHOLMOD's
+  //! supernodal Cholesky (dense kernels), small ones to Eigen's simplicial LDLᵀ (less overhead).
+  bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, int supernodal_min_unknowns) {
+    const bool supernodal = matrix_.rows() >= supernodal_min_unknowns;
+    if (!analyzed_) {
+      if (supernodal)
+        supernodal_.analyzePattern(matrix_);
+      else
+        simplicial_.analyzePattern(matrix_);
+      analyzed_ = true;
+    }
+    if (supernodal) return factor_and_solve(supernodal_, rhs, x);
+    return factor_and_solve(simplicial_, rhs, x);
+  }
+
+ private:
+  template <class Solver>
+  bool factor_and_solve(Solver& solver, const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
+    solver.factorize(matrix_);
+    if (solver.info() != Eigen::Success) return false;
+    x = solver.solve(rhs);
+    return solver.info() == Eigen::Success;
+  }
+
+  int slot_of(int row, int col) const {
+    const int* begin = matrix_.innerIndexPtr() + matrix_.outerIndexPtr()[col];
+    const int* end = matrix_.innerIndexPtr() + matrix_.outerIndexPtr()[col + 1];
+    const int* found = std::lower_bound(begin, end, row);
+    return found != end && *found == row ? static_cast<int>(found - matrix_.innerIndexPtr()) : -1;
+  }
+
+  // The 36 slots of a triangle's block (−1 where a vertex is fixed and, as the matrix stores the
+  // lower triangle, above the diagonal; with `diagonal_only`, off the vertices' own 2×2 blocks);
+  // false if an entry is not in the pattern.
+  bool locate(const Face& f, int* slot, bool diagonal_only) const {
+    bool found = true;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        const int row = variable_[f[i / 2]], col = variable_[f[j / 2]];
+        const int r = 2 * row + i % 2, c = 2 * col + j % 2;
+        const bool wanted = row >= 0 && col >= 0 && r >= c && (!diagonal_only || i / 2 == j / 2);
+        slot[6 * i + j] = wanted ? slot_of(r, c) : -1;
+        if (wanted && slot[6 * i + j] < 0) found = false;
+      }
+    return found;
+  }
+
+  void rebuild(const UnfoldingDomain& domain, int unknowns) {
+    for (size_t t = domain.num_chart_triangles; t < domain.triangles.size(); ++t)
+      for (int a : domain.triangles[t])
+        for (int b : domain.triangles[t])
+          if (variable_[a] >= 0 && variable_[b] >= 0 && variable_[a] > variable_[b])
+            pairs_.emplace_back(variable_[a], variable_[b]);
+    std::sort(pairs_.begin(), pairs_.end());
+    pairs_.erase(std::unique(pairs_.begin(), pairs_.end()), pairs_.end());
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(21 * domain.num_chart_triangles + 4 * pairs_.size() + 3 * unknowns);
+    auto add_block = [&](int a, int b) {  // variables a ≥ b
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j)
+          if (2 * a + i >= 2 * b + j) entries.emplace_back(2 * a + i, 2 * b + j, 0.0);
+    };
+    for (int t = 0; t < domain.num_chart_triangles; ++t)
+      for (int a : domain.triangles[t])
+        for (int b : domain.triangles[t])
+          if (variable_[a] >= 0 && variable_[b] >= 0 && variable_[a] >= variable_[b]) add_block(variable_[a], variable_[b]);
+    for (const auto& [a, b] : pairs_) add_block(a, b);
+    for (int v = 0; 2 * v < unknowns; ++v) add_block(v, v);
+    matrix_.resize(unknowns, unknowns);
+    matrix_.setFromTriplets(entries.begin(), entries.end());
+    matrix_.makeCompressed();
+    slots_.assign(36 * domain.triangles.size(), -1);
+    for (int t = 0; t < domain.num_chart_triangles; ++t) locate(domain.triangles[t], &slots_[36 * t], false);
+    diagonal_.resize(unknowns);
+    for (int i = 0; i < unknowns; ++i) diagonal_[i] = slot_of(i, i);
+    analyzed_ = false;
+  }
+
+  std::vector<int> variable_;                // uv vertex → variable (−1: fixed)
+  std::vector<std::pair<int, int>> pairs_;   // variable pairs (a > b) the scaffold has joined
+  SparseMatrix matrix_;                      // lower triangle
+  std::vector<int> slots_;                   // 36 per triangle of the domain
+  std::vector<int> diagonal_;                // per unknown: its diagonal entry's slot
+  bool analyzed_ = false;
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> simplicial_;
+  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> supernodal_;
+};
 
 }  // namespace
 
 OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, const StretchMetric& metric,
                                                       std::uint64_t, Progress& progress) const {
-  // Buffers kept across iterations: reallocating them each time costs more than the assembly.
+  const SymmetricDirichletMetric barrier;
+  NewtonSystem system;
   std::vector<Matrix6> blocks;
-  std::vector<Eigen::Triplet<double>> triplets;
   std::vector<double> gradient, direction;
   std::vector<Vec2> start;
   auto iteration = [&](int, const UnfoldingObjective& objective) {
@@ -105,80 +238,78 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
     for (int v = 0; v < num_uv; ++v)
       if (domain.movable[v] && domain.vertex_triangles.row_size(v) > 0) variable[v] = count++;
     if (count == 0) return;
-    const double energy = objective.gradient(gradient);
-    if (!std::isfinite(energy)) return;
-    const UnfoldingObjective::Sums sums = objective.sums();
-    const double hessian_scale = objective.uses_global_scale() ? sums.uv_area / domain.surface_area : 1.0;
+    const double chart_energy = objective.gradient(gradient);
+    if (!std::isfinite(chart_energy)) return;
+    const double hessian_scale =
+        objective.uses_global_scale() ? objective.sums().uv_area / domain.surface_area : 1.0;
+    const std::vector<SurfaceTriangle> rest = scaffold_rest_shapes(domain);
+    const double weight = options_.scaffold_weight * chart_energy / domain.surface_area;
 
-    blocks.resize(domain.num_chart_triangles);
-    tbb::parallel_for(0, domain.num_chart_triangles, [&](int t) { blocks[t] = triangle_hessian(domain, metric, t); });
-
-    triplets.clear();
-    triplets.reserve(36 * static_cast<size_t>(domain.num_chart_triangles) + 4 * count);
-    std::vector<double> diagonal(2 * count, 0.0);
-    for (int t = 0; t < domain.num_chart_triangles; ++t) {
+    const int num_triangles = static_cast<int>(domain.triangles.size());
+    blocks.resize(num_triangles);
+    tbb::parallel_for(0, num_triangles, [&](int t) {
       const Face& f = domain.triangles[t];
-      for (int i = 0; i < 6; ++i) {
-        const int row = variable[f[i / 2]];
-        if (row < 0) continue;
-        for (int j = 0; j < 6; ++j) {
-          const int col = variable[f[j / 2]];
-          if (col < 0) continue;
-          const double value = hessian_scale * blocks[t](i, j);
-          triplets.emplace_back(2 * row + i % 2, 2 * col + j % 2, value);
-          if (2 * row + i % 2 == 2 * col + j % 2) diagonal[2 * row + i % 2] += value;
-        }
-      }
-    }
+      const UVTriangle uv = {domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]};
+      if (domain.is_chart_triangle(t))
+        blocks[t] = hessian_scale * projected_triangle_hessian(metric, domain.surface[t], uv);
+      else
+        blocks[t] = weight * projected_triangle_hessian(barrier, rest[t - domain.num_chart_triangles], uv);
+    });
+
+    system.prepare(domain, variable, 2 * count, options_.pattern_rebuild_fraction);
+    system.assemble(blocks);
     double mean_diagonal = 0.0;
-    for (double d : diagonal) mean_diagonal += d;
-    mean_diagonal = mean_diagonal > 0.0 ? mean_diagonal / diagonal.size() : 1.0;
-    // Scaffold edges as springs (each counted once per triangle side; fixed ends pull to zero).
-    const double stiffness = options_.scaffold_stiffness * mean_diagonal;
-    for (int t = domain.num_chart_triangles; t < static_cast<int>(domain.triangles.size()); ++t) {
-      const Face& f = domain.triangles[t];
-      for (int k = 0; k < 3; ++k) {
-        const int a = variable[f[k]], b = variable[f[(k + 1) % 3]];
-        for (int c = 0; c < 2; ++c) {
-          if (a >= 0) triplets.emplace_back(2 * a + c, 2 * a + c, stiffness);
-          if (b >= 0) triplets.emplace_back(2 * b + c, 2 * b + c, stiffness);
-          if (a >= 0 && b >= 0) {
-            triplets.emplace_back(2 * a + c, 2 * b + c, -stiffness);
-            triplets.emplace_back(2 * b + c, 2 * a + c, -stiffness);
-          }
-        }
-      }
-    }
+    for (int i = 0; i < 2 * count; ++i) mean_diagonal += system.diagonal(i);
+    mean_diagonal = mean_diagonal > 0.0 ? mean_diagonal / (2 * count) : 1.0;
     // A tiny ridge keeps the system definite where the energy is flat.
-    for (int i = 0; i < 2 * count; ++i) triplets.emplace_back(i, i, 1e-9 * mean_diagonal);
-    Eigen::SparseMatrix<double> hessian(2 * count, 2 * count);
-    hessian.setFromTriplets(triplets.begin(), triplets.end());
-    Eigen::VectorXd rhs(2 * count);
+    for (int i = 0; i < 2 * count; ++i) system.diagonal(i) += 1e-9 * mean_diagonal;
+    Eigen::VectorXd rhs(2 * count), step;
     for (int v = 0; v < num_uv; ++v)
       if (variable[v] >= 0) {
         rhs[2 * variable[v]] = -gradient[2 * v];
         rhs[2 * variable[v] + 1] = -gradient[2 * v + 1];
       }
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(hessian);
-    Eigen::VectorXd step = solver.info() == Eigen::Success ? Eigen::VectorXd(solver.solve(rhs)) : rhs;
-    if (!step.allFinite() || step.dot(rhs) <= 0.0) step = rhs / mean_diagonal;
-
+    if (!system.solve(rhs, step, options_.supernodal_min_unknowns) || !step.allFinite() || step.dot(rhs) <= 0.0) step = rhs / mean_diagonal;
     direction.assign(2 * num_uv, 0.0);
     for (int v = 0; v < num_uv; ++v)
       if (variable[v] >= 0) {
         direction[2 * v] = step[2 * variable[v]];
         direction[2 * v + 1] = step[2 * variable[v] + 1];
       }
-    double t = std::min(1.0, options_.kernel_fraction * flip_free_step(domain, direction));
-    start = domain.uv;
+    // Chart energy + barrier; the barrier's value at the start is its minimum.
+    const double energy = chart_energy + weight * scaffold_barrier(domain, rest, barrier);
     const double slope = -step.dot(rhs);
-    for (int k = 0; k <= options_.backtracking_steps; ++k, t *= 0.5) {
+    const double flip_limit = options_.line_search.kernel_fraction * flip_free_step(domain, direction);
+    start = domain.uv;
+    // The combined energy at start + t·direction, +inf where the chart energy does not fall.
+    auto trial = [&](double t) {
       for (int v = 0; v < num_uv; ++v)
         if (variable[v] >= 0) domain.uv[v] = start[v] + t * Vec2(direction[2 * v], direction[2 * v + 1]);
-      const double trial = objective.total();
-      if (trial < energy && trial <= energy + 1e-4 * t * slope) return;
+      const double chart_trial = objective.total();
+      if (!(chart_trial < chart_energy)) return std::numeric_limits<double>::infinity();
+      return chart_trial + weight * scaffold_barrier(domain, rest, barrier);
+    };
+    double t = std::min(1.0, flip_limit), value = trial(t);
+    for (int k = 0; k < options_.line_search.backtracking_steps && !(value <= energy + 1e-4 * t * slope); ++k)
+      value = trial(t *= 0.5);
+    if (!(value <= energy + 1e-4 * t * slope)) {
+      domain.uv = start;
+      return;
     }
-    domain.uv = start;
+    // A full Newton step that still lowers the energy steeply (Armijo with a large fraction) is
+    // often far too short: power-law energies such as Green-Lagrange on a strongly compressed
+    // triangle (E ~ σ⁻⁴) gain only 1.2× in scale per Newton step. Keep doubling while that pays.
+    if (t == 1.0 && value <= energy + options_.extrapolation_armijo * slope) {
+      while (2.0 * t <= flip_limit) {
+        const double longer = trial(2.0 * t);
+        if (!(longer < value)) {
+          trial(t);  // back to the best step
+          break;
+        }
+        t *= 2.0;
+        value = longer;
+      }
+    }
   };
   return run_sweeps(domain, metric, options_.sweeps, iteration, "projected-newton", progress);
 }

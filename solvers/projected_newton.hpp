@@ -1,25 +1,45 @@
 #pragma once
-// The fast path: a global (projected) Newton method over all movable vertices, after Smith &
-// Schaefer 2015 and Jiang et al. 2017's scaffold framework. Per chart triangle a positive
-// semi-definite 6×6 Hessian block — Gauss-Newton for sums of squares such as Green-Lagrange,
-// otherwise the finite-difference Hessian of the analytic gradient with negative eigenvalues
-// clamped — is computed in parallel with oneTBB and assembled in a fixed order; a small graph
-// Laplacian over the scaffold edges lets vertices without energy (filler, boundary side of the
-// scaffold) follow their neighbours. The step is bounded by the largest step at which no
-// triangle (chart or scaffold) flips, then backtracked on the true objective. The scaffold is
-// rebuilt after every iteration. Deterministic for any thread count.
+// The fast path: a global projected Newton method over all movable vertices, after Teran et al.
+// 2005 / Smith & Schaefer 2015 and Jiang et al. 2017's scaffold framework (SCAF).
+//
+// Each iteration: per chart triangle the PSD projection of the exact Hessian of its energy
+// (solvers/projected_hessian.hpp), computed in parallel with oneTBB and assembled in a fixed
+// order; the sparse system is factored (Eigen's simplicial LDLᵀ, or CHOLMOD's supernodal Cholesky
+// for large charts) with a symbolic analysis that is kept while the sparsity pattern stays. The scaffold triangles, which
+// cost nothing in the objective (paper §4.2), get a small symmetric Dirichlet barrier measured
+// against their own shape at the start of the iteration: its gradient is zero there, so it
+// leaves the Newton step's target alone, but its Hessian makes the step avoid squeezing scaffold
+// triangles — without it, a boundary that presses against the scaffold stops every other vertex,
+// because the whole step is bounded by the first triangle that would flip. As the barrier is at
+// its minimum at the start, any step that lowers chart energy + barrier lowers the chart energy.
+// The step is bounded by a fraction of the largest flip-free step, then backtracked (Armijo).
+// The scaffold is rebuilt after every iteration. Deterministic for any thread count.
 
 #include "solvers/optimizer.hpp"
 
 namespace fa {
 
 struct ProjectedNewtonOptions {
-  SweepOptions sweeps = {100, 1e-6};  //!< iterations (default 100) and relative tolerance 1e-6
-  //! Weight of the scaffold Laplacian relative to the mean diagonal of the Hessian (default 1e-6).
-  double scaffold_stiffness = 1e-6;
-  //! Fraction of the flip-free step taken at most (default 0.9).
-  double kernel_fraction = 0.9;
-  int backtracking_steps = 30;  //!< halvings before giving up on an iteration (default 30)
+  //! Iterations (default 200) and relative tolerance (default 1e-3: on the shared meshes' charts
+  //! the iterations after that lower Σ A·E² by little and the reported mean E not at all).
+  SweepOptions sweeps = {200, 1e-3};
+  //! Weight of the scaffold barrier per unit of scaffold area, relative to the chart's energy per
+  //! unit of 3D area (default 0.03); 0 leaves the scaffold out of the step (flip checks only),
+  //! which stalls as soon as the boundary presses against the scaffold.
+  double scaffold_weight = 0.03;
+  //! The first trial step goes this fraction of the way to the first flip (default 0.9), then
+  //! halves up to `backtracking_steps` times (default 30).
+  LineSearchOptions line_search = {0.9, 30};
+  //! A full step that lowers the energy by more than this fraction of the linear prediction is
+  //! tried at twice the length, again and again while the energy keeps falling (default 0.5).
+  double extrapolation_armijo = 0.5;
+  //! Systems with at least this many unknowns (2 per movable vertex) are factored by CHOLMOD's
+  //! supernodal Cholesky, smaller ones by Eigen's simplicial LDLᵀ (default 20000).
+  int supernodal_min_unknowns = 20000;
+  //! The sparsity pattern (and its symbolic factorization) is rebuilt when more than this fraction
+  //! of the scaffold triangles join vertices it does not couple (default 0.02); the others then
+  //! add only the diagonal blocks of their Hessians.
+  double pattern_rebuild_fraction = 0.02;
   void read(OptionReader& options);
 };
 

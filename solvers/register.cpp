@@ -13,6 +13,19 @@
 #include <mutex>
 
 namespace fa {
+namespace {
+
+// An optimizer whose options struct reads itself from its YAML section.
+template <class OptimizerType, class Options>
+void add_optimizer(const std::string& name, const std::string& description) {
+  OptimizerRegistry::instance().add(name, description, [](OptionReader& reader) {
+    Options options;
+    options.read(reader);
+    return std::make_unique<OptimizerType>(options);
+  });
+}
+
+}  // namespace
 
 void register_solvers() {
   static std::once_flag once;
@@ -30,31 +43,14 @@ void register_solvers() {
     ParameterizerRegistry::instance().add(
         "scaffold", "paper 4: initial map + scaffold triangles + optimizer minimizing a stretch metric",
         [](OptionReader& options) { return ScaffoldParameterizer::from_options(options); });
-    auto& optimizers = OptimizerRegistry::instance();
-    optimizers.add("random-line-search", "paper / Sander 2001: one vertex at a time along a random line",
-                   [](OptionReader& options) {
-                     RandomLineSearchOptions parsed;
-                     parsed.read(options);
-                     return std::make_unique<RandomLineSearchOptimizer>(parsed);
-                   });
-    optimizers.add("parallel-newton", "vertex-local Newton moves on colour classes in parallel (fast path)",
-                   [](OptionReader& options) {
-                     ParallelNewtonOptions parsed;
-                     parsed.read(options);
-                     return std::make_unique<ParallelNewtonOptimizer>(parsed);
-                   });
-    optimizers.add("projected-newton", "global projected Newton, flip-free line search, TBB assembly (fast path)",
-                   [](OptionReader& options) {
-                     ProjectedNewtonOptions parsed;
-                     parsed.read(options);
-                     return std::make_unique<ProjectedNewtonOptimizer>(parsed);
-                   });
-    optimizers.add("ceres", "Ceres: Levenberg-Marquardt for sums of squares, L-BFGS otherwise",
-                   [](OptionReader& options) {
-                     CeresOptimizerOptions parsed;
-                     parsed.read(options);
-                     return std::make_unique<CeresOptimizer>(parsed);
-                   });
+    add_optimizer<RandomLineSearchOptimizer, RandomLineSearchOptions>(
+        "random-line-search", "paper / Sander 2001: one vertex at a time along a random line");
+    add_optimizer<ParallelNewtonOptimizer, ParallelNewtonOptions>(
+        "parallel-newton", "vertex-local Newton moves on colour classes in parallel (fast path)");
+    add_optimizer<ProjectedNewtonOptimizer, ProjectedNewtonOptions>(
+        "projected-newton", "global projected Newton, scaffold barrier, flip-free line search (fast path)");
+    add_optimizer<CeresOptimizer, CeresOptimizerOptions>(
+        "ceres", "Ceres: Levenberg-Marquardt for sums of squares, L-BFGS otherwise");
   });
 }
 

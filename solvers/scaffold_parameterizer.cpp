@@ -1,5 +1,7 @@
 #include "solvers/scaffold_parameterizer.hpp"
 
+#include <cmath>
+
 #include "core/errors.hpp"
 #include "metrics/register.hpp"
 #include "solvers/embedding_check.hpp"
@@ -8,6 +10,24 @@
 #include "solvers/packer.hpp"
 
 namespace fa {
+namespace {
+
+// A metric that needs ρ does not fix a chart's size, so the optimizer leaves it wherever the
+// steps happened to take it; atlas figures use one ρ for all charts, and the packer keeps the
+// charts' relative sizes. Scale the chart so that its UV area equals its 3D area (its own ρ = 1),
+// as a metric with an absolute scale (Green-Lagrange) puts it by itself.
+void normalize_scale(const UnfoldingDomain& domain, std::vector<Vec2>& uv) {
+  double uv_area = 0.0;
+  for (int t = 0; t < domain.num_chart_triangles; ++t) {
+    const Face& f = domain.triangles[t];
+    uv_area += std::abs(signed_area({uv[f[0]], uv[f[1]], uv[f[2]]}));
+  }
+  if (!(uv_area > 0.0) || !(domain.surface_area > 0.0)) return;
+  const double scale = std::sqrt(domain.surface_area / uv_area);
+  for (Vec2& p : uv) p *= scale;
+}
+
+}  // namespace
 
 ScaffoldParameterizer::ScaffoldParameterizer(ScaffoldParameterizerOptions options,
                                              std::unique_ptr<StretchMetric> metric,
@@ -47,6 +67,7 @@ ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::strin
     UnfoldingDomain domain = make_unfolding_domain(chart, initial, options_.scaffold, chart_name);
     report = optimizer_->optimize(domain, *metric_, seed, progress);
     result.uv.assign(domain.uv.begin(), domain.uv.begin() + domain.num_chart_vertices);
+    if (metric_->needs_global_scale()) normalize_scale(domain, result.uv);
     const EmbeddingCheck check = check_embedding(chart, result.uv);
     if (check.ok()) return result;
     failure = "optimizer '" + optimizer_->name() + "' left an invalid map: " + check.describe();

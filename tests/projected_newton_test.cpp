@@ -1,0 +1,221 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <Eigen/Eigenvalues>
+#include <tbb/task_arena.h>
+
+#include "core/errors.hpp"
+#include "core/shapes.hpp"
+#include "metrics/atlas_stats.hpp"
+#include "metrics/register.hpp"
+#include "solvers/embedding_check.hpp"
+#include "solvers/floater.hpp"
+#include "solvers/packer.hpp"
+#include "solvers/projected_hessian.hpp"
+#include "solvers/projected_newton.hpp"
+#include "solvers/scaffold_parameterizer.hpp"
+#include "tests/unfolding_fixtures.hpp"
+
+namespace fa {
+namespace {
+
+using namespace fixtures;
+
+std::unique_ptr<StretchMetric> metric_named(const std::string& name) {
+  register_metrics();
+  return StretchMetricRegistry::instance().create(YAML::Node(name), "metric");
+}
+
+std::unique_ptr<Parameterizer> make_scaffold(const std::string& optimizer, const std::string& metric) {
+  register_solvers();
+  YAML::Node node;
+  node["name"] = "scaffold";
+  node["metric"] = metric;
+  node["optimizer"] = YAML::Load(optimizer);
+  return ParameterizerRegistry::instance().create(node, "parameterizer");
+}
+
+ChartUV run(const Parameterizer& parameterizer, const Chart& chart, OptimizationReport& report) {
+  Progress progress;
+  return static_cast<const ScaffoldParameterizer&>(parameterizer).parameterize(chart, "chart 7", 1, progress, report);
+}
+
+// A random 3D triangle flattened, and a random positively oriented UV triangle.
+std::pair<SurfaceTriangle, UVTriangle> random_triangles(std::mt19937& random, double spread) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const SurfaceTriangle surface = flatten_triangle(Vec3(0, 0, 0), Vec3(1.0 + 0.3 * unit(random), 0.2 * unit(random), 0.1),
+                                                   Vec3(0.4 * unit(random), 0.8 + 0.3 * unit(random), 0.2 * unit(random)));
+  UVTriangle uv = {Vec2(0, 0), surface.q1, surface.q2};
+  for (Vec2& p : uv) p += spread * Vec2(unit(random), unit(random));
+  if (signed_area(uv) < 0.0) std::swap(uv[1], uv[2]);
+  return {surface, uv};
+}
+
+// The Hessian of area · energy by central differences of the analytic gradient.
+Matrix6 numeric_hessian(const StretchMetric& metric, const SurfaceTriangle& surface, const UVTriangle& uv) {
+  Matrix6 hessian;
+  const double h = 1e-6;
+  for (int i = 0; i < 6; ++i) {
+    UVTriangle plus = uv, minus = uv;
+    plus[i / 2][i % 2] += h;
+    minus[i / 2][i % 2] -= h;
+    Vector6 gp, gm;
+    metric.energy(surface, plus, gp);
+    metric.energy(surface, minus, gm);
+    hessian.col(i) = surface.area * (gp - gm) / (2.0 * h);
+  }
+  return 0.5 * (hessian + hessian.transpose());
+}
+
+TEST(ProjectedHessian, RotationSvdReconstructsWithRotations) {
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> unit(-2.0, 2.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    Matrix2 f;
+    f << unit(random), unit(random), unit(random), unit(random);
+    const RotationSvd svd = rotation_svd(f);
+    EXPECT_NEAR(svd.u.determinant(), 1.0, 1e-12);
+    EXPECT_NEAR(svd.v.determinant(), 1.0, 1e-12);
+    EXPECT_LT((svd.u * svd.sigma.asDiagonal() * svd.v.transpose() - f).norm(), 1e-12 * (1.0 + f.norm()));
+    EXPECT_GE(svd.sigma[0], std::abs(svd.sigma[1]) - 1e-12);
+    EXPECT_EQ(svd.sigma[1] < 0.0, f.determinant() < 0.0);
+  }
+}
+
+TEST(ProjectedHessian, IsPositiveSemiDefiniteAndExactWhereTheEnergyIsConvex) {
+  std::mt19937 random(11);
+  for (const char* name : {"green-lagrange", "sander-l2", "symmetric-dirichlet"}) {
+    const auto metric = metric_named(name);
+    int convex_cases = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+      const auto [surface, uv] = random_triangles(random, trial < 150 ? 0.05 : 0.4);
+      const Matrix6 projected = projected_triangle_hessian(*metric, surface, uv);
+      const Matrix6 exact = numeric_hessian(*metric, surface, uv);
+      const Eigen::SelfAdjointEigenSolver<Matrix6> projected_eigen(projected), exact_eigen(exact);
+      const double scale = exact_eigen.eigenvalues().cwiseAbs().maxCoeff();
+      EXPECT_GE(projected_eigen.eigenvalues().minCoeff(), -1e-9 * scale) << name;
+      // The energy is invariant under translating the triangle: so is its projected Hessian.
+      Vector6 translation;
+      translation << 1, 0, 1, 0, 1, 0;
+      EXPECT_LT((projected * translation).norm(), 1e-6 * scale) << name;
+      // Clamping removes negative curvature only: projected − exact is positive semi-definite.
+      const Eigen::SelfAdjointEigenSolver<Matrix6> removed(projected - exact);
+      EXPECT_GE(removed.eigenvalues().minCoeff(), -1e-5 * scale) << name;
+      // Where the true Hessian is positive semi-definite (up to the two translations and, for
+      // rotation-invariant energies, no more), the projection must leave it alone.
+      if (exact_eigen.eigenvalues().minCoeff() > -1e-7 * scale) {
+        ++convex_cases;
+        EXPECT_LT((projected - exact).norm(), 1e-4 * scale) << name << " trial " << trial;
+      }
+    }
+    // Sander's density ‖J‖²/2 is never convex in the UVs (it falls as a triangle grows).
+    if (std::string(name) != "sander-l2") {
+      EXPECT_GT(convex_cases, 0) << name;
+    }
+  }
+}
+
+TEST(ProjectedNewton, StronglyCompressedStripUnfoldsToAnIsometryQuickly) {
+  // Floater's circle squeezes a 12 × 1 strip hard (GL in the thousands); the Newton steps are
+  // lengthened where the energy keeps falling, so a few dozen iterations suffice.
+  const Chart chart = chart_of(shapes::grid(48, 4, 12.0, 1.0));
+  const ChartUV floater{chart, floater_parameterization(chart.mesh, "strip"), {}};
+  EXPECT_GT(measure_stretch(std::vector<ChartUV>{floater}).gl_mean_e, 10.0);
+  OptimizationReport report;
+  const ChartUV result = run(*make_scaffold("projected-newton", "green-lagrange"), chart, report);
+  EXPECT_TRUE(result.warnings.empty());
+  EXPECT_LT(measure_stretch(std::vector<ChartUV>{result}).gl_mean_e, 1e-3);
+  EXPECT_LT(report.sweeps, 60);
+}
+
+TEST(ProjectedNewton, ReachesLowerEnergyThanTheVertexLocalMovesOnACurvedChart) {
+  const Chart chart = wavy_patch_with_filled_hole(24);
+  OptimizationReport newton, local;
+  const ChartUV a = run(*make_scaffold("projected-newton", "green-lagrange"), chart, newton);
+  const ChartUV b = run(*make_scaffold("{name: parallel-newton, max_sweeps: 300}", "green-lagrange"), chart, local);
+  EXPECT_TRUE(check_embedding(a.chart, a.uv).ok());
+  EXPECT_LE(newton.final_energy, local.final_energy * 1.0001);
+  EXPECT_LT(newton.sweeps, local.sweeps);
+  // The bound this chart reaches (measured: 0.055); Floater's map is at 3.5.
+  EXPECT_LT(measure_stretch(std::vector<ChartUV>{a}).gl_mean_e, 0.08);
+}
+
+TEST(ProjectedNewton, SanderGuidedLowersSanderStretchBelowGreenLagrangeGuided) {
+  // A spherical cap (everything above z = −0.2 of the unit sphere): no isometric unfolding.
+  const Mesh sphere = shapes::icosphere(3);
+  std::vector<int> cap;
+  for (int f = 0; f < sphere.num_faces(); ++f) {
+    double z = 0.0;
+    for (int v : sphere.faces[f]) z += sphere.positions[v].z() / 3.0;
+    if (z > -0.2) cap.push_back(f);
+  }
+  const Chart chart = chart_of(extract_submesh(sphere, cap).mesh);
+  OptimizationReport report;
+  const ChartUV sander = run(*make_scaffold("projected-newton", "sander-l2"), chart, report);
+  const ChartUV green = run(*make_scaffold("projected-newton", "green-lagrange"), chart, report);
+  const AtlasStretchStats s = measure_stretch(std::vector<ChartUV>{sander});
+  const AtlasStretchStats g = measure_stretch(std::vector<ChartUV>{green});
+  EXPECT_LT(s.sander_l2, g.sander_l2);
+  EXPECT_GT(s.gl_mean_e, g.gl_mean_e);
+  // Sander's metric does not fix the size: the chart comes back with its UV area = its 3D area.
+  EXPECT_NEAR(s.rho, 1.0, 1e-9);
+}
+
+TEST(ProjectedNewton, SupernodalAndSimplicialFactorizationsAgreeForAnyThreadCount) {
+  const Chart chart = wavy_patch_with_filled_hole(12);
+  auto solve = [&](const std::string& optimizer, int threads) {
+    tbb::task_arena arena(threads);
+    ChartUV result;
+    OptimizationReport report;
+    arena.execute([&] { result = run(*make_scaffold(optimizer, "green-lagrange"), chart, report); });
+    return std::make_pair(result.uv, report.final_energy);
+  };
+  const auto one = solve("{name: projected-newton, supernodal_min_unknowns: 0}", 1);
+  const auto two = solve("{name: projected-newton, supernodal_min_unknowns: 0}", 2);
+  EXPECT_EQ(one.first, two.first);
+  const auto simplicial = solve("projected-newton", 2);
+  EXPECT_NEAR(one.second, simplicial.second, 1e-3 * simplicial.second);
+}
+
+TEST(ProjectedNewton, BadOptionsAreConfigErrors) {
+  EXPECT_THROW(make_scaffold("{name: projected-newton, scaffold_weight: -1}", "green-lagrange"), ConfigError);
+  EXPECT_THROW(make_scaffold("{name: projected-newton, kernel_fraction: 1.5}", "green-lagrange"), ConfigError);
+  EXPECT_THROW(make_scaffold("{name: projected-newton, extrapolation_armijo: 0}", "green-lagrange"), ConfigError);
+  EXPECT_THROW(make_scaffold("{name: projected-newton, scaffold_stiffness: 1}", "green-lagrange"), ConfigError);
+}
+
+// An optimizer that fails in a chosen way, for the parameterizer's fallback.
+class BrokenOptimizer : public Optimizer {
+ public:
+  explicit BrokenOptimizer(bool throws) : throws_(throws) {}
+  std::string name() const override { return "broken"; }
+  OptimizationReport optimize(UnfoldingDomain& domain, const StretchMetric&, std::uint64_t, Progress&) const override {
+    if (throws_) throw SolverError("chart '" + domain.chart_name + "': the solve diverged");
+    // Mirror the chart: every triangle flips.
+    for (int v = 0; v < domain.num_chart_vertices; ++v) domain.uv[v].x() = -domain.uv[v].x();
+    return {};
+  }
+
+ private:
+  bool throws_;
+};
+
+TEST(ScaffoldParameterizer, AFailedOptimizationKeepsTheInitialMapWithAWarning) {
+  const Chart chart = wavy_patch_with_filled_hole(10);
+  const std::vector<Vec2> initial = floater_parameterization(chart.mesh, "chart 7");
+  for (bool throws : {true, false}) {
+    const ScaffoldParameterizer parameterizer({}, metric_named("green-lagrange"), std::make_unique<BrokenOptimizer>(throws));
+    Progress progress;
+    const ChartUV result = parameterizer.parameterize(chart, "chart 7", 1, progress);
+    EXPECT_EQ(result.uv, initial);
+    ASSERT_EQ(result.warnings.size(), 1u);
+    EXPECT_NE(result.warnings[0].find("chart 7"), std::string::npos);
+    EXPECT_NE(result.warnings[0].find("kept the initial floater map"), std::string::npos);
+    EXPECT_NE(result.warnings[0].find(throws ? "diverged" : "optimizer 'broken'"), std::string::npos)
+        << result.warnings[0];
+  }
+}
+
+}  // namespace
+}  // namespace fa
