@@ -6,17 +6,11 @@
 
 #include "core/errors.hpp"
 #include "core/topology.hpp"
+#include "core/union_find.hpp"
 
 namespace fa {
 namespace {
 
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
 
 // The edges between consecutive vertices of a simple vertex sequence (closing edge if `closed`).
 std::vector<std::array<int, 2>> sequence_edges(const TrackedMesh& mesh, std::span<const int> vertices, bool closed,
@@ -57,14 +51,13 @@ CutResult cut_along_edges(const TrackedMesh& input, std::span<const std::array<i
   result.mesh = input;
   result.parent_vertex.resize(mesh.num_vertices());
   std::iota(result.parent_vertex.begin(), result.parent_vertex.end(), 0);
-  std::vector<int> parent;
+  UnionFind wedges;
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     if (!touched[v]) continue;
     // Wedges: the faces around v joined across their uncut interior edges at v.
     const auto faces = topo.vertex_faces.row(v);
     const int n = static_cast<int>(faces.size());
-    parent.resize(n);
-    std::iota(parent.begin(), parent.end(), 0);
+    wedges.reset(n);
     for (int i = 0; i < n; ++i)
       for (int k = 0; k < 3; ++k) {
         const int e = topo.face_edges[faces[i]][k];
@@ -72,14 +65,14 @@ CutResult cut_along_edges(const TrackedMesh& input, std::span<const std::array<i
         const auto across = topo.edge_faces.row(e);
         const int other = across[0] == faces[i] ? across[1] : across[0];
         const int j = static_cast<int>(std::find(faces.begin(), faces.end(), other) - faces.begin());
-        parent[find_root(parent, i)] = find_root(parent, j);
+        wedges.unite(i, j);
       }
     // The wedge of the lowest-index face keeps v; every other wedge gets a copy, numbered in the
     // order of its lowest face so that the result does not depend on hashing or scheduling.
     std::vector<int> copy_of_root(n, -1);
     bool kept = false;
     for (int i = 0; i < n; ++i) {
-      const int root = find_root(parent, i);
+      const int root = wedges.find(i);
       if (copy_of_root[root] < 0) {
         if (!kept) {
           copy_of_root[root] = v;

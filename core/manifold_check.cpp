@@ -1,7 +1,8 @@
 #include "core/manifold_check.hpp"
 
 #include <algorithm>
-#include <numeric>
+
+#include "core/union_find.hpp"
 
 namespace fa {
 
@@ -36,27 +37,18 @@ ManifoldDefects find_manifold_defects(const Mesh& mesh, const Topology& topo) {
       mark(topo.edges[e][0]);
     }
   }
-  std::vector<int> parent;
+  UnionFind fan_sets;
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     const auto faces = topo.vertex_faces.row(v);
     if (faces.empty()) continue;
-    parent.resize(faces.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    const auto root = [&](int x) {
-      while (parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
+    fan_sets.reset(static_cast<int>(faces.size()));
     int fans = static_cast<int>(faces.size());
     for (const int e : topo.vertex_edges.row(v)) {
       const auto across = topo.edge_faces.row(e);
       if (across.size() != 2) continue;
       const int i = static_cast<int>(std::find(faces.begin(), faces.end(), across[0]) - faces.begin());
       const int j = static_cast<int>(std::find(faces.begin(), faces.end(), across[1]) - faces.begin());
-      const int ri = root(i), rj = root(j);
-      if (ri != rj) {
-        parent[ri] = rj;
-        --fans;
-      }
+      if (fan_sets.unite(i, j)) --fans;
     }
     if (fans > 1) {
       ++defects.non_manifold_vertices;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/union_find.hpp"
+
 namespace fa {
 namespace {
 
@@ -18,13 +20,6 @@ Csr make_csr(int rows, const std::vector<std::pair<int, int>>& pairs) {
   return csr;
 }
 
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
 
 }  // namespace
 
@@ -145,20 +140,16 @@ std::vector<std::vector<int>> boundary_loops(const Mesh& mesh, const Topology& t
 }
 
 ComponentLabels connected_components(const Mesh& mesh) {
-  std::vector<int> parent(mesh.positions.size());
-  std::iota(parent.begin(), parent.end(), 0);
+  UnionFind sets(static_cast<int>(mesh.positions.size()));
   for (const Face& t : mesh.faces) {
-    const int r0 = find_root(parent, t[0]);
-    for (int k = 1; k < 3; ++k) {
-      const int r = find_root(parent, t[k]);
-      if (r != r0) parent[r] = r0;
-    }
+    sets.unite(t[0], t[1]);
+    sets.unite(t[0], t[2]);
   }
   ComponentLabels labels;
   labels.face_component.assign(mesh.faces.size(), -1);
   std::vector<int> root_label(mesh.positions.size(), -1);
   for (int f = 0; f < mesh.num_faces(); ++f) {
-    const int root = find_root(parent, mesh.faces[f][0]);
+    const int root = sets.find(mesh.faces[f][0]);
     if (root_label[root] < 0) root_label[root] = labels.count++;
     labels.face_component[f] = root_label[root];
   }

@@ -6,25 +6,12 @@
 #include <tuple>
 
 #include "core/errors.hpp"
+#include "core/union_find.hpp"
 
 namespace fa {
 namespace {
 
 constexpr int kNone = -1;
-
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
-
-void unite(std::vector<int>& parent, int a, int b) {
-  a = find_root(parent, a);
-  b = find_root(parent, b);
-  if (a != b) parent[std::max(a, b)] = std::min(a, b);
-}
 
 // One undirected edge occurrence in a face: edge k of face f runs from corner k to corner k+1.
 struct EdgeUse {
@@ -109,8 +96,7 @@ int glue_shared_edges(const std::vector<Face>& faces, Gluing& gluing) {
 std::vector<int> split_into_fans(const std::vector<Face>& faces, const Gluing& gluing, int num_vertices,
                                  int& fans_added, int& split_vertices) {
   const int corners = 3 * static_cast<int>(faces.size());
-  std::vector<int> parent(corners);
-  std::iota(parent.begin(), parent.end(), 0);
+  UnionFind corner_sets(corners);
   for (int f = 0; f < static_cast<int>(faces.size()); ++f)
     for (int k = 0; k < 3; ++k) {
       const int g = gluing.glue[f][k];
@@ -119,7 +105,7 @@ std::vector<int> split_into_fans(const std::vector<Face>& faces, const Gluing& g
         const int corner_f = (k + side) % 3;
         const int v = faces[f][corner_f];
         for (int j = 0; j < 3; ++j)
-          if (faces[g][j] == v) unite(parent, 3 * f + corner_f, 3 * g + j);
+          if (faces[g][j] == v) corner_sets.unite(3 * f + corner_f, 3 * g + j);
       }
     }
   std::vector<int> corner_vertex(corners, kNone);
@@ -129,7 +115,7 @@ std::vector<int> split_into_fans(const std::vector<Face>& faces, const Gluing& g
   int next_vertex = num_vertices;
   fans_added = 0;
   for (int c = 0; c < corners; ++c) {
-    const int root = find_root(parent, c);
+    const int root = corner_sets.find(c);
     if (root_vertex[root] == kNone) {
       const int v = faces[c / 3][c % 3];
       if (!vertex_taken[v]) {

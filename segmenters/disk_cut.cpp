@@ -2,24 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "core/cut_mesh.hpp"
 #include "core/errors.hpp"
 #include "core/manifold_check.hpp"
 #include "core/mesh_paths.hpp"
 #include "core/topology.hpp"
+#include "core/union_find.hpp"
 
 namespace fa {
 namespace {
 
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
 
 // The reached vertex farthest from the sources of `paths` (lowest index on ties).
 int farthest_vertex(const EdgePaths& paths) {
@@ -69,16 +62,11 @@ std::vector<std::array<int, 2>> disk_cut_graph(const Mesh& mesh) {
   }
   std::stable_sort(candidates.begin(), candidates.end(),
                    [&](int x, int y) { return loop_length[x] > loop_length[y]; });
-  std::vector<int> face_parent(mesh.num_faces());
-  std::iota(face_parent.begin(), face_parent.end(), 0);
+  UnionFind face_sets(mesh.num_faces());
   std::vector<char> crossed(ne, 0);
   for (int e : candidates) {
     const std::span<const int> faces = topology.edge_faces.row(e);
-    const int a = find_root(face_parent, faces[0]), b = find_root(face_parent, faces[1]);
-    if (a != b) {
-      face_parent[std::max(a, b)] = std::min(a, b);
-      crossed[e] = 1;
-    }
+    if (face_sets.unite(faces[0], faces[1])) crossed[e] = 1;
   }
 
   // Cutting along every edge C does not cross leaves the faces glued along a tree: a disk. The

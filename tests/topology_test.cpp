@@ -2,6 +2,7 @@
 
 #include "core/shapes.hpp"
 #include "core/topology.hpp"
+#include "core/union_find.hpp"
 
 namespace fa {
 namespace {
@@ -100,6 +101,25 @@ TEST(Topology, ComponentsAndSubmeshes) {
   EXPECT_EQ(euler_characteristic(sub.mesh), 2);
   for (int v = 0; v < sub.mesh.num_vertices(); ++v)
     EXPECT_EQ(sub.mesh.positions[v], two.positions[sub.vertex_source[v]]);
+}
+
+}  // namespace
+}  // namespace fa
+
+namespace fa {
+namespace {
+
+TEST(UnionFind, MergesSetsAndKeepsTheSmallestRoot) {
+  UnionFind sets(6);
+  EXPECT_TRUE(sets.unite(4, 2));
+  EXPECT_TRUE(sets.unite(5, 4));
+  EXPECT_FALSE(sets.unite(2, 5));
+  EXPECT_EQ(sets.find(5), 2);
+  EXPECT_EQ(sets.find(4), 2);
+  EXPECT_EQ(sets.find(0), 0);
+  EXPECT_NE(sets.find(1), sets.find(3));
+  sets.reset(3);
+  EXPECT_EQ(sets.find(2), 2);
 }
 
 }  // namespace
