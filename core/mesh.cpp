@@ -22,6 +22,13 @@ double surface_area(const Mesh& mesh) {
   return area;
 }
 
+double signed_volume(const Mesh& mesh) {
+  double volume = 0.0;
+  for (const Face& t : mesh.faces)
+    volume += mesh.positions[t[0]].dot(mesh.positions[t[1]].cross(mesh.positions[t[2]])) / 6.0;
+  return volume;
+}
+
 std::vector<double> vertex_areas(const Mesh& mesh) {
   std::vector<double> area(mesh.positions.size(), 0.0);
   for (int f = 0; f < mesh.num_faces(); ++f) {

@@ -36,6 +36,8 @@ double face_area(const Mesh& mesh, int f);
 Vec3 face_normal(const Mesh& mesh, int f);
 //! Sum of all face areas.
 double surface_area(const Mesh& mesh);
+//! Signed enclosed volume (divergence theorem); positive when a closed mesh faces outward.
+double signed_volume(const Mesh& mesh);
 //! Per-vertex area: one third of the area of every incident face (#V).
 std::vector<double> vertex_areas(const Mesh& mesh);
 //! Axis-aligned bounding box of the referenced and unreferenced vertices alike.

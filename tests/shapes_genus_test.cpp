@@ -8,13 +8,6 @@
 namespace fa {
 namespace {
 
-double signed_volume(const Mesh& mesh) {
-  double volume = 0.0;
-  for (const Face& t : mesh.faces)
-    volume += mesh.positions[t[0]].dot(mesh.positions[t[1]].cross(mesh.positions[t[2]])) / 6.0;
-  return volume;
-}
-
 void expect_closed_genus(const Mesh& mesh, int genus) {
   const ManifoldDefects defects = find_manifold_defects(mesh, build_topology(mesh));
   EXPECT_TRUE(defects.closed_oriented_manifold());

@@ -7,14 +7,6 @@
 namespace fa {
 namespace {
 
-// Signed volume: positive when the faces of a closed mesh are oriented outward.
-double signed_volume(const Mesh& mesh) {
-  double volume = 0.0;
-  for (const Face& t : mesh.faces)
-    volume += mesh.positions[t[0]].dot(mesh.positions[t[1]].cross(mesh.positions[t[2]])) / 6.0;
-  return volume;
-}
-
 struct Expected {
   const char* name;
   Mesh mesh;
