@@ -42,7 +42,10 @@ void BM_SegmentSharedMesh(benchmark::State& state, const char* name) {
 BENCHMARK_CAPTURE(BM_SegmentSharedMesh, bunny, "bunny.obj")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_SegmentSharedMesh, cow, "cow.off")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_SegmentSharedMesh, dinosaur, "dinosaur_4k.obj")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SegmentSharedMesh, dragon, "dragon.obj")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SegmentSharedMesh, buddha, "buddha.obj")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_SegmentSharedMesh, kitten_106k, "kitten_106k.obj")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SegmentSharedMesh, armadillo_86k, "armadillo_86k.obj")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace fa

@@ -121,9 +121,16 @@ std::vector<int> agd_local_maxima(const Mesh& mesh, const std::vector<double>& a
   if (static_cast<int>(agd.size()) != mesh.num_vertices())
     throw InputError("AGD local maxima: " + std::to_string(agd.size()) + " values for a mesh of " +
                      std::to_string(mesh.num_vertices()) + " vertices");
-  const Topology topology = build_topology(mesh);
+  return agd_local_maxima(build_topology(mesh), agd, threshold);
+}
+
+std::vector<int> agd_local_maxima(const Topology& topology, const std::vector<double>& agd, double threshold) {
+  const int nv = topology.vertex_neighbors.num_rows();
+  if (static_cast<int>(agd.size()) != nv)
+    throw InputError("AGD local maxima: " + std::to_string(agd.size()) + " values for a mesh of " +
+                     std::to_string(nv) + " vertices");
   std::vector<int> maxima;
-  for (int v = 0; v < mesh.num_vertices(); ++v) {
+  for (int v = 0; v < nv; ++v) {
     const auto neighbors = topology.vertex_neighbors.row(v);
     if (neighbors.empty() || !(agd[v] > threshold)) continue;
     if (std::all_of(neighbors.begin(), neighbors.end(), [&](int u) { return agd[v] > agd[u]; })) maxima.push_back(v);

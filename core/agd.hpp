@@ -12,6 +12,7 @@
 #include "core/geodesic_solver.hpp"
 #include "core/mesh.hpp"
 #include "core/progress.hpp"
+#include "core/topology.hpp"
 
 namespace fa {
 
@@ -50,5 +51,8 @@ std::vector<double> average_geodesic_distance(const Mesh& mesh, const GeodesicSo
 //! maxima), by decreasing value (ties: lower index first). Isolated vertices and NaN values are
 //! never maxima. \throw InputError if agd.size() != #V.
 std::vector<int> agd_local_maxima(const Mesh& mesh, const std::vector<double>& agd, double threshold);
+
+//! The same with the mesh's connectivity already built.
+std::vector<int> agd_local_maxima(const Topology& topology, const std::vector<double>& agd, double threshold);
 
 }  // namespace fa

@@ -53,9 +53,25 @@ Topology build_topology(const Mesh& mesh) {
       half_edges.push_back({std::min(a, b), std::max(a, b), f, k});
     }
   }
-  std::sort(half_edges.begin(), half_edges.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return std::tie(x.lo, x.hi, x.face, x.corner) < std::tie(y.lo, y.hi, y.face, y.corner);
-  });
+  // Ordered by (lo, hi, face, corner): a counting sort by lo keeps the (face, corner) order they
+  // were made in, and the short run of each lo is then sorted stably by hi (insertion sort). Linear time, where a
+  // comparison sort of all half-edges was most of the cost of building the topology.
+  {
+    std::vector<int> start(nv + 1, 0);
+    for (const HalfEdge& h : half_edges) ++start[h.lo + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    std::vector<HalfEdge> by_lo(half_edges.size());
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (const HalfEdge& h : half_edges) by_lo[fill[h.lo]++] = h;
+    for (int v = 0; v < nv; ++v)  // insertion sort: stable, and the runs are a few elements long
+      for (int i = start[v] + 1; i < start[v + 1]; ++i) {
+        const HalfEdge h = by_lo[i];
+        int j = i;
+        for (; j > start[v] && by_lo[j - 1].hi > h.hi; --j) by_lo[j] = by_lo[j - 1];
+        by_lo[j] = h;
+      }
+    half_edges = std::move(by_lo);
+  }
 
   topo.face_edges.assign(nf, {-1, -1, -1});
   topo.face_neighbors.assign(nf, {-1, -1, -1});

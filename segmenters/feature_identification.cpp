@@ -7,6 +7,7 @@
 #include "core/close_boundaries.hpp"
 #include "core/cut_mesh.hpp"
 #include "core/errors.hpp"
+#include "core/fast_marching.hpp"
 #include "core/mesh_paths.hpp"
 #include "core/tracked_submesh.hpp"
 #include "segmenters/separating_cycle.hpp"
@@ -21,6 +22,12 @@ std::vector<char> cycle_edge_flags(const Topology& topology, const std::vector<i
     if (e >= 0) flags[e] = 1;
   }
   return flags;
+}
+
+// The piece's connectivity is built already; fast marching can take it.
+std::unique_ptr<GeodesicSolver> solver_for(const Mesh& mesh, const Topology& topology, GeodesicBackend backend) {
+  if (backend == GeodesicBackend::FastMarching) return std::make_unique<FastMarchingSolver>(mesh, topology);
+  return make_geodesic_solver(mesh, backend);
 }
 
 bool is_simple_cycle(const Topology& topology, const std::vector<int>& cycle) {
@@ -163,6 +170,15 @@ SeparatingCycleSearch find_separating_cycle(const Mesh& mesh, const Topology& to
 
 std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureIdentificationOptions& options,
                                              FeatureIdentificationReport& report, const Progress& progress) {
+  if (surface.mesh.num_faces() == 0) throw TopologyError("feature identification: the surface has no faces");
+  const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(surface.mesh, options.agd.backend);
+  const PieceAgd samples(surface, *solver, options.agd);
+  return identify_features(std::move(surface), samples, options, report, progress);
+}
+
+std::vector<FeatureRegion> identify_features(TrackedMesh surface, const PieceAgd& samples,
+                                             const FeatureIdentificationOptions& options,
+                                             FeatureIdentificationReport& report, const Progress& progress) {
   {
     const std::vector<ComponentInfo> info = component_info(surface.mesh);
     if (info.size() != 1 || !info[0].closed())
@@ -184,9 +200,16 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureI
     progress.report("feature identification",
                     static_cast<double>(done.size()) / static_cast<double>(done.size() + work.size() + 1));
     const Mesh& mesh = piece.surface.mesh;
-    const Topology topology = build_topology(mesh);
-    const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(mesh, options.agd.backend);
-    std::vector<double> agd = average_geodesic_distance(mesh, *solver, options.agd);
+    std::unique_ptr<GeodesicSolver> solver;
+    std::vector<double> agd;
+    if (samples.cells_on(piece.surface) >= std::min(options.min_piece_samples, samples.num_samples())) {
+      agd = samples.piece_agd(piece.surface);
+    } else {
+      solver = make_geodesic_solver(mesh, options.agd.backend);
+      AgdOptions own = options.agd;
+      own.sources = options.min_piece_samples;
+      agd = average_geodesic_distance(mesh, *solver, own);
+    }
     if (piece.cut_off && !options.recut_features) {
       done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});
       continue;
@@ -199,9 +222,16 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureI
       done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});
       continue;
     }
+    const Topology topology = build_topology(mesh);
+    const std::vector<int> tips = agd_local_maxima(topology, agd, options.threshold);
+    if (tips.empty()) {
+      done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});
+      continue;
+    }
+    if (!solver) solver = solver_for(mesh, topology, options.agd.backend);
     const double total_area = surface_area(mesh);
     bool was_cut = false;
-    for (int tip : agd_local_maxima(mesh, agd, options.threshold)) {
+    for (int tip : tips) {
       ++report.tips_examined;
       const std::vector<double> distance = solver->distances(std::vector<int>{tip});
       const SeparatingCycleSearch search = find_separating_cycle(mesh, topology, agd, distance, tip, options);
@@ -216,26 +246,24 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureI
                                   " (AGD " + std::to_string(agd[tip]) + ") left uncut: " + search.failure);
         continue;
       }
-      CutResult cut = cut_along_cycle(piece.surface, search.gamma);
-      const ComponentLabels labels = connected_components(cut.mesh.mesh);
-      if (labels.count != 2) {
+      // The sides of gamma, before cutting: the faces reached from the tip without crossing it
+      // (the tip is not on gamma) and the rest, which must be connected as well.
+      const std::vector<char> gamma_edges = cycle_edge_flags(topology, search.gamma);
+      std::array<std::vector<int>, 2> faces;  // [0] the feature (tip side), [1] the rest
+      faces[0] = grow_faces(topology, topology.vertex_faces.row(tip)[0], gamma_edges);
+      std::vector<char> feature_side(mesh.num_faces(), 0);
+      double feature_area = 0.0;
+      for (int f : faces[0]) {
+        feature_side[f] = 1;
+        feature_area += face_area(mesh, f);
+      }
+      for (int f = 0; f < mesh.num_faces(); ++f)
+        if (!feature_side[f]) faces[1].push_back(f);
+      if (faces[1].empty() || grow_faces(topology, faces[1][0], gamma_edges).size() != faces[1].size()) {
         ++report.no_cycle;
         report.warnings.push_back("tip at input vertex " + std::to_string(piece.surface.vertex_source[tip]) +
-                                  " left uncut: its cycle does not separate the surface");
+                                  " left uncut: its cycle does not separate the surface in two");
         continue;
-      }
-      // The tip is not on gamma, so it has exactly one copy in the cut surface.
-      int tip_copy = -1;
-      for (int v = 0; v < cut.mesh.mesh.num_vertices() && tip_copy < 0; ++v)
-        if (cut.parent_vertex[v] == tip) tip_copy = v;
-      const Topology cut_topology = build_topology(cut.mesh.mesh);
-      const int tip_label = labels.face_component[cut_topology.vertex_faces.row(tip_copy)[0]];
-      std::array<std::vector<int>, 2> faces;  // [0] the feature (tip side), [1] the rest
-      double feature_area = 0.0;
-      for (int f = 0; f < cut.mesh.mesh.num_faces(); ++f) {
-        const bool feature = labels.face_component[f] == tip_label;
-        faces[feature ? 0 : 1].push_back(f);
-        if (feature) feature_area += face_area(cut.mesh.mesh, f);
       }
       if (feature_area > options.max_feature_area * total_area) {
         ++report.rejected_too_large;
@@ -246,6 +274,8 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureI
         ++report.rejected_too_small;
         continue;
       }
+      // Cutting keeps the faces and their order, so the sides are the same face lists.
+      const CutResult cut = cut_along_cycle(piece.surface, search.gamma);
       std::array<TrackedMesh, 2> parts{extract_tracked_submesh(cut.mesh, faces[0]),
                                        extract_tracked_submesh(cut.mesh, faces[1])};
       for (TrackedMesh& part : parts) close_boundaries(part, options.filling);

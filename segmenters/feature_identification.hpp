@@ -17,6 +17,7 @@
 #include "core/hole_filling.hpp"
 #include "core/progress.hpp"
 #include "core/topology.hpp"
+#include "segmenters/piece_agd.hpp"
 #include "segmenters/separating_region.hpp"
 
 namespace fa {
@@ -42,6 +43,10 @@ struct FeatureIdentificationOptions {
   bool recut_features = false;
   int max_features = 64;  //!< at most this many cuts in all (a bound, never reached on sane input)
   AgdOptions agd;          //!< AGD of every surface on the way
+  //! A piece is covered by the cells of the whole surface's AGD samples that meet it (see
+  //! segmenters/piece_agd.hpp). Where fewer than this many meet it, the quadrature is too coarse
+  //! (a cow's horn), and the piece gets AGD from this many samples of its own.
+  int min_piece_samples = 16;
   HoleFillingOptions filling;
 };
 
@@ -95,8 +100,15 @@ std::vector<int> shorten_separating_cycle(const Mesh& mesh, const Topology& topo
 
 //! Cuts `surface` (closed, genus 0) into feature regions, in the order they were finished (a
 //! surface is finished when none of its tips gives an acceptable cut). A tip whose separating cycle
-//! cannot be found stays uncut with a warning in the report.
+//! cannot be found stays uncut with a warning in the report. The AGD of every piece comes from
+//! `samples`, taken on the surface that `surface` was cut from (or on `surface` itself), whose
+//! vertex_source names the same input vertices.
 //! \throw TopologyError when `surface` is not a closed connected surface.
+std::vector<FeatureRegion> identify_features(TrackedMesh surface, const PieceAgd& samples,
+                                             const FeatureIdentificationOptions& options,
+                                             FeatureIdentificationReport& report, const Progress& progress = {});
+
+//! The same with AGD samples (options.agd) taken on `surface` itself.
 std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureIdentificationOptions& options,
                                              FeatureIdentificationReport& report, const Progress& progress = {});
 

@@ -33,6 +33,7 @@ FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
   reader.read("min_feature_area", features.min_feature_area);
   reader.read("min_faces", features.min_faces);
   reader.read("max_features", features.max_features);
+  reader.read("min_piece_samples", features.min_piece_samples);
   reader.read("recut_features", features.recut_features);
   reader.read("alpha", options.alpha);
   reader.read("baseball", options.patches.baseball);
@@ -57,6 +58,7 @@ FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
   if (!(features.region.half_width > 0.0 && features.region.half_width < 0.5))
     throw ConfigError(reader.where() + ": epsilon must be in (0, 0.5)");
   if (features.smoothing_rounds < 0) throw ConfigError(reader.where() + ": smoothing_rounds must be >= 0");
+  if (features.min_piece_samples < 1) throw ConfigError(reader.where() + ": min_piece_samples must be >= 1");
   if (features.max_features < 0) throw ConfigError(reader.where() + ": max_features must be >= 0");
   if (!(options.alpha >= 1.0)) throw ConfigError(reader.where() + ": alpha must be >= 1");
   features.agd = options.agd;
@@ -115,10 +117,18 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
   std::vector<std::string> warnings;
   const int genus = component_info(surface.mesh).front().genus;
   diagnostics["genus"] = genus;
+  // AGD is sampled once, on the closed surface: genus reduction uses it as it is, and feature
+  // identification derives the AGD of every piece from the same distance fields.
+  auto stage = std::chrono::steady_clock::now();
+  const PieceAgd samples = [&] {
+    const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(surface.mesh, options.agd.backend);
+    return PieceAgd(surface, *solver, options.agd, progress);
+  }();
+  diagnostics["seconds_agd"] = seconds_since(stage);
   if (genus > 0) {
-    auto stage = std::chrono::steady_clock::now();
+    stage = std::chrono::steady_clock::now();
     progress.report("genus reduction", 0.0);
-    const std::vector<double> agd = average_geodesic_distance(surface.mesh, options.agd);
+    const std::vector<double> agd = samples.surface_agd();
     GenusReductionOptions genus_options;
     genus_options.filling = options.filling;
     GenusReductionReport genus_report;
@@ -148,9 +158,10 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
     diagnostics["seconds_genus_reduction"] = seconds_since(stage);
   }
 
-  auto stage = std::chrono::steady_clock::now();
+  stage = std::chrono::steady_clock::now();
   FeatureIdentificationReport feature_report;
-  const std::vector<FeatureRegion> regions = identify_features(std::move(surface), options.features, feature_report, progress);
+  const std::vector<FeatureRegion> regions =
+      identify_features(std::move(surface), samples, options.features, feature_report, progress);
   diagnostics["feature_identification"] = feature_report.to_json();
   diagnostics["regions"] = regions.size();
   diagnostics["seconds_feature_identification"] = seconds_since(stage);

@@ -30,7 +30,7 @@ struct FeatureSegmenterOptions {
 
   //! Reads the YAML `segmenter` section: feature_threshold, bands, gaussian_passes, epsilon,
   //! smoothing_rounds, min_jump, first_peak, max_feature_area, min_feature_area, min_faces, max_features,
-  //! recut_features, alpha, baseball, min_component_faces,
+  //! min_piece_samples, recut_features, alpha, baseball, min_component_faces,
   //! agd: {n, sources, solver}, filler: {subdivisions, smoothing_iterations}.
   static FeatureSegmenterOptions read(OptionReader& reader);
 };

@@ -1,6 +1,7 @@
 #include "segmenters/patch_creation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/covariance.hpp"
@@ -22,27 +23,38 @@ Chart make_chart(TrackedMesh mesh, const std::string& profile, int region) {
   return chart;
 }
 
-// The parts of `surface` with each label, as charts; non-disks are split (and counted).
-void add_labelled_charts(const TrackedMesh& surface, const std::vector<int>& labels, int count,
-                         const std::string& profile, int region, PatchCreationReport& report,
-                         std::vector<Chart>& charts) {
-  std::vector<std::vector<int>> faces(count);
-  for (int f = 0; f < surface.mesh.num_faces(); ++f) faces[labels[f]].push_back(f);
-  for (const std::vector<int>& list : faces) {
-    if (list.empty()) continue;
-    TrackedMesh part = extract_tracked_submesh(surface, list);
-    if (is_topological_disk(part.mesh)) {
-      charts.push_back(make_chart(std::move(part), profile, region));
-      continue;
-    }
-    ++report.repairs;
-    std::vector<TrackedMesh> disks = split_into_disks(part);
-    report.extra_charts += static_cast<int>(disks.size()) - 1;
-    for (TrackedMesh& disk : disks) charts.push_back(make_chart(std::move(disk), profile, region));
+// `part` as one chart when it is a disk, else split into disks (and counted as a repair).
+void add_disk_charts(TrackedMesh part, const std::string& profile, int region, PatchCreationReport& report,
+                     std::vector<Chart>& charts) {
+  if (is_topological_disk(part.mesh)) {
+    charts.push_back(make_chart(std::move(part), profile, region));
+    return;
   }
+  ++report.repairs;
+  std::vector<TrackedMesh> disks = split_into_disks(part);
+  report.extra_charts += static_cast<int>(disks.size()) - 1;
+  for (TrackedMesh& disk : disks) charts.push_back(make_chart(std::move(disk), profile, region));
 }
 
-int first_face(const Topology& topology, int vertex) { return topology.vertex_faces.row(vertex)[0]; }
+// The geodesic Voronoi regions of two sites (vertex sets: the flat ellipsoid's two extreme points,
+// the baseball's two C-curves), grown as disks from a face at each anchor vertex. False, with
+// nothing added, when a site is empty or the anchors share their face (no split to make).
+bool add_voronoi_charts(const TrackedMesh& surface, const Topology& topology, const GeodesicSolver& solver,
+                        const std::array<std::vector<int>, 2>& sites, const std::array<int, 2>& anchors,
+                        const std::string& profile, int region, PatchCreationReport& report,
+                        std::vector<Chart>& charts) {
+  if (sites[0].empty() || sites[1].empty()) return false;
+  const std::vector<int> seeds{topology.vertex_faces.row(anchors[0])[0], topology.vertex_faces.row(anchors[1])[0]};
+  if (seeds[0] == seeds[1]) return false;
+  const std::vector<std::vector<double>> distances{solver.distances(sites[0]), solver.distances(sites[1])};
+  const DiskRegions regions = grow_disk_regions(surface.mesh, topology, seeds, distances);
+  if (regions.extra_regions > 0) ++report.repairs, report.extra_charts += regions.extra_regions;
+  std::vector<std::vector<int>> faces(regions.count);
+  for (int f = 0; f < surface.mesh.num_faces(); ++f) faces[regions.face_region[f]].push_back(f);
+  for (const std::vector<int>& list : faces)
+    if (!list.empty()) add_disk_charts(extract_tracked_submesh(surface, list), profile, region, report, charts);
+  return true;
+}
 
 int farthest_vertex(const std::vector<double>& distance) {
   int best = 0;
@@ -165,24 +177,17 @@ std::vector<Chart> create_patches(const FeatureRegion& region, int region_id, co
   }
 
   if (profile == ShapeProfile::Flat) {
-    ++report.flat;
     const int x1 = antipodal[0], x2 = antipodal[1];
-    const std::vector<std::vector<double>> distances{solver->distances(std::vector<int>{x1}),
-                                                     solver->distances(std::vector<int>{x2})};
-    const std::vector<int> seeds{first_face(topology, x1), first_face(topology, x2)};
-    if (seeds[0] != seeds[1]) {
-      const DiskRegions regions = grow_disk_regions(mesh, topology, seeds, distances);
-      if (regions.extra_regions > 0) ++report.repairs, report.extra_charts += regions.extra_regions;
-      add_labelled_charts(surface, regions.face_region, regions.count, "flat", region_id, report, charts);
+    if (add_voronoi_charts(surface, topology, *solver, {std::vector<int>{x1}, std::vector<int>{x2}}, {x1, x2}, "flat",
+                           region_id, report, charts)) {
+      ++report.flat;
       return charts;
     }
-    --report.flat;
     ++report.curved_cylinders;
     profile = ShapeProfile::Linear;
   }
 
   if (profile == ShapeProfile::Sphere) {
-    ++report.sphere;
     // Antipodal pairs along the three axes: x (largest), y, z. The C-curves are x1-y1-x2 and z1-y2-z2.
     const int x1 = antipodal[0], x2 = antipodal[1], y1 = antipodal[2], y2 = antipodal[3];
     const int z1 = antipodal[4], z2 = antipodal[5];
@@ -193,17 +198,11 @@ std::vector<Chart> create_patches(const FeatureRegion& region, int region_id, co
       curve.insert(curve.end(), second.begin() + 1, second.end());
       return curve;
     };
-    const std::vector<int> curve1 = c_curve(x1, y1, x2);
-    const std::vector<int> curve2 = c_curve(z1, y2, z2);
-    const std::vector<int> seeds{first_face(topology, y1), first_face(topology, y2)};
-    if (!curve1.empty() && !curve2.empty() && seeds[0] != seeds[1]) {
-      const std::vector<std::vector<double>> distances{solver->distances(curve1), solver->distances(curve2)};
-      const DiskRegions regions = grow_disk_regions(mesh, topology, seeds, distances);
-      if (regions.extra_regions > 0) ++report.repairs, report.extra_charts += regions.extra_regions;
-      add_labelled_charts(surface, regions.face_region, regions.count, "sphere", region_id, report, charts);
+    if (add_voronoi_charts(surface, topology, *solver, {c_curve(x1, y1, x2), c_curve(z1, y2, z2)}, {y1, y2}, "sphere",
+                           region_id, report, charts)) {
+      ++report.sphere;
       return charts;
     }
-    --report.sphere;
     ++report.curved_cylinders;
     profile = ShapeProfile::Linear;
   }
@@ -218,22 +217,7 @@ std::vector<Chart> create_patches(const FeatureRegion& region, int region_id, co
                                  region.agd.begin());
   const int q = farthest_vertex(solver->distances(std::vector<int>{p}));
   const std::vector<int> path = shortest_edge_path(mesh, topology, p, q);
-  if (path.size() >= 2) {
-    CutResult cut = cut_along_path(surface, path);
-    if (is_topological_disk(cut.mesh.mesh)) {
-      charts.push_back(make_chart(std::move(cut.mesh), "linear", region_id));
-      return charts;
-    }
-    ++report.repairs;
-    std::vector<TrackedMesh> disks = split_into_disks(cut.mesh);
-    report.extra_charts += static_cast<int>(disks.size()) - 1;
-    for (TrackedMesh& disk : disks) charts.push_back(make_chart(std::move(disk), "linear", region_id));
-    return charts;
-  }
-  ++report.repairs;
-  std::vector<TrackedMesh> disks = split_into_disks(surface);
-  report.extra_charts += static_cast<int>(disks.size()) - 1;
-  for (TrackedMesh& disk : disks) charts.push_back(make_chart(std::move(disk), "linear", region_id));
+  add_disk_charts(path.size() >= 2 ? cut_along_path(surface, path).mesh : surface, "linear", region_id, report, charts);
   return charts;
 }
 

@@ -1,0 +1,201 @@
+#include "segmenters/piece_agd.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "core/errors.hpp"
+#include "core/farthest_point_sampling.hpp"
+
+namespace fa {
+namespace {
+
+// Stored distances beyond this (1 GiB of floats) are refused: K sources x #V.
+constexpr long long kMaxStoredDistances = 1LL << 28;
+
+}  // namespace
+
+PieceAgd::PieceAgd(const TrackedMesh& surface, const GeodesicSolver& solver, const AgdOptions& options,
+                   const Progress& progress)
+    : exponent_(options.n), surface_(surface.mesh) {
+  if (options.n < 0 || options.n > 2)
+    throw ConfigError("AGD exponent n must be 1, 2 or 0 (infinity), got " + std::to_string(options.n));
+  if (options.sources < 0)
+    throw ConfigError("AGD source count must be positive or 0 (every vertex), got " +
+                      std::to_string(options.sources));
+  const Mesh& mesh = surface.mesh;
+  if (mesh.num_faces() == 0) throw InputError("AGD: the mesh has no faces");
+  const int nv = mesh.num_vertices();
+  std::vector<char> referenced(nv, 0);
+  for (const Face& face : mesh.faces)
+    for (int v : face) referenced[v] = 1;
+  const int first = static_cast<int>(std::find(referenced.begin(), referenced.end(), 1) - referenced.begin());
+  const int size = static_cast<int>(std::count(referenced.begin(), referenced.end(), 1));
+
+  std::vector<int> samples;
+  cell_.assign(nv, -1);
+  if (options.sources == 0 || options.sources >= size) {
+    for (int v = 0; v < nv; ++v)
+      if (referenced[v]) {
+        cell_[v] = static_cast<int>(samples.size());
+        samples.push_back(v);
+      }
+  } else {
+    FarthestPointSamples sampling = farthest_point_samples(solver, options.sources, first);
+    samples = std::move(sampling.samples);
+    cell_ = std::move(sampling.nearest_sample);
+  }
+  num_samples_ = static_cast<int>(samples.size());
+  const long long stored = static_cast<long long>(num_samples_) * nv;
+  if (stored > kMaxStoredDistances)
+    throw ConfigError("AGD of pieces: " + std::to_string(num_samples_) + " sources x " + std::to_string(nv) +
+                      " vertices is too many distances to store; use fewer AGD sources");
+  distances_.assign(static_cast<size_t>(stored), 0.0f);
+  tbb::parallel_for(0, num_samples_, [&](int k) {
+    const int source[] = {samples[k]};
+    const std::vector<double> field = solver.distances(source);
+    for (int v = 0; v < nv; ++v) distances_[static_cast<size_t>(v) * num_samples_ + k] = static_cast<float>(field[v]);
+  });
+  progress.report("average geodesic distance", 1.0);
+
+  int largest_source = -1;
+  for (int s : surface.vertex_source) largest_source = std::max(largest_source, s);
+  base_of_input_.assign(largest_source + 1, -1);
+  for (int v = 0; v < nv; ++v) {
+    const int s = surface.vertex_source[v];
+    if (s >= 0 && base_of_input_[s] < 0) base_of_input_[s] = v;
+  }
+}
+
+std::vector<double> PieceAgd::surface_agd() const {
+  std::vector<int> base(surface_.num_vertices());
+  for (int v = 0; v < surface_.num_vertices(); ++v) base[v] = cell_[v] >= 0 ? v : -1;
+  return evaluate(surface_, base);
+}
+
+std::vector<double> PieceAgd::piece_agd(const TrackedMesh& piece) const {
+  const std::vector<int> base = base_vertices(piece);
+  if (std::all_of(base.begin(), base.end(), [](int b) { return b < 0; })) return {};
+  return evaluate(piece.mesh, base);
+}
+
+int PieceAgd::cells_on(const TrackedMesh& piece) const {
+  std::vector<char> met(num_samples_, 0);
+  for (int b : base_vertices(piece))
+    if (b >= 0) met[cell_[b]] = 1;
+  return static_cast<int>(std::count(met.begin(), met.end(), 1));
+}
+
+std::vector<int> PieceAgd::base_vertices(const TrackedMesh& piece) const {
+  std::vector<int> base(piece.mesh.num_vertices(), -1);
+  for (int v = 0; v < piece.mesh.num_vertices(); ++v) {
+    const int s = piece.vertex_source[v];
+    if (s < 0 || s >= static_cast<int>(base_of_input_.size())) continue;
+    const int b = base_of_input_[s];
+    if (b >= 0 && cell_[b] >= 0) base[v] = b;
+  }
+  return base;
+}
+
+std::vector<double> PieceAgd::evaluate(const Mesh& mesh, const std::vector<int>& base) const {
+  const int nv = mesh.num_vertices();
+  const int k_count = num_samples_;
+  // The created vertices (no sampled vertex) and their neighbours.
+  std::vector<int> created_index(nv, -1);
+  std::vector<int> created;
+  for (int v = 0; v < nv; ++v)
+    if (base[v] < 0) {
+      created_index[v] = static_cast<int>(created.size());
+      created.push_back(v);
+    }
+  std::vector<std::vector<int>> neighbors(created.size());
+  for (const Face& face : mesh.faces)
+    for (int k = 0; k < 3; ++k)
+      if (created_index[face[k]] >= 0) {
+        neighbors[created_index[face[k]]].push_back(face[(k + 1) % 3]);
+        neighbors[created_index[face[k]]].push_back(face[(k + 2) % 3]);
+      }
+  // Breadth-first layers from the sampled vertices: every created vertex takes the nearest
+  // sampled one (in edges) as its origin, whose cell its area counts for.
+  std::vector<int> origin(nv, -1), layer(nv, -1);
+  for (int v = 0; v < nv; ++v)
+    if (base[v] >= 0) origin[v] = v, layer[v] = 0;
+  std::vector<int> order;  // created vertices by layer
+  for (int current = 1;; ++current) {
+    const size_t reached = order.size();
+    for (size_t i = 0; i < created.size(); ++i) {
+      const int v = created[i];
+      if (layer[v] >= 0) continue;
+      for (int w : neighbors[i])
+        if (layer[w] >= 0 && layer[w] < current) {
+          origin[v] = origin[w];
+          layer[v] = current;
+          order.push_back(v);
+          break;
+        }
+    }
+    if (order.size() == reached) break;
+  }
+  // Distances from every sample to the created vertices, continued over them from their
+  // neighbours (shortest edge paths, in layer order, then relaxed twice more).
+  constexpr float kFar = std::numeric_limits<float>::infinity();
+  std::vector<float> extended(created.size() * static_cast<size_t>(k_count), kFar);
+  auto row = [&](int v) -> const float* {
+    return base[v] >= 0 ? &distances_[static_cast<size_t>(base[v]) * k_count]
+                        : &extended[static_cast<size_t>(created_index[v]) * k_count];
+  };
+  for (int pass = 0; pass < 3; ++pass)
+    for (int v : order) {
+      float* target = &extended[static_cast<size_t>(created_index[v]) * k_count];
+      for (int w : neighbors[created_index[v]]) {
+        if (origin[w] < 0) continue;
+        const float length = static_cast<float>((mesh.positions[v] - mesh.positions[w]).norm());
+        const float* from = row(w);
+        for (int k = 0; k < k_count; ++k) target[k] = std::min(target[k], from[k] + length);
+      }
+    }
+
+  const std::vector<double> areas = vertex_areas(mesh);
+  std::vector<double> cell_area(k_count, 0.0);
+  for (int v = 0; v < nv; ++v)
+    if (origin[v] >= 0) cell_area[cell_[base[origin[v]]]] += areas[v];
+  double total_area = 0.0;
+  for (double a : cell_area) total_area += a;
+
+  std::vector<double> agd(nv, std::numeric_limits<double>::quiet_NaN());
+  const int exponent = exponent_;
+  tbb::parallel_for(tbb::blocked_range<int>(0, nv), [&](const tbb::blocked_range<int>& range) {
+    for (int v = range.begin(); v < range.end(); ++v) {
+      if (origin[v] < 0) continue;
+      const float* d = row(v);
+      double sum = 0.0;
+      for (int k = 0; k < k_count; ++k) {
+        if (!(cell_area[k] > 0.0)) continue;
+        const double g = d[k];
+        if (exponent == 0)
+          sum = std::max(sum, g);
+        else
+          sum += cell_area[k] * (exponent == 1 ? g : g * g);
+      }
+      if (exponent == 0)
+        agd[v] = sum;
+      else if (total_area > 0.0)
+        agd[v] = exponent == 1 ? sum / total_area : std::sqrt(sum / total_area);
+      else
+        agd[v] = 0.0;
+    }
+  });
+
+  double minimum = std::numeric_limits<double>::infinity();
+  for (double a : agd)
+    if (!std::isnan(a)) minimum = std::min(minimum, a);
+  for (double& a : agd)
+    if (!std::isnan(a)) a = minimum > 0.0 ? a / minimum : 1.0;
+  return agd;
+}
+
+}  // namespace fa

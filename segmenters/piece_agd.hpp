@@ -1,0 +1,60 @@
+#pragma once
+// AGD of the pieces that genus reduction and feature identification cut from one closed surface,
+// without new geodesic solves. AGD is a quadrature over K sample sources, each standing for the
+// area of its geodesic Voronoi cell (core/agd.hpp). Away from a cut, the geodesic distance between
+// two points of a piece is the same on the piece as on the whole surface, so the AGD of a piece is
+// the same sum restricted to the cells that meet the piece, each weighted by the area of its part
+// inside the piece: once the K distance fields of the whole surface are stored, every piece costs
+// K multiply-adds per vertex instead of K fast marches. Vertices the cuts and fillings created
+// (no input vertex) get the distances continued over them from their neighbours along edges, and
+// their area counts for the cell of the nearest input vertex.
+
+#include <vector>
+
+#include "core/agd.hpp"
+#include "core/chart.hpp"
+#include "core/geodesic_solver.hpp"
+#include "core/progress.hpp"
+
+namespace fa {
+
+class PieceAgd {
+ public:
+  //! Samples `surface` (one closed or open connected surface; its vertex_source names the input
+  //! vertices that later pieces refer to) as average_geodesic_distance does: options.sources
+  //! farthest-point samples from the first vertex, every vertex when 0 or more than #V. Stores the
+  //! K x #V distances as floats (4 K bytes per vertex). `solver` is built for surface.mesh.
+  //! \throw ConfigError for n not in {0, 1, 2}, sources < 0, or more than 2^28 stored distances;
+  //! InputError for a surface without faces.
+  PieceAgd(const TrackedMesh& surface, const GeodesicSolver& solver, const AgdOptions& options,
+           const Progress& progress = {});
+
+  //! AGD_n of the sampled surface itself: average_geodesic_distance(surface.mesh, solver, options)
+  //! up to the float rounding of the stored distances.
+  std::vector<double> surface_agd() const;
+
+  //! AGD_n of `piece` (#V of piece.mesh), normalized so that its minimum is 1: a surface made from
+  //! the sampled one by cuts and fillings, whose vertex_source names the same input vertices.
+  //! Empty when no vertex of the piece has an input vertex of the sampled surface.
+  std::vector<double> piece_agd(const TrackedMesh& piece) const;
+
+  //! How many sample cells meet `piece` (cells of its input vertices): the quadrature's resolution.
+  int cells_on(const TrackedMesh& piece) const;
+
+  int num_samples() const { return num_samples_; }
+
+ private:
+  //! AGD over `mesh` whose vertex v is the sampled-surface vertex base[v] (-1: interpolated).
+  std::vector<double> evaluate(const Mesh& mesh, const std::vector<int>& base) const;
+  //! For every vertex of `piece`, the sampled-surface vertex of its input vertex, or -1.
+  std::vector<int> base_vertices(const TrackedMesh& piece) const;
+
+  int exponent_ = 2;
+  int num_samples_ = 0;
+  Mesh surface_;                    //!< the sampled surface (for surface_agd)
+  std::vector<int> base_of_input_;  //!< input vertex -> the first sampled-surface vertex copying it, or -1
+  std::vector<int> cell_;           //!< sampled-surface vertex -> its sample cell, -1 if unreachable
+  std::vector<float> distances_;    //!< [v * K + k]: distance from sample k to sampled vertex v
+};
+
+}  // namespace fa
