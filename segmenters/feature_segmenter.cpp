@@ -121,30 +121,18 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
     const std::vector<double> agd = average_geodesic_distance(surface.mesh, options.agd);
     GenusReductionOptions genus_options;
     genus_options.filling = options.filling;
+    genus_options.reeb.alpha = options.alpha;
     GenusReductionReport genus_report;
-    // Where the Reeb graph at alpha yields no usable handle loop, another filter strength may:
-    // retry within the paper's range [1.1, 1.3] and then nearly unfiltered (1.01, the paper's
-    // Fig. 5 left) before giving up, and say so in the warnings.
-    std::vector<double> alphas{options.alpha};
-    for (double a : {1.2, 1.3, 1.01})
-      if (a != options.alpha) alphas.push_back(a);
-    for (size_t attempt = 0; attempt < alphas.size(); ++attempt) {
-      genus_options.reeb.alpha = alphas[attempt];
-      genus_report = {};
-      try {
-        surface = reduce_genus(surface, agd, genus_options, &genus_report, progress);
-        break;
-      } catch (const TopologyError& e) {
-        if (attempt + 1 == alphas.size()) throw;
-        warnings.push_back("genus reduction at alpha = " + std::to_string(alphas[attempt]) + " failed (" + e.what() +
-                           "); retrying at alpha = " + std::to_string(alphas[attempt + 1]));
-      }
+    surface = reduce_genus(surface, agd, genus_options, &genus_report, progress);
+    int basis_loop_cycles = 0, tree_cotree_loops = 0;
+    for (const GenusCut& cut : genus_report.cuts) {
+      basis_loop_cycles += cut.from_fronts ? 0 : 1;
+      tree_cotree_loops += cut.basis_from_reeb_graph ? 0 : 1;
     }
-    int fallbacks = 0;
-    for (const GenusCut& cut : genus_report.cuts) fallbacks += cut.from_fronts ? 0 : 1;
     diagnostics["genus_reduction"] = {{"cuts", genus_report.cuts.size()},
                                       {"alpha", genus_options.reeb.alpha},
-                                      {"cycles_from_basis_loop", fallbacks}};
+                                      {"cycles_from_basis_loop", basis_loop_cycles},
+                                      {"basis_loops_from_tree_cotree", tree_cotree_loops}};
     diagnostics["seconds_genus_reduction"] = seconds_since(stage);
   }
 

@@ -12,6 +12,7 @@
 #include "core/fast_marching.hpp"
 #include "core/manifold_check.hpp"
 #include "core/mesh_paths.hpp"
+#include "core/nonseparating_loop.hpp"
 #include "core/topology.hpp"
 
 namespace fa {
@@ -152,28 +153,22 @@ Ancestry ancestors(const ReebGraph& graph, int start) {
   return a;
 }
 
-struct HandleCycle {
-  std::vector<int> gamma, rho;
-  int p_face = -1, q_face = -1, r_vertex = -1;
-  bool from_fronts = false;
-};
-
-// ρ for merging saddle q, then γ from the two fronts; empty gamma when q gives no usable loop.
-HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const ComponentLabels& labels,
-                         const ReebGraph& graph, int q) {
-  HandleCycle result;
+// ρ for merging saddle q: p (the latest common ancestor of q's two parents, -1 if none) down one
+// branch to q and back up the other. Empty when that walk holds no nonseparating simple cycle:
+// the arc paths run from triangle to triangle, so where a parent and its child touch, the two
+// paths of a handle can collapse onto the same edges.
+std::vector<int> reeb_basis_loop(const Mesh& mesh, const Topology& topo, const ComponentLabels& labels,
+                                 const ReebGraph& graph, int q, int& p) {
+  p = -1;
   const ReebNode& merge = graph.nodes[q];
-  const int component = merge.component;
-  if (merge.in_arcs.size() != 2) return result;
+  if (merge.in_arcs.size() != 2) return {};
   const Ancestry left = ancestors(graph, graph.arcs[merge.in_arcs[0]].parent);
   const Ancestry right = ancestors(graph, graph.arcs[merge.in_arcs[1]].parent);
-  int p = -1;
   for (int n = 0; n < static_cast<int>(graph.nodes.size()); ++n)
     if (left.distance[n] < kInfinity && right.distance[n] < kInfinity && (p < 0 || graph.nodes[n].visit > graph.nodes[p].visit))
       p = n;
-  if (p < 0) return result;
+  if (p < 0) return {};
 
-  // ρ: p down one branch to q, back up the other.
   std::vector<int> branches[2];
   const Ancestry* ancestry[2] = {&left, &right};
   for (int i = 0; i < 2; ++i) {
@@ -189,16 +184,22 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
   std::reverse(branches[1].begin(), branches[1].end());
   append_path(walk, branches[1]);
   if (walk.size() > 1 && walk.back() == walk.front()) walk.pop_back();
-  result.rho = best_nonseparating(mesh, topo, labels, component, walk);
-  result.p_face = graph.nodes[p].face;
-  result.q_face = merge.face;
-  if (result.rho.empty()) return result;
-  tighten(mesh, topo, result.rho);
-  result.gamma = result.rho;
+  return best_nonseparating(mesh, topo, labels, merge.component, walk);
+}
 
+struct FrontCycle {
+  std::vector<int> gamma;  // empty when the fronts gave no nonseparating simple cycle
+  int r_vertex = -1;
+};
+
+// γ from ρ (simple, nonseparating, tightened): region growing from ρ to both of its sides in
+// increasing geodesic distance from the triangle `source_face` until the fronts meet at r, then
+// the shortest paths from r back to ρ inside each side's region.
+FrontCycle cycle_from_fronts(const Mesh& mesh, const Topology& topo, const ComponentLabels& labels, int component,
+                             const std::vector<int>& rho, int source_face) {
+  FrontCycle result;
   // Geodesic distance from p (the function the paper also uses for feature identification).
-  const Face& p_triangle = mesh.faces[graph.nodes[p].face];
-  const std::vector<double> from_p = fast_marching_distances(mesh, p_triangle);
+  const std::vector<double> from_p = fast_marching_distances(mesh, mesh.faces[source_face]);
   const auto key = [&](int f) {
     const Face& t = mesh.faces[f];
     return (from_p[t[0]] + from_p[t[1]] + from_p[t[2]]) / 3.0;
@@ -206,7 +207,7 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
 
   // The two sides of ρ: around each of its vertices c (between a and b), the fan of faces left of
   // a→c→b (side 1) and the fan right of it (side 2).
-  const int n = static_cast<int>(result.rho.size());
+  const int n = static_cast<int>(rho.size());
   std::vector<char> on_rho(topo.num_edges(), 0);
   std::vector<char> side(mesh.num_faces(), 0);
   using Entry = std::tuple<double, int, int>;  // key, face, side
@@ -234,12 +235,12 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
     return false;
   };
   for (int i = 0; i < n; ++i) {
-    const int a = result.rho[(i + n - 1) % n], c = result.rho[i], b = result.rho[(i + 1) % n];
+    const int a = rho[(i + n - 1) % n], c = rho[i], b = rho[(i + 1) % n];
     on_rho[topo.find_edge(c, b)] = 1;
     if (!label_fan(face_with(c, b), c, a, 1) || !label_fan(face_with(c, a), c, b, 2)) return result;
   }
   std::vector<char> on_rho_vertex(mesh.num_vertices(), 0);
-  for (int v : result.rho) on_rho_vertex[v] = 1;
+  for (int v : rho) on_rho_vertex[v] = 1;
 
   // γ from a meeting vertex r: r to ρ inside side 1, back from ρ to r inside side 2, joined at the
   // ρ vertex c where the two paths are shortest together. Near r both paths may take the same
@@ -260,7 +261,7 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
     const EdgePaths paths1 = shortest_edge_paths(mesh, topo, source, options1);
     const EdgePaths paths2 = shortest_edge_paths(mesh, topo, source, options2);
     std::vector<std::pair<double, int>> joins;
-    for (int v : result.rho)
+    for (int v : rho)
       if (paths1.distance[v] + paths2.distance[v] < kInfinity)
         joins.emplace_back(paths1.distance[v] + paths2.distance[v], v);
     std::sort(joins.begin(), joins.end());
@@ -306,11 +307,52 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
       if (!cycle.empty()) {
         result.gamma = std::move(cycle);
         result.r_vertex = a;
-        result.from_fronts = true;
         return result;
       }
     }
   }
+  return result;
+}
+
+struct HandleCycle {
+  std::vector<int> gamma, rho;
+  int p_face = -1, q_face = -1, r_vertex = -1;
+  bool from_fronts = false;
+  bool basis_from_reeb_graph = true;
+};
+
+// The cut for one handle of `component`: ρ from the first merging saddle whose Reeb graph loop
+// gives one; when none does, the shortest nonseparating loop through the first merging saddle's
+// triangle instead. Then γ from the fronts, or ρ itself when they give none.
+HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const ComponentLabels& labels,
+                         const ReebGraph& graph, int component) {
+  HandleCycle result;
+  int first_q = -1, first_p = -1;
+  for (int q = 0; q < static_cast<int>(graph.nodes.size()) && result.rho.empty(); ++q) {
+    if (graph.nodes[q].kind != CriticalKind::MergingSaddle || graph.nodes[q].component != component) continue;
+    int p = -1;
+    result.rho = reeb_basis_loop(mesh, topo, labels, graph, q, p);
+    if (first_q < 0 || !result.rho.empty()) {
+      first_q = q;
+      first_p = p;
+    }
+  }
+  // Eq. 7 holds exactly (build_reeb_graph checks it), so a component of genus > 0 has a merging saddle.
+  if (first_q < 0) throw TopologyError("genus reduction: " + component_name(component) + ": no merging saddle");
+  result.q_face = graph.nodes[first_q].face;
+  result.p_face = first_p >= 0 ? graph.nodes[first_p].face : result.q_face;
+  if (result.rho.empty()) {
+    result.basis_from_reeb_graph = false;
+    result.rho = shortest_nonseparating_loop(mesh, topo, mesh.faces[result.q_face][0]);
+    if (result.rho.empty() || !nonseparating(mesh, topo, labels, component, result.rho))
+      throw TopologyError("genus reduction: " + component_name(component) +
+                          ": neither the Reeb graph nor the tree-cotree loops give a nonseparating cycle");
+  }
+  tighten(mesh, topo, result.rho);
+  FrontCycle fronts = cycle_from_fronts(mesh, topo, labels, component, result.rho, result.p_face);
+  result.from_fronts = !fronts.gamma.empty();
+  result.gamma = result.from_fronts ? std::move(fronts.gamma) : result.rho;
+  result.r_vertex = fronts.r_vertex;
   return result;
 }
 
@@ -375,13 +417,7 @@ TrackedMesh reduce_genus(TrackedMesh mesh, const std::vector<double>& input_valu
     const Topology topo = build_topology(mesh.mesh);
     const ComponentLabels labels = connected_components(mesh.mesh);
     const ReebGraph graph = build_reeb_graph(mesh.mesh, values, reeb);
-    HandleCycle handle;
-    for (int q = 0; q < static_cast<int>(graph.nodes.size()) && handle.gamma.empty(); ++q)
-      if (graph.nodes[q].kind == CriticalKind::MergingSaddle && graph.nodes[q].component == component)
-        handle = handle_cycle(mesh.mesh, topo, labels, graph, q);
-    if (handle.gamma.empty())
-      throw TopologyError("genus reduction: " + component_name(component) +
-                          ": no merging saddle of the Reeb graph gives a nonseparating loop");
+    const HandleCycle handle = handle_cycle(mesh.mesh, topo, labels, graph, component);
 
     GenusCut record;
     record.component = component;
@@ -397,6 +433,7 @@ TrackedMesh reduce_genus(TrackedMesh mesh, const std::vector<double>& input_valu
     if (handle.r_vertex >= 0) record.meeting_point = mesh.mesh.positions[handle.r_vertex];
     record.length = polyline_length(mesh.mesh, handle.gamma, true);
     record.from_fronts = handle.from_fronts;
+    record.basis_from_reeb_graph = handle.basis_from_reeb_graph;
 
     CutResult cut_result = cut_along_cycle(mesh, handle.gamma);
     std::vector<double> cut_values(cut_result.parent_vertex.size());

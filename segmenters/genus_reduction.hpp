@@ -8,6 +8,12 @@
 // to q. Region growing from ρ to both of its sides, in increasing distance from p, runs until the
 // two fronts meet at r; the shortest paths from r back to ρ inside each side's region, joined
 // where they reach ρ, form the cut cycle γ.
+//
+// Fallbacks, each counted in the report: when no merging saddle's Reeb graph loop contains a
+// nonseparating simple cycle (the arc paths of a handle can collapse where its saddles touch, e.g.
+// on plateaus of the function), ρ is the shortest nonseparating loop through the first merging
+// saddle's triangle (Erickson & Whittlesey's tree-cotree, core/nonseparating_loop.hpp); when the
+// fronts give no simple nonseparating γ, γ = ρ.
 
 #include <array>
 #include <vector>
@@ -35,6 +41,9 @@ struct GenusCut {
   Vec3 meeting_point = Vec3::Zero();     //!< r
   double length = 0.0;                   //!< length of γ
   bool from_fronts = true;               //!< false when γ fell back to ρ itself (fronts gave no simple cycle)
+  //! False when no Reeb graph loop gave ρ and it is instead the shortest nonseparating loop
+  //! through the merging saddle's triangle (shortest_nonseparating_loop, tree-cotree).
+  bool basis_from_reeb_graph = true;
 };
 
 struct GenusReductionReport {

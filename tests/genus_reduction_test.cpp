@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <random>
 #include <set>
 
 #include "core/errors.hpp"
@@ -137,6 +138,60 @@ TEST(GenusReduction, BadInputNamesTheComponent) {
     EXPECT_NE(std::string(e.what()).find("component 1"), std::string::npos) << e.what();
   }
   EXPECT_THROW(reduce_genus(TrackedMesh::from_input(torus), std::vector<double>(3, 1.0)), InputError);
+}
+
+// Values with no structure at all: 1 + uniform noise per vertex (mt19937 words, so the same on
+// every standard library), giving Reeb graphs with hundreds of critical points.
+std::vector<double> white_noise(int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<double> values(count);
+  for (double& v : values) v = 1.0 + rng() / 4294967296.0;
+  return values;
+}
+
+// Regression: with noise (or plateaus, as filler leaves them) the two arc paths of a handle can
+// collapse onto the same edges where its splitting and merging saddles touch, so no Reeb graph
+// loop holds a nonseparating cycle. Genus reduction used to throw there; now ρ is the shortest
+// nonseparating loop through the merging saddle, and the report says so.
+TEST(GenusReduction, HandlesWithoutAReebLoopGetTheTreeCotreeLoop) {
+  const Mesh torus = shapes::torus(2.0, 0.6, 48, 24);
+  const Mesh plate = shapes::genus3_plate(4);
+  const struct {
+    const char* name;
+    const Mesh& mesh;
+    int genus;
+    unsigned seed;
+  } cases[] = {{"torus", torus, 1, 5}, {"genus3_plate", plate, 3, 14}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    GenusReductionReport report;
+    const TrackedMesh reduced =
+        reduce_genus(TrackedMesh::from_input(c.mesh), white_noise(c.mesh.num_vertices(), c.seed), {}, &report);
+    expect_reduced(c.mesh, c.genus, reduced, report);
+    int from_tree_cotree = 0;
+    for (const GenusCut& cut : report.cuts) from_tree_cotree += cut.basis_from_reeb_graph ? 0 : 1;
+    EXPECT_GE(from_tree_cotree, 1);
+  }
+}
+
+// Any function, any filter strength: every handle gets cut, never an error on a closed manifold.
+TEST(GenusReduction, EveryFunctionAndAlphaReachesGenusZero) {
+  const std::vector<Surface> surfaces = {{"torus", shapes::torus(2.0, 0.6, 32, 16), 1},
+                                         {"double_torus", shapes::double_torus(4), 2},
+                                         {"genus3_plate", shapes::genus3_plate(3), 3}};
+  for (const Surface& s : surfaces)
+    for (double alpha : {1.01, 1.1, 1.3})
+      for (unsigned seed = 0; seed < 4; ++seed) {
+        SCOPED_TRACE(std::string(s.name) + " alpha " + std::to_string(alpha) + " seed " + std::to_string(seed));
+        // Seed 0 is the constant function: every tie broken by face index.
+        const std::vector<double> values =
+            seed == 0 ? std::vector<double>(s.mesh.num_vertices(), 1.0) : white_noise(s.mesh.num_vertices(), seed);
+        GenusReductionOptions options;
+        options.reeb.alpha = alpha;
+        GenusReductionReport report;
+        const TrackedMesh reduced = reduce_genus(TrackedMesh::from_input(s.mesh), values, options, &report);
+        expect_reduced(s.mesh, s.genus, reduced, report);
+      }
 }
 
 TEST(GenusReduction, SharedMeshesBecomeSpheres) {
