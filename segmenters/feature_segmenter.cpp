@@ -33,6 +33,7 @@ FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
   reader.read("min_feature_area", features.min_feature_area);
   reader.read("min_faces", features.min_faces);
   reader.read("max_features", features.max_features);
+  reader.read("min_piece_samples", features.min_piece_samples);
   reader.read("recut_features", features.recut_features);
   reader.read("alpha", options.alpha);
   reader.read("baseball", options.patches.baseball);
@@ -57,6 +58,7 @@ FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
   if (!(features.region.half_width > 0.0 && features.region.half_width < 0.5))
     throw ConfigError(reader.where() + ": epsilon must be in (0, 0.5)");
   if (features.smoothing_rounds < 0) throw ConfigError(reader.where() + ": smoothing_rounds must be >= 0");
+  if (features.min_piece_samples < 1) throw ConfigError(reader.where() + ": min_piece_samples must be >= 1");
   if (features.max_features < 0) throw ConfigError(reader.where() + ": max_features must be >= 0");
   if (!(options.alpha >= 1.0)) throw ConfigError(reader.where() + ": alpha must be >= 1");
   features.agd = options.agd;
@@ -115,42 +117,39 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
   std::vector<std::string> warnings;
   const int genus = component_info(surface.mesh).front().genus;
   diagnostics["genus"] = genus;
+  // AGD is sampled once, on the closed surface: genus reduction uses it as it is, and feature
+  // identification derives the AGD of every piece from the same distance fields.
+  auto stage = std::chrono::steady_clock::now();
+  const PieceAgd samples = [&] {
+    const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(surface.mesh, options.agd.backend);
+    return PieceAgd(surface, *solver, options.agd, progress);
+  }();
+  diagnostics["seconds_agd"] = seconds_since(stage);
   if (genus > 0) {
-    auto stage = std::chrono::steady_clock::now();
+    stage = std::chrono::steady_clock::now();
     progress.report("genus reduction", 0.0);
-    const std::vector<double> agd = average_geodesic_distance(surface.mesh, options.agd);
+    const std::vector<double> agd = samples.surface_agd();
     GenusReductionOptions genus_options;
     genus_options.filling = options.filling;
+    genus_options.reeb.alpha = options.alpha;
     GenusReductionReport genus_report;
-    // Where the Reeb graph at alpha yields no usable handle loop, another filter strength may:
-    // retry within the paper's range [1.1, 1.3] and then nearly unfiltered (1.01, the paper's
-    // Fig. 5 left) before giving up, and say so in the warnings.
-    std::vector<double> alphas{options.alpha};
-    for (double a : {1.2, 1.3, 1.01})
-      if (a != options.alpha) alphas.push_back(a);
-    for (size_t attempt = 0; attempt < alphas.size(); ++attempt) {
-      genus_options.reeb.alpha = alphas[attempt];
-      genus_report = {};
-      try {
-        surface = reduce_genus(surface, agd, genus_options, &genus_report, progress);
-        break;
-      } catch (const TopologyError& e) {
-        if (attempt + 1 == alphas.size()) throw;
-        warnings.push_back("genus reduction at alpha = " + std::to_string(alphas[attempt]) + " failed (" + e.what() +
-                           "); retrying at alpha = " + std::to_string(alphas[attempt + 1]));
-      }
+    surface = reduce_genus(surface, agd, genus_options, &genus_report, progress);
+    int basis_loop_cycles = 0, tree_cotree_loops = 0;
+    for (const GenusCut& cut : genus_report.cuts) {
+      basis_loop_cycles += cut.from_fronts ? 0 : 1;
+      tree_cotree_loops += cut.basis_from_reeb_graph ? 0 : 1;
     }
-    int fallbacks = 0;
-    for (const GenusCut& cut : genus_report.cuts) fallbacks += cut.from_fronts ? 0 : 1;
     diagnostics["genus_reduction"] = {{"cuts", genus_report.cuts.size()},
                                       {"alpha", genus_options.reeb.alpha},
-                                      {"cycles_from_basis_loop", fallbacks}};
+                                      {"cycles_from_basis_loop", basis_loop_cycles},
+                                      {"basis_loops_from_tree_cotree", tree_cotree_loops}};
     diagnostics["seconds_genus_reduction"] = seconds_since(stage);
   }
 
-  auto stage = std::chrono::steady_clock::now();
+  stage = std::chrono::steady_clock::now();
   FeatureIdentificationReport feature_report;
-  const std::vector<FeatureRegion> regions = identify_features(std::move(surface), options.features, feature_report, progress);
+  const std::vector<FeatureRegion> regions =
+      identify_features(std::move(surface), samples, options.features, feature_report, progress);
   diagnostics["feature_identification"] = feature_report.to_json();
   diagnostics["regions"] = regions.size();
   diagnostics["seconds_feature_identification"] = seconds_since(stage);
