@@ -2,10 +2,10 @@
 # threshold, scaffold triangles on/off, fast marching against the heat method for AGD, and every
 # optimizer. Each variant changes one thing against `paper`.
 #   featureatlas bench configs/ablations.yaml --out ablations.jsonl
-#   featureatlas table ablations.jsonl --layout table1
+#   featureatlas table ablations.jsonl            (layout summary: charts, stretch, packing, image error, time)
 name: ablations
 description: one-at-a-time ablations of the paper configuration
-layout: table1
+layout: summary
 set:
   segmenter.name: feature
   parameterizer.name: scaffold

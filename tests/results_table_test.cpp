@@ -86,6 +86,18 @@ TEST(ResultsTable, Table1CsvAndLatex) {
   EXPECT_NE(latex.find("% timeout: rabbit.off|base|seed=1|rep=2"), std::string::npos) << latex;
 }
 
+TEST(ResultsTable, Table1WithVariantsShowsThePaperRowOncePerModel) {
+  const std::vector<json> records = {record("bunny.obj", "a", 0, {10000, 6, 0.5, 1.1, 1, 2, 0.6, 0.05, 0.02}),
+                                     record("bunny.obj", "b", 1, {10000, 4, 0.7, 1.2, 1, 2, 0.6, 0.05, 0.02}),
+                                     record("torus.obj", "a", 2, {4608, 2, 0.1, 1.0, 1, 1, 0.5, 0.1, 0.05})};
+  EXPECT_EQ(render_table(make_table1(records), TableFormat::Csv),
+            "model,variant,source,#polygons,#patches,stretch (GL),patch creation (s),patch unfolding (s),runs ok\n"
+            "bunny,a,featureatlas,10000,6,0.500,1.00,2.00,1/1\n"
+            "bunny,b,featureatlas,10000,4,0.700,1.00,2.00,1/1\n"
+            "bunny,,paper: bunny,10000,6,0.23,67,508,\n"
+            "torus,a,featureatlas,4608,2,0.100,1.00,1.00,1/1\n");
+}
+
 TEST(ResultsTable, Table2ComparesTheTwoVariantsPerMesh) {
   const std::vector<json> records = {
       record("dragon.obj", "sander", 0, {20000, 20, 12.0, 1.25, 1, 2, 0.66, 0.11, 0.055}),

@@ -238,7 +238,8 @@ Table make_table1(const std::vector<json>& records) {
                         "patch unfolding (s)", "runs ok"})
     table.header.push_back(h);
 
-  for (const RunGroup& group : groups) {
+  for (size_t g = 0; g < groups.size(); ++g) {
+    const RunGroup& group = groups[g];
     std::vector<std::string> row{group.model};
     if (show_variant) row.push_back(group.variant);
     const std::optional<double> polygons = mean(group, ReportFields::polygons);
@@ -251,6 +252,8 @@ Table make_table1(const std::vector<json>& records) {
     table.rows.push_back(row);
     add_failure_notes(group, table.notes);
 
+    // The paper's row once per model, after the model's last variant.
+    if (g + 1 < groups.size() && groups[g + 1].model == group.model) continue;
     const std::optional<std::string> model = paper_model_of(group.model);
     const PaperTable1Row* paper =
         model ? paper_table1_row(*model, polygons ? static_cast<int>(*polygons) : 0) : nullptr;
