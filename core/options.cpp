@@ -65,7 +65,18 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
       throw ConfigError("--set '" + assignment + "': '" + keys[i] + "' is a value, not a section");
     chain.push_back(next);
   }
-  chain.back()[keys.back()] = value;
+  YAML::Node& section = chain.back();
+  // A new plug-in name starts its section afresh: the old plug-in's parameters mean nothing to the
+  // new one (and its strict reader would reject them).
+  if (keys.back() == "name" && keys.size() > 1 && section.IsMap()) {
+    const YAML::Node old_name = static_cast<const YAML::Node&>(section)["name"];
+    if (old_name && old_name.IsScalar() && value.IsScalar() && old_name.Scalar() != value.Scalar()) {
+      std::vector<std::string> stale;
+      for (const auto& entry : section) stale.push_back(entry.first.as<std::string>());
+      for (const std::string& key : stale) section.remove(key);
+    }
+  }
+  section[keys.back()] = value;
 }
 
 YAML::Node clone_yaml(const YAML::Node& node) { return YAML::Clone(node); }

@@ -49,7 +49,9 @@ class OptionReader {
 //! Loads a YAML file; a missing file or a parse error is a ConfigError naming the file.
 YAML::Node load_yaml_file(const std::string& path);
 
-//! Applies "a.b.c=value" to `root` (value parsed as YAML), creating maps on the way.
+//! Applies "a.b.c=value" to `root` (value parsed as YAML), creating maps on the way. Setting a
+//! section's `name` to a different plug-in clears the section's other keys first, so parameters
+//! for the new plug-in go after its name ("packer.name=shelf" then "packer.gutter=4").
 void apply_override(YAML::Node& root, const std::string& assignment);
 
 //! A deep copy of `node` (yaml-cpp nodes alias by default).

@@ -21,6 +21,21 @@ TEST(Options, OverridesCreateNestedKeys) {
   EXPECT_THROW(apply_override(root, "segmenter.name.x=1"), ConfigError);
 }
 
+TEST(Options, ANewPluginNameStartsItsSectionAfresh) {
+  YAML::Node root = YAML::Load("packer: {name: grid, resolution: 1024, mirroring: false}\n"
+                               "parameterizer: {name: scaffold, metric: green-lagrange, optimizer: {name: a, x: 1}}");
+  apply_override(root, "packer.name=grid");  // the same name keeps the parameters
+  EXPECT_EQ(root["packer"]["resolution"].as<int>(), 1024);
+  apply_override(root, "packer.name=shelf");
+  apply_override(root, "packer.gutter=4");
+  EXPECT_EQ(root["packer"].size(), 2u);
+  EXPECT_EQ(root["packer"]["name"].as<std::string>(), "shelf");
+  EXPECT_EQ(root["packer"]["gutter"].as<int>(), 4);
+  apply_override(root, "parameterizer.optimizer.name=b");
+  EXPECT_EQ(root["parameterizer"]["optimizer"].size(), 1u);
+  EXPECT_EQ(root["parameterizer"]["metric"].as<std::string>(), "green-lagrange");
+}
+
 TEST(Options, UnknownKeysAndNamesListTheValidOnes) {
   Registry<Widget> registry;
   registry.add("box", "a box", [](OptionReader& options) {
