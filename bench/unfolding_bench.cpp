@@ -25,7 +25,7 @@ const Chart& chart_with_faces(int faces) {
 }
 
 double gl_mean(const Chart& chart, const std::vector<Vec2>& uv) {
-  return measure_stretch(std::vector<ChartUV>{ChartUV{chart, uv}}).gl_mean_e;
+  return measure_stretch(std::vector<ChartUV>{ChartUV{chart, uv, {}}}).gl_mean_e;
 }
 
 std::unique_ptr<Optimizer> make_optimizer(const std::string& name, int max_sweeps) {

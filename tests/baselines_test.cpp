@@ -52,7 +52,9 @@ TEST(DiskCut, EverySurfaceBecomesOneDiskWithAllItsFaces) {
       for (int k = 0; k < 3; ++k)
         EXPECT_EQ(chart.mesh.positions[chart.mesh.faces[f][k]], shape.mesh.positions[shape.mesh.faces[f][k]]);
     }
-    if (shape.genus == 0 && shape.loops == 1) EXPECT_TRUE(segmentation.cut_edges.empty());
+    if (shape.genus == 0 && shape.loops == 1) {
+      EXPECT_TRUE(segmentation.cut_edges.empty());
+    }
     // A closed genus-g surface needs at least 2g cut edges.
     EXPECT_GE(static_cast<int>(segmentation.cut_edges.size()), 2 * shape.genus);
   }

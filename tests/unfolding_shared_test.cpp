@@ -41,7 +41,7 @@ std::unique_ptr<Parameterizer> scaffold_with(const std::string& optimizer) {
 }
 
 double gl_mean(const Chart& chart, const std::vector<Vec2>& uv) {
-  return measure_stretch(std::vector<ChartUV>{ChartUV{chart, uv}}).gl_mean_e;
+  return measure_stretch(std::vector<ChartUV>{ChartUV{chart, uv, {}}}).gl_mean_e;
 }
 
 struct Case {
