@@ -17,6 +17,10 @@ namespace {
 // Stored distances beyond this (1 GiB of floats) are refused: K sources x #V.
 constexpr long long kMaxStoredDistances = 1LL << 28;
 
+// Gauss-Seidel passes of the harmonic interpolation over the created vertices. A filled hole is a
+// fan subdivided twice (four rings from the rim to the centre), so this is well converged.
+constexpr int kInterpolationPasses = 30;
+
 }  // namespace
 
 PieceAgd::PieceAgd(const TrackedMesh& surface, const GeodesicSolver& solver, const AgdOptions& options,
@@ -62,13 +66,14 @@ PieceAgd::PieceAgd(const TrackedMesh& surface, const GeodesicSolver& solver, con
   });
   progress.report("average geodesic distance", 1.0);
 
+  // Input faces are never duplicated, so an input face names one face of the sampled surface, and
+  // its corners name the copies of vertices that cuts duplicated.
   int largest_source = -1;
-  for (int s : surface.vertex_source) largest_source = std::max(largest_source, s);
-  base_of_input_.assign(largest_source + 1, -1);
-  for (int v = 0; v < nv; ++v) {
-    const int s = surface.vertex_source[v];
-    if (s >= 0 && base_of_input_[s] < 0) base_of_input_[s] = v;
-  }
+  for (int f : surface.face_source) largest_source = std::max(largest_source, f);
+  base_face_of_input_.assign(largest_source + 1, -1);
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    if (surface.face_source[f] >= 0) base_face_of_input_[surface.face_source[f]] = f;
+  base_vertex_source_ = surface.vertex_source;
 }
 
 std::vector<double> PieceAgd::surface_agd() const {
@@ -91,12 +96,25 @@ int PieceAgd::cells_on(const TrackedMesh& piece) const {
 }
 
 std::vector<int> PieceAgd::base_vertices(const TrackedMesh& piece) const {
+  // Each corner of an input face of the piece is the same input vertex as one corner of that
+  // face on the sampled surface (cuts keep the corner order; the search only guards that).
   std::vector<int> base(piece.mesh.num_vertices(), -1);
-  for (int v = 0; v < piece.mesh.num_vertices(); ++v) {
-    const int s = piece.vertex_source[v];
-    if (s < 0 || s >= static_cast<int>(base_of_input_.size())) continue;
-    const int b = base_of_input_[s];
-    if (b >= 0 && cell_[b] >= 0) base[v] = b;
+  for (int f = 0; f < piece.mesh.num_faces(); ++f) {
+    const int source = piece.face_source[f];
+    if (source < 0 || source >= static_cast<int>(base_face_of_input_.size())) continue;
+    const int base_face = base_face_of_input_[source];
+    if (base_face < 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int v = piece.mesh.faces[f][k];
+      if (base[v] >= 0 || piece.vertex_source[v] < 0) continue;
+      for (int j = 0; j < 3; ++j) {
+        const int b = surface_.faces[base_face][(k + j) % 3];
+        if (base_vertex_source_[b] == piece.vertex_source[v]) {
+          if (cell_[b] >= 0) base[v] = b;
+          break;
+        }
+      }
+    }
   }
   return base;
 }
@@ -140,25 +158,6 @@ std::vector<double> PieceAgd::evaluate(const Mesh& mesh, const std::vector<int>&
     }
     if (order.size() == reached) break;
   }
-  // Distances from every sample to the created vertices, continued over them from their
-  // neighbours (shortest edge paths, in layer order, then relaxed twice more).
-  constexpr float kFar = std::numeric_limits<float>::infinity();
-  std::vector<float> extended(created.size() * static_cast<size_t>(k_count), kFar);
-  auto row = [&](int v) -> const float* {
-    return base[v] >= 0 ? &distances_[static_cast<size_t>(base[v]) * k_count]
-                        : &extended[static_cast<size_t>(created_index[v]) * k_count];
-  };
-  for (int pass = 0; pass < 3; ++pass)
-    for (int v : order) {
-      float* target = &extended[static_cast<size_t>(created_index[v]) * k_count];
-      for (int w : neighbors[created_index[v]]) {
-        if (origin[w] < 0) continue;
-        const float length = static_cast<float>((mesh.positions[v] - mesh.positions[w]).norm());
-        const float* from = row(w);
-        for (int k = 0; k < k_count; ++k) target[k] = std::min(target[k], from[k] + length);
-      }
-    }
-
   const std::vector<double> areas = vertex_areas(mesh);
   std::vector<double> cell_area(k_count, 0.0);
   for (int v = 0; v < nv; ++v)
@@ -170,8 +169,8 @@ std::vector<double> PieceAgd::evaluate(const Mesh& mesh, const std::vector<int>&
   const int exponent = exponent_;
   tbb::parallel_for(tbb::blocked_range<int>(0, nv), [&](const tbb::blocked_range<int>& range) {
     for (int v = range.begin(); v < range.end(); ++v) {
-      if (origin[v] < 0) continue;
-      const float* d = row(v);
+      if (base[v] < 0) continue;
+      const float* d = &distances_[static_cast<size_t>(base[v]) * k_count];
       double sum = 0.0;
       for (int k = 0; k < k_count; ++k) {
         if (!(cell_area[k] > 0.0)) continue;
@@ -189,6 +188,19 @@ std::vector<double> PieceAgd::evaluate(const Mesh& mesh, const std::vector<int>&
         agd[v] = 0.0;
     }
   });
+
+  // Created vertices: the harmonic interpolation of the values around them (Gauss-Seidel in layer
+  // order from their origin's value). It has no maxima of its own, so the fillers add no tips:
+  // continuing the distances instead (along edges) leaves ridges of spurious maxima on them.
+  for (int v : order) agd[v] = agd[origin[v]];
+  for (int pass = 0; pass < kInterpolationPasses; ++pass)
+    for (int v : order) {
+      double sum = 0.0;
+      int count = 0;
+      for (int w : neighbors[created_index[v]])
+        if (origin[w] >= 0) sum += agd[w], ++count;
+      agd[v] = sum / count;
+    }
 
   double minimum = std::numeric_limits<double>::infinity();
   for (double a : agd)

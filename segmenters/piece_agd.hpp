@@ -6,8 +6,8 @@
 // the same sum restricted to the cells that meet the piece, each weighted by the area of its part
 // inside the piece: once the K distance fields of the whole surface are stored, every piece costs
 // K multiply-adds per vertex instead of K fast marches. Vertices the cuts and fillings created
-// (no input vertex) get the distances continued over them from their neighbours along edges, and
-// their area counts for the cell of the nearest input vertex.
+// (no input vertex) take the harmonic interpolation of the values around them, as the fillers are
+// smooth caps over the holes; their area counts for the cell of the nearest input vertex.
 
 #include <vector>
 
@@ -20,9 +20,10 @@ namespace fa {
 
 class PieceAgd {
  public:
-  //! Samples `surface` (one closed or open connected surface; its vertex_source names the input
-  //! vertices that later pieces refer to) as average_geodesic_distance does: options.sources
-  //! farthest-point samples from the first vertex, every vertex when 0 or more than #V. Stores the
+  //! Samples `surface` (one closed or open connected surface; its face_source and vertex_source
+  //! name the input faces and vertices that later pieces refer to) as average_geodesic_distance
+  //! does: options.sources farthest-point samples from the first vertex, every vertex when 0 or
+  //! more than #V. Stores the
   //! K x #V distances as floats (4 K bytes per vertex). `solver` is built for surface.mesh.
   //! \throw ConfigError for n not in {0, 1, 2}, sources < 0, or more than 2^28 stored distances;
   //! InputError for a surface without faces.
@@ -34,11 +35,14 @@ class PieceAgd {
   std::vector<double> surface_agd() const;
 
   //! AGD_n of `piece` (#V of piece.mesh), normalized so that its minimum is 1: a surface made from
-  //! the sampled one by cuts and fillings, whose vertex_source names the same input vertices.
-  //! Empty when no vertex of the piece has an input vertex of the sampled surface.
+  //! the sampled one by cuts and fillings, whose face_source and vertex_source name the same input
+  //! faces and vertices. A vertex of an input face is the copy in that face of the sampled surface
+  //! (so the two sides of a cut keep their own distances). Empty when the piece has no input face
+  //! of the sampled surface.
   std::vector<double> piece_agd(const TrackedMesh& piece) const;
 
-  //! How many sample cells meet `piece` (cells of its input vertices): the quadrature's resolution.
+  //! How many sample cells meet `piece` (cells of the vertices of its input faces): the
+  //! quadrature's resolution.
   int cells_on(const TrackedMesh& piece) const;
 
   int num_samples() const { return num_samples_; }
@@ -46,13 +50,14 @@ class PieceAgd {
  private:
   //! AGD over `mesh` whose vertex v is the sampled-surface vertex base[v] (-1: interpolated).
   std::vector<double> evaluate(const Mesh& mesh, const std::vector<int>& base) const;
-  //! For every vertex of `piece`, the sampled-surface vertex of its input vertex, or -1.
+  //! For every vertex of `piece`, the sampled-surface vertex it copies, or -1.
   std::vector<int> base_vertices(const TrackedMesh& piece) const;
 
   int exponent_ = 2;
   int num_samples_ = 0;
   Mesh surface_;                    //!< the sampled surface (for surface_agd)
-  std::vector<int> base_of_input_;  //!< input vertex -> the first sampled-surface vertex copying it, or -1
+  std::vector<int> base_face_of_input_;  //!< input face -> the sampled-surface face, or -1
+  std::vector<int> base_vertex_source_;  //!< vertex_source of the sampled surface
   std::vector<int> cell_;           //!< sampled-surface vertex -> its sample cell, -1 if unreachable
   std::vector<float> distances_;    //!< [v * K + k]: distance from sample k to sampled vertex v
 };

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -17,12 +18,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Meshes above this size are left to the benchmark, so the suite stays fast.
-constexpr int kMaxFaces = 7000;
+// Meshes above this size are left to the benchmark, so the suite stays fast. (The larger shared
+// meshes pass the same checks with FEATUREATLAS_ALL_SHARED_MESHES=1 in the environment; about
+// 30 s more on 2 cores.)
+constexpr int kMaxFaces = 21000;
 
 struct Counts {
   int charts = 0;
   int regions = 0;
+  std::string error;  //!< the TopologyError the segmenter raised, if any
 };
 
 // Segments every component; checks every chart is a disk and holds each input face once.
@@ -49,50 +53,65 @@ Counts segment_and_check(const Mesh& mesh, const std::string& name) {
   return counts;
 }
 
+// Every shared mesh that loads, segmented once for both tests (checked as it is segmented).
+const std::map<std::string, Counts>& segmented_shared_meshes() {
+  static const std::map<std::string, Counts> segmented = [] {
+    std::map<std::string, Counts> result;
+    const fs::path directory(FEATUREATLAS_SHARED_MESHES_DIR);
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(directory))
+      if (is_supported_mesh_extension(file_extension(entry.path().string()))) files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    const bool all = std::getenv("FEATUREATLAS_ALL_SHARED_MESHES") != nullptr;
+    for (const fs::path& file : files) {
+      ValidatedMesh input;
+      try {
+        input = load_mesh(file.string());
+      } catch (const InputError&) {
+        continue;  // the invalid inputs of the set are the loader's tests
+      }
+      if (input.mesh.num_faces() > kMaxFaces && !all) continue;
+      const std::string name = file.filename().string();
+      SCOPED_TRACE(name);
+      try {
+        result[name] = segment_and_check(input.mesh, name);
+        std::cout << name << ": " << input.mesh.num_faces() << " faces, " << result[name].regions
+                  << " feature regions, " << result[name].charts << " charts\n";
+      } catch (const TopologyError& e) {
+        result[name].error = e.what();
+        std::cout << name << ": " << e.what() << "\n";
+      }
+    }
+    return result;
+  }();
+  return segmented;
+}
+
 TEST(FeatureSegmenterMeshes, EveryChartIsADiskOnEverySharedMesh) {
   const fs::path directory(FEATUREATLAS_SHARED_MESHES_DIR);
   if (!fs::is_directory(directory)) GTEST_SKIP() << "no shared meshes at " << directory;
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(directory))
-    if (is_supported_mesh_extension(file_extension(entry.path().string()))) files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
   int segmented = 0;
-  for (const fs::path& file : files) {
-    ValidatedMesh input;
-    try {
-      input = load_mesh(file.string());
-    } catch (const InputError&) {
-      continue;  // the invalid inputs of the set are the loader's tests
-    }
-    if (input.mesh.num_faces() > kMaxFaces) continue;
-    const std::string name = file.filename().string();
-    SCOPED_TRACE(name);
-    try {
-      const Counts counts = segment_and_check(input.mesh, name);
-      std::cout << name << ": " << input.mesh.num_faces() << " faces, " << counts.regions << " feature regions, "
-                << counts.charts << " charts\n";
-      ++segmented;
-    } catch (const TopologyError& e) {
-      // Only surfaces the segmenter cannot take (it names them) may fail, never with a crash.
-      std::cout << name << ": " << e.what() << "\n";
-      EXPECT_NE(std::string(e.what()), "");
-    }
+  for (const auto& [name, counts] : segmented_shared_meshes()) {
+    // Only surfaces the segmenter cannot take (it names them) may fail, never with a crash.
+    if (counts.error.empty()) ++segmented;
   }
-  EXPECT_GT(segmented, 20);
+  EXPECT_GT(segmented, 40);
 }
 
 TEST(FeatureSegmenterMeshes, PaperModelsHavePatchCountsNearTableI) {
   const fs::path directory(FEATUREATLAS_SHARED_MESHES_DIR);
   if (!fs::is_directory(directory)) GTEST_SKIP() << "no shared meshes at " << directory;
-  // Zhang et al. 2005, Table I: #patches of each model (their own versions of the models). The
-  // 20k-face genus-1 dragon and genus-6 Buddha take 10-30 s each here; their figures are in
-  // bench/README.md (featureatlas segment), not in this suite.
-  const std::map<std::string, int> paper = {{"bunny.obj", 6}, {"cow.off", 29}, {"dinosaur_4k.obj", 14}};
+  // Zhang et al. 2005, Table I: #patches of each model (their own versions of the models; the
+  // dragon and the Buddha are the 20k-face ones, genus 1 and 6).
+  const std::map<std::string, int> paper = {
+      {"bunny.obj", 6}, {"cow.off", 29}, {"dinosaur_4k.obj", 14}, {"dragon.obj", 24}, {"buddha.obj", 28}};
+  const std::map<std::string, Counts>& segmented = segmented_shared_meshes();
   for (const auto& [name, patches] : paper) {
-    const fs::path file = directory / name;
-    if (!fs::exists(file)) continue;
+    const auto found = segmented.find(name);
+    if (found == segmented.end()) continue;
     SCOPED_TRACE(name);
-    const Counts counts = segment_and_check(load_mesh(file.string()).mesh, name);
+    const Counts& counts = found->second;
+    EXPECT_EQ(counts.error, "");
     std::cout << name << ": " << counts.regions << " feature regions, " << counts.charts << " charts (paper "
               << patches << ")\n";
     EXPECT_GE(2 * counts.charts, patches);

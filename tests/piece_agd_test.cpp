@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/close_boundaries.hpp"
+#include "core/cut_mesh.hpp"
 #include "core/errors.hpp"
 #include "core/fast_marching.hpp"
 #include "core/shapes.hpp"
 #include "core/shapes_protrusions.hpp"
+#include "core/tracked_submesh.hpp"
 #include "segmenters/feature_identification.hpp"
 
 namespace fa {
@@ -50,36 +53,78 @@ TEST(PieceAgd, PiecesGetTheirOwnAgdWithoutNewSolves) {
     const std::vector<double> own = average_geodesic_distance(region.surface.mesh, options);
     ASSERT_EQ(piece.size(), own.size());
     EXPECT_GE(samples.cells_on(region.surface), 16);
-    double worst = 0.0;  // relative to the value
+    // At the input vertices within 3 %; the filler vertices (interpolated) within the range of
+    // the input vertices' values.
+    double worst = 0.0, lo = INFINITY, hi = -INFINITY;
     for (size_t v = 0; v < own.size(); ++v) {
       ASSERT_TRUE(std::isfinite(piece[v])) << v;
+      if (region.surface.vertex_source[v] < 0) continue;
       worst = std::max(worst, std::abs(piece[v] - own[v]) / own[v]);
+      lo = std::min(lo, piece[v]), hi = std::max(hi, piece[v]);
     }
     EXPECT_LT(worst, 0.03) << "piece of " << region.surface.mesh.num_faces() << " faces";
+    for (size_t v = 0; v < own.size(); ++v) {
+      EXPECT_GE(piece[v], lo - 1e-12);
+      EXPECT_LE(piece[v], hi + 1e-12);
+    }
     EXPECT_DOUBLE_EQ(*std::min_element(piece.begin(), piece.end()), 1.0);
-    // Where the piece's own AGD is largest (an arm's tip, one of the body's filled holes, which
-    // are alike by symmetry), the restricted AGD is as large as anywhere, to 1 %.
-    const double top = *std::max_element(piece.begin(), piece.end());
-    EXPECT_GT(piece[std::max_element(own.begin(), own.end()) - own.begin()], 0.99 * top);
+    // The tips: the arm's tip, and on the body none (its largest values are on the rims of its
+    // filled holes, alike by symmetry).
+    const int top = static_cast<int>(std::max_element(piece.begin(), piece.end()) - piece.begin());
+    if (region.tip_source >= 0) {
+      EXPECT_EQ(region.surface.vertex_source[top], region.tip_source);
+    } else {
+      EXPECT_GT(piece[std::max_element(own.begin(), own.end()) - own.begin()], 0.97 * piece[top]);
+    }
   }
 }
 
-TEST(PieceAgd, VerticesWithoutAnInputVertexGetContinuedDistances) {
-  // A piece whose vertex 0 was created by a filling: its distances are continued from its
-  // neighbours along edges, so its AGD stays close to the true one.
+TEST(PieceAgd, VerticesWithoutAnInputVertexAreInterpolated) {
+  // A piece whose vertex 0 was created by a filling: its value lies within its neighbours'.
   const Mesh mesh = shapes::icosphere(3);
   const FastMarchingSolver solver(mesh);
   const PieceAgd samples(TrackedMesh::from_input(mesh), solver, {.sources = 32});
-  const std::vector<double> exact = samples.surface_agd();
   TrackedMesh piece = TrackedMesh::from_input(mesh);
   piece.vertex_source[0] = -1;
   const std::vector<double> agd = samples.piece_agd(piece);
-  EXPECT_NEAR(agd[0], exact[0], 0.02 * exact[0]);
+  const Topology topology = build_topology(mesh);
+  double lo = INFINITY, hi = -INFINITY, sum = 0.0;
+  for (int w : topology.vertex_neighbors.row(0)) lo = std::min(lo, agd[w]), hi = std::max(hi, agd[w]), sum += agd[w];
+  EXPECT_GE(agd[0], lo);
+  EXPECT_LE(agd[0], hi);
+  EXPECT_NEAR(agd[0], sum / topology.vertex_neighbors.row_size(0), 1e-12);
   EXPECT_EQ(samples.cells_on(piece), 32);
   // A piece with no sampled vertex at all has no AGD from the samples.
   piece.vertex_source.assign(piece.vertex_source.size(), -1);
   EXPECT_TRUE(samples.piece_agd(piece).empty());
   EXPECT_EQ(samples.cells_on(piece), 0);
+}
+
+TEST(PieceAgd, TheTwoSidesOfACutKeepTheirOwnDistances) {
+  // A torus cut open along a meridian and closed: the two copies of each meridian vertex are at
+  // the two ends of a bent tube, far apart along the surface. A renumbered copy of it (faces in
+  // reverse order) gets the sampled surface's AGD at every input corner (to 0.5 %: its filler
+  // vertices are interpolated, and their area counts for the cell of their nearest input vertex;
+  // taking the wrong copy of a meridian vertex is off by half the tube's length).
+  const int around = 48, tube = 16;
+  std::vector<int> meridian;
+  for (int j = 0; j < tube; ++j) meridian.push_back(j);
+  TrackedMesh surface = cut_along_cycle(TrackedMesh::from_input(shapes::torus(2.0, 0.5, around, tube)), meridian).mesh;
+  close_boundaries(surface);
+  const FastMarchingSolver solver(surface.mesh);
+  const PieceAgd samples(surface, solver, {.sources = 32});
+  const std::vector<double> exact = samples.surface_agd();
+  std::vector<int> order(surface.mesh.num_faces());
+  for (int f = 0; f < surface.mesh.num_faces(); ++f) order[f] = surface.mesh.num_faces() - 1 - f;
+  const TrackedMesh piece = extract_tracked_submesh(surface, order);
+  const std::vector<double> agd = samples.piece_agd(piece);
+  for (int f = 0; f < piece.mesh.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int v = piece.mesh.faces[f][k];
+      if (piece.vertex_source[v] < 0) continue;
+      const int original = surface.mesh.faces[order[f]][k];
+      ASSERT_NEAR(agd[v], exact[original], 5e-3 * exact[original]) << "input vertex " << piece.vertex_source[v];
+    }
 }
 
 TEST(PieceAgd, RejectsBadOptions) {
