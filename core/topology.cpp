@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/union_find.hpp"
+
 namespace fa {
 namespace {
 
@@ -18,13 +20,6 @@ Csr make_csr(int rows, const std::vector<std::pair<int, int>>& pairs) {
   return csr;
 }
 
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
 
 }  // namespace
 
@@ -53,9 +48,25 @@ Topology build_topology(const Mesh& mesh) {
       half_edges.push_back({std::min(a, b), std::max(a, b), f, k});
     }
   }
-  std::sort(half_edges.begin(), half_edges.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return std::tie(x.lo, x.hi, x.face, x.corner) < std::tie(y.lo, y.hi, y.face, y.corner);
-  });
+  // Ordered by (lo, hi, face, corner): a counting sort by lo keeps the (face, corner) order they
+  // were made in, and the short run of each lo is then sorted stably by hi (insertion sort). Linear time, where a
+  // comparison sort of all half-edges was most of the cost of building the topology.
+  {
+    std::vector<int> start(nv + 1, 0);
+    for (const HalfEdge& h : half_edges) ++start[h.lo + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    std::vector<HalfEdge> by_lo(half_edges.size());
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (const HalfEdge& h : half_edges) by_lo[fill[h.lo]++] = h;
+    for (int v = 0; v < nv; ++v)  // insertion sort: stable, and the runs are a few elements long
+      for (int i = start[v] + 1; i < start[v + 1]; ++i) {
+        const HalfEdge h = by_lo[i];
+        int j = i;
+        for (; j > start[v] && by_lo[j - 1].hi > h.hi; --j) by_lo[j] = by_lo[j - 1];
+        by_lo[j] = h;
+      }
+    half_edges = std::move(by_lo);
+  }
 
   topo.face_edges.assign(nf, {-1, -1, -1});
   topo.face_neighbors.assign(nf, {-1, -1, -1});
@@ -145,20 +156,16 @@ std::vector<std::vector<int>> boundary_loops(const Mesh& mesh, const Topology& t
 }
 
 ComponentLabels connected_components(const Mesh& mesh) {
-  std::vector<int> parent(mesh.positions.size());
-  std::iota(parent.begin(), parent.end(), 0);
+  UnionFind sets(static_cast<int>(mesh.positions.size()));
   for (const Face& t : mesh.faces) {
-    const int r0 = find_root(parent, t[0]);
-    for (int k = 1; k < 3; ++k) {
-      const int r = find_root(parent, t[k]);
-      if (r != r0) parent[r] = r0;
-    }
+    sets.unite(t[0], t[1]);
+    sets.unite(t[0], t[2]);
   }
   ComponentLabels labels;
   labels.face_component.assign(mesh.faces.size(), -1);
   std::vector<int> root_label(mesh.positions.size(), -1);
   for (int f = 0; f < mesh.num_faces(); ++f) {
-    const int root = find_root(parent, mesh.faces[f][0]);
+    const int root = sets.find(mesh.faces[f][0]);
     if (root_label[root] < 0) root_label[root] = labels.count++;
     labels.face_component[f] = root_label[root];
   }
