@@ -147,12 +147,20 @@ std::vector<double> HeatMethodSolver::distances(std::span<const int> sources) co
   // Delta phi = div X with Delta = -L.
   const Eigen::VectorXd phi = poisson_->solve(-divergence);
 
+  // phi is a distance up to a constant: shift each component with a source so its smallest value is
+  // zero (Crane et al.). Not phi at the source: a sliver triangle at the source gives that one vertex
+  // a spike in the divergence, and shifting by it zeroed whole regions of the bunny.
+  std::vector<char> has_source(component_mass_.size(), 0);
+  for (const int s : sources) has_source[vertex_component_[s]] = 1;
   std::vector<double> offset(component_mass_.size(), kUnreachable);
-  for (const int s : sources) offset[vertex_component_[s]] = std::min(offset[vertex_component_[s]], phi[s]);
+  for (int v = 0; v < n; ++v) {
+    const int c = vertex_component_[v];
+    if (c >= 0 && has_source[c]) offset[c] = std::min(offset[c], phi[v]);
+  }
   std::vector<double> distance(n, kUnreachable);
   for (int v = 0; v < n; ++v) {
     const int c = vertex_component_[v];
-    if (c >= 0 && offset[c] != kUnreachable) distance[v] = std::max(0.0, phi[v] - offset[c]);
+    if (c >= 0 && has_source[c]) distance[v] = phi[v] - offset[c];
   }
   for (const int s : sources) distance[s] = 0.0;
   return distance;

@@ -26,8 +26,12 @@
 namespace fa {
 
 struct HeatMethodOptions {
-  //! t = time_factor * h^2 with h the mean edge length; 1 is the paper's choice.
-  double time_factor = 1.0;
+  //! t = time_factor * h^2 with h the mean edge length. Crane et al. choose 1; here 4 is the
+  //! default because the single backward-Euler heat step decays like exp(-d / sqrt(t)): at t = h^2
+  //! it falls below double precision some 40 edges from the source, and on meshes with obtuse
+  //! triangles (the bunny) the normalized gradient there is noise — whole distance fields came out
+  //! inverted. At 4 h^2 the bunny's fields are within 3 % mean error of fast marching.
+  double time_factor = 4.0;
 };
 
 class HeatMethodSolver : public GeodesicSolver {

@@ -2,11 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/errors.hpp"
 #include "core/fast_marching.hpp"
+#include "core/agd.hpp"
 #include "core/shapes.hpp"
+#include "core/validation.hpp"
 
 namespace fa {
 namespace {
@@ -78,6 +81,31 @@ TEST(HeatMethod, AgreesWithFastMarchingOnAShapeWithBoundaryAndComponents) {
   EXPECT_LE(mean, 0.03);
   for (int v = second; v < mesh.num_vertices(); ++v) EXPECT_EQ(heat[v], kUnreachable);
   EXPECT_EQ(heat[5], 0.0);
+}
+
+// The bunny has obtuse triangles and is about 100 edges across: at t = h^2 the far field of some
+// sources (vertex 1322) was below double precision and came out inverted, and the farthest-point
+// sampling of AGD then gave one source most of the area (heat AGD maximum 4.1 against 1.8).
+TEST(HeatMethod, FarFieldOnTheBunnyAgreesWithFastMarching) {
+  const Mesh mesh = load_mesh(std::string(FEATUREATLAS_DATA_DIR) + "/bunny.obj").mesh;
+  const HeatMethodSolver heat(mesh);
+  const FastMarchingSolver marching(mesh);
+  for (const int source : {0, 1322, 2667}) {
+    const int sources[] = {source};
+    const std::vector<double> h = heat.distances(sources), f = marching.distances(sources);
+    double error = 0.0, largest = 0.0;
+    for (size_t v = 0; v < f.size(); ++v) {
+      error += std::abs(h[v] - f[v]);
+      largest = std::max(largest, f[v]);
+    }
+    EXPECT_LT(error / f.size(), 0.05 * largest) << "source " << source;
+  }
+  AgdOptions options;
+  options.sources = 64;
+  const std::vector<double> by_marching = average_geodesic_distance(mesh, marching, options);
+  const std::vector<double> by_heat = average_geodesic_distance(mesh, heat, options);
+  EXPECT_NEAR(*std::max_element(by_heat.begin(), by_heat.end()),
+              *std::max_element(by_marching.begin(), by_marching.end()), 0.15);
 }
 
 TEST(HeatMethod, RejectsIsolatedSources) {
