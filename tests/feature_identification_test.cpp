@@ -82,5 +82,38 @@ TEST(FeatureIdentification, SphereWithFourArmsGivesFiveRegions) {
   }
 }
 
+// The number of cuts is bounded: past max_features the rest of the body stays as it is, and the
+// report says so (the search never runs away on a surface with many tips).
+TEST(FeatureIdentification, StopsAfterMaxFeaturesWithAWarning) {
+  const shapes::ProtrusionShape shape = shapes::sphere_with_four_arms();
+  FeatureIdentificationOptions options;
+  options.max_features = 2;
+  FeatureIdentificationReport report;
+  const std::vector<FeatureRegion> regions = identify_features(TrackedMesh::from_input(shape.mesh), options, report);
+  EXPECT_EQ(report.cuts, 2);
+  ASSERT_EQ(regions.size(), 3u);
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_NE(report.warnings[0].find("max_features = 2"), std::string::npos);
+  expect_closed_genus_zero(regions, shape.mesh.num_faces());
+}
+
+// The AGD of every piece comes from one sampling of the surface: with the samples taken on the
+// surface itself, identify_features gives the same regions as when it samples on its own.
+TEST(FeatureIdentification, SamplesOfTheSurfaceGiveTheSameRegions) {
+  const shapes::ProtrusionShape shape = shapes::sphere_with_four_arms();
+  const TrackedMesh surface = TrackedMesh::from_input(shape.mesh);
+  const FeatureIdentificationOptions options;
+  const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(shape.mesh, options.agd.backend);
+  const PieceAgd samples(surface, *solver, options.agd);
+  FeatureIdentificationReport with_samples, without;
+  const std::vector<FeatureRegion> one = identify_features(surface, samples, options, with_samples);
+  const std::vector<FeatureRegion> two = identify_features(surface, options, without);
+  ASSERT_EQ(one.size(), two.size());
+  for (size_t r = 0; r < one.size(); ++r) {
+    EXPECT_EQ(one[r].surface.face_source, two[r].surface.face_source);
+    EXPECT_EQ(one[r].agd, two[r].agd);
+  }
+}
+
 }  // namespace
 }  // namespace fa
