@@ -54,9 +54,13 @@ struct ReebArc {
   //! edges of the two triangles and the region (vertex indices).
   std::vector<int> path;
   double length = 0.0;
-  //! False when the region alone does not connect the two triangles (it happens on coarse
-  //! meshes, where a region's triangles touch earlier faces only): the path may then also use the
-  //! edges of start_front, which always connects them within the same cylinder.
+  //! False when the region alone does not connect the two triangles: the path may then also use
+  //! the edges of start_front, which always connects them within the same cylinder. This is
+  //! common (a third of the arcs on the shared meshes): in the discrete growth a loop does not
+  //! sweep forward as a whole; it grows where f is lowest and ends at the child wherever it first
+  //! touches itself or another loop, often on a stretch of its starting front that no triangle of
+  //! the region has touched yet (the continuous picture of §3.2, a full cylinder from A to B,
+  //! holds only for the closure: the region together with its starting front).
   bool path_in_region = true;
 };
 

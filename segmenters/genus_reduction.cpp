@@ -206,7 +206,10 @@ FrontCycle cycle_from_fronts(const Mesh& mesh, const Topology& topo, const Compo
   };
 
   // The two sides of ρ: around each of its vertices c (between a and b), the fan of faces left of
-  // a→c→b (side 1) and the fan right of it (side 2).
+  // a→c→b (side 1) and the fan right of it (side 2). A face that touches ρ from both sides (where
+  // ρ passes a triangle twice, e.g. across a thin wall) belongs to neither: it never grows, and
+  // fronts meeting there, right at ρ, give no cycle anyway.
+  constexpr char kBothSides = 3;
   const int n = static_cast<int>(rho.size());
   std::vector<char> on_rho(topo.num_edges(), 0);
   std::vector<char> side(mesh.num_faces(), 0);
@@ -219,10 +222,10 @@ FrontCycle cycle_from_fronts(const Mesh& mesh, const Topology& topo, const Compo
     return -1;
   };
   // Rotates around c from face f (which leaves c along an edge) across the edges entering c,
-  // until the face whose edge into c comes from `last`; false when the fan meets the other side.
+  // until the face whose edge into c comes from `last`; false when the fan does not close.
   const auto label_fan = [&](int f, int c, int last, char s) {
     for (int turn = 0; f >= 0 && turn <= topo.vertex_faces.row_size(c); ++turn) {
-      if (side[f] != 0 && side[f] != s) return false;
+      if (side[f] != 0 && side[f] != s) side[f] = kBothSides;
       if (side[f] == 0) {
         side[f] = s;
         queue.emplace(key(f), f, s);
@@ -297,7 +300,7 @@ FrontCycle cycle_from_fronts(const Mesh& mesh, const Topology& topo, const Compo
         queue.emplace(key(g), g, s);
         continue;
       }
-      if (side[g] == s) continue;
+      if (side[g] == s || side[g] == kBothSides) continue;
       int a = mesh.faces[f][j], b = mesh.faces[f][(j + 1) % 3];
       if (on_rho_vertex[a] || (!on_rho_vertex[b] && from_p[b] < from_p[a])) std::swap(a, b);
       if (on_rho_vertex[a] || tried[a]) continue;

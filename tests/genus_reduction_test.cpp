@@ -174,6 +174,32 @@ TEST(GenusReduction, HandlesWithoutAReebLoopGetTheTreeCotreeLoop) {
   }
 }
 
+// Regression: where ρ passes a triangle from both of its sides (noise; the thin walls of a CAD
+// plate), seeding the two fronts used to give up and cut along ρ itself. Such triangles now
+// belong to neither front.
+TEST(GenusReduction, FrontsGrowPastTrianglesOnBothSidesOfTheBasisLoop) {
+  const Mesh plate = shapes::genus3_plate(4);
+  for (unsigned seed : {1u, 2u}) {
+    SCOPED_TRACE(seed);
+    GenusReductionReport report;
+    const TrackedMesh reduced =
+        reduce_genus(TrackedMesh::from_input(plate), white_noise(plate.num_vertices(), seed), {}, &report);
+    expect_reduced(plate, 3, reduced, report);
+    for (const GenusCut& cut : report.cuts) EXPECT_TRUE(cut.from_fronts);
+  }
+  if (!testing::shared_meshes_present()) GTEST_SKIP() << "no shared meshes";
+  const Mesh mesh = load_mesh(testing::shared_mesh_path("plate_holes.stl").string()).mesh;
+  AgdOptions agd;
+  agd.sources = 16;
+  GenusReductionOptions options;
+  options.reeb.alpha = 1.3;
+  GenusReductionReport report;
+  const TrackedMesh reduced =
+      reduce_genus(TrackedMesh::from_input(mesh), average_geodesic_distance(mesh, agd), options, &report);
+  expect_reduced(mesh, 5, reduced, report);
+  for (const GenusCut& cut : report.cuts) EXPECT_TRUE(cut.from_fronts);
+}
+
 // Any function, any filter strength: every handle gets cut, never an error on a closed manifold.
 TEST(GenusReduction, EveryFunctionAndAlphaReachesGenusZero) {
   const std::vector<Surface> surfaces = {{"torus", shapes::torus(2.0, 0.6, 32, 16), 1},
