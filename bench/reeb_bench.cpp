@@ -1,6 +1,6 @@
 // Embedded Reeb graph construction (region growing with the eq. 8 filter and arc paths) and genus
 // reduction, on AGD of generated tori of about 10k and 100k faces, and genus reduction on every
-// closed shared mesh of genus > 0 (skipped when the shared set is absent), with the figures of
+// shared mesh of genus > 0 (skipped when the shared set is absent), with the figures of
 // the cuts as counters: genus, cuts, total cut length / sqrt(surface area).
 
 #include <benchmark/benchmark.h>
@@ -70,11 +70,13 @@ void BM_GenusReduction(benchmark::State& state) {
 }
 BENCHMARK(BM_GenusReduction)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
-// The closed shared meshes of genus > 0 (MANIFEST.md).
+// The shared meshes of genus > 0 (MANIFEST.md): closed ones, then the open ones (reduce_genus
+// fills their holes first; hand_zero_area.obj is open once its zero-area faces are dropped).
 const std::vector<std::string> kSharedGenusMeshes = {
-    "tiny_torus.obj", "torus.obj",      "double_torus.obj", "3holes.off",     "eight.off",
-    "knot.obj",       "dragon.obj",     "buddha.obj",       "fertility.off",  "kitten.off",
-    "rocker_arm.obj", "plate_holes.stl", "kitten_106k.obj"};
+    "tiny_torus.obj",  "torus.obj",       "double_torus.obj", "3holes.off",     "eight.off",
+    "knot.obj",        "dragon.obj",      "buddha.obj",       "fertility.off",  "kitten.off",
+    "rocker_arm.obj",  "plate_holes.stl", "kitten_106k.obj",  "featuretype.stl", "eight_hole.off",
+    "hand_zero_area.obj"};
 
 void BM_GenusReductionSharedMesh(benchmark::State& state) {
   const std::filesystem::path path =
@@ -92,11 +94,18 @@ void BM_GenusReductionSharedMesh(benchmark::State& state) {
     benchmark::DoNotOptimize(reduced.mesh.faces.data());
   }
   double length = 0.0;
-  for (const fa::GenusCut& cut : report.cuts) length += cut.length;
+  int basis_loop_cycles = 0, tree_cotree_loops = 0;
+  for (const fa::GenusCut& cut : report.cuts) {
+    length += cut.length;
+    basis_loop_cycles += cut.from_fronts ? 0 : 1;
+    tree_cotree_loops += cut.basis_from_reeb_graph ? 0 : 1;
+  }
   state.counters["faces"] = mesh.num_faces();
   state.counters["genus"] = report.initial_genus.empty() ? 0 : report.initial_genus[0];
   state.counters["cuts"] = static_cast<double>(report.cuts.size());
   state.counters["cut_length/sqrt(area)"] = length / std::sqrt(fa::surface_area(mesh));
+  state.counters["cycles_from_basis_loop"] = basis_loop_cycles;
+  state.counters["basis_loops_from_tree_cotree"] = tree_cotree_loops;
 }
 BENCHMARK(BM_GenusReductionSharedMesh)
     ->DenseRange(0, static_cast<int>(kSharedGenusMeshes.size()) - 1)

@@ -1,6 +1,7 @@
 #pragma once
 // The closed shared meshes of genus > 0 (MANIFEST.md), for the Reeb graph and genus reduction
-// suites. Tests skip themselves when the shared set is absent.
+// suites, and those that are open with genus > 0. Tests skip themselves when the shared set is
+// absent.
 
 #include <filesystem>
 #include <string>
@@ -19,6 +20,14 @@ inline const std::vector<GenusMesh>& shared_genus_meshes() {
       {"eight.off", 2},      {"knot.obj", 1},      {"dragon.obj", 1},       {"buddha.obj", 6},
       {"fertility.off", 4},  {"kitten.off", 1},    {"rocker_arm.obj", 1},   {"plate_holes.stl", 5},
       {"kitten_106k.obj", 1}};
+  return meshes;
+}
+
+//! Shared meshes of genus > 0 that are open as loaded (holes in the file, or left where loading
+//! drops zero-area faces); genus counts their handles once every hole is filled.
+inline const std::vector<GenusMesh>& shared_open_genus_meshes() {
+  static const std::vector<GenusMesh> meshes = {
+      {"featuretype.stl", 1}, {"eight_hole.off", 2}, {"hand_zero_area.obj", 1}};
   return meshes;
 }
 

@@ -222,7 +222,9 @@ TEST(GenusReduction, EveryFunctionAndAlphaReachesGenusZero) {
 
 TEST(GenusReduction, SharedMeshesBecomeSpheres) {
   if (!testing::shared_meshes_present()) GTEST_SKIP() << "no shared meshes";
-  for (const testing::GenusMesh& entry : testing::shared_genus_meshes()) {
+  std::vector<testing::GenusMesh> meshes = testing::shared_genus_meshes();
+  for (const testing::GenusMesh& open : testing::shared_open_genus_meshes()) meshes.push_back(open);
+  for (const testing::GenusMesh& entry : meshes) {
     SCOPED_TRACE(entry.file);
     const Mesh mesh = load_mesh(testing::shared_mesh_path(entry.file).string()).mesh;
     AgdOptions agd;
