@@ -100,6 +100,28 @@ TEST(ReebGraph, Equation7OnGeneratedSurfaces) {
       }
 }
 
+// Noise and plateaus make the front touch itself at single vertices all the time (hundreds of
+// saddles); eq. 7 must still hold exactly. Seed 0 is the constant function (ties by face index).
+TEST(ReebGraph, Equation7UnderNoiseAndPlateaus) {
+  for (const Surface& s : generated_surfaces())
+    for (unsigned seed = 0; seed < 3; ++seed)
+      for (double alpha : {1.0, 1.1, 1.5}) {
+        SCOPED_TRACE(std::string(s.name) + " seed " + std::to_string(seed) + " alpha " + std::to_string(alpha));
+        std::mt19937 rng(seed);
+        std::vector<double> values(s.mesh.num_vertices(), 1.0);
+        if (seed > 0)
+          for (double& v : values) v = 1.0 + rng() / 4294967296.0;
+        ReebGraphOptions options;
+        options.alpha = alpha;
+        const ReebGraph graph = build_reeb_graph(s.mesh, values, options);
+        expect_equation_7(graph, s.genus);
+        expect_well_formed(s.mesh, graph);
+        if (seed > 0 && alpha == 1.0) {
+          EXPECT_GT(graph.count(CriticalKind::SplittingSaddle), 20);
+        }
+      }
+}
+
 // Height along a horizontal axis of a torus gives the classic picture: one minimum, one splitting
 // and one merging saddle, one maximum. Without the filter, the fan of triangles around the top
 // vertex is added out of order and leaves spurious split/maximum pairs; α = 1.1 removes them.
