@@ -15,8 +15,8 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 shared="$here/../shared/meshes"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-echo "| mesh | faces | genus | cuts | cut length / √area | ρ from tree-cotree | γ = ρ | genus reduction s | AGD s |"
-echo "|---|---|---|---|---|---|---|---|---|"
+echo "| mesh | faces | genus | cuts | cut length / √area | ρ from tree-cotree | γ = ρ | γ shortened at r | genus reduction s | AGD s |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
 for mesh in "${meshes[@]}"; do
   "$cli" reeb "$shared/$mesh" -o "$out/$mesh" --cuts --quiet
   python3 - "$mesh" "$out/$mesh/reeb.json" <<'PY'
@@ -27,8 +27,9 @@ genus = sum(c["genus"] for c in r["components"])
 cuts = r["cuts"]
 tree_cotree = sum(1 for c in cuts if not c["basis_from_reeb_graph"])
 basis_loop = sum(1 for c in cuts if not c["from_fronts"])
+shortened = sum(1 for c in cuts if c["shortened"])
 t = r["timing"]
 print(f"| {mesh} | {r['faces']} | {genus} | {len(cuts)} | {r['total_cut_length_over_sqrt_area']:.3f} | "
-      f"{tree_cotree} | {basis_loop} | {t['genus_reduction_seconds']:.2f} | {t['agd_seconds']:.2f} |")
+      f"{tree_cotree} | {basis_loop} | {shortened} | {t['genus_reduction_seconds']:.2f} | {t['agd_seconds']:.2f} |")
 PY
 done

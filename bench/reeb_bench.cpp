@@ -94,11 +94,12 @@ void BM_GenusReductionSharedMesh(benchmark::State& state) {
     benchmark::DoNotOptimize(reduced.mesh.faces.data());
   }
   double length = 0.0;
-  int basis_loop_cycles = 0, tree_cotree_loops = 0;
+  int basis_loop_cycles = 0, tree_cotree_loops = 0, shortened = 0;
   for (const fa::GenusCut& cut : report.cuts) {
     length += cut.length;
     basis_loop_cycles += cut.from_fronts ? 0 : 1;
     tree_cotree_loops += cut.basis_from_reeb_graph ? 0 : 1;
+    shortened += cut.shortened ? 1 : 0;
   }
   state.counters["faces"] = mesh.num_faces();
   state.counters["genus"] = report.initial_genus.empty() ? 0 : report.initial_genus[0];
@@ -106,6 +107,7 @@ void BM_GenusReductionSharedMesh(benchmark::State& state) {
   state.counters["cut_length/sqrt(area)"] = length / std::sqrt(fa::surface_area(mesh));
   state.counters["cycles_from_basis_loop"] = basis_loop_cycles;
   state.counters["basis_loops_from_tree_cotree"] = tree_cotree_loops;
+  state.counters["cycles_shortened"] = shortened;
 }
 BENCHMARK(BM_GenusReductionSharedMesh)
     ->DenseRange(0, static_cast<int>(kSharedGenusMeshes.size()) - 1)

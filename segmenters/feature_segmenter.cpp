@@ -124,15 +124,17 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
     genus_options.reeb.alpha = options.alpha;
     GenusReductionReport genus_report;
     surface = reduce_genus(surface, agd, genus_options, &genus_report, progress);
-    int basis_loop_cycles = 0, tree_cotree_loops = 0;
+    int basis_loop_cycles = 0, tree_cotree_loops = 0, shortened = 0;
     for (const GenusCut& cut : genus_report.cuts) {
       basis_loop_cycles += cut.from_fronts ? 0 : 1;
       tree_cotree_loops += cut.basis_from_reeb_graph ? 0 : 1;
+      shortened += cut.shortened ? 1 : 0;
     }
     diagnostics["genus_reduction"] = {{"cuts", genus_report.cuts.size()},
                                       {"alpha", genus_options.reeb.alpha},
                                       {"cycles_from_basis_loop", basis_loop_cycles},
-                                      {"basis_loops_from_tree_cotree", tree_cotree_loops}};
+                                      {"basis_loops_from_tree_cotree", tree_cotree_loops},
+                                      {"cycles_shortened_at_meeting_point", shortened}};
     diagnostics["seconds_genus_reduction"] = seconds_since(stage);
   }
 

@@ -322,13 +322,15 @@ struct HandleCycle {
   int p_face = -1, q_face = -1, r_vertex = -1;
   bool from_fronts = false;
   bool basis_from_reeb_graph = true;
+  bool shortened = false;
 };
 
 // The cut for one handle of `component`: ρ from the first merging saddle whose Reeb graph loop
 // gives one; when none does, the shortest nonseparating loop through the first merging saddle's
-// triangle instead. Then γ from the fronts, or ρ itself when they give none.
+// triangle instead. Then γ from the fronts, or ρ itself when they give none; with `shorten`, the
+// shortest nonseparating loop through the meeting point r instead when that is shorter.
 HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const ComponentLabels& labels,
-                         const ReebGraph& graph, int component) {
+                         const ReebGraph& graph, int component, bool shorten) {
   HandleCycle result;
   int first_q = -1, first_p = -1;
   for (int q = 0; q < static_cast<int>(graph.nodes.size()) && result.rho.empty(); ++q) {
@@ -356,6 +358,15 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
   result.from_fronts = !fronts.gamma.empty();
   result.gamma = result.from_fronts ? std::move(fronts.gamma) : result.rho;
   result.r_vertex = fronts.r_vertex;
+  if (shorten && result.r_vertex >= 0) {
+    std::vector<int> loop = shortest_nonseparating_loop(mesh, topo, result.r_vertex);
+    if (!loop.empty()) tighten(mesh, topo, loop);
+    if (!loop.empty() && polyline_length(mesh, loop, true) < polyline_length(mesh, result.gamma, true) &&
+        nonseparating(mesh, topo, labels, component, loop)) {
+      result.gamma = std::move(loop);
+      result.shortened = true;
+    }
+  }
   return result;
 }
 
@@ -420,7 +431,7 @@ TrackedMesh reduce_genus(TrackedMesh mesh, const std::vector<double>& input_valu
     const Topology topo = build_topology(mesh.mesh);
     const ComponentLabels labels = connected_components(mesh.mesh);
     const ReebGraph graph = build_reeb_graph(mesh.mesh, values, reeb);
-    const HandleCycle handle = handle_cycle(mesh.mesh, topo, labels, graph, component);
+    const HandleCycle handle = handle_cycle(mesh.mesh, topo, labels, graph, component, options.shorten_at_meeting_point);
 
     GenusCut record;
     record.component = component;
@@ -437,6 +448,7 @@ TrackedMesh reduce_genus(TrackedMesh mesh, const std::vector<double>& input_valu
     record.length = polyline_length(mesh.mesh, handle.gamma, true);
     record.from_fronts = handle.from_fronts;
     record.basis_from_reeb_graph = handle.basis_from_reeb_graph;
+    record.shortened = handle.shortened;
 
     CutResult cut_result = cut_along_cycle(mesh, handle.gamma);
     std::vector<double> cut_values(cut_result.parent_vertex.size());

@@ -13,7 +13,9 @@
 // nonseparating simple cycle (the arc paths of a handle can collapse where its saddles touch, e.g.
 // on plateaus of the function), ρ is the shortest nonseparating loop through the first merging
 // saddle's triangle (Erickson & Whittlesey's tree-cotree, core/nonseparating_loop.hpp); when the
-// fronts give no simple nonseparating γ, γ = ρ.
+// fronts give no simple nonseparating γ, γ = ρ. Not in the paper, on by default
+// (shorten_at_meeting_point): γ is replaced by the shortest nonseparating loop through r when
+// that is shorter.
 
 #include <array>
 #include <vector>
@@ -28,6 +30,12 @@ namespace fa {
 struct GenusReductionOptions {
   ReebGraphOptions reeb;        //!< the α filter of the Reeb graph (paths are always embedded)
   HoleFillingOptions filling;   //!< how the two holes of every cut are filled
+  //! Not in the paper: replace γ by the shortest nonseparating loop through the meeting point r
+  //! (shortest_nonseparating_loop) when that is shorter. The fronts' γ can go the long way round
+  //! a handle (the inner equator of a torus, along a knotted tube: 3-5 times a meridian), because
+  //! ρ's arc paths may run along fronts; the loop through r stays at the same place on the handle.
+  //! false: the paper's γ.
+  bool shorten_at_meeting_point = true;
 };
 
 //! One cut.
@@ -44,6 +52,9 @@ struct GenusCut {
   //! False when no Reeb graph loop gave ρ and it is instead the shortest nonseparating loop
   //! through the merging saddle's triangle (shortest_nonseparating_loop, tree-cotree).
   bool basis_from_reeb_graph = true;
+  //! True when γ is the shortest nonseparating loop through r, shorter than the fronts' cycle
+  //! (GenusReductionOptions::shorten_at_meeting_point).
+  bool shortened = false;
 };
 
 struct GenusReductionReport {

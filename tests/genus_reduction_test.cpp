@@ -91,6 +91,35 @@ TEST(GenusReduction, TorusCutIsShort) {
   EXPECT_LT(report.cuts[0].length, 1.3 * 2.0 * M_PI * 0.5);
 }
 
+// torus.obj (R = 1, r = 0.25): the paper's fronts give the inner equator, 2 pi 0.75; the shortest
+// nonseparating loop through their meeting point is the tube meridian, 2 pi 0.25.
+TEST(GenusReduction, ShorteningAtTheMeetingPointGivesTheMeridian) {
+  const Mesh generated = shapes::torus(2.0, 0.5, 48, 16);
+  const std::vector<double> values = distance_from(generated, generated.positions[0]);
+  GenusReductionOptions paper;
+  paper.shorten_at_meeting_point = false;
+  GenusReductionReport with, without;
+  reduce_genus(TrackedMesh::from_input(generated), values, {}, &with);
+  reduce_genus(TrackedMesh::from_input(generated), values, paper, &without);
+  ASSERT_EQ(with.cuts.size(), 1u);
+  ASSERT_EQ(without.cuts.size(), 1u);
+  EXPECT_LE(with.cuts[0].length, without.cuts[0].length);
+  EXPECT_FALSE(without.cuts[0].shortened);
+
+  if (!testing::shared_meshes_present()) GTEST_SKIP() << "no shared meshes";
+  const Mesh torus = load_mesh(testing::shared_mesh_path("torus.obj").string()).mesh;
+  AgdOptions agd;
+  agd.sources = 16;
+  const std::vector<double> agd_values = average_geodesic_distance(torus, agd);
+  reduce_genus(TrackedMesh::from_input(torus), agd_values, {}, &with);
+  reduce_genus(TrackedMesh::from_input(torus), agd_values, paper, &without);
+  ASSERT_EQ(with.cuts.size(), 1u);
+  ASSERT_EQ(without.cuts.size(), 1u);
+  EXPECT_TRUE(with.cuts[0].shortened);
+  EXPECT_NEAR(with.cuts[0].length, 2.0 * M_PI * 0.25, 0.05);
+  EXPECT_GT(without.cuts[0].length, 2.5 * with.cuts[0].length);
+}
+
 TEST(GenusReduction, IsDeterministic) {
   const Mesh plate = shapes::genus3_plate(4);
   const std::vector<double> values = distance_from(plate, plate.positions[3]);

@@ -166,6 +166,7 @@ void run(const ReebCommandOptions& options) {
                       {"length", cut.length},
                       {"from_fronts", cut.from_fronts},
                       {"basis_from_reeb_graph", cut.basis_from_reeb_graph},
+                      {"shortened", cut.shortened},
                       {"merging_saddle", point_json(cut.merging_saddle)},
                       {"splitting_saddle", point_json(cut.splitting_saddle)},
                       {"meeting_point", point_json(cut.meeting_point)},
