@@ -28,6 +28,14 @@ struct WeightedSource {
 
 }  // namespace
 
+void check_agd_options(const AgdOptions& options) {
+  if (options.n < 0 || options.n > 2)
+    throw ConfigError("AGD exponent n must be 1, 2 or 0 (infinity), got " + std::to_string(options.n));
+  if (options.sources < 0)
+    throw ConfigError("AGD source count must be positive or 0 (every vertex), got " +
+                      std::to_string(options.sources));
+}
+
 std::vector<double> average_geodesic_distance(const Mesh& mesh, const AgdOptions& options,
                                               const Progress& progress) {
   const auto solver = make_geodesic_solver(mesh, options.backend);
@@ -36,11 +44,7 @@ std::vector<double> average_geodesic_distance(const Mesh& mesh, const AgdOptions
 
 std::vector<double> average_geodesic_distance(const Mesh& mesh, const GeodesicSolver& solver,
                                               const AgdOptions& options, const Progress& progress) {
-  if (options.n < 0 || options.n > 2)
-    throw ConfigError("AGD exponent n must be 1, 2 or 0 (infinity), got " + std::to_string(options.n));
-  if (options.sources < 0)
-    throw ConfigError("AGD source count must be positive or 0 (every vertex), got " +
-                      std::to_string(options.sources));
+  check_agd_options(options);
   if (mesh.num_faces() == 0) throw InputError("AGD: the mesh has no faces");
   const int num_vertices = mesh.num_vertices();
   const std::vector<double> areas = vertex_areas(mesh);

@@ -34,6 +34,9 @@ struct AgdOptions {
   GeodesicBackend backend = GeodesicBackend::FastMarching;
 };
 
+//! \throw ConfigError for n not in {0, 1, 2} or sources < 0.
+void check_agd_options(const AgdOptions& options);
+
 //! AGD_n of every vertex (#V), normalized per connected component (faces sharing a vertex) so that
 //! each component's minimum is 1. Isolated vertices (no incident face) get NaN. Sources are solved
 //! in parallel (oneTBB) and accumulated in a fixed order: the result is bit-identical for any

@@ -46,4 +46,10 @@ std::unique_ptr<GeodesicSolver> make_geodesic_solver(const Mesh& mesh, GeodesicB
   return std::make_unique<FastMarchingSolver>(mesh);
 }
 
+std::unique_ptr<GeodesicSolver> make_geodesic_solver(const Mesh& mesh, const Topology& topology,
+                                                     GeodesicBackend backend) {
+  if (backend == GeodesicBackend::Heat) return std::make_unique<HeatMethodSolver>(mesh);
+  return std::make_unique<FastMarchingSolver>(mesh, topology);
+}
+
 }  // namespace fa

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/mesh.hpp"
+#include "core/topology.hpp"
 
 namespace fa {
 
@@ -50,5 +51,8 @@ void check_geodesic_sources(std::span<const int> sources, std::span<const char> 
 
 //! A solver for `mesh` using `backend`. The solver keeps what it needs; `mesh` may go away.
 std::unique_ptr<GeodesicSolver> make_geodesic_solver(const Mesh& mesh, GeodesicBackend backend);
+//! The same where the mesh's connectivity is built already (fast marching reuses it).
+std::unique_ptr<GeodesicSolver> make_geodesic_solver(const Mesh& mesh, const Topology& topology,
+                                                     GeodesicBackend backend);
 
 }  // namespace fa

@@ -20,7 +20,6 @@ Csr make_csr(int rows, const std::vector<std::pair<int, int>>& pairs) {
   return csr;
 }
 
-
 }  // namespace
 
 int Topology::find_edge(int a, int b) const {

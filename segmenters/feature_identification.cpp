@@ -7,7 +7,6 @@
 #include "core/close_boundaries.hpp"
 #include "core/cut_mesh.hpp"
 #include "core/errors.hpp"
-#include "core/fast_marching.hpp"
 #include "core/mesh_paths.hpp"
 #include "core/tracked_submesh.hpp"
 #include "segmenters/separating_cycle.hpp"
@@ -22,12 +21,6 @@ std::vector<char> cycle_edge_flags(const Topology& topology, const std::vector<i
     if (e >= 0) flags[e] = 1;
   }
   return flags;
-}
-
-// The piece's connectivity is built already; fast marching can take it.
-std::unique_ptr<GeodesicSolver> solver_for(const Mesh& mesh, const Topology& topology, GeodesicBackend backend) {
-  if (backend == GeodesicBackend::FastMarching) return std::make_unique<FastMarchingSolver>(mesh, topology);
-  return make_geodesic_solver(mesh, backend);
 }
 
 bool is_simple_cycle(const Topology& topology, const std::vector<int>& cycle) {
@@ -228,7 +221,7 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const PieceAgd
       done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});
       continue;
     }
-    if (!solver) solver = solver_for(mesh, topology, options.agd.backend);
+    if (!solver) solver = make_geodesic_solver(mesh, topology, options.agd.backend);
     const double total_area = surface_area(mesh);
     bool was_cut = false;
     for (int tip : tips) {

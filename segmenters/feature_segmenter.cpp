@@ -119,20 +119,15 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
   diagnostics["genus"] = genus;
   // AGD is sampled on the surface that feature identification starts from, and the AGD of every
   // piece it cuts comes from those distance fields (PieceAgd). Genus reduction turns each handle
-  // into protrusions, which only the AGD of the reduced surface shows, so a surface with handles is
-  // sampled twice: closed, for the Reeb graph, and once reduced.
-  auto stage = std::chrono::steady_clock::now();
-  auto sample = [&](const TrackedMesh& sampled) {
-    const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(sampled.mesh, options.agd.backend);
-    return std::make_unique<PieceAgd>(sampled, *solver, options.agd, progress);
-  };
-  std::unique_ptr<PieceAgd> samples = sample(surface);
-  diagnostics["seconds_agd"] = seconds_since(stage);
+  // into protrusions, which only the AGD of the reduced surface shows, so a surface with handles
+  // gets AGD twice: closed, for the Reeb graph, and once reduced.
+  double agd_seconds = 0.0;
   if (genus > 0) {
+    auto stage = std::chrono::steady_clock::now();
+    const std::vector<double> agd = average_geodesic_distance(surface.mesh, options.agd, progress);
+    agd_seconds += seconds_since(stage);
     stage = std::chrono::steady_clock::now();
     progress.report("genus reduction", 0.0);
-    const std::vector<double> agd = samples->surface_agd();
-    samples.reset();
     GenusReductionOptions genus_options;
     genus_options.filling = options.filling;
     genus_options.reeb.alpha = options.alpha;
@@ -150,15 +145,16 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
                                       {"basis_loops_from_tree_cotree", tree_cotree_loops},
                                       {"cycles_shortened_at_meeting_point", shortened}};
     diagnostics["seconds_genus_reduction"] = seconds_since(stage);
-    stage = std::chrono::steady_clock::now();
-    samples = sample(surface);
-    diagnostics["seconds_agd"] = diagnostics["seconds_agd"].get<double>() + seconds_since(stage);
   }
+  auto stage = std::chrono::steady_clock::now();
+  const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(surface.mesh, options.agd.backend);
+  const PieceAgd samples(surface, *solver, options.agd, progress);
+  diagnostics["seconds_agd"] = agd_seconds + seconds_since(stage);
 
   stage = std::chrono::steady_clock::now();
   FeatureIdentificationReport feature_report;
   const std::vector<FeatureRegion> regions =
-      identify_features(std::move(surface), *samples, options.features, feature_report, progress);
+      identify_features(std::move(surface), samples, options.features, feature_report, progress);
   diagnostics["feature_identification"] = feature_report.to_json();
   diagnostics["regions"] = regions.size();
   diagnostics["seconds_feature_identification"] = seconds_since(stage);

@@ -25,12 +25,8 @@ constexpr int kInterpolationPasses = 30;
 
 PieceAgd::PieceAgd(const TrackedMesh& surface, const GeodesicSolver& solver, const AgdOptions& options,
                    const Progress& progress)
-    : exponent_(options.n), surface_(surface.mesh) {
-  if (options.n < 0 || options.n > 2)
-    throw ConfigError("AGD exponent n must be 1, 2 or 0 (infinity), got " + std::to_string(options.n));
-  if (options.sources < 0)
-    throw ConfigError("AGD source count must be positive or 0 (every vertex), got " +
-                      std::to_string(options.sources));
+    : exponent_(options.n), surface_faces_(surface.mesh.faces) {
+  check_agd_options(options);
   const Mesh& mesh = surface.mesh;
   if (mesh.num_faces() == 0) throw InputError("AGD: the mesh has no faces");
   const int nv = mesh.num_vertices();
@@ -76,12 +72,6 @@ PieceAgd::PieceAgd(const TrackedMesh& surface, const GeodesicSolver& solver, con
   base_vertex_source_ = surface.vertex_source;
 }
 
-std::vector<double> PieceAgd::surface_agd() const {
-  std::vector<int> base(surface_.num_vertices());
-  for (int v = 0; v < surface_.num_vertices(); ++v) base[v] = cell_[v] >= 0 ? v : -1;
-  return evaluate(surface_, base);
-}
-
 std::vector<double> PieceAgd::piece_agd(const TrackedMesh& piece) const {
   const std::vector<int> base = base_vertices(piece);
   if (std::all_of(base.begin(), base.end(), [](int b) { return b < 0; })) return {};
@@ -108,7 +98,7 @@ std::vector<int> PieceAgd::base_vertices(const TrackedMesh& piece) const {
       const int v = piece.mesh.faces[f][k];
       if (base[v] >= 0 || piece.vertex_source[v] < 0) continue;
       for (int j = 0; j < 3; ++j) {
-        const int b = surface_.faces[base_face][(k + j) % 3];
+        const int b = surface_faces_[base_face][(k + j) % 3];
         if (base_vertex_source_[b] == piece.vertex_source[v]) {
           if (cell_[b] >= 0) base[v] = b;
           break;

@@ -30,10 +30,6 @@ class PieceAgd {
   PieceAgd(const TrackedMesh& surface, const GeodesicSolver& solver, const AgdOptions& options,
            const Progress& progress = {});
 
-  //! AGD_n of the sampled surface itself: average_geodesic_distance(surface.mesh, solver, options)
-  //! up to the float rounding of the stored distances.
-  std::vector<double> surface_agd() const;
-
   //! AGD_n of `piece` (#V of piece.mesh), normalized so that its minimum is 1: a surface made from
   //! the sampled one by cuts and fillings, whose face_source and vertex_source name the same input
   //! faces and vertices. A vertex of an input face is the copy in that face of the sampled surface
@@ -55,7 +51,7 @@ class PieceAgd {
 
   int exponent_ = 2;
   int num_samples_ = 0;
-  Mesh surface_;                    //!< the sampled surface (for surface_agd)
+  std::vector<Face> surface_faces_;  //!< faces of the sampled surface
   std::vector<int> base_face_of_input_;  //!< input face -> the sampled-surface face, or -1
   std::vector<int> base_vertex_source_;  //!< vertex_source of the sampled surface
   std::vector<int> cell_;           //!< sampled-surface vertex -> its sample cell, -1 if unreachable

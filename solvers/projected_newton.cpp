@@ -60,7 +60,6 @@ namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-
 // The scaffold triangles' shapes at the start of an iteration, which their barrier measures
 // against (the plane's own coordinates serve as the "surface" of each).
 std::vector<SurfaceTriangle> scaffold_rest_shapes(const UnfoldingDomain& domain) {

@@ -25,12 +25,10 @@ TEST(PieceAgd, TheSampledSurfaceHasTheAgdOfAverageGeodesicDistance) {
     const PieceAgd samples(TrackedMesh::from_input(mesh), solver, options);
     EXPECT_EQ(samples.num_samples(), 48);
     const std::vector<double> expected = average_geodesic_distance(mesh, solver, options);
-    const std::vector<double> agd = samples.surface_agd();
+    // The whole surface as a piece of itself: every vertex is sampled, nothing to interpolate.
+    const std::vector<double> agd = samples.piece_agd(TrackedMesh::from_input(mesh));
     ASSERT_EQ(agd.size(), expected.size());
     for (size_t v = 0; v < agd.size(); ++v) EXPECT_NEAR(agd[v], expected[v], 1e-5 * expected[v]) << "n " << n;
-    // The whole surface as a piece of itself: every vertex is sampled, nothing to interpolate.
-    const std::vector<double> same = samples.piece_agd(TrackedMesh::from_input(mesh));
-    for (size_t v = 0; v < agd.size(); ++v) EXPECT_NEAR(same[v], agd[v], 1e-12 * agd[v]);
   }
 }
 
@@ -113,7 +111,7 @@ TEST(PieceAgd, TheTwoSidesOfACutKeepTheirOwnDistances) {
   close_boundaries(surface);
   const FastMarchingSolver solver(surface.mesh);
   const PieceAgd samples(surface, solver, {.sources = 32});
-  const std::vector<double> exact = samples.surface_agd();
+  const std::vector<double> exact = samples.piece_agd(surface);
   std::vector<int> order(surface.mesh.num_faces());
   for (int f = 0; f < surface.mesh.num_faces(); ++f) order[f] = surface.mesh.num_faces() - 1 - f;
   const TrackedMesh piece = extract_tracked_submesh(surface, order);
