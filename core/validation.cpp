@@ -1,9 +1,12 @@
 #include "core/validation.hpp"
 
 #include <algorithm>
+#include <map>
 #include <numeric>
+#include <set>
 #include <sstream>
 #include <tuple>
+#include <unordered_map>
 
 #include "core/errors.hpp"
 #include "core/union_find.hpp"
@@ -210,6 +213,93 @@ int cut_loose_unpaired_faces(const std::vector<Face>& split_faces, const std::ve
   return static_cast<int>(loose.size());
 }
 
+// The classes of vertices each face corner belongs to, with the faces around each class.
+struct VertexClasses {
+  UnionFind sets;
+  std::unordered_map<int, std::vector<int>> faces;  // root -> faces incident to any member (sorted)
+
+  // Neighbour class -> number of faces of the class's fan on the edge to it; faces already
+  // collapsed (two corners in one class) are skipped.
+  std::map<int, int> edge_face_counts(const std::vector<Face>& all_faces, int root) {
+    std::map<int, int> counts;
+    for (int f : faces[root]) {
+      const std::array<int, 3> r = {sets.find(all_faces[f][0]), sets.find(all_faces[f][1]), sets.find(all_faces[f][2])};
+      if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2]) continue;
+      for (int c : r)
+        if (c != root) ++counts[c];
+    }
+    return counts;
+  }
+};
+
+bool touches_boundary(const std::map<int, int>& edge_face_counts) {
+  return std::any_of(edge_face_counts.begin(), edge_face_counts.end(), [](const auto& e) { return e.second == 1; });
+}
+
+// Collapses every edge whose two ends have the same position (the left-over of an unfinished
+// edge collapse) where the link condition holds, so that the collapse keeps the surface a
+// manifold: the ends' common neighbours are exactly the third corners of the faces on the edge,
+// and two boundary vertices are merged only along a boundary edge. Dropping the edge's zero-area
+// faces instead would leave a slit of zero width, which hole filling can only close with
+// zero-area triangles. Corners are renumbered to the lowest vertex of their class (positions are
+// equal, so no geometry changes); the faces on a collapsed edge get a repeated vertex. Returns
+// the number of edges collapsed.
+int collapse_zero_length_edges(const std::vector<Vec3>& positions, std::vector<Face>& faces) {
+  std::vector<std::array<int, 2>> candidates;
+  for (const Face& t : faces)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (a != b && positions[a] == positions[b]) candidates.push_back({std::min(a, b), std::max(a, b)});
+    }
+  if (candidates.empty()) return 0;
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  VertexClasses classes{UnionFind(static_cast<int>(positions.size())), {}};
+  for (const auto& edge : candidates)
+    for (int v : edge) classes.faces.try_emplace(v);
+  for (int f = 0; f < static_cast<int>(faces.size()); ++f)
+    for (int v : faces[f])
+      if (auto it = classes.faces.find(v); it != classes.faces.end()) it->second.push_back(f);
+  int collapsed = 0;
+  for (const auto& [a, b] : candidates) {
+    const int ra = classes.sets.find(a), rb = classes.sets.find(b);
+    if (ra == rb) continue;
+    const std::map<int, int> around_a = classes.edge_face_counts(faces, ra);
+    const std::map<int, int> around_b = classes.edge_face_counts(faces, rb);
+    const auto on_edge = around_a.find(rb);
+    if (on_edge == around_a.end() || on_edge->second > 2) continue;
+    // The third corners of the faces on the edge are the common neighbours they must be.
+    std::set<int> opposite;
+    for (int f : classes.faces[ra]) {
+      std::set<int> corners;
+      for (int v : faces[f]) corners.insert(classes.sets.find(v));
+      if (corners.size() == 3 && corners.count(ra) && corners.count(rb)) {
+        corners.erase(ra);
+        corners.erase(rb);
+        opposite.insert(*corners.begin());
+      }
+    }
+    std::set<int> common;
+    for (const auto& [n, count] : around_a)
+      if (n != rb && around_b.count(n)) common.insert(n);
+    if (common != opposite) continue;
+    if (touches_boundary(around_a) && touches_boundary(around_b) && on_edge->second != 1) continue;
+    classes.sets.unite(ra, rb);
+    const int root = std::min(ra, rb), other = std::max(ra, rb);
+    std::vector<int>& merged = classes.faces[root];
+    const std::vector<int>& moved = classes.faces[other];
+    merged.insert(merged.end(), moved.begin(), moved.end());
+    std::sort(merged.begin(), merged.end());
+    merged.erase(std::unique(merged.begin(), merged.end()), merged.end());
+    classes.faces.erase(other);
+    ++collapsed;
+  }
+  if (collapsed > 0)
+    for (Face& t : faces)
+      for (int& v : t) v = classes.sets.find(v);
+  return collapsed;
+}
+
 std::string list_preview(const std::vector<int>& items) {
   std::ostringstream out;
   for (size_t i = 0; i < items.size() && i < 8; ++i) out << (i ? ", " : "") << items[i];
@@ -221,7 +311,7 @@ std::string list_preview(const std::vector<int>& items) {
 
 bool RepairReport::repaired() const {
   return !skipped_records.empty() || !repeated_index_faces.empty() || !zero_area_faces.empty() ||
-         !duplicate_faces.empty() || non_manifold_edges > 0 || non_manifold_vertices > 0 || faces_cut_loose > 0 ||
+         !duplicate_faces.empty() || collapsed_edges > 0 || non_manifold_edges > 0 || non_manifold_vertices > 0 || faces_cut_loose > 0 ||
          vertex_copies_added > 0 || flipped_faces > 0 || non_orientable_components > 0;
 }
 
@@ -234,6 +324,7 @@ nlohmann::json RepairReport::to_json() const {
           {"triangulated_polygons", triangulated_polygons},
           {"dropped_repeated_index_faces", repeated_index_faces},
           {"dropped_zero_area_faces", zero_area_faces},
+          {"collapsed_zero_length_edges", collapsed_edges},
           {"dropped_duplicate_faces", duplicate_faces},
           {"non_manifold_edges", non_manifold_edges},
           {"non_manifold_vertices", non_manifold_vertices},
@@ -307,7 +398,9 @@ ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptio
     }
   }
 
-  // Zero-area and duplicate faces.
+  report.collapsed_edges = collapse_zero_length_edges(soup.positions, faces);
+
+  // Zero-area (collapsed edges' faces included) and duplicate faces.
   {
     Mesh probe{soup.positions, faces};
     const double diagonal = bounding_box(probe).diagonal();
@@ -375,7 +468,9 @@ ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptio
   }
   std::vector<char> referenced(nv, 0);
   for (int v : result.vertex_source) referenced[v] = 1;
-  report.unreferenced_vertices = static_cast<int>(std::count(referenced.begin(), referenced.end(), 0));
+  // A collapse leaves the higher end of its edge unused; that is a repair, not a file's unused vertex.
+  report.unreferenced_vertices =
+      static_cast<int>(std::count(referenced.begin(), referenced.end(), 0)) - report.collapsed_edges;
   result.mesh.faces.resize(faces.size());
   for (size_t f = 0; f < faces.size(); ++f)
     for (int k = 0; k < 3; ++k) result.mesh.faces[f][k] = new_index[corner_vertex[3 * f + k]];
@@ -392,6 +487,10 @@ ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptio
   if (!report.zero_area_faces.empty())
     w.push_back(std::to_string(report.zero_area_faces.size()) + " zero-area face(s) dropped (faces " +
                 list_preview(report.zero_area_faces) + ")");
+  if (report.collapsed_edges > 0)
+    w.push_back(std::to_string(report.collapsed_edges) +
+                " zero-length edge(s) collapsed (their coincident ends welded), so that their zero-area faces "
+                "leave no slit");
   if (!report.duplicate_faces.empty())
     w.push_back(std::to_string(report.duplicate_faces.size()) + " duplicate face(s) dropped (faces " +
                 list_preview(report.duplicate_faces) + ")");

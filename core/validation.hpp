@@ -8,6 +8,9 @@
 // Repairs (warnings; errors with `strict`):
 //  - face records the parser could not use (a float where an index belongs, fewer than three
 //    distinct vertices): skipped, listed;
+//  - zero-length edges (two vertices with the same position joined by an edge): collapsed, the
+//    ends welded into one vertex, where the surface stays a manifold (link condition), so that the
+//    edge's zero-area faces vanish without leaving a slit; counted;
 //  - faces with a repeated vertex index, zero-area faces, duplicate faces (same vertex set in
 //    any order; the first is kept): dropped, listed by input face;
 //  - non-manifold edges (more than two faces) and vertices (more than one fan of faces): the
@@ -18,7 +21,7 @@
 //    (the orientation of most of its faces wins); a non-orientable component (a Moebius strip)
 //    is cut open along the edges where the orientation conflicts, and reported as such.
 // Unreferenced vertices are dropped and counted (not a defect). Every input face that is kept
-// reaches the result exactly once; positions are never changed.
+// reaches the result exactly once; positions are never changed (a collapse welds equal positions).
 
 #include <string>
 #include <vector>
@@ -45,6 +48,7 @@ struct RepairReport {
   int triangulated_polygons = 0;  //!< input faces with more than three corners
   std::vector<int> repeated_index_faces;  //!< dropped triangles with a repeated vertex, by input face
   std::vector<int> zero_area_faces;       //!< dropped zero-area triangles, by input face
+  int collapsed_edges = 0;  //!< zero-length edges collapsed (their faces are in zero_area_faces)
   std::vector<int> duplicate_faces;       //!< dropped repeats of an earlier face, by input face
   int non_manifold_edges = 0;
   int non_manifold_vertices = 0;

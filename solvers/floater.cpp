@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
@@ -15,9 +16,13 @@ namespace {
 
 double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-// Floater's shape-preserving weights of interior vertex v over its ordered ring (sum to 1).
-std::vector<double> shape_preserving_weights(const Mesh& mesh, int v, const std::vector<int>& ring,
-                                             const std::string& chart_name) {
+// Floater's shape-preserving weights of interior vertex v over its ordered ring (sum to 1), or
+// nothing where they cannot keep every triangle around v open: when the angles, scaled to sum to
+// 2π, give one triangle an angle of nearly π or more (a fold, such as a hole's filler lying back
+// over an ear of the hole's boundary, or a very sharp cone), the flattened ring does not strictly
+// surround v, and the weights put v on (or beyond) the edge opposite that angle.
+std::optional<std::vector<double>> shape_preserving_weights(const Mesh& mesh, int v, const std::vector<int>& ring,
+                                                            const std::string& chart_name) {
   const int d = static_cast<int>(ring.size());
   const Vec3& center = mesh.positions[v];
   std::vector<double> radius(d), angle(d);
@@ -38,8 +43,10 @@ std::vector<double> shape_preserving_weights(const Mesh& mesh, int v, const std:
   std::vector<Vec2> flat(d);
   double phi = 0.0;
   for (int k = 0; k < d; ++k) {
+    const double scaled = 2.0 * std::numbers::pi * angle[k] / total_angle;
+    if (scaled > kMaxFlattenedAngle) return std::nullopt;
     flat[k] = radius[k] * Vec2(std::cos(phi), std::sin(phi));
-    phi += 2.0 * std::numbers::pi * angle[k] / total_angle;
+    phi += scaled;
   }
   std::vector<double> weights(d, 0.0);
   constexpr double kInsideTolerance = 1e-12;
@@ -61,9 +68,9 @@ std::vector<double> shape_preserving_weights(const Mesh& mesh, int v, const std:
       weights[m] += wc;
       found = true;
     }
-    if (!found)
-      throw SolverError("chart '" + chart_name + "': Floater's map is undefined at vertex " + std::to_string(v) +
-                        " (no flattened triangle of its one-ring contains it)");
+    // With every flattened angle below π the ray from q_k through v leaves the ring through an
+    // edge away from q_k; only rounding can miss it.
+    if (!found) return std::nullopt;
   }
   for (double& w : weights) w /= d;
   return weights;
@@ -112,7 +119,8 @@ std::vector<Vec2> floater_parameterization(const Mesh& mesh, const std::string& 
   for (int v = 0; v < num_vertices; ++v) {
     if (unknown[v] < 0) continue;
     const std::vector<int> ring = ordered_one_ring(mesh, topology, v, chart_name);
-    const std::vector<double> weights = shape_preserving_weights(mesh, v, ring, chart_name);
+    std::vector<double> weights = shape_preserving_weights(mesh, v, ring, chart_name)
+                                      .value_or(std::vector<double>(ring.size(), 1.0 / ring.size()));
     triplets.emplace_back(unknown[v], unknown[v], 1.0);
     for (size_t k = 0; k < ring.size(); ++k) {
       const int w = ring[k];

@@ -2,6 +2,7 @@
 // Floater's shape-preserving parameterization (M. S. Floater, "Parametrization and smooth
 // approximation of surface triangulations", CAGD 1997): the initial map of every chart.
 
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -14,13 +15,21 @@ namespace fa {
 //! interior vertex becomes the convex combination of its neighbours with Floater's
 //! shape-preserving weights: the one-ring is flattened by the local geodesic polar map (lengths
 //! kept, angles scaled to sum to 2π), and the barycentric coordinates of the vertex in every
-//! flattened triangle (q_k, q_l, q_l+1) that contains it are averaged over k. The linear system is
-//! solved with Eigen's sparse LU. The result is one UV per vertex (#V), positively oriented, and
-//! without flips (Tutte's theorem, convex boundary).
+//! flattened triangle (q_k, q_l, q_l+1) that contains it are averaged over k. Where a scaled angle
+//! exceeds kMaxFlattenedAngle (a fold or a needle-sharp cone: the flattened ring does not surround
+//! the vertex, and these weights would put it on a ring edge, collapsing a triangle), the vertex
+//! gets uniform weights instead (Tutte's). The linear system is solved with Eigen's sparse LU.
+//! Every weight is positive, so the result (one UV per vertex, #V, positively oriented) has
+//! neither flipped nor degenerate triangles (Tutte's and Floater's theorem, convex boundary).
 //! \throw TopologyError if the mesh is not a disk, SolverError if a one-ring is degenerate (zero
-//! length edge, no flattened triangle containing the vertex) or the solve fails; both name
-//! `chart_name`.
+//! length edge, no angle) or the solve fails; both name `chart_name`.
 std::vector<Vec2> floater_parameterization(const Mesh& mesh, const std::string& chart_name);
+
+//! The largest angle, at a vertex, of a triangle of its flattened one-ring for which Floater's
+//! shape-preserving weights are used: 0.99π. Above it the vertex would land within about
+//! sin(0.01π) ≈ 3% of its ring's width from the opposite edge, a triangle the optimizer cannot
+//! open again (a collapsed triangle is a stationary point of Green-Lagrange stretch).
+inline constexpr double kMaxFlattenedAngle = 0.99 * std::numbers::pi;
 
 //! The boundary loop of a disk spread over a circle of `radius` centred at the origin, spaced by
 //! the 3D arc length, counter-clockwise. \throw SolverError if the loop has zero length.

@@ -1,0 +1,167 @@
+// Inputs that used to give charts with collapsed (or undefined) maps: a zero-length edge whose two
+// zero-area faces were dropped (hand_zero_area.obj), and a hole filler lying back over an ear of
+// the hole's boundary (kitten_cracked.off). Each defect is reproduced on a small generated mesh,
+// and checked on the real file when the shared meshes are present.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "core/shapes.hpp"
+#include "core/topology.hpp"
+#include "core/validation.hpp"
+#include "segmenters/feature_segmenter.hpp"
+#include "solvers/disk_topology.hpp"
+#include "solvers/embedding_check.hpp"
+#include "solvers/floater.hpp"
+
+namespace fa {
+namespace {
+
+namespace fs = std::filesystem;
+
+// An unfinished edge collapse: vertex v of a closed mesh split into v and a copy at the same
+// position, its fan shared between the two, and the slit closed by two zero-area triangles on the
+// zero-length edge between them (as in hand_zero_area.obj).
+PolygonSoup with_zero_length_edge(const Mesh& mesh, int v) {
+  const Topology topology = build_topology(mesh);
+  const std::vector<int> ring = ordered_one_ring(mesh, topology, v, "generated");
+  const int n = static_cast<int>(ring.size());
+  const int half = n / 2;
+  PolygonSoup soup;
+  soup.path = "generated.obj";
+  soup.format = "obj";
+  soup.positions = mesh.positions;
+  const int copy = mesh.num_vertices();
+  soup.positions.push_back(mesh.positions[v]);
+  for (const Face& t : mesh.faces) {
+    const int k = t[0] == v ? 0 : (t[1] == v ? 1 : (t[2] == v ? 2 : -1));
+    std::vector<int> polygon(t.begin(), t.end());
+    if (k >= 0) {
+      // Faces (v, ring[i], ring[i+1]) with i >= half move to the copy.
+      const int next = t[(k + 1) % 3];
+      const int i = static_cast<int>(std::find(ring.begin(), ring.end(), next) - ring.begin());
+      if (i >= half) polygon[k] = copy;
+    }
+    soup.polygons.push_back(polygon);
+  }
+  soup.polygons.push_back({v, ring[half], copy});
+  soup.polygons.push_back({v, copy, ring[0]});
+  for (int p = 0; p < static_cast<int>(soup.polygons.size()); ++p) soup.polygon_record.push_back(p);
+  return soup;
+}
+
+TEST(DegenerateCharts, ZeroLengthEdgeIsCollapsedNotLeftAsASlit) {
+  const Mesh sphere = shapes::icosphere(2);
+  const ValidatedMesh loaded = validate_and_repair(with_zero_length_edge(sphere, 7));
+  const RepairReport& report = loaded.report;
+  EXPECT_EQ(report.collapsed_edges, 1);
+  EXPECT_EQ(report.zero_area_faces, (std::vector<int>{sphere.num_faces(), sphere.num_faces() + 1}));
+  EXPECT_EQ(report.unreferenced_vertices, 0);
+  EXPECT_TRUE(report.repaired());
+  ASSERT_FALSE(report.warnings.empty());
+  // The surface is the sphere again: closed, genus 0, every original vertex and face.
+  const std::vector<ComponentInfo> info = component_info(loaded.mesh);
+  ASSERT_EQ(info.size(), 1u);
+  EXPECT_EQ(info[0].boundary_loops, 0);
+  EXPECT_EQ(info[0].genus, 0);
+  EXPECT_EQ(loaded.mesh.num_vertices(), sphere.num_vertices());
+  EXPECT_EQ(loaded.mesh.num_faces(), sphere.num_faces());
+  for (const Vec3& p : loaded.mesh.positions) EXPECT_NEAR(p.norm(), 1.0, 1e-12);
+  EXPECT_THROW(validate_and_repair(with_zero_length_edge(sphere, 7), {.strict = true}), InputError);
+}
+
+TEST(DegenerateCharts, ZeroLengthEdgeIsNotCollapsedWhereThatPinchesTheSurface) {
+  // A strip of four triangles whose middle edge 1-4 has zero length: both of its ends are on the
+  // boundary and the edge is interior, so welding them would join the two outer triangles at one
+  // vertex only (a bow tie). The zero-area faces are dropped instead.
+  PolygonSoup soup;
+  soup.path = "strip.obj";
+  soup.format = "obj";
+  soup.positions = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}, {1, 0, 0}, {2, 1, 0}};
+  soup.polygons = {{0, 1, 4}, {0, 4, 3}, {1, 2, 4}, {2, 5, 4}};
+  soup.polygon_record = {0, 1, 2, 3};
+  const ValidatedMesh loaded = validate_and_repair(soup);
+  EXPECT_EQ(loaded.report.collapsed_edges, 0);
+  EXPECT_EQ(loaded.report.zero_area_faces, (std::vector<int>{0, 2}));
+  EXPECT_EQ(loaded.mesh.num_faces(), 2);
+}
+
+// A fan around one interior vertex b whose faces after the first lie back over it in 3D, like the
+// filler of a hole around an ear of its boundary: the 3D angles at b add up to twice the first
+// face's angle, so the shape-preserving weights would put b on the edge a-c.
+TEST(DegenerateCharts, FloaterKeepsEveryTriangleOpenAtAFold) {
+  Mesh fan;
+  const double theta = std::numbers::pi / 3.0;
+  fan.positions.push_back({0, 0, 0});  // b
+  fan.positions.push_back({1, 0, 0});  // a
+  fan.positions.push_back({std::cos(theta), std::sin(theta), 0});  // c
+  const int folded = 4;
+  for (int j = 1; j < folded; ++j) {
+    const double phi = theta * (1.0 - static_cast<double>(j) / folded);
+    fan.positions.push_back({0.8 * std::cos(phi), 0.8 * std::sin(phi), 0.0});
+  }
+  const int ring = fan.num_vertices() - 1;
+  for (int k = 0; k < ring; ++k) fan.faces.push_back({0, 1 + k, 1 + (k + 1) % ring});
+  const std::vector<Vec2> uv = floater_parameterization(fan, "fold");
+  const EmbeddingCheck check = check_embedding(TrackedMesh::from_input(fan), uv);
+  EXPECT_TRUE(check.ok()) << check.describe();
+  double total = 0.0;
+  for (const Face& t : fan.faces) total += signed_uv_area(uv, t);
+  for (const Face& t : fan.faces) EXPECT_GT(signed_uv_area(uv, t), 0.01 * total / fan.num_faces());
+}
+
+// Floater's map of every chart the feature segmenter cuts from `file`: defined, an embedding,
+// and no input triangle squeezed below 1e-6 of its share of the chart's area.
+void expect_open_floater_maps(const std::string& file) {
+  const fs::path path = fs::path(FEATUREATLAS_SHARED_MESHES_DIR) / file;
+  if (!fs::exists(path)) GTEST_SKIP() << "no shared meshes at " << FEATUREATLAS_SHARED_MESHES_DIR;
+  const ValidatedMesh loaded = load_mesh(path.string());
+  const ComponentLabels components = connected_components(loaded.mesh);
+  std::vector<int> faces;
+  for (int f = 0; f < loaded.mesh.num_faces(); ++f)
+    if (components.face_component[f] == 0) faces.push_back(f);
+  const Submesh part = extract_submesh(loaded.mesh, faces);
+  Progress quiet;
+  const Segmentation segmentation = FeatureSegmenter(FeatureSegmenterOptions{}).segment(part.mesh, quiet);
+  ASSERT_GT(segmentation.charts.size(), 1u);
+  for (size_t c = 0; c < segmentation.charts.size(); ++c) {
+    SCOPED_TRACE("chart " + std::to_string(c));
+    const Chart& chart = segmentation.charts[c];
+    std::vector<Vec2> uv;
+    ASSERT_NO_THROW(uv = floater_parameterization(chart.mesh, "chart " + std::to_string(c)));
+    const EmbeddingCheck check = check_embedding(chart, uv);
+    EXPECT_TRUE(check.ok()) << check.describe();
+    double uv_area = 0.0, surface = 0.0;
+    for (int f = 0; f < chart.mesh.num_faces(); ++f)
+      if (!chart.is_filler(f)) {
+        uv_area += signed_uv_area(uv, chart.mesh.faces[f]);
+        surface += face_area(chart.mesh, f);
+      }
+    int squeezed = 0;
+    for (int f = 0; f < chart.mesh.num_faces(); ++f)
+      if (!chart.is_filler(f) && signed_uv_area(uv, chart.mesh.faces[f]) / uv_area < 1e-6 * face_area(chart.mesh, f) / surface)
+        ++squeezed;
+    EXPECT_EQ(squeezed, 0);
+  }
+}
+
+TEST(DegenerateCharts, HandZeroAreaIsClosedAndEveryChartHasAFloaterMap) {
+  const fs::path path = fs::path(FEATUREATLAS_SHARED_MESHES_DIR) / "hand_zero_area.obj";
+  if (!fs::exists(path)) GTEST_SKIP() << "no shared meshes at " << FEATUREATLAS_SHARED_MESHES_DIR;
+  const ValidatedMesh loaded = load_mesh(path.string());
+  EXPECT_EQ(loaded.report.collapsed_edges, 1);
+  EXPECT_EQ(loaded.report.zero_area_faces.size(), 2u);
+  const std::vector<ComponentInfo> info = component_info(loaded.mesh);
+  ASSERT_EQ(info.size(), 1u);
+  EXPECT_EQ(info[0].boundary_loops, 0);
+  EXPECT_EQ(info[0].genus, 1);
+  expect_open_floater_maps("hand_zero_area.obj");
+}
+
+TEST(DegenerateCharts, KittenCrackedChartsHaveOpenFloaterMaps) { expect_open_floater_maps("kitten_cracked.off"); }
+
+}  // namespace
+}  // namespace fa
