@@ -7,11 +7,8 @@
 
 seed: 1
 
-# Segmenter (Registry<Segmenter>): the paper's is `feature` (section 3-4).
-# The paper's segmenter `feature` works on every shared mesh (featureatlas segment), but the
-# unwrap pipeline still stops with an internal error in `parameterize` on some of its charts
-# (a one-triangle input, closed by filler), so the default stays disk-cut for now. To use it:
-# --config with this section, or --set segmenter.name=feature (the values below are its defaults).
+# Segmenter (Registry<Segmenter>): the paper's is `feature` (section 3-4); the baseline
+# `disk-cut` is in configs/baseline.yaml (--set segmenter.name=disk-cut).
 segmenter:
   name: feature
   feature_threshold: 1.4  # AGD maxima above it are feature tips (paper: 1.4, range 1.3-1.5)
@@ -43,6 +40,7 @@ parameterizer:
   metric: green-lagrange   # eq. 19
   initializer: floater     # Floater 1997, boundary on a circle
   scaffold: true           # virtual square boundary + scaffold triangles (section 4.2)
+  scale: surface-area      # each chart measured at UV area = 3D area (rho of eq. 16-17) | absolute
   optimizer:
     name: projected-newton # global Newton steps that never flip (the paper's is random-line-search)
 

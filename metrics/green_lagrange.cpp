@@ -35,4 +35,10 @@ double GreenLagrangeMetric::area_part(const Matrix2& j) {
   return s * s;
 }
 
+// 2‖rG − I‖² = 2r²‖G‖² − 4r·tr G + 4.
+std::optional<ScaleTerms> GreenLagrangeMetric::scale_terms(const Matrix2& j) const {
+  const Matrix2 g = j.transpose() * j;
+  return ScaleTerms{0.0, 4.0, -4.0 * g.trace(), 2.0 * g.squaredNorm()};
+}
+
 }  // namespace fa

@@ -14,6 +14,7 @@ class GreenLagrangeMetric : public StretchMetric {
   //! density = E_t²; the reported figure is E_t.
   double density(const Matrix2& jacobian, Matrix2* gradient) const override;
   double figure(double density) const override;
+  std::optional<ScaleTerms> scale_terms(const Matrix2& jacobian) const override;
   int num_residuals() const override { return 3; }
   void jacobian_residuals(const Matrix2& jacobian, double* residuals, Matrix2* gradients) const override;
 

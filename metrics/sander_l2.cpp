@@ -11,4 +11,8 @@ double SanderL2Metric::density(const Matrix2& jacobian, Matrix2* gradient) const
 
 double SanderL2Metric::figure(double density) const { return std::sqrt(density); }
 
+std::optional<ScaleTerms> SanderL2Metric::scale_terms(const Matrix2& j) const {
+  return ScaleTerms{0.0, 0.0, 0.5 * j.squaredNorm(), 0.0};
+}
+
 }  // namespace fa

@@ -13,6 +13,7 @@ class SanderL2Metric : public StretchMetric {
   //! density = L²(T)² = (a+c)/2 (Sander's mesh norm is sqrt of its area-weighted mean).
   double density(const Matrix2& jacobian, Matrix2* gradient) const override;
   double figure(double density) const override;
+  std::optional<ScaleTerms> scale_terms(const Matrix2& jacobian) const override;
 };
 
 }  // namespace fa

@@ -18,4 +18,8 @@ double SanderLinfMetric::density(const Matrix2& jacobian, Matrix2* gradient) con
 
 double SanderLinfMetric::figure(double density) const { return std::sqrt(density); }
 
+std::optional<ScaleTerms> SanderLinfMetric::scale_terms(const Matrix2& j) const {
+  return ScaleTerms{0.0, 0.0, density(j, nullptr), 0.0};
+}
+
 }  // namespace fa

@@ -12,6 +12,7 @@ class SanderLinfMetric : public StretchMetric {
   //! density = γ²_max (the largest eigenvalue of G); the reported figure is γ_max.
   double density(const Matrix2& jacobian, Matrix2* gradient) const override;
   double figure(double density) const override;
+  std::optional<ScaleTerms> scale_terms(const Matrix2& jacobian) const override;
 };
 
 }  // namespace fa

@@ -75,6 +75,13 @@ void StretchMetric::jacobian_residuals(const Matrix2&, double*, Matrix2*) const 
   throw SolverError("stretch metric '" + name() + "' is not a sum of squares");
 }
 
+std::optional<ScaleTerms> StretchMetric::scale_terms(const Matrix2&) const { return std::nullopt; }
+
+double scaled_density(const ScaleTerms& c, double r, double* derivative) {
+  if (derivative) *derivative = -c[0] / (r * r) + c[2] + 2.0 * c[3] * r;
+  return c[0] / r + c[1] + (c[2] + c[3] * r) * r;
+}
+
 double StretchMetric::energy(const SurfaceTriangle& surface, const UVTriangle& uv) const {
   return density(surface_jacobian(surface, uv), nullptr);
 }

@@ -11,11 +11,13 @@
 // - `figure(density)` is the per-triangle number that is reported (e.g. E_t = sqrt(E_t²) for
 //   Green-Lagrange, L²(T) = sqrt((a+c)/2) for Sander).
 // - Metrics that decrease without bound when the UV layout is scaled up (Sander's) say so with
-//   `needs_global_scale()`: they are only meaningful with the global factor ρ of eq. 16-17, and an
-//   optimizer with a free boundary then minimizes Σ A·density · (Σ|A_UV| / Σ A_3D) (= the
-//   ρ-scaled objective, since those densities are homogeneous of degree -2 in the UV scale).
+//   `needs_global_scale()`: they are only meaningful with the global factor ρ of eq. 16-17.
+// - `scale_terms(J)` gives the density as a function of a uniform scale of the UV layout, so that
+//   an optimizer can measure a chart after scaling it to its 3D area (ρ of eq. 16 per chart; see
+//   solvers/unfolding_objective.hpp) and still evaluate a one-vertex move from its one-ring.
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
@@ -39,6 +41,10 @@ SurfaceTriangle flatten_triangle(const Vec3& p0, const Vec3& p1, const Vec3& p2)
 
 using UVTriangle = std::array<Vec2, 3>;
 
+//! Coefficients of a density under a uniform scale of the UV layout: with the UVs multiplied by
+//! 1/√r (so that G becomes r·G), density = c[0]/r + c[1] + c[2]·r + c[3]·r².
+using ScaleTerms = std::array<double, 4>;
+
 //! X = [q1 q2], the edges from corner 0 of the 3D triangle in its frame, as columns.
 Matrix2 surface_edges(const SurfaceTriangle& surface);
 //! U = [u1 − u0, u2 − u0], the edges from corner 0 of the UV triangle, as columns.
@@ -61,6 +67,8 @@ class StretchMetric {
   virtual bool needs_global_scale() const { return false; }
   //! The density of a Jacobian and, when `gradient` is not null, d density / dJ.
   virtual double density(const Matrix2& jacobian, Matrix2* gradient) const = 0;
+  //! The density's ScaleTerms at `jacobian`, or nothing when it has no such form (Sorkine's max).
+  virtual std::optional<ScaleTerms> scale_terms(const Matrix2& jacobian) const;
   //! The reported per-triangle figure for a density.
   virtual double figure(double density) const { return density; }
   //! For sums of squares: how many residuals (density = Σ r_i²).
@@ -82,6 +90,9 @@ using StretchMetricRegistry = Registry<StretchMetric>;
 //! d f / d(u0, v0, u1, v1, u2, v2) of a function f(J) of the triangle's Jacobian, from df/dJ.
 Vector6 uv_gradient(const SurfaceTriangle& surface, const UVTriangle& uv, const Matrix2& jacobian,
                     const Matrix2& df_dj);
+
+//! The density at r from ScaleTerms (see ScaleTerms), and d density / dr when `derivative` is not null.
+double scaled_density(const ScaleTerms& terms, double r, double* derivative = nullptr);
 
 //! The singular values of J (γ_max ≥ γ_min of eq. 14, the square roots of G's eigenvalues).
 Eigen::Vector2d stretch_singular_values(const Matrix2& jacobian);

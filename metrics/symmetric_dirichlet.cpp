@@ -19,4 +19,11 @@ double SymmetricDirichletMetric::density(const Matrix2& jacobian, Matrix2* gradi
   return jacobian.squaredNorm() + inverse.squaredNorm();
 }
 
+// ‖J‖² scales with r, ‖J⁻¹‖² with 1/r.
+std::optional<ScaleTerms> SymmetricDirichletMetric::scale_terms(const Matrix2& j) const {
+  const double det = j.determinant();
+  if (det == 0.0 || !std::isfinite(det)) return ScaleTerms{std::numeric_limits<double>::infinity(), 0.0, 0.0, 0.0};
+  return ScaleTerms{j.inverse().squaredNorm(), 0.0, j.squaredNorm(), 0.0};
+}
+
 }  // namespace fa

@@ -10,6 +10,7 @@ class SymmetricDirichletMetric : public StretchMetric {
  public:
   std::string name() const override { return "symmetric-dirichlet"; }
   double density(const Matrix2& jacobian, Matrix2* gradient) const override;
+  std::optional<ScaleTerms> scale_terms(const Matrix2& jacobian) const override;
 };
 
 }  // namespace fa

@@ -67,6 +67,65 @@ class ScaffoldTriangleCost : public ceres::SizedCostFunction<1, 2, 2, 2> {
   }
 };
 
+// The area constraint of a chart measured at its 3D area A3 (UnfoldingScale::SurfaceArea), as
+// the augmented Lagrangian's residual r = √w (A − A3) − μ/√w, whose ½r² is (w/2)(A − A3)² −
+// μ (A − A3) + const: minimizing the absolute metric with it has the normalized objective's
+// minimum. A is ½ Σ cross(p_a, p_b) over the chart's boundary half-edges (the interior ones
+// cancel), so the residual depends on the boundary vertices only: one parameter block each.
+class AreaConstraintCost : public ceres::CostFunction {
+ public:
+  //! `edges`: boundary half-edges as indices into the parameter blocks.
+  AreaConstraintCost(std::vector<std::array<int, 2>> edges, int vertices, double target, double weight, double multiplier)
+      : edges_(std::move(edges)), target_(target), weight_(weight), multiplier_(multiplier) {
+    set_num_residuals(1);
+    for (int k = 0; k < vertices; ++k) mutable_parameter_block_sizes()->push_back(2);
+  }
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const double root = std::sqrt(weight_);
+    double area = 0.0;
+    for (const auto& [a, b] : edges_) area += 0.5 * (parameters[a][0] * parameters[b][1] - parameters[a][1] * parameters[b][0]);
+    residuals[0] = root * (area - target_) - multiplier_ / root;
+    if (!jacobians) return true;
+    for (int k = 0; k < static_cast<int>(parameter_block_sizes().size()); ++k)
+      if (jacobians[k]) jacobians[k][0] = jacobians[k][1] = 0.0;
+    for (const auto& [a, b] : edges_) {
+      if (jacobians[a]) {
+        jacobians[a][0] += 0.5 * root * parameters[b][1];
+        jacobians[a][1] -= 0.5 * root * parameters[b][0];
+      }
+      if (jacobians[b]) {
+        jacobians[b][0] -= 0.5 * root * parameters[a][1];
+        jacobians[b][1] += 0.5 * root * parameters[a][0];
+      }
+    }
+    return true;
+  }
+
+ private:
+  std::vector<std::array<int, 2>> edges_;
+  double target_, weight_, multiplier_;
+};
+
+// The half-edges of the chart triangles that no other chart triangle shares, as in their triangle.
+std::vector<std::array<int, 2>> chart_boundary(const UnfoldingDomain& domain) {
+  std::vector<std::array<int, 3>> edges;  // (min, max, direction)
+  for (int t = 0; t < domain.num_chart_triangles; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int a = domain.triangles[t][k], b = domain.triangles[t][(k + 1) % 3];
+      edges.push_back({std::min(a, b), std::max(a, b), a < b ? 0 : 1});
+    }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::array<int, 2>> boundary;
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    while (j < edges.size() && edges[j][0] == edges[i][0] && edges[j][1] == edges[i][1]) ++j;
+    if (j - i == 1) boundary.push_back(edges[i][2] == 0 ? std::array<int, 2>{edges[i][0], edges[i][1]}
+                                                        : std::array<int, 2>{edges[i][1], edges[i][0]});
+    i = j;
+  }
+  return boundary;
+}
+
 // The whole objective over the movable vertices, for the gradient solvers.
 class WholeObjective : public ceres::FirstOrderFunction {
  public:
@@ -93,8 +152,19 @@ class WholeObjective : public ceres::FirstOrderFunction {
   std::vector<int> variables_;
 };
 
-void least_squares_round(UnfoldingDomain& domain, const StretchMetric& metric, int iterations) {
+// Levenberg-Marquardt on the metric's residuals. Measured at the chart's 3D area, the layout is
+// first scaled to that area (the objective does not change) and the area held by the constraint
+// above, with the multiplier estimated where the round starts.
+void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& objective, int iterations) {
+  const StretchMetric& metric = objective.metric();
   ceres::Problem problem;
+  double multiplier = 0.0;
+  if (objective.uses_global_scale()) {
+    const double factor = objective.uv_scale(objective.sums());
+    if (!std::isfinite(factor)) return;
+    for (Vec2& p : domain.uv) p *= factor;
+    multiplier = -objective.area_derivative(objective.sums());
+  }
   std::vector<double> parameters(2 * domain.uv.size());
   for (size_t v = 0; v < domain.uv.size(); ++v) {
     parameters[2 * v] = domain.uv[v].x();
@@ -108,6 +178,23 @@ void least_squares_round(UnfoldingDomain& domain, const StretchMetric& metric, i
     else
       cost = new ScaffoldTriangleCost;
     problem.AddResidualBlock(cost, nullptr, &parameters[2 * f[0]], &parameters[2 * f[1]], &parameters[2 * f[2]]);
+  }
+  if (objective.uses_global_scale()) {
+    std::vector<std::array<int, 2>> edges = chart_boundary(domain);
+    std::vector<int> block_of(domain.uv.size(), -1);
+    std::vector<double*> blocks;
+    for (auto& edge : edges)
+      for (int& v : edge) {
+        if (block_of[v] < 0) {
+          block_of[v] = static_cast<int>(blocks.size());
+          blocks.push_back(&parameters[2 * v]);
+        }
+        v = block_of[v];
+      }
+    const int vertices = static_cast<int>(blocks.size());
+    problem.AddResidualBlock(new AreaConstraintCost(std::move(edges), vertices, domain.surface_area,
+                                                    1.0 / domain.surface_area, multiplier),
+                             nullptr, blocks);
   }
   for (size_t v = 0; v < domain.uv.size(); ++v)
     if (!domain.movable[v] && problem.HasParameterBlock(&parameters[2 * v]))
@@ -161,10 +248,9 @@ void gradient_round(UnfoldingDomain& domain, const UnfoldingObjective& objective
 
 OptimizationReport CeresOptimizer::optimize(UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t,
                                             Progress& progress) const {
-  const bool least_squares = metric.is_sum_of_squares() && !metric.needs_global_scale();
   auto round = [&](int, const UnfoldingObjective& objective) {
-    if (least_squares)
-      least_squares_round(domain, metric, options_.iterations_per_round);
+    if (metric.is_sum_of_squares())
+      least_squares_round(domain, objective, options_.iterations_per_round);
     else
       gradient_round(domain, objective, options_.iterations_per_round);
   };

@@ -1,9 +1,11 @@
 #pragma once
 // A global solver with Ceres over all movable vertices at once. Sums of squares (Green-Lagrange)
-// go to Levenberg-Marquardt with one residual block per chart triangle (√A_t · residuals); other
-// metrics, and ρ-scaled ones, to Ceres's L-BFGS gradient solver on the whole objective. A flipped
-// or degenerate triangle (chart or scaffold) makes the cost evaluation fail, so Ceres rejects the
-// step. Between rounds of iterations the scaffold is rebuilt.
+// go to Levenberg-Marquardt with one residual block per chart triangle (√A_t · residuals) — for a
+// chart measured at its 3D area (UnfoldingScale::SurfaceArea) with the layout scaled to that area
+// and held there by an augmented-Lagrangian residual on the UV area; other metrics go to Ceres's
+// L-BFGS gradient solver on the whole objective. A flipped or degenerate triangle (chart or
+// scaffold) makes the cost evaluation fail, so Ceres rejects the step. Between rounds of
+// iterations the scaffold is rebuilt.
 
 #include "solvers/optimizer.hpp"
 

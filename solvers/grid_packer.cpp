@@ -240,6 +240,25 @@ Eigen::Matrix2d minimum_rectangle_rotation(const std::vector<Vec2>& points) {
   return best;
 }
 
+// Length of the edges that only one of `faces` uses.
+double boundary_length(const Mesh& mesh, const std::vector<int>& faces) {
+  std::vector<std::pair<int, int>> edges;
+  for (int f : faces)
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  std::sort(edges.begin(), edges.end());
+  double length = 0.0;
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    if (j - i == 1) length += (mesh.positions[edges[i].first] - mesh.positions[edges[i].second]).norm();
+    i = j;
+  }
+  return length;
+}
+
 PreparedChart prepare_chart(const ChartUV& chart, int index, const GridPackerOptions& options) {
   PreparedChart prepared;
   prepared.index = index;
@@ -259,15 +278,17 @@ PreparedChart prepare_chart(const ChartUV& chart, int index, const GridPackerOpt
   if (options.chart_scale == ChartScale::Uniform && uv_area > 0.0 && surface > 0.0) {
     scale = std::sqrt(surface / uv_area);
     // A chart whose map nearly collapses its triangles would be blown up without bound by the
-    // area ratio; no chart needs to be wider in the texture than its own 3D extent.
+    // area ratio. A flattening without stretch is no wider than half the chart's 3D boundary
+    // length (a planar disk's diameter is at most half its perimeter): allow twice that. (The 3D
+    // bounding box is no bound: a long curled strip, such as a baseball patch, unrolls wider.)
     Vec2 uv_lo = points.front(), uv_hi = points.front();
     for (const Vec2& p : points) {
       uv_lo = uv_lo.cwiseMin(p);
       uv_hi = uv_hi.cwiseMax(p);
     }
     const double uv_extent = (uv_hi - uv_lo).maxCoeff();
-    const double surface_extent = bounding_box(mesh).diagonal();
-    if (uv_extent > 0.0 && surface_extent > 0.0) scale = std::min(scale, surface_extent / uv_extent);
+    const double perimeter = boundary_length(mesh, prepared.input_faces);
+    if (uv_extent > 0.0 && perimeter > 0.0) scale = std::min(scale, perimeter / uv_extent);
   }
   Eigen::Matrix2d rotation = Eigen::Matrix2d::Identity();
   if (options.rotation == ChartRotation::Free) {

@@ -137,6 +137,7 @@ class NewtonSystem {
   //! supernodal Cholesky (dense kernels), small ones to Eigen's simplicial LDLᵀ (less overhead).
   bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, int supernodal_min_unknowns) {
     const bool supernodal = matrix_.rows() >= supernodal_min_unknowns;
+    supernodal_factored_ = supernodal;
     if (!analyzed_) {
       if (supernodal)
         supernodal_.analyzePattern(matrix_);
@@ -146,6 +147,16 @@ class NewtonSystem {
     }
     if (supernodal) return factor_and_solve(supernodal_, rhs, x);
     return factor_and_solve(simplicial_, rhs, x);
+  }
+
+  //! Solves with the factorization of the last solve() (which must have succeeded).
+  bool solve_again(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
+    if (supernodal_factored_) {
+      x = supernodal_.solve(rhs);
+      return supernodal_.info() == Eigen::Success;
+    }
+    x = simplicial_.solve(rhs);
+    return simplicial_.info() == Eigen::Success;
   }
 
  private:
@@ -217,6 +228,7 @@ class NewtonSystem {
   std::vector<int> slots_;                   // 36 per triangle of the domain
   std::vector<int> diagonal_;                // per unknown: its diagonal entry's slot
   bool analyzed_ = false;
+  bool supernodal_factored_ = false;
   Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> simplicial_;
   Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> supernodal_;
 };
@@ -228,7 +240,7 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
   const SymmetricDirichletMetric barrier;
   NewtonSystem system;
   std::vector<Matrix6> blocks;
-  std::vector<double> gradient, direction;
+  std::vector<double> gradient, direction, area_gradient;
   std::vector<Vec2> start;
   auto iteration = [&](int, const UnfoldingObjective& objective) {
     const int num_uv = static_cast<int>(domain.uv.size());
@@ -237,10 +249,17 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
     for (int v = 0; v < num_uv; ++v)
       if (domain.movable[v] && domain.vertex_triangles.row_size(v) > 0) variable[v] = count++;
     if (count == 0) return;
+    // Measured at the chart's 3D area, the objective does not change when the whole layout is
+    // scaled: put the layout at that size (λ = 1), where the objective's Hessian is the sum of the
+    // triangles' Hessians but for λ's dependence on the boundary, which the step accounts for by
+    // keeping the UV area fixed to first order (below).
+    if (objective.uses_global_scale()) {
+      const double factor = objective.uv_scale(objective.sums());
+      if (!std::isfinite(factor)) return;
+      for (Vec2& p : domain.uv) p *= factor;
+    }
     const double chart_energy = objective.gradient(gradient);
     if (!std::isfinite(chart_energy)) return;
-    const double hessian_scale =
-        objective.uses_global_scale() ? objective.sums().uv_area / domain.surface_area : 1.0;
     const std::vector<SurfaceTriangle> rest = scaffold_rest_shapes(domain);
     const double weight = options_.scaffold_weight * chart_energy / domain.surface_area;
 
@@ -250,7 +269,7 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       const Face& f = domain.triangles[t];
       const UVTriangle uv = {domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]};
       if (domain.is_chart_triangle(t))
-        blocks[t] = hessian_scale * projected_triangle_hessian(metric, domain.surface[t], uv);
+        blocks[t] = projected_triangle_hessian(metric, domain.surface[t], uv);
       else
         blocks[t] = weight * projected_triangle_hessian(barrier, rest[t - domain.num_chart_triangles], uv);
     });
@@ -268,7 +287,24 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
         rhs[2 * variable[v]] = -gradient[2 * v];
         rhs[2 * variable[v] + 1] = -gradient[2 * v + 1];
       }
-    if (!system.solve(rhs, step, options_.supernodal_min_unknowns) || !step.allFinite() || step.dot(rhs) <= 0.0) step = rhs / mean_diagonal;
+    const bool solved = system.solve(rhs, step, options_.supernodal_min_unknowns);
+    if (solved && objective.uses_global_scale()) {
+      // The Newton step of the problem "minimize at the fixed UV area": the step minus the
+      // multiple of H⁻¹∇A that makes ∇A·step = 0 (one more solve with the same factors). The
+      // plain step would grow the compressed regions as if the others did not shrink.
+      objective.uv_area_gradient(area_gradient);
+      Eigen::VectorXd area_rhs(2 * count), area_step;
+      for (int v = 0; v < num_uv; ++v)
+        if (variable[v] >= 0) {
+          area_rhs[2 * variable[v]] = area_gradient[2 * v];
+          area_rhs[2 * variable[v] + 1] = area_gradient[2 * v + 1];
+        }
+      if (system.solve_again(area_rhs, area_step) && area_step.allFinite()) {
+        const double curvature = area_rhs.dot(area_step);
+        if (curvature > 0.0) step -= (area_rhs.dot(step) / curvature) * area_step;
+      }
+    }
+    if (!solved || !step.allFinite() || step.dot(rhs) <= 0.0) step = rhs / mean_diagonal;
     direction.assign(2 * num_uv, 0.0);
     for (int v = 0; v < num_uv; ++v)
       if (variable[v] >= 0) {

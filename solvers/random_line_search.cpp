@@ -62,8 +62,7 @@ OptimizationReport RandomLineSearchOptimizer::optimize(UnfoldingDomain& domain, 
       if (!(best < current)) continue;
       const UnfoldingObjective::Sums after = objective.local(v, start + best_t * d);
       domain.uv[v] = start + best_t * d;
-      global.stretch += after.stretch - before.stretch;
-      global.uv_area += after.uv_area - before.uv_area;
+      global = global.moved(before, after);
     }
   };
   return run_sweeps(domain, metric, options_.sweeps, sweep, "random-line-search", progress);

@@ -12,10 +12,9 @@
 namespace fa {
 namespace {
 
-// A metric that needs ρ does not fix a chart's size, so the optimizer leaves it wherever the
-// steps happened to take it; atlas figures use one ρ for all charts, and the packer keeps the
-// charts' relative sizes. Scale the chart so that its UV area equals its 3D area (its own ρ = 1),
-// as a metric with an absolute scale (Green-Lagrange) puts it by itself.
+// Measured at its 3D area, a chart is optimized up to a uniform scale, which the steps leave
+// wherever they happened to take it; atlas figures use one ρ for all charts, and the packer keeps
+// the charts' relative sizes. So scale the chart to what was measured: UV area = 3D area.
 void normalize_scale(const UnfoldingDomain& domain, std::vector<Vec2>& uv) {
   double uv_area = 0.0;
   for (int t = 0; t < domain.num_chart_triangles; ++t) {
@@ -41,9 +40,18 @@ std::unique_ptr<Parameterizer> ScaffoldParameterizer::from_options(OptionReader&
   options.read("metric", parsed.metric);
   options.read("initializer", parsed.initializer);
   options.read("scaffold", parsed.scaffold.enabled);
+  std::string scale = "surface-area";
+  options.read("scale", scale);
   if (parsed.initializer != "floater" && parsed.initializer != "lscm")
     throw ConfigError(options.where() + ": initializer must be 'floater' or 'lscm', not '" + parsed.initializer + "'");
+  if (scale != "surface-area" && scale != "absolute")
+    throw ConfigError(options.where() + ": scale must be 'surface-area' or 'absolute', not '" + scale + "'");
+  parsed.scale = scale == "absolute" ? UnfoldingScale::Absolute : UnfoldingScale::SurfaceArea;
   auto metric = StretchMetricRegistry::instance().create(YAML::Node(parsed.metric), "stretch metric");
+  if (parsed.scale == UnfoldingScale::Absolute && metric->needs_global_scale())
+    throw ConfigError(options.where() + ": metric '" + parsed.metric + "' has no minimum at the absolute scale; use scale: surface-area");
+  if (parsed.scale == UnfoldingScale::SurfaceArea && !metric->scale_terms(Matrix2::Identity()))
+    throw ConfigError(options.where() + ": metric '" + parsed.metric + "' cannot be measured at a chart's 3D area; use scale: absolute");
   YAML::Node optimizer_node = options.child("optimizer");
   if (!optimizer_node) optimizer_node = YAML::Node("parallel-newton");
   auto optimizer = OptimizerRegistry::instance().create(optimizer_node, "optimizer");
@@ -65,9 +73,10 @@ ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::strin
   std::string failure;
   try {
     UnfoldingDomain domain = make_unfolding_domain(chart, initial, options_.scaffold, chart_name);
+    domain.scale = options_.scale;
     report = optimizer_->optimize(domain, *metric_, seed, progress);
     result.uv.assign(domain.uv.begin(), domain.uv.begin() + domain.num_chart_vertices);
-    if (metric_->needs_global_scale()) normalize_scale(domain, result.uv);
+    if (domain.scale == UnfoldingScale::SurfaceArea || metric_->needs_global_scale()) normalize_scale(domain, result.uv);
     const EmbeddingCheck check = check_embedding(chart, result.uv);
     if (check.ok()) return result;
     failure = "optimizer '" + optimizer_->name() + "' left an invalid map: " + check.describe();

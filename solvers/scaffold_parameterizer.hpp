@@ -5,7 +5,7 @@
 // a self-crossing boundary; if it would, the chart fails with a SolverError naming it.
 //
 // YAML: parameterizer: {name: scaffold, metric: green-lagrange, optimizer: {name: parallel-newton,
-// ...}, scaffold: true, initializer: floater}
+// ...}, scaffold: true, initializer: floater, scale: surface-area}
 
 #include <memory>
 
@@ -19,6 +19,10 @@ struct ScaffoldParameterizerOptions {
   std::string metric = "green-lagrange";     //!< a registered StretchMetric (default green-lagrange)
   std::string initializer = "floater";       //!< floater | lscm (default floater)
   ScaffoldOptions scaffold;                  //!< `scaffold: true|false` (default true)
+  //! `scale: surface-area | absolute` (default surface-area): the size at which each chart is
+  //! measured and optimized (see UnfoldingScale). Metrics that need ρ allow only surface-area; with
+  //! it every chart leaves with UV area = 3D area.
+  UnfoldingScale scale = UnfoldingScale::SurfaceArea;
 };
 
 class ScaffoldParameterizer : public Parameterizer {

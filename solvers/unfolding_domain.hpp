@@ -25,6 +25,16 @@ struct ScaffoldOptions {
   int boundary_vertices_per_square_vertex = 8;
 };
 
+//! The size at which a chart's stretch is measured and optimized.
+enum class UnfoldingScale {
+  //! The UV layout as it is (eq. 12). Green-Lagrange then has its own optimum size — larger than
+  //! the 3D area, as it punishes undersampling more — which the atlas's one ρ undoes anyway.
+  Absolute,
+  //! After a uniform scale that makes the chart's UV area its 3D area: ρ of eq. 16-17 per chart,
+  //! so that what is minimized is what the atlas reports (its ρ is then 1 too).
+  SurfaceArea,
+};
+
 struct UnfoldingDomain {
   std::string chart_name;
   //! UV of every vertex: the chart's vertices [0, num_chart_vertices), then the square's.
@@ -35,6 +45,8 @@ struct UnfoldingDomain {
   int num_chart_triangles = 0;
   std::vector<SurfaceTriangle> surface;  //!< #chart triangles: the 3D triangle in its plane
   double surface_area = 0.0;             //!< Σ of their 3D areas
+  //! Metrics that need the global scale are always measured at SurfaceArea.
+  UnfoldingScale scale = UnfoldingScale::SurfaceArea;
   std::vector<char> movable;             //!< #uv
   ScaffoldOptions scaffold;
   //! With the scaffold: the boundary edges of the input faces (outer boundary and holes), which

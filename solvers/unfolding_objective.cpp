@@ -4,10 +4,13 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "core/errors.hpp"
+
 namespace fa {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr UnfoldingObjective::Sums kFlipped = {{kInfinity, kInfinity, kInfinity, kInfinity}, kInfinity};
 
 // d(signed area)/d(corner k) of a UV triangle.
 Vec2 area_gradient(const UVTriangle& uv, int k) {
@@ -17,10 +20,28 @@ Vec2 area_gradient(const UVTriangle& uv, int k) {
 
 int corner_of(const Face& t, int v) { return t[0] == v ? 0 : (t[1] == v ? 1 : 2); }
 
+UVTriangle scaled(UVTriangle uv, double factor) {
+  for (Vec2& p : uv) p *= factor;
+  return uv;
+}
+
 }  // namespace
 
+UnfoldingObjective::Sums UnfoldingObjective::Sums::moved(const Sums& before, const Sums& after) const {
+  Sums s;
+  for (int k = 0; k < 4; ++k) s.terms[k] = terms[k] - before.terms[k] + after.terms[k];
+  s.uv_area = uv_area - before.uv_area + after.uv_area;
+  return s;
+}
+
 UnfoldingObjective::UnfoldingObjective(const UnfoldingDomain& domain, const StretchMetric& metric)
-    : domain_(domain), metric_(metric), scaled_(metric.needs_global_scale()) {}
+    : domain_(domain),
+      metric_(metric),
+      scaled_(domain.scale == UnfoldingScale::SurfaceArea || metric.needs_global_scale()) {
+  if (scaled_ && !metric.scale_terms(Matrix2::Identity()))
+    throw ConfigError("chart '" + domain.chart_name + "': metric '" + metric.name() +
+                      "' cannot be measured at the chart's 3D area (no closed form under scaling); use scale: absolute");
+}
 
 UVTriangle UnfoldingObjective::triangle_uv(int t, int v, const Vec2& p) const {
   const Face& f = domain_.triangles[t];
@@ -30,56 +51,81 @@ UVTriangle UnfoldingObjective::triangle_uv(int t, int v, const Vec2& p) const {
   return uv;
 }
 
+void UnfoldingObjective::add_triangle(int t, const UVTriangle& uv, Sums& sums) const {
+  sums.uv_area += signed_area(uv);
+  const SurfaceTriangle& surface = domain_.surface[t];
+  if (!(surface.area > 0.0)) return;
+  if (!scaled_) {
+    sums.terms[1] += surface.area * metric_.energy(surface, uv);
+    return;
+  }
+  const ScaleTerms terms = *metric_.scale_terms(surface_jacobian(surface, uv));
+  for (int k = 0; k < 4; ++k) sums.terms[k] += surface.area * terms[k];
+}
+
 UnfoldingObjective::Sums UnfoldingObjective::sums() const {
   Sums s;
   for (int t = 0; t < static_cast<int>(domain_.triangles.size()); ++t) {
     const Face& f = domain_.triangles[t];
     const UVTriangle uv = {domain_.uv[f[0]], domain_.uv[f[1]], domain_.uv[f[2]]};
-    const double area = signed_area(uv);
-    if (!is_well_oriented(uv)) return {kInfinity, kInfinity};
-    if (!domain_.is_chart_triangle(t)) continue;
-    s.uv_area += area;
-    if (domain_.surface[t].area > 0.0) s.stretch += domain_.surface[t].area * metric_.energy(domain_.surface[t], uv);
+    if (!is_well_oriented(uv)) return kFlipped;
+    if (domain_.is_chart_triangle(t)) add_triangle(t, uv, s);
   }
   return s;
 }
 
 double UnfoldingObjective::value(const Sums& s) const {
-  if (!scaled_) return s.stretch;
-  return s.stretch * s.uv_area / domain_.surface_area;
+  for (double term : s.terms)
+    if (!std::isfinite(term)) return kInfinity;
+  if (!scaled_) return s.terms[1];
+  if (!(s.uv_area > 0.0)) return kInfinity;
+  return scaled_density(s.terms, s.uv_area / domain_.surface_area);
+}
+
+double UnfoldingObjective::uv_scale(const Sums& s) const {
+  return scaled_ && s.uv_area > 0.0 ? std::sqrt(domain_.surface_area / s.uv_area) : 1.0;
+}
+
+double UnfoldingObjective::area_derivative(const Sums& s) const {
+  if (!scaled_ || !(s.uv_area > 0.0)) return 0.0;
+  double d_dr = 0.0;
+  scaled_density(s.terms, s.uv_area / domain_.surface_area, &d_dr);
+  return d_dr / domain_.surface_area;
 }
 
 UnfoldingObjective::Sums UnfoldingObjective::local(int v, const Vec2& p) const {
   Sums s;
   for (int t : domain_.vertex_triangles.row(v)) {
     const UVTriangle uv = triangle_uv(t, v, p);
-    const double area = signed_area(uv);
-    if (!is_well_oriented(uv)) return {kInfinity, kInfinity};
-    if (!domain_.is_chart_triangle(t)) continue;
-    s.uv_area += area;
-    if (domain_.surface[t].area > 0.0) s.stretch += domain_.surface[t].area * metric_.energy(domain_.surface[t], uv);
+    if (!is_well_oriented(uv)) return kFlipped;
+    if (domain_.is_chart_triangle(t)) add_triangle(t, uv, s);
   }
   return s;
 }
 
 double UnfoldingObjective::moved_value(const Sums& global, const Sums& before, const Sums& after) const {
-  if (!std::isfinite(after.stretch)) return kInfinity;
-  return value({global.stretch - before.stretch + after.stretch, global.uv_area - before.uv_area + after.uv_area});
+  return value(global.moved(before, after));
 }
 
+// The objective is F(u) = Σ A·D(J(λu)) with λ depending on u through A_UV; with λ held fixed its
+// gradient is λ·(∇D)(λu), and λ's own dependence adds dF/dA_UV · ∇A_UV (only boundary vertices
+// change A_UV).
 Vec2 UnfoldingObjective::local_gradient(int v, const Sums& global, const Vec2& p) const {
-  Vec2 stretch_gradient = Vec2::Zero(), area_grad = Vec2::Zero();
+  const Sums at_p = scaled_ ? global.moved(local(v, domain_.uv[v]), local(v, p)) : global;
+  const double factor = uv_scale(at_p), d_area = area_derivative(at_p);
+  Vec2 gradient = Vec2::Zero();
   for (int t : domain_.vertex_triangles.row(v)) {
-    if (!domain_.is_chart_triangle(t) || !(domain_.surface[t].area > 0.0)) continue;
+    if (!domain_.is_chart_triangle(t)) continue;
     const UVTriangle uv = triangle_uv(t, v, p);
     const int k = corner_of(domain_.triangles[t], v);
-    Vector6 g;
-    metric_.energy(domain_.surface[t], uv, g);
-    stretch_gradient += domain_.surface[t].area * g.segment<2>(2 * k);
-    if (scaled_) area_grad += area_gradient(uv, k);
+    if (domain_.surface[t].area > 0.0) {
+      Vector6 g;
+      metric_.energy(domain_.surface[t], scaled(uv, factor), g);
+      gradient += domain_.surface[t].area * factor * g.segment<2>(2 * k);
+    }
+    if (scaled_) gradient += d_area * area_gradient(uv, k);
   }
-  if (!scaled_) return stretch_gradient;
-  return (global.uv_area * stretch_gradient + global.stretch * area_grad) / domain_.surface_area;
+  return gradient;
 }
 
 void UnfoldingObjective::local_derivatives(int v, const Sums& global, Vec2& gradient, Matrix2& hessian) const {
@@ -129,34 +175,46 @@ void UnfoldingObjective::local_derivatives(int v, const Sums& global, Vec2& grad
 
 double UnfoldingObjective::gradient(std::vector<double>& gradient) const {
   gradient.assign(2 * domain_.uv.size(), 0.0);
-  std::vector<double> area_grad(scaled_ ? gradient.size() : 0, 0.0);
-  Sums s;
-  for (int t = 0; t < static_cast<int>(domain_.triangles.size()); ++t) {
+  const Sums s = sums();
+  const double energy = value(s);
+  if (!std::isfinite(energy)) return kInfinity;
+  const double factor = uv_scale(s), d_area = area_derivative(s);
+  for (int t = 0; t < domain_.num_chart_triangles; ++t) {
     const Face& f = domain_.triangles[t];
     const UVTriangle uv = {domain_.uv[f[0]], domain_.uv[f[1]], domain_.uv[f[2]]};
-    const double area = signed_area(uv);
-    if (!is_well_oriented(uv)) return kInfinity;
-    if (!domain_.is_chart_triangle(t)) continue;
-    s.uv_area += area;
-    if (!(domain_.surface[t].area > 0.0)) continue;
-    Vector6 g;
-    s.stretch += domain_.surface[t].area * metric_.energy(domain_.surface[t], uv, g);
+    const double area = domain_.surface[t].area;
+    Vector6 g = Vector6::Zero();
+    if (area > 0.0) {
+      metric_.energy(domain_.surface[t], scaled(uv, factor), g);
+      g *= area * factor;
+    }
     for (int k = 0; k < 3; ++k) {
-      gradient[2 * f[k]] += domain_.surface[t].area * g[2 * k];
-      gradient[2 * f[k] + 1] += domain_.surface[t].area * g[2 * k + 1];
-      if (scaled_) {
-        const Vec2 ag = area_gradient(uv, k);
-        area_grad[2 * f[k]] += ag.x();
-        area_grad[2 * f[k] + 1] += ag.y();
-      }
+      const Vec2 total = g.segment<2>(2 * k) + (scaled_ ? Vec2(d_area * area_gradient(uv, k)) : Vec2::Zero());
+      gradient[2 * f[k]] += total.x();
+      gradient[2 * f[k] + 1] += total.y();
     }
   }
-  if (scaled_)
-    for (size_t i = 0; i < gradient.size(); ++i)
-      gradient[i] = (s.uv_area * gradient[i] + s.stretch * area_grad[i]) / domain_.surface_area;
   for (size_t v = 0; v < domain_.uv.size(); ++v)
     if (!domain_.movable[v]) gradient[2 * v] = gradient[2 * v + 1] = 0.0;
-  return value(s);
+  return energy;
+}
+
+double UnfoldingObjective::uv_area_gradient(std::vector<double>& gradient) const {
+  gradient.assign(2 * domain_.uv.size(), 0.0);
+  double area = 0.0;
+  for (int t = 0; t < domain_.num_chart_triangles; ++t) {
+    const Face& f = domain_.triangles[t];
+    const UVTriangle uv = {domain_.uv[f[0]], domain_.uv[f[1]], domain_.uv[f[2]]};
+    area += signed_area(uv);
+    for (int k = 0; k < 3; ++k) {
+      const Vec2 g = area_gradient(uv, k);
+      gradient[2 * f[k]] += g.x();
+      gradient[2 * f[k] + 1] += g.y();
+    }
+  }
+  for (size_t v = 0; v < domain_.uv.size(); ++v)
+    if (!domain_.movable[v]) gradient[2 * v] = gradient[2 * v + 1] = 0.0;
+  return area;
 }
 
 }  // namespace fa

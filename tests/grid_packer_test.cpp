@@ -1,6 +1,8 @@
 #include "solvers/grid_packer.hpp"
 
 #include <gtest/gtest.h>
+
+#include <numbers>
 #include <tbb/global_control.h>
 
 #include <cmath>
@@ -224,6 +226,22 @@ TEST(GridPacker, UniformChartScaleEqualizesTexelDensity) {
   const std::vector<ChartUV> kept = packed(charts, options);
   first = {kept[0]}, second = {kept[1]};
   EXPECT_NEAR(input_uv_area(second) / input_uv_area(first), 100.0, 1e-6);
+}
+
+TEST(GridPacker, UniformChartScaleKeepsALongCurledStripAtItsArea) {
+  // An 8 × 0.5 strip wound three times round a thin cylinder (a helix, so it does not touch
+  // itself), next to a unit square: flattened, the strip is far wider than its 3D bounding box,
+  // and still both must leave with UV area in proportion to 3D area.
+  ChartUV strip = fixtures::flat_chart(shapes::grid(96, 2, 8.0, 0.5), 1.0, 0.0);
+  for (Vec3& p : strip.chart.mesh.positions) {
+    const double angle = p.x() / 0.4;
+    p = Vec3(0.4 * std::cos(angle), 0.4 * std::sin(angle), p.y() + 0.6 * angle / (2.0 * std::numbers::pi));
+  }
+  const std::vector<ChartUV> charts = {strip, fixtures::flat_chart(shapes::grid(2, 2), 3.0, 0.0)};
+  const std::vector<ChartUV> result = packed(charts, GridPackerOptions{});
+  const double uv_ratio = input_uv_area({result[0]}) / input_uv_area({result[1]});
+  const double surface_ratio = surface_area(charts[0].chart.mesh) / surface_area(charts[1].chart.mesh);
+  EXPECT_NEAR(uv_ratio / surface_ratio, 1.0, 1e-6);
 }
 
 TEST(GridPacker, HugeChartIsScaledNotDropped) {

@@ -57,6 +57,21 @@ inline Mesh cut_cone(int around, int rings) {
   return mesh;
 }
 
+// A finger: a hemisphere of radius 1 on an open cylinder of length `length`, from a disk of
+// `rings` × `segments` mapped by arc length from the tip. Floater's map (the rim on the circle)
+// compresses the tip by about e^-length, as segmentation's protrusions are.
+inline Chart finger(int rings, int segments, double length) {
+  Mesh mesh = shapes::disk(rings, segments, 1.0);
+  const double total = 0.5 * std::numbers::pi + length;
+  for (Vec3& p : mesh.positions) {
+    const double s = p.head<2>().norm() * total, theta = std::atan2(p.y(), p.x());
+    const double radius = s < 0.5 * std::numbers::pi ? std::sin(s) : 1.0;
+    const double z = s < 0.5 * std::numbers::pi ? std::cos(s) : 0.5 * std::numbers::pi - s;
+    p = Vec3(radius * std::cos(theta), radius * std::sin(theta), z);
+  }
+  return chart_of(mesh);
+}
+
 // A curved patch with a hole filled by filler faces (face_source = -1), as segmentation leaves it.
 //! `n` by `n` quads (2n² faces) over [0,2]², a filled hole near (1.2, 0.9).
 inline Chart wavy_patch_with_filled_hole(int n = 24) {

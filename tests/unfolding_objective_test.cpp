@@ -1,0 +1,111 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "metrics/register.hpp"
+#include "solvers/floater.hpp"
+#include "solvers/unfolding_objective.hpp"
+#include "tests/unfolding_fixtures.hpp"
+
+namespace fa {
+namespace {
+
+std::unique_ptr<StretchMetric> make_metric(const std::string& name) {
+  register_metrics();
+  return StretchMetricRegistry::instance().create(YAML::Node(name), "metric");
+}
+
+const char* const kScalableMetrics[] = {"green-lagrange", "sander-l2", "sander-linf", "symmetric-dirichlet"};
+
+TEST(ScaleTerms, GiveTheDensityOfTheScaledMap) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> entry(-2.0, 2.0);
+  for (const char* name : kScalableMetrics) {
+    const auto metric = make_metric(name);
+    for (int trial = 0; trial < 20; ++trial) {
+      Matrix2 j;
+      j << entry(rng), entry(rng), entry(rng), entry(rng);
+      if (j.determinant() < 0.1) j.col(0) *= -1.0;
+      for (double r : {0.3, 1.0, 2.7}) {
+        const double expected = metric->density(std::sqrt(r) * j, nullptr);
+        EXPECT_NEAR(scaled_density(*metric->scale_terms(j), r), expected, 1e-9 * (1.0 + expected)) << name;
+      }
+    }
+  }
+  EXPECT_FALSE(make_metric("sorkine")->scale_terms(Matrix2::Identity()));
+}
+
+// A real optimization problem: the curved patch with its filled hole, Floater's map, the scaffold.
+UnfoldingDomain wavy_domain(UnfoldingScale scale) {
+  const Chart chart = fixtures::wavy_patch_with_filled_hole(10);
+  UnfoldingDomain domain =
+      make_unfolding_domain(chart, floater_parameterization(chart.mesh, "wavy"), ScaffoldOptions{}, "wavy");
+  domain.scale = scale;
+  // Off the circle, so that boundary vertices have non-zero gradients of every kind.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> jitter(-0.002, 0.002);
+  for (int v = 0; v < domain.num_chart_vertices; ++v) domain.uv[v] += Vec2(jitter(rng), jitter(rng));
+  EXPECT_TRUE(domain_is_embedded(domain));
+  return domain;
+}
+
+TEST(UnfoldingObjective, AtTheSurfaceAreaItDoesNotDependOnTheLayoutsSize) {
+  for (const char* name : kScalableMetrics) {
+    const auto metric = make_metric(name);
+    UnfoldingDomain domain = wavy_domain(UnfoldingScale::SurfaceArea);
+    const UnfoldingObjective objective(domain, *metric);
+    const double before = objective.total();
+    for (Vec2& p : domain.uv) p *= 3.7;
+    EXPECT_NEAR(objective.total(), before, 1e-9 * before) << name;
+  }
+  // At the absolute scale Green-Lagrange has a size of its own.
+  const auto gl = make_metric("green-lagrange");
+  UnfoldingDomain domain = wavy_domain(UnfoldingScale::Absolute);
+  const UnfoldingObjective objective(domain, *gl);
+  const double before = objective.total();
+  for (Vec2& p : domain.uv) p *= 3.7;
+  EXPECT_GT(std::abs(objective.total() - before), 0.1 * before);
+}
+
+TEST(UnfoldingObjective, GradientsMatchFiniteDifferencesAndMovesAreExact) {
+  for (const UnfoldingScale scale : {UnfoldingScale::SurfaceArea, UnfoldingScale::Absolute})
+    for (const char* name : {"green-lagrange", "sander-l2", "symmetric-dirichlet"}) {
+      const auto metric = make_metric(name);
+      if (scale == UnfoldingScale::Absolute && metric->needs_global_scale()) continue;
+      UnfoldingDomain domain = wavy_domain(scale);
+      const UnfoldingObjective objective(domain, *metric);
+      std::vector<double> gradient;
+      const double energy = objective.gradient(gradient);
+      EXPECT_NEAR(energy, objective.total(), 1e-12 * energy);
+      const UnfoldingObjective::Sums global = objective.sums();
+      // Vertex 0 is on the chart's boundary (Floater's circle), the middle one inside.
+      for (int v : {0, domain.num_chart_vertices / 2}) {
+        const Vec2 local = objective.local_gradient(v, global, domain.uv[v]);
+        for (int axis = 0; axis < 2; ++axis) {
+          const double h = 1e-6;
+          const Vec2 start = domain.uv[v];
+          domain.uv[v][axis] = start[axis] + h;
+          const double up = objective.total();
+          domain.uv[v][axis] = start[axis] - h;
+          const double down = objective.total();
+          domain.uv[v] = start;
+          const double numeric = (up - down) / (2.0 * h);
+          const double tolerance = 1e-5 * (std::abs(numeric) + 1e-3 * energy);
+          EXPECT_NEAR(gradient[2 * v + axis], numeric, tolerance) << name << " vertex " << v;
+          EXPECT_NEAR(local[axis], numeric, tolerance) << name << " vertex " << v;
+        }
+        // The one-ring predicts the whole objective after a move exactly.
+        const Vec2 target = domain.uv[v] + Vec2(1e-3, -5e-4);
+        const double predicted =
+            objective.moved_value(global, objective.local(v, domain.uv[v]), objective.local(v, target));
+        const Vec2 start = domain.uv[v];
+        domain.uv[v] = target;
+        EXPECT_NEAR(predicted, objective.total(), 1e-10 * energy) << name;
+        domain.uv[v] = start;
+      }
+    }
+}
+
+}  // namespace
+}  // namespace fa
