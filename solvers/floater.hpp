@@ -19,17 +19,20 @@ namespace fa {
 //! exceeds kMaxFlattenedAngle (a fold or a needle-sharp cone: the flattened ring does not surround
 //! the vertex, and these weights would put it on a ring edge, collapsing a triangle), the vertex
 //! gets uniform weights instead (Tutte's). The linear system is solved with Eigen's sparse LU.
-//! Every weight is positive, so the result (one UV per vertex, #V, positively oriented) has
-//! neither flipped nor degenerate triangles (Tutte's and Floater's theorem, convex boundary).
+//! Every weight is positive, so the result (one UV per vertex, #V, positively oriented) has no
+//! flipped triangle and, in exact arithmetic, no degenerate one (Tutte's and Floater's theorem,
+//! convex boundary); in floating point, crowding at the far end of a long narrow region can still
+//! take triangle areas below rounding.
 //! \throw TopologyError if the mesh is not a disk, SolverError if a one-ring is degenerate (zero
 //! length edge, no angle) or the solve fails; both name `chart_name`.
 std::vector<Vec2> floater_parameterization(const Mesh& mesh, const std::string& chart_name);
 
 //! The largest angle, at a vertex, of a triangle of its flattened one-ring for which Floater's
-//! shape-preserving weights are used: 0.99π. Above it the vertex would land within about
-//! sin(0.01π) ≈ 3% of its ring's width from the opposite edge, a triangle the optimizer cannot
-//! open again (a collapsed triangle is a stationary point of Green-Lagrange stretch).
-inline constexpr double kMaxFlattenedAngle = 0.99 * std::numbers::pi;
+//! shape-preserving weights are used: π − 1e-4. At a fold the scaled angle is π to rounding
+//! (kitten_cracked.off: relative UV area 4e-13), a triangle no optimizer opens again (a collapsed
+//! triangle is a stationary point of Green-Lagrange stretch); a sliver of the input itself can
+//! come close (cow.off: π − 1.3e-3 at a valence-3 vertex) and keeps its shape-preserving weights.
+inline constexpr double kMaxFlattenedAngle = std::numbers::pi - 1e-4;
 
 //! The boundary loop of a disk spread over a circle of `radius` centred at the origin, spaced by
 //! the 3D arc length, counter-clockwise. \throw SolverError if the loop has zero length.
