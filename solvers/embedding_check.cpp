@@ -24,8 +24,9 @@ bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2&
 
 std::string EmbeddingCheck::describe() const {
   return std::to_string(non_finite_vertices) + " non-finite vertices, " + std::to_string(flipped_triangles) +
-         " flipped and " + std::to_string(degenerate_triangles) + " degenerate triangles, " +
-         std::to_string(boundary_crossings) + " boundary crossings";
+         " flipped, " + std::to_string(degenerate_triangles) + " degenerate and " +
+         std::to_string(negligible_triangles) + " nearly collapsed triangles, " + std::to_string(boundary_crossings) +
+         " boundary crossings";
 }
 
 double signed_uv_area(const std::vector<Vec2>& uv, const Face& t) {
@@ -54,13 +55,16 @@ int count_segment_crossings(const std::vector<Vec2>& points, const std::vector<s
   return crossings;
 }
 
-EmbeddingCheck check_embedding(const TrackedMesh& chart, const std::vector<Vec2>& uv) {
+EmbeddingCheck check_embedding(const TrackedMesh& chart, const std::vector<Vec2>& uv,
+                               const EmbeddingCheckOptions& options) {
   EmbeddingCheck check;
   for (const Vec2& p : uv)
     if (!p.allFinite()) ++check.non_finite_vertices;
   if (check.non_finite_vertices > 0) return check;
   Mesh input;
   input.positions = chart.mesh.positions;
+  std::vector<int> open_faces;  // positively oriented input faces
+  double surface = 0.0, uv_area = 0.0;
   for (int f = 0; f < chart.mesh.num_faces(); ++f) {
     if (chart.is_filler(f)) continue;
     input.faces.push_back(chart.mesh.faces[f]);
@@ -70,6 +74,15 @@ EmbeddingCheck check_embedding(const TrackedMesh& chart, const std::vector<Vec2>
                           Kernel::Point_2(uv[t[2]].x(), uv[t[2]].y()));
     if (orientation == CGAL::RIGHT_TURN) ++check.flipped_triangles;
     if (orientation == CGAL::COLLINEAR) ++check.degenerate_triangles;
+    if (orientation == CGAL::LEFT_TURN) open_faces.push_back(f);
+    surface += face_area(chart.mesh, f);
+    uv_area += std::abs(signed_uv_area(uv, t));
+  }
+  if (uv_area > 0.0 && surface > 0.0) {
+    const double rho_squared = surface / uv_area;
+    for (int f : open_faces)
+      if (rho_squared * signed_uv_area(uv, chart.mesh.faces[f]) <= options.min_area_ratio * face_area(chart.mesh, f))
+        ++check.negligible_triangles;
   }
   const Topology topology = build_topology(input);
   std::vector<std::array<int, 2>> boundary;
