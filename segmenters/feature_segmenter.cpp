@@ -7,6 +7,7 @@
 #include "core/close_boundaries.hpp"
 #include "core/errors.hpp"
 #include "core/topology.hpp"
+#include "segmenters/chart_filler.hpp"
 #include "segmenters/disk_cut.hpp"
 #include "segmenters/genus_reduction.hpp"
 
@@ -161,15 +162,19 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
 
   stage = std::chrono::steady_clock::now();
   PatchCreationReport patch_report;
+  FillerTrimReport filler_report;
   for (int r = 0; r < static_cast<int>(regions.size()); ++r) {
     progress.report("patch creation", static_cast<double>(r) / static_cast<double>(regions.size()));
     std::vector<Chart> charts = create_patches(regions[r], r, options.patches, patch_report);
-    // A chart of filler faces only (a patch inside a filled hole) has nothing to parameterize.
-    for (Chart& chart : charts)
-      if (chart.num_input_faces() > 0) segmentation.charts.push_back(std::move(chart));
+    // Only the filler that closes holes of a chart's input faces stays (a chart of filler faces
+    // only, a patch inside a filled hole, has nothing to parameterize and goes).
+    for (const Chart& chart : charts)
+      for (Chart& trimmed : trim_chart_filler(chart, &filler_report)) segmentation.charts.push_back(std::move(trimmed));
   }
   progress.report("patch creation", 1.0);
   diagnostics["patch_creation"] = patch_report.to_json();
+  diagnostics["filler_trim"] = {{"filler_faces_removed", filler_report.filler_faces_removed},
+                                {"charts_split", filler_report.charts_split}};
   diagnostics["charts"] = segmentation.charts.size();
   diagnostics["seconds_patch_creation"] = seconds_since(stage);
 

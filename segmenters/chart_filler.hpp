@@ -1,0 +1,33 @@
+#pragma once
+// Keeping only the filler a chart needs. Hole filling closes every boundary before segmentation,
+// so a chart's cut may run through filled holes, and a chart can end up mostly filler, with its
+// input faces in pieces joined only through filler. Filler carries no stretch, but Floater's map
+// spreads the chart over its whole area: input triangles at the end of a long filler region are
+// crowded together (harmonic maps shrink exponentially along a narrow strip) until their UV area
+// is below rounding (inverted_triangles.obj: 9 input faces among 2735 filler faces, four of them
+// at relative area 1e-12). The filler a chart needs is what closes the holes of its input faces.
+
+#include <vector>
+
+#include "core/chart.hpp"
+
+namespace fa {
+
+//! What trim_chart_filler did, for the segmenter's diagnostics.
+struct FillerTrimReport {
+  int filler_faces_removed = 0;  //!< peeled from the boundary, or joining pieces
+  int charts_split = 0;          //!< charts whose input faces became several charts
+};
+
+//! Removes the filler faces a chart does not need and splits it by its input faces:
+//!  1. peels filler faces off the boundary, one at a time, as long as the chart stays a disk (a face
+//!     with one boundary edge whose opposite vertex is interior, or with two boundary edges);
+//!  2. if the input faces then fall into several edge-connected pieces, each piece becomes a
+//!     chart together with the filler components that only it surrounds (holes of that piece);
+//!     filler joining pieces or reaching the boundary is dropped. This is done only if every
+//!     piece so formed is a disk; otherwise the peeled chart is kept whole.
+//! The charts keep the chart's profile, region and tracking. A chart without filler comes back
+//! unchanged; a chart without input faces gives no chart (nothing to parameterize).
+std::vector<Chart> trim_chart_filler(const Chart& chart, FillerTrimReport* report = nullptr);
+
+}  // namespace fa
