@@ -12,10 +12,13 @@
 #include "core/shapes.hpp"
 #include "core/topology.hpp"
 #include "core/validation.hpp"
+#include "segmenters/chart_filler.hpp"
 #include "segmenters/feature_segmenter.hpp"
 #include "solvers/disk_topology.hpp"
 #include "solvers/embedding_check.hpp"
 #include "solvers/floater.hpp"
+#include "solvers/grid_packer.hpp"
+#include "tests/packing_fixtures.hpp"
 
 namespace fa {
 namespace {
@@ -162,6 +165,121 @@ TEST(DegenerateCharts, HandZeroAreaIsClosedAndEveryChartHasAFloaterMap) {
 }
 
 TEST(DegenerateCharts, KittenCrackedChartsHaveOpenFloaterMaps) { expect_open_floater_maps("kitten_cracked.off"); }
+
+
+// A unit square as two triangles whose UV map squeezes the first one to `height` in v: at the
+// chart's scale its area ratio is about 4 × height.
+ChartUV squeezed_square(double height) {
+  Mesh square;
+  square.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  square.faces = {{0, 1, 2}, {0, 2, 3}};
+  ChartUV chart;
+  static_cast<TrackedMesh&>(chart.chart) = TrackedMesh::from_input(square);
+  chart.uv = {{0, 0}, {1, 0}, {0.5, height}, {0, 1}};
+  return chart;
+}
+
+TEST(DegenerateCharts, EmbeddingCheckRejectsNearlyCollapsedTriangles) {
+  const ChartUV collapsed = squeezed_square(1e-13);
+  const EmbeddingCheck check = check_embedding(collapsed.chart, collapsed.uv);
+  EXPECT_EQ(check.flipped_triangles + check.degenerate_triangles, 0);
+  EXPECT_EQ(check.negligible_triangles, 1);
+  EXPECT_FALSE(check.ok());
+  EXPECT_NE(check.describe().find("1 nearly collapsed"), std::string::npos) << check.describe();
+  // The ratio is the chart's own: scaling or moving the map changes nothing.
+  ChartUV moved = collapsed;
+  for (Vec2& p : moved.uv) p = 1e-3 * p + Vec2(0.5, -0.25);
+  EXPECT_EQ(check_embedding(moved.chart, moved.uv).negligible_triangles, 1);
+  const ChartUV thin = squeezed_square(1e-8);
+  EXPECT_TRUE(check_embedding(thin.chart, thin.uv).ok());
+  EXPECT_FALSE(check_embedding(thin.chart, thin.uv, {.min_area_ratio = 1e-6}).ok());
+}
+
+TEST(DegenerateCharts, PackingKeepsEveryAcceptedTriangleOpen) {
+  // A chart just above the embedding check's threshold, far from the origin, among others: after
+  // the packer's rotation, scaling and translation (every turn, and with mirroring off) its thin
+  // triangle keeps its orientation and its share of the area.
+  for (const double angle : {0.0, 0.3, 1.2, 2.5}) {
+    std::vector<ChartUV> charts = fixtures::assorted_charts(6);
+    ChartUV thin = squeezed_square(5e-10);
+    const Eigen::Rotation2Dd rotation(angle);
+    for (Vec2& p : thin.uv) p = 1e4 * (rotation * p) + Vec2(3e7, -1e7);
+    ASSERT_TRUE(check_embedding(thin.chart, thin.uv).ok());
+    const double before = signed_uv_area(thin.uv, thin.chart.mesh.faces[0]) /
+                          (signed_uv_area(thin.uv, thin.chart.mesh.faces[0]) + signed_uv_area(thin.uv, thin.chart.mesh.faces[1]));
+    charts.push_back(thin);
+    // The fixtures' own windings (some of their maps are mirrored), to compare with afterwards.
+    std::vector<std::vector<double>> winding(charts.size());
+    for (size_t c = 0; c < charts.size(); ++c)
+      for (const Face& t : charts[c].chart.mesh.faces) winding[c].push_back(signed_uv_area(charts[c].uv, t));
+    Progress quiet;
+    pack_charts_on_grid(charts, GridPackerOptions{}, quiet);
+    for (size_t c = 0; c < charts.size(); ++c)
+      for (size_t f = 0; f < winding[c].size(); ++f)
+        EXPECT_GT(winding[c][f] * signed_uv_area(charts[c].uv, charts[c].chart.mesh.faces[f]), 0.0) << c << " " << f;
+    const ChartUV& packed = charts.back();
+    const EmbeddingCheck check = check_embedding(packed.chart, packed.uv);
+    EXPECT_TRUE(check.ok()) << check.describe();
+    const double after = signed_uv_area(packed.uv, packed.chart.mesh.faces[0]) /
+                         (signed_uv_area(packed.uv, packed.chart.mesh.faces[0]) +
+                          signed_uv_area(packed.uv, packed.chart.mesh.faces[1]));
+    EXPECT_NEAR(after / before, 1.0, 1e-3) << angle;
+  }
+}
+
+// A 12 × 12 grid that is filler except an annulus of input faces around a filled hole ([1,5]² minus
+// [2,4]²) and a block of input faces ([7,11]²), joined only through filler: as a chart, Floater's
+// map would spread both over the whole grid.
+TEST(DegenerateCharts, FillerIsTrimmedToTheHolesOfEachInputPiece) {
+  Chart chart;
+  static_cast<TrackedMesh&>(chart) = TrackedMesh::from_input(shapes::grid(12, 12, 12.0, 12.0));
+  chart.region = 3;
+  auto inside = [](const Vec3& p, double lo, double hi) { return p.x() > lo && p.x() < hi && p.y() > lo && p.y() < hi; };
+  int annulus = 0, hole = 0, block = 0;
+  for (int f = 0; f < chart.mesh.num_faces(); ++f) {
+    const Face& t = chart.mesh.faces[f];
+    const Vec3 centre = (chart.mesh.positions[t[0]] + chart.mesh.positions[t[1]] + chart.mesh.positions[t[2]]) / 3.0;
+    if (inside(centre, 2, 4)) {
+      chart.face_source[f] = -1;
+      ++hole;
+    } else if (inside(centre, 1, 5)) {
+      ++annulus;
+    } else if (inside(centre, 7, 11)) {
+      ++block;
+    } else {
+      chart.face_source[f] = -1;
+    }
+  }
+  ASSERT_EQ(hole, 8);
+  FillerTrimReport report;
+  const std::vector<Chart> charts = trim_chart_filler(chart, &report);
+  ASSERT_EQ(charts.size(), 2u);
+  EXPECT_EQ(report.charts_split, 1);
+  EXPECT_EQ(report.filler_faces_removed, 288 - annulus - block - hole);
+  int inputs = 0;
+  for (const Chart& piece : charts) {
+    EXPECT_EQ(piece.region, 3);
+    EXPECT_EQ(euler_characteristic(piece.mesh), 1);
+    EXPECT_EQ(boundary_loops(piece.mesh, build_topology(piece.mesh)).size(), 1u);
+    inputs += piece.num_input_faces();
+    // Sources still name the input faces, and the filler kept is the annulus's hole.
+    for (int f = 0; f < piece.mesh.num_faces(); ++f) {
+      if (!piece.is_filler(f)) EXPECT_GE(chart.face_source[piece.face_source[f]], 0);
+    }
+  }
+  EXPECT_EQ(inputs, annulus + block);
+  EXPECT_EQ(charts[0].mesh.num_faces() - charts[0].num_input_faces(), hole);
+  EXPECT_EQ(charts[1].mesh.num_faces(), charts[1].num_input_faces());
+  // A chart without filler comes back as it is; one without input faces goes.
+  const std::vector<Chart> same = trim_chart_filler(charts[1]);
+  ASSERT_EQ(same.size(), 1u);
+  EXPECT_EQ(same[0].mesh.faces, charts[1].mesh.faces);
+  Chart filler_only = chart;
+  std::fill(filler_only.face_source.begin(), filler_only.face_source.end(), -1);
+  EXPECT_TRUE(trim_chart_filler(filler_only).empty());
+}
+
+TEST(DegenerateCharts, InvertedTrianglesChartsHaveOpenFloaterMaps) { expect_open_floater_maps("inverted_triangles.obj"); }
 
 }  // namespace
 }  // namespace fa
