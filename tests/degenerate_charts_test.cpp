@@ -264,7 +264,9 @@ TEST(DegenerateCharts, FillerIsTrimmedToTheHolesOfEachInputPiece) {
     inputs += piece.num_input_faces();
     // Sources still name the input faces, and the filler kept is the annulus's hole.
     for (int f = 0; f < piece.mesh.num_faces(); ++f) {
-      if (!piece.is_filler(f)) EXPECT_GE(chart.face_source[piece.face_source[f]], 0);
+      if (!piece.is_filler(f)) {
+        EXPECT_GE(chart.face_source[piece.face_source[f]], 0);
+      }
     }
   }
   EXPECT_EQ(inputs, annulus + block);

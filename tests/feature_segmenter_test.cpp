@@ -106,10 +106,11 @@ TEST(FeatureSegmenter, TorusIsReducedToGenusZeroFirst) {
   EXPECT_EQ(s.diagnostics["genus"], 1);
   EXPECT_EQ(s.diagnostics["genus_reduction"]["cuts"], 1);
   EXPECT_GE(s.charts.size(), 1u);
-  bool filler = false;
+  // The genus cut's holes were filled; the filler that reaches a chart's boundary is trimmed.
+  int filler = s.diagnostics["filler_trim"]["filler_faces_removed"];
   for (const Chart& chart : s.charts)
-    for (int f = 0; f < chart.mesh.num_faces(); ++f) filler = filler || chart.is_filler(f);
-  EXPECT_TRUE(filler);  // the genus cut's holes were filled
+    for (int f = 0; f < chart.mesh.num_faces(); ++f) filler += chart.is_filler(f) ? 1 : 0;
+  EXPECT_GT(filler, 0);
   const Segmentation two = segment(shapes::double_torus());
   EXPECT_EQ(two.diagnostics["genus"], 2);
   EXPECT_EQ(two.diagnostics["genus_reduction"]["cuts"], 2);
