@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
@@ -11,6 +12,8 @@
 
 #include "core/errors.hpp"
 #include "metrics/symmetric_dirichlet.hpp"
+#include "solvers/coarse_to_fine.hpp"
+#include "solvers/parallel_newton.hpp"
 #include "solvers/projected_hessian.hpp"
 
 namespace fa {
@@ -22,6 +25,11 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   options.read("extrapolation_armijo", extrapolation_armijo);
   options.read("supernodal_min_unknowns", supernodal_min_unknowns);
   options.read("pattern_rebuild_fraction", pattern_rebuild_fraction);
+  options.read("coarse_to_fine_min_triangles", coarse_to_fine.min_triangles);
+  options.read("coarsening", coarse_to_fine.coarsening);
+  options.read("prolongation_local_sweeps", coarse_to_fine.local_sweeps);
+  if (!(coarse_to_fine.coarsening > 1.0)) throw ConfigError(options.where() + ": coarsening must be > 1");
+  if (coarse_to_fine.local_sweeps < 0) throw ConfigError(options.where() + ": prolongation_local_sweeps must be >= 0");
   if (!(pattern_rebuild_fraction >= 0.0)) throw ConfigError(options.where() + ": pattern_rebuild_fraction must be >= 0");
   if (!(scaffold_weight >= 0.0)) throw ConfigError(options.where() + ": scaffold_weight must be >= 0");
   if (!(extrapolation_armijo > 0.0 && extrapolation_armijo < 1.0))
@@ -223,8 +231,37 @@ class NewtonSystem {
 
 }  // namespace
 
+bool ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric,
+                                                       std::uint64_t seed, double initial_energy) const {
+  std::optional<CoarseLevel> coarse = make_coarse_level(domain, options_.coarse_to_fine);
+  if (!coarse) return false;
+  Progress quiet;
+  optimize(coarse->domain, metric, seed, quiet);
+  const std::vector<Vec2> initial = domain.uv;
+  bool better = prolong(*coarse, domain);
+  if (better) {
+    try {
+      retriangulate_scaffold(domain);  // throws if the carried-over boundary crosses itself
+      const UnfoldingObjective objective(domain, metric);
+      ParallelNewtonOptions local;
+      for (int s = 0; s < options_.coarse_to_fine.local_sweeps; ++s) {
+        parallel_newton_sweep(domain, objective, local);
+        retriangulate_scaffold(domain);
+      }
+      better = objective.total() < initial_energy;  // +inf if any triangle is flipped
+    } catch (const SolverError&) {
+      better = false;
+    }
+  }
+  if (!better) {
+    domain.uv = initial;
+    retriangulate_scaffold(domain);
+  }
+  return better;
+}
+
 OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, const StretchMetric& metric,
-                                                      std::uint64_t, Progress& progress) const {
+                                                      std::uint64_t seed, Progress& progress) const {
   const SymmetricDirichletMetric barrier;
   NewtonSystem system;
   std::vector<Matrix6> blocks;
@@ -310,7 +347,11 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       }
     }
   };
-  return run_sweeps(domain, metric, options_.sweeps, iteration, "projected-newton", progress);
+  const double initial_energy = UnfoldingObjective(domain, metric).total();
+  if (std::isfinite(initial_energy)) start_from_coarse_level(domain, metric, seed, initial_energy);
+  OptimizationReport report = run_sweeps(domain, metric, options_.sweeps, iteration, "projected-newton", progress);
+  report.initial_energy = initial_energy;
+  return report;
 }
 
 }  // namespace fa

@@ -13,8 +13,11 @@
 // because the whole step is bounded by the first triangle that would flip. As the barrier is at
 // its minimum at the start, any step that lowers chart energy + barrier lowers the chart energy.
 // The step is bounded by a fraction of the largest flip-free step, then backtracked (Armijo).
-// The scaffold is rebuilt after every iteration. Deterministic for any thread count.
+// The scaffold is rebuilt after every iteration. Large charts first solve a coarse level of
+// themselves and start from its result (solvers/coarse_to_fine.hpp). Deterministic for any
+// thread count.
 
+#include "solvers/coarse_to_fine.hpp"
 #include "solvers/optimizer.hpp"
 
 namespace fa {
@@ -40,6 +43,10 @@ struct ProjectedNewtonOptions {
   //! of the scaffold triangles join vertices it does not couple (default 0.02); the others then
   //! add only the diagonal blocks of their Hessians.
   double pattern_rebuild_fraction = 0.02;
+  //! Large charts start from the optimum of a coarse level (solvers/coarse_to_fine.hpp), which
+  //! is optimized the same way. Options `coarse_to_fine_min_triangles` (default 4000; 0 never),
+  //! `coarsening` (default 10) and `prolongation_local_sweeps` (default 4).
+  CoarseToFineOptions coarse_to_fine;
   void read(OptionReader& options);
 };
 
@@ -51,6 +58,12 @@ class ProjectedNewtonOptimizer : public Optimizer {
                               Progress& progress) const override;
 
  private:
+  //! Replaces the domain's map by the coarse level's optimum carried over to it, when there is a
+  //! coarse level and the result is flip-free, its boundary simple and its energy below
+  //! `initial_energy`; otherwise leaves the domain as it was. Returns whether it did.
+  bool start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t seed,
+                               double initial_energy) const;
+
   ProjectedNewtonOptions options_;
 };
 

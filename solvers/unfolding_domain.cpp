@@ -66,6 +66,7 @@ UnfoldingDomain make_unfolding_domain(const Chart& chart, const std::vector<Vec2
   domain.scaffold = options;
   domain.num_chart_vertices = mesh.num_vertices();
   domain.uv = initial_uv;
+  domain.positions = mesh.positions;
 
   Mesh input;  // the input faces alone: their boundary is what the scaffold must keep
   input.positions = mesh.positions;
@@ -93,6 +94,10 @@ UnfoldingDomain make_unfolding_domain(const Chart& chart, const std::vector<Vec2
   domain.movable.assign(mesh.num_vertices(), 0);
   for (int v = 0; v < mesh.num_vertices(); ++v) domain.movable[v] = used[v];
 
+  {
+    const std::vector<std::vector<int>> loops = boundary_loops(mesh, build_topology(mesh));
+    if (loops.size() == 1) domain.outer_boundary = loops[0];
+  }
   if (options.enabled) {
     const Topology topology = build_topology(input);
     for (int e = 0; e < topology.num_edges(); ++e)

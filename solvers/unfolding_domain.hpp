@@ -33,6 +33,7 @@ struct UnfoldingDomain {
   //! Triangles [0, num_chart_triangles) are the chart's input faces (stretch), the rest scaffold.
   std::vector<Face> triangles;
   int num_chart_triangles = 0;
+  std::vector<Vec3> positions;           //!< #num_chart_vertices: the chart's 3D vertices
   std::vector<SurfaceTriangle> surface;  //!< #chart triangles: the 3D triangle in its plane
   double surface_area = 0.0;             //!< Σ of their 3D areas
   std::vector<char> movable;             //!< #uv
@@ -41,6 +42,9 @@ struct UnfoldingDomain {
   //! the scaffold triangulation must keep, and the vertices only filler faces use.
   std::vector<std::array<int, 2>> constraint_edges;
   std::vector<int> filler_only_vertices;
+  //! The chart's outer boundary loop (its faces, filler included, form a disk), in the faces'
+  //! orientation; empty if the chart is not a disk.
+  std::vector<int> outer_boundary;
   int num_square_vertices = 0;
 
   // Derived connectivity, refreshed by update_connectivity() after the triangles change.
