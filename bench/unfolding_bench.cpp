@@ -1,7 +1,8 @@
 // Speed of patch unfolding (paper §4): Floater's map, one sweep and a full optimization of
 // Green-Lagrange with the scaffold, per optimizer, on curved charts of about 10k and 100k faces
 // (a height field over [0,2]² with a filled hole). Counters: GL mean E after (and, for the full
-// runs, the Floater map's), sweeps.
+// runs, the Floater map's), sweeps. Optimizer 4 is projected-newton without its coarse-to-fine
+// start, for comparison.
 
 #include <benchmark/benchmark.h>
 
@@ -15,7 +16,9 @@
 namespace fa {
 namespace {
 
-const char* const kOptimizers[] = {"random-line-search", "parallel-newton", "projected-newton", "ceres"};
+// YAML of each optimizer; the last is projected-newton without its coarse-to-fine start.
+const char* const kOptimizers[] = {"random-line-search", "parallel-newton", "projected-newton", "ceres",
+                                   "{name: projected-newton, coarse_to_fine_min_triangles: 0}"};
 
 // 71² · 2 = 10082 and 224² · 2 = 100352 faces.
 const Chart& chart_with_faces(int faces) {
@@ -28,10 +31,22 @@ double gl_mean(const Chart& chart, const std::vector<Vec2>& uv) {
   return measure_stretch(std::vector<ChartUV>{ChartUV{chart, uv, {}}}).gl_mean_e;
 }
 
-std::unique_ptr<Optimizer> make_optimizer(const std::string& name, int max_sweeps) {
+YAML::Node optimizer_node(int index) {
+  const YAML::Node node = YAML::Load(kOptimizers[index]);
+  if (node.IsMap()) return node;
+  YAML::Node map;
+  map["name"] = kOptimizers[index];
+  return map;
+}
+
+std::string optimizer_label(int index) {
+  const YAML::Node node = optimizer_node(index);
+  return node["name"].as<std::string>() + (node.size() > 1 ? " (no coarse-to-fine)" : "");
+}
+
+std::unique_ptr<Optimizer> make_optimizer(int index, int max_sweeps) {
   register_solvers();
-  YAML::Node node;
-  node["name"] = name;
+  YAML::Node node = optimizer_node(index);
   if (max_sweeps > 0) node["max_sweeps"] = max_sweeps;
   return OptimizerRegistry::instance().create(node, "optimizer");
 }
@@ -46,11 +61,11 @@ void BM_Floater(benchmark::State& state) {
 BENCHMARK(BM_Floater)->ArgName("faces")->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_OneSweep(benchmark::State& state) {
-  const std::string name = kOptimizers[state.range(0)];
+  const int index = static_cast<int>(state.range(0));
   const Chart& chart = chart_with_faces(static_cast<int>(state.range(1)));
   const UnfoldingDomain start =
       make_unfolding_domain(chart, floater_parameterization(chart.mesh, "bench"), ScaffoldOptions{}, "bench");
-  const auto optimizer = make_optimizer(name, 1);
+  const auto optimizer = make_optimizer(index, 1);
   register_metrics();
   const auto metric = StretchMetricRegistry::instance().create(YAML::Node("green-lagrange"), "metric");
   Progress quiet;
@@ -61,7 +76,7 @@ void BM_OneSweep(benchmark::State& state) {
     optimizer->optimize(domain, *metric, 1, quiet);
     benchmark::DoNotOptimize(domain.uv.data());
   }
-  state.SetLabel(name);
+  state.SetLabel(optimizer_label(index));
 }
 BENCHMARK(BM_OneSweep)
     ->ArgNames({"optimizer", "faces"})
@@ -70,20 +85,20 @@ BENCHMARK(BM_OneSweep)
     ->UseRealTime();
 
 void BM_FullOptimization(benchmark::State& state) {
-  const std::string name = kOptimizers[state.range(0)];
+  const int index = static_cast<int>(state.range(0));
   const Chart& chart = chart_with_faces(static_cast<int>(state.range(1)));
   register_solvers();
   YAML::Node node;
   node["name"] = "scaffold";
   node["metric"] = "green-lagrange";
-  node["optimizer"] = name;
+  node["optimizer"] = optimizer_node(index);
   const auto parameterizer = ParameterizerRegistry::instance().create(node, "parameterizer");
   Progress quiet;
   ChartUV result;
   OptimizationReport report;
   for (auto _ : state)
     result = static_cast<const ScaffoldParameterizer&>(*parameterizer).parameterize(chart, "bench", 1, quiet, report);
-  state.SetLabel(name);
+  state.SetLabel(optimizer_label(index));
   state.counters["gl_mean_E"] = gl_mean(chart, result.uv);
   state.counters["sweeps"] = report.sweeps;
 }
@@ -91,7 +106,7 @@ void BM_FullOptimization(benchmark::State& state) {
 BENCHMARK(BM_FullOptimization)
     ->ArgNames({"optimizer", "faces"})
     ->Args({0, 10000})
-    ->ArgsProduct({{1, 2, 3}, {10000, 100000}})
+    ->ArgsProduct({{1, 2, 3, 4}, {10000, 100000}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);

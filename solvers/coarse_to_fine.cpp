@@ -120,6 +120,7 @@ std::optional<CoarseLevel> make_coarse_level(const UnfoldingDomain& fine,
   } catch (const SolverError&) {
     return std::nullopt;
   }
+  level.domain.scale = fine.scale;
 
   // Each fine vertex in the coarse triangle it lies in; outside the coarse boundary (between a
   // coarse boundary edge and the chart's boundary), in the triangle on that edge.
