@@ -8,7 +8,9 @@
 #     `disk-cut`, shelf packing;
 #   FIGURES_MODE=feature: configs/paper.yaml, the `feature` segmenter's charts, grid packing.
 #   FIGURES_VARIANTS="floater projected-newton ...": which rows (default: floater and every
-#     optimizer with Green-Lagrange; `sander:<optimizer>` optimizes Sander's L2 instead).
+#     optimizer with Green-Lagrange; `sander:<optimizer>` optimizes Sander's L2 instead,
+#     `absolute:<optimizer>` optimizes Green-Lagrange at the absolute scale, not at each chart's
+#     3D area).
 set -euo pipefail
 cli=${1:-build/apps/featureatlas}
 shift || true
@@ -30,16 +32,20 @@ for mesh in "${meshes[@]}"; do
   for variant in "${variants[@]}"; do
     sets=(--set quality.image_error.enabled=false)
     metric=green-lagrange
+    scale=surface-area
     optimizer=$variant
     if [[ "$variant" == sander:* ]]; then
       metric=sander-l2
       optimizer=${variant#sander:}
+    elif [[ "$variant" == absolute:* ]]; then
+      scale=absolute
+      optimizer=${variant#absolute:}
     fi
     if [ "$variant" = floater ]; then
       sets+=(--set parameterizer.name=floater)
     else
       sets+=(--set parameterizer.name=scaffold --set parameterizer.metric=$metric
-             --set parameterizer.optimizer.name="$optimizer")
+             --set parameterizer.scale=$scale --set parameterizer.optimizer.name="$optimizer")
     fi
     /usr/bin/time -f "%U %S" -o "$out/time" "$cli" unwrap "$shared/$mesh" -o "$out/atlas.obj" \
       --config "$config" "${sets[@]}" --threads 2 --quiet --report "$out/report.json"
