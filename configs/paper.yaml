@@ -52,6 +52,7 @@ packer:
   mirroring: false    # reflected charts would flip the UV winding
   rotation: free      # free (minimum-area rectangle, then 90 degree steps) | quarter | none
   chart_scale: uniform  # uniform (one texel density) | keep
+  orders: 3           # placement orders tried (1: the paper's largest area first only)
 
 # What the pipeline measures and reports.
 quality:

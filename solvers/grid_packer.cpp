@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -380,6 +381,9 @@ GridPackerOptions read_grid_packer_options(OptionReader& reader) {
   reader.read("resolution", options.resolution);
   reader.read("gutter", options.gutter);
   reader.read("mirroring", options.mirroring);
+  reader.read("orders", options.orders);
+  if (options.orders < 1 || options.orders > 3)
+    throw ConfigError(reader.where() + ": orders must be 1, 2 or 3, got " + std::to_string(options.orders));
   std::string rotation = "free", chart_scale = "uniform";
   reader.read("rotation", rotation);
   reader.read("chart_scale", chart_scale);
@@ -426,11 +430,19 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
     PreparedChart chart = prepare_chart(charts[c], static_cast<int>(c), options);
     if (!chart.input_faces.empty()) prepared.push_back(std::move(chart));
   }
-  // Largest area first; the index breaks ties so the order is total.
-  std::vector<int> order(prepared.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int p, int q) { return prepared[p].area > prepared[q].area; });
+  // Largest first by area, by longest side, by bounding rectangle; the index breaks ties so each
+  // order is total.
+  const std::function<double(const PreparedChart&)> sizes[] = {
+      [](const PreparedChart& c) { return c.area; }, [](const PreparedChart& c) { return c.extent.maxCoeff(); },
+      [](const PreparedChart& c) { return c.extent.prod(); }};
+  std::vector<std::vector<int>> orders;
+  for (int k = 0; k < options.orders; ++k) {
+    std::vector<int> order(prepared.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int p, int q) { return sizes[k](prepared[p]) > sizes[k](prepared[q]); });
+    if (std::find(orders.begin(), orders.end(), order) == orders.end()) orders.push_back(std::move(order));
+  }
 
   std::vector<int> variations;
   const int turns = options.rotation == ChartRotation::None ? 1 : 4;
@@ -452,7 +464,11 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
   int attempts = 0;
   for (int round = 0; round < 60 && !prepared.empty(); ++round) {
     ++attempts;
-    Attempt attempt = pack_at_scale(charts, prepared, order, variations, scale, options, progress);
+    Attempt attempt;
+    for (const std::vector<int>& order : orders) {
+      Attempt candidate = pack_at_scale(charts, prepared, order, variations, scale, options, progress);
+      if (candidate.fits && (!attempt.fits || candidate.used < attempt.used)) attempt = std::move(candidate);
+    }
     if (attempt.fits) {
       if (scale > best_scale) {
         best_scale = scale;

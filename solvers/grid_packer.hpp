@@ -39,9 +39,15 @@ struct GridPackerOptions {
   bool mirroring = false;
   ChartRotation rotation = ChartRotation::Free;
   ChartScale chart_scale = ChartScale::Uniform;
+  //! How many placement orders are tried at each scale, the one giving the smallest square kept
+  //! (default 3): 1 = largest area first (the paper's), 2 adds longest side first, 3 adds largest
+  //! bounding rectangle first. Greedy placement is sensitive to the order: one long chart placed
+  //! early can leave a strip no later chart fills.
+  int orders = 3;
 };
 
-//! Reads resolution, gutter, mirroring, rotation (free|quarter|none), chart_scale (uniform|keep).
+//! Reads resolution, gutter, mirroring, rotation (free|quarter|none), chart_scale (uniform|keep),
+//! orders (1-3).
 //! \throw ConfigError for a value out of range.
 GridPackerOptions read_grid_packer_options(OptionReader& reader);
 

@@ -228,6 +228,25 @@ TEST(GridPacker, UniformChartScaleEqualizesTexelDensity) {
   EXPECT_NEAR(input_uv_area(second) / input_uv_area(first), 100.0, 1e-6);
 }
 
+TEST(GridPacker, MoreOrdersNeverPackWorse) {
+  // At every scale the orders' best square is kept, so trying more orders can only help; over
+  // several seeds it must help at least once, and no chart may overlap another.
+  int better = 0;
+  for (unsigned seed : {3u, 7u, 11u, 19u, 23u}) {
+    GridPackerOptions options;
+    options.resolution = 256;
+    nlohmann::json one, three;
+    options.orders = 1;
+    packed(fixtures::assorted_charts(12, seed), options, &one);
+    options.orders = 3;
+    const std::vector<ChartUV> result = packed(fixtures::assorted_charts(12, seed), options, &three);
+    EXPECT_GE(three["efficiency"].get<double>(), one["efficiency"].get<double>() - 1e-12) << seed;
+    better += three["efficiency"].get<double>() > one["efficiency"].get<double>() + 1e-6;
+    EXPECT_EQ(shared_pixels(result, 2048, -1), 0);
+  }
+  EXPECT_GT(better, 0);
+}
+
 TEST(GridPacker, UniformChartScaleKeepsALongCurledStripAtItsArea) {
   // An 8 × 0.5 strip wound three times round a thin cylinder (a helix, so it does not touch
   // itself), next to a unit square: flattened, the strip is far wider than its 3D bounding box,
