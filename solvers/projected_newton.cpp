@@ -256,10 +256,16 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
     if (objective.uses_global_scale()) {
       const double factor = objective.uv_scale(objective.sums());
       if (!std::isfinite(factor)) return;
-      for (Vec2& p : domain.uv) p *= factor;
+      start = domain.uv;
+      if (factor != 1.0)
+        for (Vec2& p : domain.uv) p *= factor;
     }
     const double chart_energy = objective.gradient(gradient);
-    if (!std::isfinite(chart_energy)) return;
+    if (!std::isfinite(chart_energy)) {
+      // Rounding the scaled coordinates flipped a nearly degenerate triangle: keep the layout.
+      if (objective.uses_global_scale()) domain.uv = start;
+      return;
+    }
     const std::vector<SurfaceTriangle> rest = scaffold_rest_shapes(domain);
     const double weight = options_.scaffold_weight * chart_energy / domain.surface_area;
 
