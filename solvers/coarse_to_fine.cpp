@@ -34,24 +34,32 @@ bool is_convex(const std::vector<Vec2>& uv, const std::vector<int>& loop) {
   return true;
 }
 
-// Vertices (in `candidates` order) each at least `radius` away in 3D from all taken before it.
+// Vertices (in `candidates` order) each at least `radius` away in 3D from all taken before it;
+// empty if the radius is not positive or is too small for the chart's extent.
 std::vector<int> sample_evenly(const std::vector<Vec3>& positions, const std::vector<int>& candidates,
                                double radius) {
-  auto cell_of = [&](const Vec3& p) { return Eigen::Vector3i((p / radius).array().floor().cast<int>()); };
-  auto key = [](const Eigen::Vector3i& c) {
-    return (static_cast<std::int64_t>(c.x()) * 73856093) ^ (static_cast<std::int64_t>(c.y()) * 19349663) ^
-           (static_cast<std::int64_t>(c.z()) * 83492791);
+  if (!(radius > 0.0) || candidates.empty()) return {};
+  Vec3 lo = positions[candidates[0]], hi = lo;
+  for (int v : candidates) {
+    lo = lo.cwiseMin(positions[v]);
+    hi = hi.cwiseMax(positions[v]);
+  }
+  if (!((hi - lo).maxCoeff() / radius < 1e9)) return {};
+  using Cell = Eigen::Matrix<std::int64_t, 3, 1>;
+  auto cell_of = [&](const Vec3& p) {
+    return Cell(((p - lo) / radius).array().floor().cast<std::int64_t>());
   };
+  auto key = [](const Cell& c) { return c.x() * 73856093 ^ c.y() * 19349663 ^ c.z() * 83492791; };
   std::unordered_map<std::int64_t, std::vector<int>> grid;
   std::vector<int> taken;
   for (int v : candidates) {
     const Vec3& p = positions[v];
-    const Eigen::Vector3i cell = cell_of(p);
+    const Cell cell = cell_of(p);
     bool free = true;
     for (int dx = -1; dx <= 1 && free; ++dx)
       for (int dy = -1; dy <= 1 && free; ++dy)
         for (int dz = -1; dz <= 1 && free; ++dz) {
-          const auto found = grid.find(key(cell + Eigen::Vector3i(dx, dy, dz)));
+          const auto found = grid.find(key(cell + Cell(dx, dy, dz)));
           if (found == grid.end()) continue;
           for (int w : found->second)
             if ((positions[w] - p).squaredNorm() < radius * radius) {
@@ -139,8 +147,10 @@ std::optional<CoarseLevel> make_coarse_level(const UnfoldingDomain& fine,
       corner[k] = coarse_uv[level.corners[v][k]];
     }
     const double area = cross(corner[1] - corner[0], corner[2] - corner[0]);
-    for (int k = 0; k < 3; ++k)
-      level.weights[v][k] = cross(corner[(k + 1) % 3] - fine.uv[v], corner[(k + 2) % 3] - fine.uv[v]) / area;
+    for (int k = 0; k < 3; ++k)  // a sliver too thin for doubles: its centroid
+      level.weights[v][k] =
+          area > 0.0 ? cross(corner[(k + 1) % 3] - fine.uv[v], corner[(k + 2) % 3] - fine.uv[v]) / area
+                     : 1.0 / 3.0;
   }
   return level;
 }
