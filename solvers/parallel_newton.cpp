@@ -47,7 +47,7 @@ bool newton_step(UnfoldingDomain& domain, const UnfoldingObjective& objective, c
   const double current = objective.moved_value(global, before, before);
   const double slope = gradient.dot(step);
   for (int k = 0; k <= options.line_search.backtracking_steps; ++k, t *= 0.5) {
-    const double energy = objective.moved_value(global, before, objective.local(v, start + t * step));
+    const double energy = objective.moved_value(global, before, objective.trial(v, start + t * step));
     if (energy <= current + 1e-4 * t * slope && energy < current) {
       domain.uv[v] = start + t * step;
       return true;

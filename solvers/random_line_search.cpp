@@ -37,7 +37,7 @@ OptimizationReport RandomLineSearchOptimizer::optimize(UnfoldingDomain& domain, 
       lo = std::max(lo, -2.0 * reach) * options_.kernel_fraction;
       const Vec2 start = domain.uv[v];
       const UnfoldingObjective::Sums before = objective.local(v, start);
-      auto energy_at = [&](double t) { return objective.moved_value(global, before, objective.local(v, start + t * d)); };
+      auto energy_at = [&](double t) { return objective.moved_value(global, before, objective.trial(v, start + t * d)); };
       const double current = objective.value(global);
       double a = lo, b = hi;
       double x1 = b - golden * (b - a), x2 = a + golden * (b - a);

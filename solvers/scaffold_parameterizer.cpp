@@ -76,7 +76,14 @@ ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::strin
     domain.scale = options_.scale;
     report = optimizer_->optimize(domain, *metric_, seed, progress);
     result.uv.assign(domain.uv.begin(), domain.uv.begin() + domain.num_chart_vertices);
-    if (domain.scale == UnfoldingScale::SurfaceArea || metric_->needs_global_scale()) normalize_scale(domain, result.uv);
+    if (domain.scale == UnfoldingScale::SurfaceArea || metric_->needs_global_scale()) {
+      // Rounding the scaled coordinates can make two parts of the boundary that the optimizer
+      // left within rounding of each other cross; then the map as optimized is kept (the
+      // packer's uniform scale sizes it).
+      std::vector<Vec2> scaled = result.uv;
+      normalize_scale(domain, scaled);
+      if (check_embedding(chart, scaled).ok()) result.uv = std::move(scaled);
+    }
     const EmbeddingCheck check = check_embedding(chart, result.uv);
     if (check.ok()) return result;
     failure = "optimizer '" + optimizer_->name() + "' left an invalid map: " + check.describe();

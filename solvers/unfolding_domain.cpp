@@ -48,6 +48,18 @@ bool is_well_oriented(const UVTriangle& uv) {
          CGAL::LEFT_TURN;
 }
 
+bool is_robustly_oriented(const UVTriangle& uv) {
+  if (!is_well_oriented(uv)) return false;
+  double longest = 0.0, magnitude = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    longest = std::max(longest, (uv[(k + 1) % 3] - uv[k]).norm());
+    magnitude = std::max(magnitude, uv[k].cwiseAbs().maxCoeff());
+  }
+  // Its height over the longest edge against the rounding error of its coordinates (≈ 1e-16 of
+  // their magnitude), with a margin of 10⁴.
+  return 2.0 * signed_area(uv) >= 1e-12 * longest * std::max(longest, magnitude);
+}
+
 bool domain_is_embedded(const UnfoldingDomain& domain) {
   for (const Vec2& p : domain.uv)
     if (!p.allFinite()) return false;

@@ -86,6 +86,11 @@ void retriangulate_scaffold(UnfoldingDomain& domain);
 //! would then see the boundary cross itself.
 bool is_well_oriented(const UVTriangle& uv);
 
+//! is_well_oriented, and not so thin that rounding its corners (a uniform scale, the packer's
+//! placement) can flip it: its height over its longest edge at least 1e-12 of the larger of that
+//! edge and its coordinates' magnitude.
+bool is_robustly_oriented(const UVTriangle& uv);
+
 //! True when every triangle (chart or scaffold) is_well_oriented and all UVs are finite.
 bool domain_is_embedded(const UnfoldingDomain& domain);
 

@@ -93,15 +93,20 @@ double UnfoldingObjective::area_derivative(const Sums& s) const {
   return d_dr / domain_.surface_area;
 }
 
-UnfoldingObjective::Sums UnfoldingObjective::local(int v, const Vec2& p) const {
+UnfoldingObjective::Sums UnfoldingObjective::around(int v, const Vec2& p, bool robust_scaffold) const {
   Sums s;
   for (int t : domain_.vertex_triangles.row(v)) {
     const UVTriangle uv = triangle_uv(t, v, p);
-    if (!is_well_oriented(uv)) return kFlipped;
-    if (domain_.is_chart_triangle(t)) add_triangle(t, uv, s);
+    const bool chart = domain_.is_chart_triangle(t);
+    if (!(robust_scaffold && !chart ? is_robustly_oriented(uv) : is_well_oriented(uv))) return kFlipped;
+    if (chart) add_triangle(t, uv, s);
   }
   return s;
 }
+
+UnfoldingObjective::Sums UnfoldingObjective::local(int v, const Vec2& p) const { return around(v, p, false); }
+
+UnfoldingObjective::Sums UnfoldingObjective::trial(int v, const Vec2& p) const { return around(v, p, true); }
 
 double UnfoldingObjective::moved_value(const Sums& global, const Sums& before, const Sums& after) const {
   return value(global.moved(before, after));

@@ -46,6 +46,11 @@ class UnfoldingObjective {
   //! The sums of the chart triangles around v with v placed at p; terms +inf if any triangle
   //! around v (chart or scaffold) would not be positively oriented.
   Sums local(int v, const Vec2& p) const;
+  //! The same for a move the vertex-local optimizers consider: +inf also if a scaffold triangle
+  //! around v would not be is_robustly_oriented. Taking 90 % of the way to a flip sweep after
+  //! sweep, they would otherwise bring the chart's boundary within rounding of itself, and the
+  //! scale to the 3D area or the packer would make it cross.
+  Sums trial(int v, const Vec2& p) const;
   //! The objective after v moves, given the global sums now and v's local sums before and after.
   double moved_value(const Sums& global, const Sums& before, const Sums& after) const;
 
@@ -68,6 +73,7 @@ class UnfoldingObjective {
 
  private:
   UVTriangle triangle_uv(int t, int v, const Vec2& p) const;
+  Sums around(int v, const Vec2& p, bool robust_scaffold) const;
   //! Adds chart triangle t's area-weighted terms and UV area; false if it is not well oriented.
   void add_triangle(int t, const UVTriangle& uv, Sums& sums) const;
 

@@ -36,6 +36,36 @@ TEST(ScaleTerms, GiveTheDensityOfTheScaledMap) {
   EXPECT_FALSE(make_metric("sorkine")->scale_terms(Matrix2::Identity()));
 }
 
+TEST(RobustOrientation, ThinTrianglesThatPassSurviveRounding) {
+  // Triangles at angles from 1e-16 to 1e-4, sides from 1e-3 to 1e3, up to 5 from the origin:
+  // those that pass stay counter-clockwise under uniform scales and shifts in double precision
+  // (as the scale to the 3D area and the packer apply); only nearly flat ones fail.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int passed = 0, rejected = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const double angle = std::pow(10.0, -16.0 + 12.0 * unit(rng)), length = std::pow(10.0, -3.0 + 6.0 * unit(rng));
+    const Vec2 origin(unit(rng) * 10.0 - 5.0, unit(rng) * 10.0 - 5.0), along(std::cos(trial), std::sin(trial));
+    const Vec2 across(-along.y(), along.x());
+    const UVTriangle uv = {origin, origin + length * along,
+                           origin + 0.5 * length * along + angle * 0.5 * length * across};
+    if (!is_robustly_oriented(uv)) {
+      ++rejected;
+      EXPECT_LT(angle, 1e-6);
+      continue;
+    }
+    ++passed;
+    for (int k = 0; k < 5; ++k) {
+      const double factor = std::pow(10.0, -2.0 + 4.0 * unit(rng));
+      const Vec2 shift(unit(rng), unit(rng));
+      const UVTriangle moved = {factor * uv[0] + shift, factor * uv[1] + shift, factor * uv[2] + shift};
+      EXPECT_TRUE(is_well_oriented(moved)) << angle << " " << factor;
+    }
+  }
+  EXPECT_GT(passed, 1000);
+  EXPECT_GT(rejected, 500);
+}
+
 // A real optimization problem: the curved patch with its filled hole, Floater's map, the scaffold.
 UnfoldingDomain wavy_domain(UnfoldingScale scale) {
   const Chart chart = fixtures::wavy_patch_with_filled_hole(10);
