@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/mesh_io.hpp"
+#include "solvers/embedding_check.hpp"
 
 namespace fa {
 namespace {
@@ -115,6 +116,37 @@ TEST_F(UnwrapCli, BundledBunnyGivesAFaithfulAtlasAndReport) {
   EXPECT_TRUE(json.contains("image_error"));
   for (const char* stage : {"load", "segment", "parameterize", "pack", "measure"})
     EXPECT_TRUE(json["stage_seconds"].contains(stage)) << stage;
+}
+
+// No two UV edges of the atlas cross or touch unless they share a texture vertex: no overlap
+// inside a chart and none between charts (a triangle inside another without crossing edges is
+// left out). Exact predicates on the coordinates as written.
+int atlas_edge_crossings(const ObjAtlas& atlas) {
+  std::vector<std::array<int, 2>> edges;
+  for (const auto& f : atlas.faces)
+    for (int k = 0; k < 3; ++k) {
+      const int a = f[2 * k + 1], b = f[2 * ((k + 1) % 3) + 1];
+      edges.push_back({std::min(a, b), std::max(a, b)});
+    }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return count_segment_crossings(atlas.uvs, edges);
+}
+
+TEST_F(UnwrapCli, DefaultAtlasOfTheBunnyHasNoOverlap) {
+  // The paper pipeline with its default optimizer and with the vertex-local one, which used to
+  // bring chart boundaries within rounding of themselves.
+  const std::string input = std::string(FEATUREATLAS_DATA_DIR) + "/bunny.obj";
+  for (const char* optimizer : {"projected-newton", "parallel-newton"}) {
+    SCOPED_TRACE(optimizer);
+    const fs::path output = dir_ / (std::string(optimizer) + ".obj");
+    const CliRun run = run_cli("unwrap " + input + " -o " + output.string() + " --quiet" + kNoImageError +
+                                   " --set parameterizer.optimizer=" + optimizer,
+                               dir_);
+    ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+    expect_faithful_atlas(input, output);
+    EXPECT_EQ(atlas_edge_crossings(read_atlas(output)), 0);
+  }
 }
 
 TEST_F(UnwrapCli, ManyComponentsAndPolygonsWithTheDefaultConfig) {
