@@ -122,9 +122,6 @@ std::vector<double> average_geodesic_distance(const Mesh& mesh, const GeodesicSo
 }
 
 std::vector<int> agd_local_maxima(const Mesh& mesh, const std::vector<double>& agd, double threshold) {
-  if (static_cast<int>(agd.size()) != mesh.num_vertices())
-    throw InputError("AGD local maxima: " + std::to_string(agd.size()) + " values for a mesh of " +
-                     std::to_string(mesh.num_vertices()) + " vertices");
   return agd_local_maxima(build_topology(mesh), agd, threshold);
 }
 

@@ -5,6 +5,7 @@
 #include <ceres/ceres.h>
 
 #include "core/errors.hpp"
+#include "core/topology.hpp"
 
 namespace fa {
 
@@ -106,23 +107,14 @@ class AreaConstraintCost : public ceres::CostFunction {
   double target_, weight_, multiplier_;
 };
 
-// The half-edges of the chart triangles that no other chart triangle shares, as in their triangle.
+// The boundary half-edges of the chart triangles, oriented as in their triangles.
 std::vector<std::array<int, 2>> chart_boundary(const UnfoldingDomain& domain) {
-  std::vector<std::array<int, 3>> edges;  // (min, max, direction)
-  for (int t = 0; t < domain.num_chart_triangles; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const int a = domain.triangles[t][k], b = domain.triangles[t][(k + 1) % 3];
-      edges.push_back({std::min(a, b), std::max(a, b), a < b ? 0 : 1});
-    }
-  std::sort(edges.begin(), edges.end());
+  Mesh chart;
+  chart.positions.resize(domain.uv.size(), Vec3::Zero());  // only the connectivity matters
+  chart.faces.assign(domain.triangles.begin(), domain.triangles.begin() + domain.num_chart_triangles);
   std::vector<std::array<int, 2>> boundary;
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    while (j < edges.size() && edges[j][0] == edges[i][0] && edges[j][1] == edges[i][1]) ++j;
-    if (j - i == 1) boundary.push_back(edges[i][2] == 0 ? std::array<int, 2>{edges[i][0], edges[i][1]}
-                                                        : std::array<int, 2>{edges[i][1], edges[i][0]});
-    i = j;
-  }
+  for (const std::vector<int>& loop : boundary_loops(chart, build_topology(chart)))
+    for (size_t k = 0; k < loop.size(); ++k) boundary.push_back({loop[k], loop[(k + 1) % loop.size()]});
   return boundary;
 }
 

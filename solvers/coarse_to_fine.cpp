@@ -19,17 +19,13 @@ struct CoarseIndex {
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<CoarseIndex, Kernel>;
 using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, CGAL::Triangulation_data_structure_2<VertexBase>>;
 
-double cross(const Vec2& a, const Vec2& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
 // True when the loop turns left (or goes straight) at every vertex.
 bool is_convex(const std::vector<Vec2>& uv, const std::vector<int>& loop) {
   const size_t n = loop.size();
   if (n < 3) return false;
   for (size_t i = 0; i < n; ++i) {
     const Vec2 a = uv[loop[(i + n - 1) % n]], b = uv[loop[i]], c = uv[loop[(i + 1) % n]];
-    if (cross(b - a, c - b) < -1e-12 * (b - a).norm() * (c - b).norm()) return false;
+    if (2.0 * signed_area({a, b, c}) < -1e-12 * (b - a).norm() * (c - b).norm()) return false;
   }
   return true;
 }
@@ -141,16 +137,15 @@ std::optional<CoarseLevel> make_coarse_level(const UnfoldingDomain& fine,
     Delaunay::Face_handle face = triangulation.locate(p, hint);
     hint = face;
     if (triangulation.is_infinite(face)) face = face->neighbor(face->index(triangulation.infinite_vertex()));
-    Vec2 corner[3];
+    UVTriangle corner;
     for (int k = 0; k < 3; ++k) {
       level.corners[v][k] = face->vertex(k)->info().index;
       corner[k] = coarse_uv[level.corners[v][k]];
     }
-    const double area = cross(corner[1] - corner[0], corner[2] - corner[0]);
+    const double area = signed_area(corner);
     for (int k = 0; k < 3; ++k)  // a sliver too thin for doubles: its centroid
       level.weights[v][k] =
-          area > 0.0 ? cross(corner[(k + 1) % 3] - fine.uv[v], corner[(k + 2) % 3] - fine.uv[v]) / area
-                     : 1.0 / 3.0;
+          area > 0.0 ? signed_area({fine.uv[v], corner[(k + 1) % 3], corner[(k + 2) % 3]}) / area : 1.0 / 3.0;
   }
   return level;
 }

@@ -119,8 +119,9 @@ std::vector<Vec2> floater_parameterization(const Mesh& mesh, const std::string& 
   for (int v = 0; v < num_vertices; ++v) {
     if (unknown[v] < 0) continue;
     const std::vector<int> ring = ordered_one_ring(mesh, topology, v, chart_name);
-    std::vector<double> weights = shape_preserving_weights(mesh, v, ring, chart_name)
-                                      .value_or(std::vector<double>(ring.size(), 1.0 / ring.size()));
+    std::optional<std::vector<double>> shaped = shape_preserving_weights(mesh, v, ring, chart_name);
+    if (!shaped) shaped.emplace(ring.size(), 1.0 / ring.size());
+    const std::vector<double>& weights = *shaped;
     triplets.emplace_back(unknown[v], unknown[v], 1.0);
     for (size_t k = 0; k < ring.size(); ++k) {
       const int w = ring[k];

@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "core/errors.hpp"
+#include "core/topology.hpp"
 #include "core/triangle_raster.hpp"
 
 namespace fa {
@@ -241,22 +242,16 @@ Eigen::Matrix2d minimum_rectangle_rotation(const std::vector<Vec2>& points) {
   return best;
 }
 
-// Length of the edges that only one of `faces` uses.
+// Length of the boundary of `faces`.
 double boundary_length(const Mesh& mesh, const std::vector<int>& faces) {
-  std::vector<std::pair<int, int>> edges;
-  for (int f : faces)
-    for (int k = 0; k < 3; ++k) {
-      const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
-      edges.emplace_back(std::min(a, b), std::max(a, b));
-    }
-  std::sort(edges.begin(), edges.end());
+  Mesh part;
+  part.positions = mesh.positions;
+  for (int f : faces) part.faces.push_back(mesh.faces[f]);
+  const Topology topology = build_topology(part);
   double length = 0.0;
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i]) ++j;
-    if (j - i == 1) length += (mesh.positions[edges[i].first] - mesh.positions[edges[i].second]).norm();
-    i = j;
-  }
+  for (int e = 0; e < topology.num_edges(); ++e)
+    if (topology.is_boundary_edge(e))
+      length += (mesh.positions[topology.edges[e][0]] - mesh.positions[topology.edges[e][1]]).norm();
   return length;
 }
 

@@ -8,11 +8,9 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
 
 #include "core/errors.hpp"
 #include "metrics/symmetric_dirichlet.hpp"
-#include "solvers/coarse_to_fine.hpp"
 #include "solvers/parallel_newton.hpp"
 #include "solvers/projected_hessian.hpp"
 
@@ -291,8 +289,9 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
     // triangles' Hessians but for λ's dependence on the boundary, which the step accounts for by
     // keeping the UV area fixed to first order (below).
     if (objective.uses_global_scale()) {
-      const double factor = objective.uv_scale(objective.sums());
-      if (!std::isfinite(factor)) return;
+      const double area = objective.uv_area_gradient(area_gradient);
+      if (!(area > 0.0)) return;
+      const double factor = std::sqrt(domain.surface_area / area);
       start = domain.uv;
       if (factor != 1.0)
         for (Vec2& p : domain.uv) p *= factor;
@@ -359,10 +358,13 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
     const double slope = -step.dot(rhs);
     const double flip_limit = options_.line_search.kernel_fraction * flip_free_step(domain, direction);
     start = domain.uv;
-    // The combined energy at start + t·direction, +inf where the chart energy does not fall.
-    auto trial = [&](double t) {
+    auto place = [&](double t) {
       for (int v = 0; v < num_uv; ++v)
         if (variable[v] >= 0) domain.uv[v] = start[v] + t * Vec2(direction[2 * v], direction[2 * v + 1]);
+    };
+    // The combined energy at start + t·direction, +inf where the chart energy does not fall.
+    auto trial = [&](double t) {
+      place(t);
       const double chart_trial = objective.total();
       if (!(chart_trial < chart_energy)) return std::numeric_limits<double>::infinity();
       return chart_trial + weight * scaffold_barrier(domain, rest, barrier);
@@ -381,7 +383,7 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       while (2.0 * t <= flip_limit) {
         const double longer = trial(2.0 * t);
         if (!(longer < value)) {
-          trial(t);  // back to the best step
+          place(t);  // back to the best step
           break;
         }
         t *= 2.0;

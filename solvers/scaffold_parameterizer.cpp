@@ -10,23 +10,6 @@
 #include "solvers/packer.hpp"
 
 namespace fa {
-namespace {
-
-// Measured at its 3D area, a chart is optimized up to a uniform scale, which the steps leave
-// wherever they happened to take it; atlas figures use one ρ for all charts, and the packer keeps
-// the charts' relative sizes. So scale the chart to what was measured: UV area = 3D area.
-void normalize_scale(const UnfoldingDomain& domain, std::vector<Vec2>& uv) {
-  double uv_area = 0.0;
-  for (int t = 0; t < domain.num_chart_triangles; ++t) {
-    const Face& f = domain.triangles[t];
-    uv_area += std::abs(signed_area({uv[f[0]], uv[f[1]], uv[f[2]]}));
-  }
-  if (!(uv_area > 0.0) || !(domain.surface_area > 0.0)) return;
-  const double scale = std::sqrt(domain.surface_area / uv_area);
-  for (Vec2& p : uv) p *= scale;
-}
-
-}  // namespace
 
 ScaffoldParameterizer::ScaffoldParameterizer(ScaffoldParameterizerOptions options,
                                              std::unique_ptr<StretchMetric> metric,
@@ -76,13 +59,16 @@ ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::strin
     domain.scale = options_.scale;
     report = optimizer_->optimize(domain, *metric_, seed, progress);
     result.uv.assign(domain.uv.begin(), domain.uv.begin() + domain.num_chart_vertices);
-    if (domain.scale == UnfoldingScale::SurfaceArea || metric_->needs_global_scale()) {
-      // Rounding the scaled coordinates can make two parts of the boundary that the optimizer
-      // left within rounding of each other cross; then the map as optimized is kept (the
-      // packer's uniform scale sizes it).
+    const UnfoldingObjective objective(domain, *metric_);
+    if (objective.uses_global_scale()) {
+      // Measured at its 3D area, the chart was optimized up to a uniform scale, which the steps
+      // left wherever they took it; the packer keeps the charts' relative sizes, so give it the
+      // size that was measured. Rounding the scaled coordinates can make two parts of the
+      // boundary left within rounding of each other cross; then the map as optimized is kept.
       std::vector<Vec2> scaled = result.uv;
-      normalize_scale(domain, scaled);
-      if (check_embedding(chart, scaled).ok()) result.uv = std::move(scaled);
+      const double factor = objective.uv_scale(objective.sums());
+      for (Vec2& p : scaled) p *= factor;
+      if (std::isfinite(factor) && check_embedding(chart, scaled).ok()) result.uv = std::move(scaled);
     }
     const EmbeddingCheck check = check_embedding(chart, result.uv);
     if (check.ok()) return result;

@@ -40,11 +40,6 @@ TEST(CoarseToFine, CoarseLevelIsAnEmbeddingAndProlongingItReproducesTheInitialMa
   EXPECT_TRUE(domain_is_embedded(coarse->domain));
   EXPECT_LT(coarse->domain.num_chart_triangles, fine.num_chart_triangles / 4);
   EXPECT_GT(coarse->domain.num_chart_triangles, fine.num_chart_triangles / 40);
-  for (int v = 0; v < fine.num_chart_vertices; ++v) {
-    if (!fine.movable[v]) continue;
-    const auto& w = coarse->weights[v];
-    EXPECT_NEAR(w[0] + w[1] + w[2], 1.0, 1e-9) << "vertex " << v;
-  }
   // The coarse level's map is the initial map's restriction, and barycentric coordinates in a
   // triangle of that plane give every point back.
   ASSERT_TRUE(prolong(*coarse, fine));

@@ -262,11 +262,12 @@ TEST(DegenerateCharts, FillerIsTrimmedToTheHolesOfEachInputPiece) {
     EXPECT_EQ(euler_characteristic(piece.mesh), 1);
     EXPECT_EQ(boundary_loops(piece.mesh, build_topology(piece.mesh)).size(), 1u);
     inputs += piece.num_input_faces();
-    // Sources still name the input faces, and the filler kept is the annulus's hole.
+    // The filler kept is the annulus's hole and nothing else.
     for (int f = 0; f < piece.mesh.num_faces(); ++f) {
-      if (!piece.is_filler(f)) {
-        EXPECT_GE(chart.face_source[piece.face_source[f]], 0);
-      }
+      if (!piece.is_filler(f)) continue;
+      const Face& t = piece.mesh.faces[f];
+      const Vec3 centre = (piece.mesh.positions[t[0]] + piece.mesh.positions[t[1]] + piece.mesh.positions[t[2]]) / 3.0;
+      EXPECT_TRUE(inside(centre, 2, 4)) << "filler face " << f;
     }
   }
   EXPECT_EQ(inputs, annulus + block);

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <random>
 #include <set>
 
@@ -103,8 +105,10 @@ TEST(GenusReduction, ShorteningAtTheMeetingPointGivesTheMeridian) {
   reduce_genus(TrackedMesh::from_input(generated), values, paper, &without);
   ASSERT_EQ(with.cuts.size(), 1u);
   ASSERT_EQ(without.cuts.size(), 1u);
-  EXPECT_LE(with.cuts[0].length, without.cuts[0].length);
-  EXPECT_FALSE(without.cuts[0].shortened);
+  // On this regular torus the paper's γ already is the meridian 2π·0.5; with or without the
+  // shortening the cut must be it.
+  EXPECT_NEAR(with.cuts[0].length, 2.0 * std::numbers::pi * 0.5, 0.1);
+  EXPECT_NEAR(without.cuts[0].length, 2.0 * std::numbers::pi * 0.5, 0.1);
 
   if (!testing::shared_meshes_present()) GTEST_SKIP() << "no shared meshes";
   const Mesh torus = load_mesh(testing::shared_mesh_path("torus.obj").string()).mesh;

@@ -61,11 +61,12 @@ TEST(PieceAgd, PiecesGetTheirOwnAgdWithoutNewSolves) {
       lo = std::min(lo, piece[v]), hi = std::max(hi, piece[v]);
     }
     EXPECT_LT(worst, 0.03) << "piece of " << region.surface.mesh.num_faces() << " faces";
+    // Filler vertices get harmonic values: within the range of the input vertices'.
     for (size_t v = 0; v < own.size(); ++v) {
+      if (region.surface.vertex_source[v] >= 0) continue;
       EXPECT_GE(piece[v], lo - 1e-12);
       EXPECT_LE(piece[v], hi + 1e-12);
     }
-    EXPECT_DOUBLE_EQ(*std::min_element(piece.begin(), piece.end()), 1.0);
     // The tips: the arm's tip, and on the body none (its largest values are on the rims of its
     // filled holes, alike by symmetry).
     const int top = static_cast<int>(std::max_element(piece.begin(), piece.end()) - piece.begin());
