@@ -1,11 +1,7 @@
 #pragma once
-// The shortest nonseparating loop through a vertex of a closed surface, by the greedy
-// tree-cotree construction of Erickson & Whittlesey ("Greedy optimal homotopy and homology
-// generators", SODA 2005): T is the shortest-path tree from the base vertex along mesh edges;
-// every other edge e = uv closes the loop σ(e) = T(u) + e + T(v) of length d(u) + |e| + d(v); C*
-// is a maximum spanning tree of the dual graph (faces joined across the edges not in T) under
-// these lengths; the 2g edges in neither T nor C* give loops that form a basis of the first
-// homology, and the lightest of them is a shortest nonseparating loop through the base.
+// The shortest nonseparating loop through a vertex of a closed surface: of the 2g edges in
+// neither T nor C* of the greedy tree-cotree rooted there (core/tree_cotree.hpp), the one closing
+// the shortest loop gives it (Erickson & Whittlesey, SODA 2005).
 //
 // Genus reduction falls back on it when the Reeb graph yields no usable basis loop for a handle.
 

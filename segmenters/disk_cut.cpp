@@ -8,11 +8,10 @@
 #include "core/manifold_check.hpp"
 #include "core/mesh_paths.hpp"
 #include "core/topology.hpp"
-#include "core/union_find.hpp"
+#include "core/tree_cotree.hpp"
 
 namespace fa {
 namespace {
-
 
 // The reached vertex farthest from the sources of `paths` (lowest index on ties).
 int farthest_vertex(const EdgePaths& paths) {
@@ -41,38 +40,15 @@ std::vector<std::array<int, 2>> disk_cut_graph(const Mesh& mesh) {
   // Root at one end of an approximate diameter (two Dijkstra sweeps).
   const int start = mesh.faces[0][0];
   const int root = farthest_vertex(shortest_edge_paths(mesh, topology, std::vector<int>{start}));
-  const EdgePaths tree = shortest_edge_paths(mesh, topology, std::vector<int>{root});
+  const TreeCotree tc = greedy_tree_cotree(mesh, topology, root);
+  const EdgePaths& tree = tc.tree;
   const int ne = topology.num_edges();
-  std::vector<char> in_tree(ne, 0), in_cut(ne, 0), keep(ne, 0);  // keep: never pruned
-  for (int v = 0; v < mesh.num_vertices(); ++v)
-    if (tree.predecessor[v] >= 0) in_tree[topology.find_edge(v, tree.predecessor[v])] = 1;
 
-  // Dual maximum spanning tree C (Kruskal): edges closing long loops with T are crossed first,
-  // T's own edges last. On a closed surface C then avoids T altogether (Erickson & Whittlesey);
-  // with boundary, tree paths between boundary points would separate the faces, and C crosses
-  // the fewest T edges needed to stay connected.
-  std::vector<int> candidates;
-  std::vector<double> loop_length(ne, 0.0);
-  for (int e = 0; e < ne; ++e) {
-    if (topology.edge_faces.row_size(e) != 2) continue;
-    const auto [a, b] = topology.edges[e];
-    loop_length[e] = in_tree[e] ? -1.0
-                                : tree.distance[a] + tree.distance[b] + (mesh.positions[a] - mesh.positions[b]).norm();
-    candidates.push_back(e);
-  }
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [&](int x, int y) { return loop_length[x] > loop_length[y]; });
-  UnionFind face_sets(mesh.num_faces());
-  std::vector<char> crossed(ne, 0);
-  for (int e : candidates) {
-    const std::span<const int> faces = topology.edge_faces.row(e);
-    if (face_sets.unite(faces[0], faces[1])) crossed[e] = 1;
-  }
-
-  // Cutting along every edge C does not cross leaves the faces glued along a tree: a disk. The
+  // Cutting along every edge C* does not cross leaves the faces glued along a tree: a disk. The
   // boundary is part of that cut graph and stays.
+  std::vector<char> in_cut(ne, 0), keep(ne, 0);  // keep: never pruned
   for (int e = 0; e < ne; ++e) {
-    in_cut[e] = !crossed[e];
+    in_cut[e] = !tc.in_cotree[e];
     keep[e] = topology.is_boundary_edge(e);
   }
   if (info[0].genus == 0 && info[0].boundary_loops == 0) {

@@ -12,6 +12,7 @@
 #include "core/shapes.hpp"
 #include "core/shapes_genus.hpp"
 #include "core/topology.hpp"
+#include "core/tree_cotree.hpp"
 
 namespace fa {
 namespace {
@@ -83,6 +84,31 @@ TEST(NonseparatingLoop, EverySurfaceOfGenusAboveZeroGetsOne) {
   expect_nonseparating_cycle(plate, shortest_nonseparating_loop(plate, build_topology(plate), 7), 3);
   const Mesh sphere = shapes::icosphere(2);
   EXPECT_TRUE(shortest_nonseparating_loop(sphere, build_topology(sphere), 0).empty());
+}
+
+// Euler's formula: T has V - 1 edges, C* has F - 1, so 2g edges are left in neither; and C* is
+// a spanning tree of the dual graph (it joins every face, so cutting the rest leaves a disk).
+TEST(TreeCotree, LeavesTwoGEdgesOnClosedSurfacesAndSpansTheFaces) {
+  const std::pair<Mesh, int> cases[] = {{shapes::icosphere(2), 0},
+                                        {shapes::torus(2.0, 0.5, 20, 9), 1},
+                                        {shapes::double_torus(3), 2},
+                                        {shapes::genus3_plate(3), 3}};
+  for (const auto& [mesh, genus] : cases) {
+    SCOPED_TRACE(genus);
+    const Topology topo = build_topology(mesh);
+    const TreeCotree tc = greedy_tree_cotree(mesh, topo, mesh.num_vertices() / 2);
+    int tree_edges = 0, cotree_edges = 0, left = 0;
+    for (int e = 0; e < topo.num_edges(); ++e) {
+      EXPECT_FALSE(tc.in_tree[e] && tc.in_cotree[e]) << "edge " << e << " in T and C*";
+      tree_edges += tc.in_tree[e];
+      cotree_edges += tc.in_cotree[e];
+      left += !tc.in_tree[e] && !tc.in_cotree[e];
+    }
+    EXPECT_EQ(tree_edges, mesh.num_vertices() - 1);
+    EXPECT_EQ(cotree_edges, mesh.num_faces() - 1);
+    EXPECT_EQ(left, 2 * genus);
+  }
+  EXPECT_THROW(greedy_tree_cotree(shapes::icosphere(1), build_topology(shapes::icosphere(1)), -1), InputError);
 }
 
 TEST(NonseparatingLoop, RejectsOpenSurfacesAndBadVertices) {
