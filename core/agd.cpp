@@ -36,6 +36,34 @@ void check_agd_options(const AgdOptions& options) {
                       std::to_string(options.sources));
 }
 
+AgdSources agd_sources(const GeodesicSolver& solver, std::span<const int> component, int count) {
+  AgdSources result;
+  const int size = static_cast<int>(component.size());
+  if (count == 0 || count >= size) {
+    result.vertices.assign(component.begin(), component.end());
+    result.cell.resize(size);
+    for (int i = 0; i < size; ++i) result.cell[i] = i;
+    return result;
+  }
+  FarthestPointSamples samples = farthest_point_samples(solver, count, component.front());
+  result.vertices = std::move(samples.samples);
+  result.cell.resize(size);
+  for (int i = 0; i < size; ++i) result.cell[i] = samples.nearest_sample[component[i]];
+  return result;
+}
+
+double agd_from_sum(double sum, double total_weight, int n) {
+  if (n == 0) return sum;
+  if (!(total_weight > 0.0)) return 0.0;  // a component of zero area: every distance is zero
+  return n == 1 ? sum / total_weight : std::sqrt(sum / total_weight);
+}
+
+void normalize_agd(std::vector<double>& agd, std::span<const int> vertices) {
+  double minimum = std::numeric_limits<double>::infinity();
+  for (int v : vertices) minimum = std::min(minimum, agd[v]);
+  for (int v : vertices) agd[v] = minimum > 0.0 ? agd[v] / minimum : 1.0;
+}
+
 std::vector<double> average_geodesic_distance(const Mesh& mesh, const AgdOptions& options,
                                               const Progress& progress) {
   const auto solver = make_geodesic_solver(mesh, options.backend);
@@ -60,15 +88,10 @@ std::vector<double> average_geodesic_distance(const Mesh& mesh, const GeodesicSo
   std::vector<WeightedSource> sources;
   for (int c = 0; c < components.count; ++c) {
     const std::vector<int>& vertices = component_vertices[c];
-    const int size = static_cast<int>(vertices.size());
-    if (options.sources == 0 || options.sources >= size) {
-      for (const int v : vertices) sources.push_back({v, c, areas[v]});
-      continue;
-    }
-    const FarthestPointSamples samples = farthest_point_samples(solver, options.sources, vertices.front());
-    std::vector<double> cell_area(samples.samples.size(), 0.0);
-    for (const int v : vertices) cell_area[samples.nearest_sample[v]] += areas[v];
-    for (size_t i = 0; i < samples.samples.size(); ++i) sources.push_back({samples.samples[i], c, cell_area[i]});
+    const AgdSources chosen = agd_sources(solver, vertices, options.sources);
+    std::vector<double> cell_area(chosen.vertices.size(), 0.0);
+    for (size_t i = 0; i < vertices.size(); ++i) cell_area[chosen.cell[i]] += areas[vertices[i]];
+    for (size_t i = 0; i < chosen.vertices.size(); ++i) sources.push_back({chosen.vertices[i], c, cell_area[i]});
   }
   std::vector<double> component_weight(components.count, 0.0);
   for (const WeightedSource& s : sources) component_weight[s.component] += s.weight;
@@ -87,37 +110,17 @@ std::vector<double> average_geodesic_distance(const Mesh& mesh, const GeodesicSo
     tbb::parallel_for(tbb::blocked_range<int>(0, num_vertices), [&](const tbb::blocked_range<int>& range) {
       for (int v = range.begin(); v < range.end(); ++v) {
         const int c = vertex_component[v];
-        for (int i = first; i < last; ++i) {
-          if (sources[i].component != c) continue;
-          const double g = block_distances[i - first][v];
-          if (exponent == 0)
-            sum[v] = std::max(sum[v], g);
-          else
-            sum[v] += sources[i].weight * (exponent == 1 ? g : g * g);
-        }
+        for (int i = first; i < last; ++i)
+          if (sources[i].component == c) sum[v] = add_agd_term(sum[v], sources[i].weight, block_distances[i - first][v], exponent);
       }
     });
     progress.report("average geodesic distance", static_cast<double>(last) / num_sources);
   }
 
   std::vector<double> agd(num_vertices, std::numeric_limits<double>::quiet_NaN());
-  for (int v = 0; v < num_vertices; ++v) {
-    const int c = vertex_component[v];
-    if (c < 0) continue;
-    if (exponent == 0)
-      agd[v] = sum[v];
-    else if (component_weight[c] > 0.0)
-      agd[v] = exponent == 1 ? sum[v] / component_weight[c] : std::sqrt(sum[v] / component_weight[c]);
-    else
-      agd[v] = 0.0;  // a component of zero area: every distance is zero
-  }
-  std::vector<double> minimum(components.count, std::numeric_limits<double>::infinity());
   for (int v = 0; v < num_vertices; ++v)
-    if (vertex_component[v] >= 0) minimum[vertex_component[v]] = std::min(minimum[vertex_component[v]], agd[v]);
-  for (int v = 0; v < num_vertices; ++v) {
-    const int c = vertex_component[v];
-    if (c >= 0) agd[v] = minimum[c] > 0.0 ? agd[v] / minimum[c] : 1.0;
-  }
+    if (vertex_component[v] >= 0) agd[v] = agd_from_sum(sum[v], component_weight[vertex_component[v]], exponent);
+  for (const std::vector<int>& vertices : component_vertices) normalize_agd(agd, vertices);
   return agd;
 }
 

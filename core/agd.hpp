@@ -7,6 +7,7 @@
 // exact vertex-area quadrature of eq. 1. Distances are symmetric, so g(p, s) for all p comes from
 // one geodesic solve per source.
 
+#include <span>
 #include <vector>
 
 #include "core/geodesic_solver.hpp"
@@ -36,6 +37,30 @@ struct AgdOptions {
 
 //! \throw ConfigError for n not in {0, 1, 2} or sources < 0.
 void check_agd_options(const AgdOptions& options);
+
+//! The quadrature's sources on one connected component.
+struct AgdSources {
+  std::vector<int> vertices;  //!< the source vertices, in the order taken
+  std::vector<int> cell;      //!< per vertex of the component (same order): index of its source's cell
+};
+
+//! Every vertex of `component` (its vertices, ascending) when `count` is 0 or at least their
+//! number, else `count` farthest-point samples from its first vertex, each cell the vertices
+//! nearest to its source.
+AgdSources agd_sources(const GeodesicSolver& solver, std::span<const int> component, int count);
+
+//! One source's contribution to a vertex's running sum of A_n: weight · g^n, or the maximum of the
+//! distances for n = 0.
+inline double add_agd_term(double sum, double weight, double g, int n) {
+  if (n == 0) return sum > g ? sum : g;
+  return sum + weight * (n == 1 ? g : g * g);
+}
+
+//! A_n from the running sum over sources standing for `total_weight` of area (0 for zero area).
+double agd_from_sum(double sum, double total_weight, int n);
+
+//! Divides the values of `vertices` by their minimum (all 1 when it is 0): AGD_n from A_n.
+void normalize_agd(std::vector<double>& agd, std::span<const int> vertices);
 
 //! AGD_n of every vertex (#V), normalized per connected component (faces sharing a vertex) so that
 //! each component's minimum is 1. Isolated vertices (no incident face) get NaN. Sources are solved

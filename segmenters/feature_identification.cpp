@@ -193,12 +193,12 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const PieceAgd
     progress.report("feature identification",
                     static_cast<double>(done.size()) / static_cast<double>(done.size() + work.size() + 1));
     const Mesh& mesh = piece.surface.mesh;
+    const Topology topology = build_topology(mesh);
     std::unique_ptr<GeodesicSolver> solver;
-    std::vector<double> agd;
-    if (samples.cells_on(piece.surface) >= std::min(options.min_piece_samples, samples.num_samples())) {
-      agd = samples.piece_agd(piece.surface);
-    } else {
-      solver = make_geodesic_solver(mesh, options.agd.backend);
+    std::vector<double> agd =
+        samples.piece_agd(piece.surface, std::min(options.min_piece_samples, samples.num_samples()));
+    if (agd.empty()) {
+      solver = make_geodesic_solver(mesh, topology, options.agd.backend);
       AgdOptions own = options.agd;
       own.sources = options.min_piece_samples;
       agd = average_geodesic_distance(mesh, *solver, own);
@@ -215,7 +215,6 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const PieceAgd
       done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});
       continue;
     }
-    const Topology topology = build_topology(mesh);
     const std::vector<int> tips = agd_local_maxima(topology, agd, options.threshold);
     if (tips.empty()) {
       done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});

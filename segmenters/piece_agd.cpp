@@ -9,7 +9,6 @@
 #include <tbb/parallel_for.h>
 
 #include "core/errors.hpp"
-#include "core/farthest_point_sampling.hpp"
 
 namespace fa {
 namespace {
@@ -33,22 +32,13 @@ PieceAgd::PieceAgd(const TrackedMesh& surface, const GeodesicSolver& solver, con
   std::vector<char> referenced(nv, 0);
   for (const Face& face : mesh.faces)
     for (int v : face) referenced[v] = 1;
-  const int first = static_cast<int>(std::find(referenced.begin(), referenced.end(), 1) - referenced.begin());
-  const int size = static_cast<int>(std::count(referenced.begin(), referenced.end(), 1));
-
-  std::vector<int> samples;
+  std::vector<int> component;
+  for (int v = 0; v < nv; ++v)
+    if (referenced[v]) component.push_back(v);
+  const AgdSources chosen = agd_sources(solver, component, options.sources);
+  const std::vector<int>& samples = chosen.vertices;
   cell_.assign(nv, -1);
-  if (options.sources == 0 || options.sources >= size) {
-    for (int v = 0; v < nv; ++v)
-      if (referenced[v]) {
-        cell_[v] = static_cast<int>(samples.size());
-        samples.push_back(v);
-      }
-  } else {
-    FarthestPointSamples sampling = farthest_point_samples(solver, options.sources, first);
-    samples = std::move(sampling.samples);
-    cell_ = std::move(sampling.nearest_sample);
-  }
+  for (size_t i = 0; i < component.size(); ++i) cell_[component[i]] = chosen.cell[i];
   num_samples_ = static_cast<int>(samples.size());
   const long long stored = static_cast<long long>(num_samples_) * nv;
   if (stored > kMaxStoredDistances)
@@ -72,15 +62,17 @@ PieceAgd::PieceAgd(const TrackedMesh& surface, const GeodesicSolver& solver, con
   base_vertex_source_ = surface.vertex_source;
 }
 
-std::vector<double> PieceAgd::piece_agd(const TrackedMesh& piece) const {
+std::vector<double> PieceAgd::piece_agd(const TrackedMesh& piece, int min_cells) const {
   const std::vector<int> base = base_vertices(piece);
-  if (std::all_of(base.begin(), base.end(), [](int b) { return b < 0; })) return {};
+  if (cells_met(base) < std::max(min_cells, 1)) return {};
   return evaluate(piece.mesh, base);
 }
 
-int PieceAgd::cells_on(const TrackedMesh& piece) const {
+int PieceAgd::cells_on(const TrackedMesh& piece) const { return cells_met(base_vertices(piece)); }
+
+int PieceAgd::cells_met(const std::vector<int>& base) const {
   std::vector<char> met(num_samples_, 0);
-  for (int b : base_vertices(piece))
+  for (int b : base)
     if (b >= 0) met[cell_[b]] = 1;
   return static_cast<int>(std::count(met.begin(), met.end(), 1));
 }
@@ -132,12 +124,19 @@ std::vector<double> PieceAgd::evaluate(const Mesh& mesh, const std::vector<int>&
   std::vector<int> origin(nv, -1), layer(nv, -1);
   for (int v = 0; v < nv; ++v)
     if (base[v] >= 0) origin[v] = v, layer[v] = 0;
-  std::vector<int> order;  // created vertices by layer
-  for (int current = 1;; ++current) {
-    const size_t reached = order.size();
-    for (size_t i = 0; i < created.size(); ++i) {
+  std::vector<int> order;  // created vertices by layer, in `created` order within a layer
+  std::vector<int> candidates;  // created indices next to the layer before, ascending
+  std::vector<char> queued(created.size(), 0);
+  for (size_t i = 0; i < created.size(); ++i)
+    for (int w : neighbors[i])
+      if (layer[w] == 0) {
+        candidates.push_back(static_cast<int>(i));
+        break;
+      }
+  for (int current = 1; !candidates.empty(); ++current) {
+    const size_t layer_begin = order.size();
+    for (int i : candidates) {
       const int v = created[i];
-      if (layer[v] >= 0) continue;
       for (int w : neighbors[i])
         if (layer[w] >= 0 && layer[w] < current) {
           origin[v] = origin[w];
@@ -146,7 +145,14 @@ std::vector<double> PieceAgd::evaluate(const Mesh& mesh, const std::vector<int>&
           break;
         }
     }
-    if (order.size() == reached) break;
+    candidates.clear();
+    for (size_t j = layer_begin; j < order.size(); ++j)
+      for (int w : neighbors[created_index[order[j]]])
+        if (created_index[w] >= 0 && layer[w] < 0 && !queued[created_index[w]]) {
+          queued[created_index[w]] = 1;
+          candidates.push_back(created_index[w]);
+        }
+    std::sort(candidates.begin(), candidates.end());
   }
   const std::vector<double> areas = vertex_areas(mesh);
   std::vector<double> cell_area(k_count, 0.0);
@@ -162,20 +168,9 @@ std::vector<double> PieceAgd::evaluate(const Mesh& mesh, const std::vector<int>&
       if (base[v] < 0) continue;
       const float* d = &distances_[static_cast<size_t>(base[v]) * k_count];
       double sum = 0.0;
-      for (int k = 0; k < k_count; ++k) {
-        if (!(cell_area[k] > 0.0)) continue;
-        const double g = d[k];
-        if (exponent == 0)
-          sum = std::max(sum, g);
-        else
-          sum += cell_area[k] * (exponent == 1 ? g : g * g);
-      }
-      if (exponent == 0)
-        agd[v] = sum;
-      else if (total_area > 0.0)
-        agd[v] = exponent == 1 ? sum / total_area : std::sqrt(sum / total_area);
-      else
-        agd[v] = 0.0;
+      for (int k = 0; k < k_count; ++k)
+        if (cell_area[k] > 0.0) sum = add_agd_term(sum, cell_area[k], d[k], exponent);
+      agd[v] = agd_from_sum(sum, total_area, exponent);
     }
   });
 
@@ -192,11 +187,10 @@ std::vector<double> PieceAgd::evaluate(const Mesh& mesh, const std::vector<int>&
       agd[v] = sum / count;
     }
 
-  double minimum = std::numeric_limits<double>::infinity();
-  for (double a : agd)
-    if (!std::isnan(a)) minimum = std::min(minimum, a);
-  for (double& a : agd)
-    if (!std::isnan(a)) a = minimum > 0.0 ? a / minimum : 1.0;
+  std::vector<int> valued;
+  for (int v = 0; v < nv; ++v)
+    if (!std::isnan(agd[v])) valued.push_back(v);
+  normalize_agd(agd, valued);
   return agd;
 }
 

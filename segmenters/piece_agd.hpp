@@ -34,8 +34,9 @@ class PieceAgd {
   //! the sampled one by cuts and fillings, whose face_source and vertex_source name the same input
   //! faces and vertices. A vertex of an input face is the copy in that face of the sampled surface
   //! (so the two sides of a cut keep their own distances). Empty when the piece has no input face
-  //! of the sampled surface.
-  std::vector<double> piece_agd(const TrackedMesh& piece) const;
+  //! of the sampled surface, or when fewer than `min_cells` sample cells meet it (too coarse a
+  //! quadrature: the caller then samples the piece itself).
+  std::vector<double> piece_agd(const TrackedMesh& piece, int min_cells = 1) const;
 
   //! How many sample cells meet `piece` (cells of the vertices of its input faces): the
   //! quadrature's resolution.
@@ -48,6 +49,8 @@ class PieceAgd {
   std::vector<double> evaluate(const Mesh& mesh, const std::vector<int>& base) const;
   //! For every vertex of `piece`, the sampled-surface vertex it copies, or -1.
   std::vector<int> base_vertices(const TrackedMesh& piece) const;
+  //! How many sample cells the sampled vertices `base` meet.
+  int cells_met(const std::vector<int>& base) const;
 
   int exponent_ = 2;
   int num_samples_ = 0;
