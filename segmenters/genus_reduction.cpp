@@ -319,8 +319,7 @@ FrontCycle cycle_from_fronts(const Mesh& mesh, const Topology& topo, const Compo
 
 struct HandleCycle {
   std::vector<int> gamma, rho;
-  int p_face = -1, q_face = -1, r_vertex = -1;
-  bool from_fronts = false;
+  int p_face = -1, q_face = -1, r_vertex = -1;  //!< r_vertex >= 0 exactly when the fronts gave γ
   bool basis_from_reeb_graph = true;
   bool shortened = false;
 };
@@ -355,8 +354,7 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
   }
   tighten(mesh, topo, result.rho);
   FrontCycle fronts = cycle_from_fronts(mesh, topo, labels, component, result.rho, result.p_face);
-  result.from_fronts = !fronts.gamma.empty();
-  result.gamma = result.from_fronts ? std::move(fronts.gamma) : result.rho;
+  result.gamma = fronts.gamma.empty() ? result.rho : std::move(fronts.gamma);
   result.r_vertex = fronts.r_vertex;
   if (shorten && result.r_vertex >= 0) {
     std::vector<int> loop = shortest_nonseparating_loop(mesh, topo, result.r_vertex);
@@ -446,7 +444,7 @@ TrackedMesh reduce_genus(TrackedMesh mesh, const std::vector<double>& input_valu
     record.splitting_saddle = centre(handle.p_face);
     if (handle.r_vertex >= 0) record.meeting_point = mesh.mesh.positions[handle.r_vertex];
     record.length = polyline_length(mesh.mesh, handle.gamma, true);
-    record.from_fronts = handle.from_fronts;
+    record.from_fronts = handle.r_vertex >= 0;
     record.basis_from_reeb_graph = handle.basis_from_reeb_graph;
     record.shortened = handle.shortened;
 
