@@ -319,6 +319,26 @@ std::vector<std::uint8_t> rasterize_chart(const ChartUV& chart, const PreparedCh
   return cells;
 }
 
+//! A chart rasterized at one scale, in each allowed variation (masks indexed by variation).
+struct RasterizedChart {
+  int base_width = 0, base_height = 0;
+  std::vector<CellMask> masks = std::vector<CellMask>(8);
+};
+
+std::vector<RasterizedChart> rasterize_charts(const std::vector<ChartUV>& charts,
+                                              const std::vector<PreparedChart>& prepared,
+                                              const std::vector<int>& variations, double scale) {
+  std::vector<RasterizedChart> rasters(prepared.size());
+  tbb::parallel_for(0, static_cast<int>(prepared.size()), [&](int i) {
+    RasterizedChart& raster = rasters[i];
+    const std::vector<std::uint8_t> cells =
+        rasterize_chart(charts[prepared[i].index], prepared[i], scale, raster.base_width, raster.base_height);
+    for (int variation : variations)
+      raster.masks[variation] = make_mask(cells, raster.base_width, raster.base_height, variation);
+  });
+  return rasters;
+}
+
 struct Placement {
   int variation = 0, a = 0, b = 0, width = 0, height = 0, base_width = 0, base_height = 0;
 };
@@ -329,33 +349,43 @@ struct Attempt {
   std::vector<Placement> placements;  //!< per prepared chart
 };
 
-Attempt pack_at_scale(const std::vector<ChartUV>& charts, const std::vector<PreparedChart>& prepared,
-                      const std::vector<int>& order, const std::vector<int>& variations, double scale,
-                      const GridPackerOptions& options, Progress& progress) {
+Attempt pack_in_order(const std::vector<RasterizedChart>& rasters, const std::vector<int>& order,
+                      const std::vector<int>& variations, const GridPackerOptions& options) {
   Attempt attempt;
-  attempt.placements.resize(prepared.size());
+  attempt.placements.resize(rasters.size());
   Canvas canvas(options.resolution);
-  for (size_t rank = 0; rank < order.size(); ++rank) {
-    const int i = order[rank];
+  for (const int i : order) {
+    const RasterizedChart& raster = rasters[i];
     Placement& placement = attempt.placements[i];
-    const std::vector<std::uint8_t> cells = rasterize_chart(charts[prepared[i].index], prepared[i], scale,
-                                                            placement.base_width, placement.base_height);
-    std::vector<CellMask> masks(8);
-    for (int variation : variations)
-      masks[variation] = make_mask(cells, placement.base_width, placement.base_height, variation);
-    const std::optional<std::uint64_t> key = best_placement(canvas, masks, variations);
+    placement.base_width = raster.base_width;
+    placement.base_height = raster.base_height;
+    const std::optional<std::uint64_t> key = best_placement(canvas, raster.masks, variations);
     if (!key) return attempt;
     placement.a = static_cast<int>(*key & ((1u << kCoordinateBits) - 1));
     placement.b = static_cast<int>((*key >> kCoordinateBits) & ((1u << kCoordinateBits) - 1));
     placement.variation = static_cast<int>((*key >> (2 * kCoordinateBits)) & 7);
-    placement.width = masks[placement.variation].width;
-    placement.height = masks[placement.variation].height;
-    canvas.occupy(masks[placement.variation], placement.a, placement.b, options.gutter);
+    placement.width = raster.masks[placement.variation].width;
+    placement.height = raster.masks[placement.variation].height;
+    canvas.occupy(raster.masks[placement.variation], placement.a, placement.b, options.gutter);
     attempt.used = std::max({attempt.used, placement.a + placement.width, placement.b + placement.height});
-    progress.report("packing", static_cast<double>(rank + 1) / order.size());
   }
   attempt.fits = true;
   return attempt;
+}
+
+//! The placement orders at one scale, each on its own canvas (in parallel); the smallest square
+//! wins, the earlier order on ties.
+Attempt pack_at_scale(const std::vector<ChartUV>& charts, const std::vector<PreparedChart>& prepared,
+                      const std::vector<std::vector<int>>& orders, const std::vector<int>& variations,
+                      double scale, const GridPackerOptions& options) {
+  const std::vector<RasterizedChart> rasters = rasterize_charts(charts, prepared, variations, scale);
+  std::vector<Attempt> candidates(orders.size());
+  tbb::parallel_for(0, static_cast<int>(orders.size()),
+                    [&](int k) { candidates[k] = pack_in_order(rasters, orders[k], variations, options); });
+  Attempt best;
+  for (Attempt& candidate : candidates)
+    if (candidate.fits && (!best.fits || candidate.used < best.used)) best = std::move(candidate);
+  return best;
 }
 
 }  // namespace
@@ -459,11 +489,8 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
   int attempts = 0;
   for (int round = 0; round < 60 && !prepared.empty(); ++round) {
     ++attempts;
-    Attempt attempt;
-    for (const std::vector<int>& order : orders) {
-      Attempt candidate = pack_at_scale(charts, prepared, order, variations, scale, options, progress);
-      if (candidate.fits && (!attempt.fits || candidate.used < attempt.used)) attempt = std::move(candidate);
-    }
+    Attempt attempt = pack_at_scale(charts, prepared, orders, variations, scale, options);
+    progress.report("packing", std::min(1.0, attempts / 8.0));
     if (attempt.fits) {
       if (scale > best_scale) {
         best_scale = scale;
