@@ -12,7 +12,9 @@ namespace fa {
 void CeresOptimizerOptions::read(OptionReader& options) {
   sweeps.read(options);
   options.read("iterations_per_round", iterations_per_round);
+  options.read("scaffold_weight", scaffold_weight);
   if (iterations_per_round < 1) throw ConfigError(options.where() + ": iterations_per_round must be >= 1");
+  if (!(scaffold_weight >= 0.0)) throw ConfigError(options.where() + ": scaffold_weight must be >= 0");
 }
 
 namespace {
@@ -55,7 +57,41 @@ class ChartTriangleCost : public ceres::CostFunction {
   SurfaceTriangle surface_;
 };
 
-// A scaffold triangle: no cost, but a flip makes the evaluation fail.
+// A scaffold triangle's barrier: √(w·A) times the entries of J and of J⁻¹, J the affine map from
+// the triangle's shape where the round starts (area A) to its current one, so that ½Σr² is
+// ½ w A · symmetric Dirichlet: at its minimum where the round starts, infinite as the triangle
+// degenerates; a flip makes the evaluation fail.
+class ScaffoldBarrierResiduals {
+ public:
+  ScaffoldBarrierResiduals(const UVTriangle& rest, double weight) : root_(std::sqrt(weight * signed_area(rest))) {
+    Eigen::Matrix2d edges;
+    edges << rest[1] - rest[0], rest[2] - rest[0];
+    inverse_ = edges.inverse();
+  }
+  template <typename T>
+  bool operator()(const T* a, const T* b, const T* c, T* residuals) const {
+    const T e00 = b[0] - a[0], e01 = c[0] - a[0], e10 = b[1] - a[1], e11 = c[1] - a[1];
+    const T j00 = e00 * inverse_(0, 0) + e01 * inverse_(1, 0), j01 = e00 * inverse_(0, 1) + e01 * inverse_(1, 1);
+    const T j10 = e10 * inverse_(0, 0) + e11 * inverse_(1, 0), j11 = e10 * inverse_(0, 1) + e11 * inverse_(1, 1);
+    const T det = j00 * j11 - j01 * j10;
+    if (!(det > T(0.0))) return false;
+    residuals[0] = root_ * j00;
+    residuals[1] = root_ * j01;
+    residuals[2] = root_ * j10;
+    residuals[3] = root_ * j11;
+    residuals[4] = root_ * j11 / det;  // J⁻¹ = adj(J) / det
+    residuals[5] = -root_ * j01 / det;
+    residuals[6] = -root_ * j10 / det;
+    residuals[7] = root_ * j00 / det;
+    return true;
+  }
+
+ private:
+  double root_;
+  Eigen::Matrix2d inverse_;
+};
+
+// A scaffold triangle without barrier: no cost, but a flip makes the evaluation fail.
 class ScaffoldTriangleCost : public ceres::SizedCostFunction<1, 2, 2, 2> {
  public:
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
@@ -146,8 +182,10 @@ class WholeObjective : public ceres::FirstOrderFunction {
 
 // Levenberg-Marquardt on the metric's residuals. Measured at the chart's 3D area, the layout is
 // first scaled to that area (the objective does not change) and the area held by the constraint
-// above, with the multiplier estimated where the round starts.
-void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& objective, int iterations) {
+// above, with the multiplier estimated where the round starts. The scaffold barrier is weighted
+// as projected Newton's (ProjectedNewtonOptions::scaffold_weight).
+void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& objective, int iterations,
+                         double scaffold_weight) {
   const StretchMetric& metric = objective.metric();
   ceres::Problem problem;
   double multiplier = 0.0;
@@ -157,6 +195,7 @@ void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& obje
     for (Vec2& p : domain.uv) p *= factor;
     multiplier = -objective.area_derivative(objective.sums());
   }
+  const double barrier_weight = scaffold_weight * objective.total() / domain.surface_area;
   std::vector<double> parameters(2 * domain.uv.size());
   for (size_t v = 0; v < domain.uv.size(); ++v) {
     parameters[2 * v] = domain.uv[v].x();
@@ -167,6 +206,9 @@ void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& obje
     ceres::CostFunction* cost = nullptr;
     if (domain.is_chart_triangle(t))
       cost = new ChartTriangleCost(metric, domain.surface[t]);
+    else if (barrier_weight > 0.0)
+      cost = new ceres::AutoDiffCostFunction<ScaffoldBarrierResiduals, 8, 2, 2, 2>(new ScaffoldBarrierResiduals(
+          {domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]}, barrier_weight));
     else
       cost = new ScaffoldTriangleCost;
     problem.AddResidualBlock(cost, nullptr, &parameters[2 * f[0]], &parameters[2 * f[1]], &parameters[2 * f[2]]);
@@ -198,7 +240,10 @@ void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& obje
   options.max_num_iterations = iterations;
   options.num_threads = 1;  // Ceres's multi-threaded reductions are not bitwise reproducible
   options.logging_type = ceres::SILENT;
-  options.function_tolerance = 1e-12;
+  // No test on the relative change of the cost: after a run of steps rejected for flips, the
+  // first accepted one is tiny and would end the round right there (on a Floater start the
+  // cost is dominated by a few hugely stretched triangles); the round runs its iterations.
+  options.function_tolerance = 0.0;
   options.gradient_tolerance = 1e-14;
   options.parameter_tolerance = 1e-12;
   ceres::Solver::Summary summary;
@@ -242,7 +287,7 @@ OptimizationReport CeresOptimizer::optimize(UnfoldingDomain& domain, const Stret
                                             Progress& progress) const {
   auto round = [&](int, const UnfoldingObjective& objective) {
     if (metric.is_sum_of_squares())
-      least_squares_round(domain, objective, options_.iterations_per_round);
+      least_squares_round(domain, objective, options_.iterations_per_round, options_.scaffold_weight);
     else
       gradient_round(domain, objective, options_.iterations_per_round);
   };
