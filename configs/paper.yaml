@@ -24,6 +24,7 @@ segmenter:
   first_peak: true        # the A'' peak nearest the tip; false: the paper's global maximum
   recut_features: false   # search features that were cut off for features of their own
   min_feature_area: 0.001 # features below this fraction of the surface area stay on the body
+  min_chart_faces: 3      # charts of fewer input faces join a neighbour when the union is a disk
   agd:
     n: 2                  # AGD_2
     sources: 64           # evenly spaced fast-marching sources

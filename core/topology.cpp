@@ -198,6 +198,44 @@ int euler_characteristic(const Mesh& mesh) {
   return v - build_topology(mesh).num_edges() + mesh.num_faces();
 }
 
+std::string disk_defect(const Mesh& mesh, const Topology& topology, std::vector<int>* loop) {
+  if (mesh.num_faces() == 0) return "has no faces";
+  for (int e = 0; e < topology.num_edges(); ++e)
+    if (!topology.is_manifold_edge(e))
+      return "is not a disk: edge " + std::to_string(topology.edges[e][0]) + "-" +
+             std::to_string(topology.edges[e][1]) + " is non-manifold";
+  // Two faces sharing an edge must traverse it in opposite directions.
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int g = topology.face_neighbors[f][k];
+      if (g < 0) continue;
+      const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
+      for (int j = 0; j < 3; ++j)
+        if (mesh.faces[g][j] == a && mesh.faces[g][(j + 1) % 3] == b)
+          return "is not orientable as given: faces " + std::to_string(f) + " and " + std::to_string(g) +
+                 " traverse an edge in the same direction";
+    }
+  if (connected_components(mesh).count != 1) return "is not a disk: it is not connected";
+  std::vector<char> seen(mesh.num_vertices(), 0);
+  for (const Face& t : mesh.faces)
+    for (int v : t) seen[v] = 1;
+  const int chi = static_cast<int>(std::count(seen.begin(), seen.end(), 1)) - topology.num_edges() + mesh.num_faces();
+  std::vector<std::vector<int>> loops = boundary_loops(mesh, topology);
+  if (chi != 1 || loops.size() != 1)
+    return "is not a disk: Euler characteristic " + std::to_string(chi) + ", " + std::to_string(loops.size()) +
+           " boundary loops (a disk has 1 and 1)";
+  std::fill(seen.begin(), seen.end(), 0);
+  for (int v : loops[0]) {
+    if (seen[v]) return "is not a disk: its boundary touches itself at vertex " + std::to_string(v);
+    seen[v] = 1;
+  }
+  if (loops[0].size() < 3) return "has a boundary of fewer than 3 vertices";
+  if (loop) *loop = std::move(loops[0]);
+  return {};
+}
+
+bool is_topological_disk(const Mesh& mesh) { return disk_defect(mesh, build_topology(mesh)).empty(); }
+
 Submesh extract_submesh(const Mesh& mesh, std::span<const int> faces) {
   Submesh sub;
   std::vector<int> new_index(mesh.positions.size(), -1);

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "core/mesh.hpp"
@@ -74,6 +75,16 @@ std::vector<ComponentInfo> component_info(const Mesh& mesh);
 
 //! V - E + F over the referenced vertices of the whole mesh.
 int euler_characteristic(const Mesh& mesh);
+
+//! What a chart must be, checked in one place for segmenters and parameterizers alike: a
+//! topological disk is non-empty, has manifold edges only, is consistently oriented, connected,
+//! has chi = 1 and one boundary loop of at least 3 vertices that visits each vertex once (a
+//! boundary touching itself pinches the disk). Returns what is violated first ("is not a disk:
+//! ...", to follow a name), or an empty string for a disk; `loop` (optional) gets the boundary
+//! loop in the orientation of the faces.
+std::string disk_defect(const Mesh& mesh, const Topology& topology, std::vector<int>* loop = nullptr);
+//! disk_defect(mesh, build_topology(mesh)).empty().
+bool is_topological_disk(const Mesh& mesh);
 
 //! A submesh made of some faces of a mesh, with the maps back to the original indices.
 struct Submesh {

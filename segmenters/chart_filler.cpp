@@ -1,7 +1,12 @@
 #include "segmenters/chart_filler.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <deque>
+#include <map>
+#include <optional>
+#include <unordered_map>
+#include <utility>
 
 #include "core/topology.hpp"
 #include "core/tracked_submesh.hpp"
@@ -72,25 +77,82 @@ std::vector<int> edge_components(const Topology& topology, const std::vector<cha
   return label;
 }
 
-// A connected manifold disk: Euler characteristic 1 and one boundary loop through distinct vertices.
-bool is_disk(const Mesh& mesh) {
-  const Topology topology = build_topology(mesh);
-  for (int e = 0; e < topology.num_edges(); ++e)
-    if (!topology.is_manifold_edge(e)) return false;
-  if (connected_components(mesh).count != 1 || euler_characteristic(mesh) != 1) return false;
-  const std::vector<std::vector<int>> loops = boundary_loops(mesh, topology);
-  if (loops.size() != 1) return false;
-  std::vector<int> loop = loops[0];
-  std::sort(loop.begin(), loop.end());
-  return std::adjacent_find(loop.begin(), loop.end()) == loop.end();
-}
-
 Chart chart_of_faces(const Chart& chart, const std::vector<int>& faces) {
   Chart piece;
   static_cast<TrackedMesh&>(piece) = extract_tracked_submesh(chart, faces);
   piece.profile = chart.profile;
   piece.region = chart.region;
   return piece;
+}
+
+// An edge of an input face of a chart, from corner `corner` of `face` to the next corner.
+struct InputEdgeSide {
+  int face = -1;
+  int corner = -1;
+};
+
+// Input vertex pair as one key, whichever way the edge runs.
+std::uint64_t undirected_key(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
+
+// The boundary edges of `chart` that are edges of its input faces, keyed by their input vertices.
+std::vector<std::pair<std::uint64_t, InputEdgeSide>> boundary_input_edges(const Chart& chart) {
+  const Topology topology = build_topology(chart.mesh);
+  std::vector<std::pair<std::uint64_t, InputEdgeSide>> edges;
+  for (int f = 0; f < chart.mesh.num_faces(); ++f) {
+    if (chart.is_filler(f)) continue;
+    for (int k = 0; k < 3; ++k) {
+      if (!topology.is_boundary_edge(topology.face_edges[f][k])) continue;
+      const int a = chart.vertex_source[chart.mesh.faces[f][k]];
+      const int b = chart.vertex_source[chart.mesh.faces[f][(k + 1) % 3]];
+      if (a >= 0 && b >= 0) edges.push_back({undirected_key(a, b), {f, k}});
+    }
+  }
+  return edges;
+}
+
+// `host` and `piece` glued along the input edges they share (host side, piece side), then trimmed
+// of the filler the union does not need; nothing when the gluing is inconsistent (the edges run the
+// same way, or a vertex would be glued to two), the union is not a disk, or trimming splits it.
+std::optional<Chart> glue_charts(const Chart& host, const Chart& piece,
+                                 const std::vector<std::pair<InputEdgeSide, InputEdgeSide>>& shared,
+                                 FillerTrimReport& report) {
+  std::vector<int> piece_to_host(piece.mesh.num_vertices(), -1), host_to_piece(host.mesh.num_vertices(), -1);
+  auto glue = [&](int p, int h) {
+    if (piece_to_host[p] >= 0 || host_to_piece[h] >= 0) return piece_to_host[p] == h && host_to_piece[h] == p;
+    piece_to_host[p] = h;
+    host_to_piece[h] = p;
+    return true;
+  };
+  for (const auto& [host_side, piece_side] : shared) {
+    const Face& h = host.mesh.faces[host_side.face];
+    const Face& p = piece.mesh.faces[piece_side.face];
+    const int h0 = h[host_side.corner], h1 = h[(host_side.corner + 1) % 3];
+    const int p0 = p[piece_side.corner], p1 = p[(piece_side.corner + 1) % 3];
+    // Oriented the same way, the piece's p0 -> p1 is the host's h1 -> h0.
+    if (piece.vertex_source[p0] != host.vertex_source[h1]) return std::nullopt;
+    if (!glue(p0, h1) || !glue(p1, h0)) return std::nullopt;
+  }
+  Chart merged = host;
+  for (int v = 0; v < piece.mesh.num_vertices(); ++v) {
+    if (piece_to_host[v] >= 0) continue;
+    piece_to_host[v] = merged.mesh.num_vertices();
+    merged.mesh.positions.push_back(piece.mesh.positions[v]);
+    merged.vertex_source.push_back(piece.vertex_source[v]);
+  }
+  for (int f = 0; f < piece.mesh.num_faces(); ++f) {
+    const Face& t = piece.mesh.faces[f];
+    merged.mesh.faces.push_back({piece_to_host[t[0]], piece_to_host[t[1]], piece_to_host[t[2]]});
+    merged.face_source.push_back(piece.face_source[f]);
+  }
+  if (!is_topological_disk(merged.mesh)) return std::nullopt;
+  FillerTrimReport trim_report;
+  std::vector<Chart> trimmed = trim_chart_filler(merged, &trim_report);
+  if (trimmed.size() != 1) return std::nullopt;
+  report.filler_faces_removed += trim_report.filler_faces_removed;
+  return std::move(trimmed[0]);
 }
 
 }  // namespace
@@ -146,7 +208,7 @@ std::vector<Chart> trim_chart_filler(const Chart& chart, FillerTrimReport* repor
       std::sort(faces.begin(), faces.end());
       pieces.push_back(chart_of_faces(chart, faces));
     }
-    if (std::all_of(pieces.begin(), pieces.end(), [](const Chart& c) { return is_disk(c.mesh); })) {
+    if (std::all_of(pieces.begin(), pieces.end(), [](const Chart& c) { return is_topological_disk(c.mesh); })) {
       result = std::move(pieces);
       if (report) ++report->charts_split;
     }
@@ -157,6 +219,66 @@ std::vector<Chart> trim_chart_filler(const Chart& chart, FillerTrimReport* repor
     report->filler_faces_removed += (num_faces - input_faces) - kept;
   }
   return result;
+}
+
+void merge_small_charts(std::vector<Chart>& charts, int min_input_faces, FillerTrimReport* report) {
+  FillerTrimReport local;
+  FillerTrimReport& counts = report ? *report : local;
+  const int num_charts = static_cast<int>(charts.size());
+  std::vector<std::vector<std::pair<std::uint64_t, InputEdgeSide>>> edges(num_charts);
+  std::unordered_map<std::uint64_t, std::vector<std::pair<int, InputEdgeSide>>> sides;  // key -> (chart, side)
+  auto index = [&](int c) {
+    edges[c] = boundary_input_edges(charts[c]);
+    for (const auto& [key, side] : edges[c]) sides[key].push_back({c, side});
+  };
+  auto unindex = [&](int c) {
+    for (const auto& [key, side] : edges[c]) std::erase_if(sides[key], [c](const auto& entry) { return entry.first == c; });
+    edges[c].clear();
+  };
+  std::vector<int> input_faces(num_charts);
+  for (int c = 0; c < num_charts; ++c) {
+    input_faces[c] = charts[c].num_input_faces();
+    if (input_faces[c] > 0) index(c);
+  }
+  std::vector<char> alive(num_charts, 1);
+  for (bool merged_any = true; merged_any;) {
+    merged_any = false;
+    std::vector<int> small;
+    for (int c = 0; c < num_charts; ++c)
+      if (alive[c] && input_faces[c] > 0 && input_faces[c] < min_input_faces) small.push_back(c);
+    std::stable_sort(small.begin(), small.end(), [&](int a, int b) { return input_faces[a] < input_faces[b]; });
+    for (int piece : small) {
+      if (!alive[piece] || input_faces[piece] >= min_input_faces) continue;
+      std::map<int, std::vector<std::pair<InputEdgeSide, InputEdgeSide>>> shared;  // host -> (host side, piece side)
+      for (const auto& [key, side] : edges[piece])
+        for (const auto& [c, other] : sides[key])
+          if (c != piece) shared[c].push_back({other, side});
+      // The neighbour with the longest common boundary first.
+      std::vector<int> hosts;
+      for (const auto& entry : shared) hosts.push_back(entry.first);
+      std::stable_sort(hosts.begin(), hosts.end(), [&](int a, int b) { return shared[a].size() > shared[b].size(); });
+      for (int host : hosts) {
+        std::optional<Chart> merged = glue_charts(charts[host], charts[piece], shared[host], counts);
+        if (!merged) continue;
+        unindex(host);
+        unindex(piece);
+        charts[host] = std::move(*merged);
+        input_faces[host] += input_faces[piece];
+        alive[piece] = 0;
+        index(host);
+        ++counts.charts_merged;
+        merged_any = true;
+        break;
+      }
+    }
+  }
+  int kept = 0;
+  for (int c = 0; c < num_charts; ++c) {
+    if (!alive[c]) continue;
+    if (kept != c) charts[kept] = std::move(charts[c]);
+    ++kept;
+  }
+  charts.resize(kept);
 }
 
 }  // namespace fa

@@ -17,6 +17,7 @@ namespace fa {
 struct FillerTrimReport {
   int filler_faces_removed = 0;  //!< peeled from the boundary, or joining pieces
   int charts_split = 0;          //!< charts whose input faces became several charts
+  int charts_merged = 0;         //!< small charts glued to a neighbour by merge_small_charts
 };
 
 //! Removes the filler faces a chart does not need and splits it by its input faces:
@@ -29,5 +30,13 @@ struct FillerTrimReport {
 //! The charts keep the chart's profile, region and tracking. A chart without filler comes back
 //! unchanged; a chart without input faces gives no chart (nothing to parameterize).
 std::vector<Chart> trim_chart_filler(const Chart& chart, FillerTrimReport* report = nullptr);
+
+//! Glues every chart with fewer than `min_input_faces` input faces (the pieces of one or two
+//! triangles that trim_chart_filler splits off where input faces met only through filler) to a
+//! neighbouring chart along the input edges they share, when the union is a topological disk that
+//! trim_chart_filler keeps whole (so its filler is still only what it needs). Neighbours are tried
+//! by the length of the shared boundary; the smallest charts go first, and merging repeats until
+//! nothing changes. A chart no neighbour takes stays as it is. The host keeps its profile and region.
+void merge_small_charts(std::vector<Chart>& charts, int min_input_faces, FillerTrimReport* report = nullptr);
 
 }  // namespace fa

@@ -39,6 +39,7 @@ FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
   reader.read("alpha", options.alpha);
   reader.read("baseball", options.patches.baseball);
   reader.read("min_component_faces", options.min_component_faces);
+  reader.read("min_chart_faces", options.min_chart_faces);
 
   OptionReader agd(reader.child("agd"), reader.where() + ".agd");
   agd.read("n", options.agd.n);
@@ -62,6 +63,7 @@ FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
   if (features.min_piece_samples < 1) throw ConfigError(reader.where() + ": min_piece_samples must be >= 1");
   if (features.max_features < 0) throw ConfigError(reader.where() + ": max_features must be >= 0");
   if (!(options.alpha >= 1.0)) throw ConfigError(reader.where() + ": alpha must be >= 1");
+  if (options.min_chart_faces < 0) throw ConfigError(reader.where() + ": min_chart_faces must be >= 0");
   features.agd = options.agd;
   features.filling = options.filling;
   options.patches.backend = options.agd.backend;
@@ -171,10 +173,12 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
     for (const Chart& chart : charts)
       for (Chart& trimmed : trim_chart_filler(chart, &filler_report)) segmentation.charts.push_back(std::move(trimmed));
   }
+  merge_small_charts(segmentation.charts, options.min_chart_faces, &filler_report);
   progress.report("patch creation", 1.0);
   diagnostics["patch_creation"] = patch_report.to_json();
   diagnostics["filler_trim"] = {{"filler_faces_removed", filler_report.filler_faces_removed},
-                                {"charts_split", filler_report.charts_split}};
+                                {"charts_split", filler_report.charts_split},
+                                {"charts_merged", filler_report.charts_merged}};
   diagnostics["charts"] = segmentation.charts.size();
   diagnostics["seconds_patch_creation"] = seconds_since(stage);
 

@@ -27,10 +27,14 @@ struct FeatureSegmenterOptions {
   //! surface, not a handful of triangles): they are cut by the `disk-cut` baseline into one
   //! chart, and the diagnostics say so. Pieces of a soup or of a cracked scan are the usual case.
   int min_component_faces = 64;
+  //! Charts with fewer input faces are glued to a neighbouring chart when the union stays a disk
+  //! (merge_small_charts): the pieces of one or two triangles that filler trimming splits off. 0 or
+  //! 1 keeps every chart.
+  int min_chart_faces = 3;
 
   //! Reads the YAML `segmenter` section: feature_threshold, bands, gaussian_passes, epsilon,
   //! smoothing_rounds, min_jump, first_peak, max_feature_area, min_feature_area, min_faces, max_features,
-  //! min_piece_samples, recut_features, alpha, baseball, min_component_faces,
+  //! min_piece_samples, recut_features, alpha, baseball, min_component_faces, min_chart_faces,
   //! agd: {n, sources, solver}, filler: {subdivisions, smoothing_iterations}.
   static FeatureSegmenterOptions read(OptionReader& reader);
 };

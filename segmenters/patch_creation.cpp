@@ -70,11 +70,6 @@ nlohmann::json PatchCreationReport::to_json() const {
           {"repairs", repairs}, {"extra_charts", extra_charts}};
 }
 
-bool is_topological_disk(const Mesh& mesh) {
-  const std::vector<ComponentInfo> info = component_info(mesh);
-  return info.size() == 1 && info[0].boundary_loops == 1 && info[0].euler_characteristic == 1;
-}
-
 int farthest_ray_exit(const Mesh& mesh, const Vec3& origin, const Vec3& direction) {
   // Moller-Trumbore against every face; the largest positive parameter is the last exit.
   double best_t = -INFINITY;

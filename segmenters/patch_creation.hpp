@@ -13,6 +13,7 @@
 
 #include "core/chart.hpp"
 #include "core/geodesic_solver.hpp"
+#include "core/topology.hpp"  // is_topological_disk, what every chart is
 #include "segmenters/feature_identification.hpp"
 #include "segmenters/shape_profile.hpp"
 
@@ -35,9 +36,6 @@ struct PatchCreationReport {
   int extra_charts = 0;      //!< charts added by those repairs
   nlohmann::json to_json() const;
 };
-
-//! True when `mesh` is one connected topological disk: chi = 1 and exactly one boundary loop.
-bool is_topological_disk(const Mesh& mesh);
 
 //! The point where the ray from `origin` along `direction` leaves the surface for the last time,
 //! as the vertex of the hit face nearest to it; -1 when the ray misses the surface.

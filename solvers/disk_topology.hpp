@@ -10,8 +10,7 @@
 
 namespace fa {
 
-//! Checks that `mesh` is a topological disk (one component, manifold edges, consistent
-//! orientation, chi = 1, one boundary loop that visits each vertex once) and returns the boundary
+//! Checks that `mesh` is a topological disk (disk_defect of core/topology.hpp) and returns the boundary
 //! loop in the orientation of the faces (counter-clockwise once mapped to a positively oriented UV
 //! disk). \throw TopologyError naming `chart_name` and the violated condition.
 std::vector<int> disk_boundary_loop(const Mesh& mesh, const Topology& topology, const std::string& chart_name);

@@ -5,12 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 
 #include "core/shapes.hpp"
 #include "core/topology.hpp"
+#include "core/tracked_submesh.hpp"
 #include "core/validation.hpp"
 #include "segmenters/chart_filler.hpp"
 #include "segmenters/feature_segmenter.hpp"
@@ -280,6 +282,63 @@ TEST(DegenerateCharts, FillerIsTrimmedToTheHolesOfEachInputPiece) {
   Chart filler_only = chart;
   std::fill(filler_only.face_source.begin(), filler_only.face_source.end(), -1);
   EXPECT_TRUE(trim_chart_filler(filler_only).empty());
+}
+
+// The faces of a 3 x 3 grid (unit cells) whose centroids satisfy `keep`, as a chart tracking the grid.
+template <typename Keep>
+Chart grid_chart(Keep keep) {
+  const TrackedMesh grid = TrackedMesh::from_input(shapes::grid(3, 3, 3.0, 3.0));
+  std::vector<int> faces;
+  for (int f = 0; f < grid.mesh.num_faces(); ++f) {
+    const Face& t = grid.mesh.faces[f];
+    if (keep((grid.mesh.positions[t[0]] + grid.mesh.positions[t[1]] + grid.mesh.positions[t[2]]) / 3.0)) faces.push_back(f);
+  }
+  Chart chart;
+  static_cast<TrackedMesh&>(chart) = extract_tracked_submesh(grid, faces);
+  return chart;
+}
+
+// A piece of one or two input triangles (what filler trimming splits off) goes back into the
+// neighbour it shares input edges with, when the union is a disk; not when the union would close
+// a ring around a hole.
+TEST(DegenerateCharts, SmallChartsJoinTheirNeighbourWhenTheUnionIsADisk) {
+  auto in_cell = [](const Vec3& c, int i, int j) { return c.x() > i && c.x() < i + 1 && c.y() > j && c.y() < j + 1; };
+  // The corner cell's lower triangle (centroid below the diagonal) against the rest of the grid.
+  auto corner_triangle = [&](const Vec3& c) { return in_cell(c, 2, 0) && c.y() - 0.0 < 1.0 - (c.x() - 2.0); };
+  Chart host = grid_chart([&](const Vec3& c) { return !corner_triangle(c); });
+  host.region = 4;
+  host.profile = "flat";
+  Chart piece = grid_chart(corner_triangle);
+  ASSERT_EQ(piece.mesh.num_faces(), 1);
+  ASSERT_EQ(host.mesh.num_faces(), 17);
+  std::vector<Chart> charts{piece, host};
+  FillerTrimReport report;
+  merge_small_charts(charts, 3, &report);
+  ASSERT_EQ(charts.size(), 1u);
+  EXPECT_EQ(report.charts_merged, 1);
+  EXPECT_EQ(charts[0].region, 4);
+  EXPECT_EQ(charts[0].profile, "flat");
+  EXPECT_EQ(charts[0].num_input_faces(), 18);
+  EXPECT_TRUE(is_topological_disk(charts[0].mesh));
+  // Glued, not laid beside: every grid vertex once.
+  EXPECT_EQ(charts[0].mesh.num_vertices(), 16);
+  std::vector<int> sources = charts[0].vertex_source;
+  std::sort(sources.begin(), sources.end());
+  EXPECT_EQ(std::adjacent_find(sources.begin(), sources.end()), sources.end());
+  // Below the threshold nothing moves.
+  std::vector<Chart> kept{piece, host};
+  merge_small_charts(kept, 1);
+  EXPECT_EQ(kept.size(), 2u);
+
+  // A C around the centre cell, and the cell that would close it into a ring: no merge.
+  auto gap = [&](const Vec3& c) { return in_cell(c, 2, 1); };
+  const Chart c_shape = grid_chart([&](const Vec3& c) { return !in_cell(c, 1, 1) && !gap(c); });
+  ASSERT_TRUE(is_topological_disk(c_shape.mesh));
+  std::vector<Chart> ring{c_shape, grid_chart(gap)};
+  ASSERT_EQ(ring[1].mesh.num_faces(), 2);
+  merge_small_charts(ring, 3);
+  ASSERT_EQ(ring.size(), 2u);
+  EXPECT_EQ(ring[0].mesh.faces, c_shape.mesh.faces);
 }
 
 TEST(DegenerateCharts, InvertedTrianglesChartsHaveOpenFloaterMaps) { expect_open_floater_maps("inverted_triangles.obj"); }

@@ -26,6 +26,7 @@ constexpr int kMaxFaces = 21000;
 struct Counts {
   int charts = 0;
   int regions = 0;
+  int small_charts = 0;  //!< charts of fewer than 3 input faces
   std::string error;  //!< the TopologyError the segmenter raised, if any
 };
 
@@ -45,6 +46,7 @@ Counts segment_and_check(const Mesh& mesh, const std::string& name) {
       for (int f = 0; f < chart.mesh.num_faces(); ++f)
         if (!chart.is_filler(f)) ++seen[part.face_source[chart.face_source[f]]];
       regions = std::max(regions, chart.region + 1);
+      if (chart.num_input_faces() < 3) ++counts.small_charts;
     }
     counts.charts += static_cast<int>(segmentation.charts.size());
     counts.regions += regions;
@@ -116,6 +118,9 @@ TEST(FeatureSegmenterMeshes, PaperModelsHavePatchCountsNearTableI) {
               << patches << ")\n";
     EXPECT_GE(2 * counts.charts, patches);
     EXPECT_LE(counts.charts, 2 * patches);
+    // Filler trimming splits off pieces of one or two input triangles (16 of the Buddha's 40 charts
+    // before they were merged back into their neighbours); each of these meshes takes them all back.
+    EXPECT_EQ(counts.small_charts, 0);
   }
 }
 

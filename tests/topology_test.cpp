@@ -101,6 +101,27 @@ TEST(Topology, ComponentsAndSubmeshes) {
 namespace fa {
 namespace {
 
+// One definition of a disk serves segmenters and parameterizers: two triangles meeting at a vertex
+// have chi = 1 and one boundary loop, but the loop passes the shared vertex twice (a pinch).
+TEST(Topology, DiskDefectNamesWhatIsNotADisk) {
+  EXPECT_EQ(disk_defect(shapes::grid(3, 2), build_topology(shapes::grid(3, 2))), "");
+  EXPECT_TRUE(is_topological_disk(shapes::grid(1, 1)));
+  Mesh bowtie;
+  bowtie.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
+  bowtie.faces = {{0, 1, 2}, {0, 3, 4}};
+  const std::string pinch = disk_defect(bowtie, build_topology(bowtie));
+  EXPECT_NE(pinch.find("touches itself at vertex 0"), std::string::npos) << pinch;
+  EXPECT_FALSE(is_topological_disk(bowtie));
+  Mesh misoriented = shapes::grid(1, 1);
+  std::swap(misoriented.faces[1][0], misoriented.faces[1][1]);
+  EXPECT_NE(disk_defect(misoriented, build_topology(misoriented)).find("not orientable"), std::string::npos);
+  EXPECT_FALSE(is_topological_disk(shapes::uv_sphere(8, 6)));
+  Mesh annulus = shapes::grid(3, 3);
+  annulus.faces.erase(annulus.faces.begin() + 8, annulus.faces.begin() + 10);  // the centre cell
+  EXPECT_NE(disk_defect(annulus, build_topology(annulus)).find("2 boundary loops"), std::string::npos);
+  EXPECT_EQ(disk_defect(Mesh{}, build_topology(Mesh{})), "has no faces");
+}
+
 TEST(UnionFind, MergesSetsAndKeepsTheSmallestRoot) {
   UnionFind sets(6);
   EXPECT_TRUE(sets.unite(4, 2));
