@@ -6,8 +6,9 @@
 // L-BFGS gradient solver on the whole objective. A flipped or degenerate triangle (chart or
 // scaffold) makes the cost evaluation fail, so Ceres rejects the step. For Levenberg-Marquardt
 // the scaffold triangles also carry projected Newton's small barrier (symmetric Dirichlet against
-// their shape where the round starts), so the boundary does not pin itself against them. Between
-// rounds of iterations the scaffold is rebuilt.
+// their shape where the round starts), so the boundary does not pin itself against them, and its
+// first round runs at the layout's own scale (Floater's compressed map blown up to the 3D area
+// costs too much for a step to register). Between rounds of iterations the scaffold is rebuilt.
 
 #include "solvers/optimizer.hpp"
 
