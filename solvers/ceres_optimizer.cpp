@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "core/topology.hpp"
+#include "solvers/scaffold_barrier.hpp"
 
 namespace fa {
 
@@ -154,17 +155,25 @@ std::vector<std::array<int, 2>> chart_boundary(const UnfoldingDomain& domain) {
   return boundary;
 }
 
-// The whole objective over the movable vertices, for the gradient solvers.
+// The whole objective over the movable vertices, for the gradient solvers, plus the scaffold
+// barrier (scaffold_barrier.hpp) against the scaffold where the round starts.
 class WholeObjective : public ceres::FirstOrderFunction {
  public:
-  WholeObjective(UnfoldingDomain& domain, const UnfoldingObjective& objective, std::vector<int> variables)
-      : domain_(domain), objective_(objective), variables_(std::move(variables)) {}
+  WholeObjective(UnfoldingDomain& domain, const UnfoldingObjective& objective, std::vector<int> variables,
+                 double barrier_weight)
+      : domain_(domain),
+        objective_(objective),
+        variables_(std::move(variables)),
+        rest_(scaffold_rest_shapes(domain)),
+        barrier_weight_(barrier_weight) {}
   int NumParameters() const override { return 2 * static_cast<int>(variables_.size()); }
   bool Evaluate(const double* parameters, double* cost, double* gradient) const override {
     for (size_t i = 0; i < variables_.size(); ++i)
       domain_.uv[variables_[i]] = Vec2(parameters[2 * i], parameters[2 * i + 1]);
     std::vector<double> full;
     *cost = objective_.gradient(full);
+    if (!std::isfinite(*cost)) return false;
+    if (barrier_weight_ > 0.0) *cost += barrier_weight_ * scaffold_barrier(domain_, rest_, &full, barrier_weight_);
     if (!std::isfinite(*cost)) return false;
     if (gradient)
       for (size_t i = 0; i < variables_.size(); ++i) {
@@ -178,6 +187,8 @@ class WholeObjective : public ceres::FirstOrderFunction {
   UnfoldingDomain& domain_;
   const UnfoldingObjective& objective_;
   std::vector<int> variables_;
+  std::vector<SurfaceTriangle> rest_;
+  double barrier_weight_;
 };
 
 // Levenberg-Marquardt on the metric's residuals. Measured at the chart's 3D area with
@@ -253,7 +264,8 @@ void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& obje
   for (size_t v = 0; v < domain.uv.size(); ++v) domain.uv[v] = Vec2(parameters[2 * v], parameters[2 * v + 1]);
 }
 
-void gradient_round(UnfoldingDomain& domain, const UnfoldingObjective& objective, int iterations) {
+void gradient_round(UnfoldingDomain& domain, const UnfoldingObjective& objective, int iterations,
+                    double scaffold_weight) {
   std::vector<int> variables;
   for (size_t v = 0; v < domain.uv.size(); ++v)
     if (domain.movable[v] && domain.vertex_triangles.row_size(static_cast<int>(v)) > 0)
@@ -264,7 +276,8 @@ void gradient_round(UnfoldingDomain& domain, const UnfoldingObjective& objective
     parameters[2 * i + 1] = domain.uv[variables[i]].y();
   }
   std::vector<Vec2> start = domain.uv;
-  ceres::GradientProblem problem(new WholeObjective(domain, objective, variables));
+  const double barrier_weight = scaffold_weight * objective.total() / domain.surface_area;
+  ceres::GradientProblem problem(new WholeObjective(domain, objective, variables, barrier_weight));
   ceres::GradientProblemSolver::Options options;
   options.line_search_direction_type = ceres::LBFGS;
   options.max_num_iterations = iterations;
@@ -294,7 +307,7 @@ OptimizationReport CeresOptimizer::optimize(UnfoldingDomain& domain, const Stret
     if (metric.is_sum_of_squares())
       least_squares_round(domain, objective, options_.iterations_per_round, options_.scaffold_weight, sweep > 0);
     else
-      gradient_round(domain, objective, options_.iterations_per_round);
+      gradient_round(domain, objective, options_.iterations_per_round, options_.scaffold_weight);
   };
   return run_sweeps(domain, metric, options_.sweeps, round, "ceres", progress);
 }

@@ -4,9 +4,9 @@
 // chart measured at its 3D area (UnfoldingScale::SurfaceArea) with the layout scaled to that area
 // and held there by an augmented-Lagrangian residual on the UV area; other metrics go to Ceres's
 // L-BFGS gradient solver on the whole objective. A flipped or degenerate triangle (chart or
-// scaffold) makes the cost evaluation fail, so Ceres rejects the step. For Levenberg-Marquardt
-// the scaffold triangles also carry projected Newton's small barrier (symmetric Dirichlet against
-// their shape where the round starts), so the boundary does not pin itself against them, and its
+// scaffold) makes the cost evaluation fail, so Ceres rejects the step. The scaffold triangles
+// also carry projected Newton's small barrier (symmetric Dirichlet against their shape where the
+// round starts), so the boundary does not pin itself against them; Levenberg-Marquardt's
 // first round runs at the layout's own scale (Floater's compressed map blown up to the 3D area
 // costs too much for a step to register). Between rounds of iterations the scaffold is rebuilt.
 
@@ -18,9 +18,9 @@ struct CeresOptimizerOptions {
   //! Rounds: one Ceres solve each, then the scaffold is rebuilt (max_sweeps default 30).
   SweepOptions sweeps = {30, 1e-6};
   int iterations_per_round = 50;  //!< Ceres iterations per solve (default 50)
-  //! Weight of the scaffold barrier (Levenberg-Marquardt only), as projected Newton's (default
-  //! 0.03); 0 leaves the scaffold triangles without cost, and the boundary then presses against
-  //! them until every step flips one.
+  //! Weight of the scaffold barrier (solvers/scaffold_barrier.hpp), as projected Newton's
+  //! (default 0.03); 0 leaves the scaffold triangles without cost, and the boundary then presses
+  //! against them until every step flips one.
   double scaffold_weight = 0.03;
   void read(OptionReader& options);
 };

@@ -149,26 +149,31 @@ TEST_F(UnwrapCli, DefaultAtlasOfTheBunnyHasNoOverlap) {
   }
 }
 
-// Levenberg-Marquardt without the scaffold barrier stalls where a chart's boundary presses
-// against the scaffold: every step then flips a scaffold triangle and is rejected (on the bunny
-// the atlas stays at GL ~24000 for any number of rounds). With the barrier it gets as far as
-// projected Newton. The low-poly rabbit shows it in a second (GL 0.56 / 0.57 / 0.75).
+// ceres without the scaffold barrier stalls where a chart's boundary presses against the
+// scaffold: every step then flips a scaffold triangle and is rejected (Levenberg-Marquardt on the
+// bunny stayed at atlas GL ~24000 for any number of rounds; L-BFGS's line search fails). With the
+// barrier both get as far as projected Newton. The low-poly rabbit shows it in a second: GL 0.56 /
+// 0.57 / 0.75 (ceres, projected Newton, ceres without barrier), symmetric Dirichlet 4.39 / 4.40 / 8.5.
 TEST_F(UnwrapCli, CeresGetsAsFarAsProjectedNewtonOnlyWithTheScaffoldBarrier) {
   const std::string input = std::string(FEATUREATLAS_DATA_DIR) + "/rabbit_lowpoly.off";
-  auto gl_mean = [&](const std::string& optimizer) {
+  auto mean = [&](const std::string& metric, const std::string& optimizer) {
     const fs::path output = dir_ / "rabbit.obj", report = dir_ / "rabbit.json";
     const CliRun run = run_cli("unwrap " + input + " -o " + output.string() + " --report " + report.string() +
-                                   " --quiet" + kNoImageError + " --set parameterizer.optimizer=" + optimizer,
+                                   " --quiet" + kNoImageError + " --set parameterizer.metric=" + metric +
+                                   " --set parameterizer.optimizer=" + optimizer,
                                dir_);
     EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
     std::ifstream in(report);
     const nlohmann::json json = nlohmann::json::parse(in);
     EXPECT_EQ(json["stretch"]["flipped"], 0);
-    return json["stretch"]["gl_mean_E"].get<double>();
+    return json["stretch"]["metrics"][metric]["mean"].get<double>();
   };
-  const double newton = gl_mean("projected-newton");
-  EXPECT_LT(gl_mean("ceres"), 1.05 * newton);
-  EXPECT_GT(gl_mean("'{name: ceres, scaffold_weight: 0}'"), 1.2 * newton);
+  for (const char* metric : {"green-lagrange", "symmetric-dirichlet"}) {
+    SCOPED_TRACE(metric);
+    const double newton = mean(metric, "projected-newton");
+    EXPECT_LT(mean(metric, "ceres"), 1.05 * newton);
+    EXPECT_GT(mean(metric, "'{name: ceres, scaffold_weight: 0}'"), 1.2 * newton);
+  }
 }
 
 TEST_F(UnwrapCli, ManyComponentsAndPolygonsWithTheDefaultConfig) {
