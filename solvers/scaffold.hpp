@@ -2,9 +2,10 @@
 // Scaffold triangles (paper §4.2): a virtual square around the chart in the UV plane and a
 // constrained Delaunay triangulation (CGAL) of the region between the chart's boundary and the
 // square, and of the chart's holes (where segmentation's filler faces were; their vertices stay
-// as free points). Rebuilding it from the current UVs after every sweep gives the best-shaped
-// scaffold (Delaunay maximizes the smallest angle, which is what the paper's aspect-ratio edge
-// flips converge to), so it never pins the boundary.
+// as free points until the triangles around one collapse: retriangulate_scaffold). Rebuilding it
+// from the current UVs after every sweep gives the best-shaped scaffold (Delaunay maximizes the
+// smallest angle, which is what the paper's aspect-ratio edge flips converge to), so it never pins
+// the boundary.
 
 #include <vector>
 

@@ -137,10 +137,37 @@ UnfoldingDomain make_unfolding_domain(const Chart& chart, const std::vector<Vec2
   return domain;
 }
 
+namespace {
+
+// Removes from the scaffold's points every filler-only vertex of a scaffold triangle whose height
+// is below 1e-3 of its longest edge; true if it removed any. Such a vertex is a free point inside
+// a filled hole, and where the hole closes (a crack whose sides the optimum presses together) the
+// triangles around it collapse, bound every step and stall the optimizer; without it the hole is
+// triangulated from its boundary. Its UV is no longer used (filler faces never reach the atlas).
+bool drop_trapped_filler_vertices(UnfoldingDomain& domain, const std::vector<Face>& scaffold) {
+  if (domain.filler_only_vertices.empty()) return false;
+  std::vector<char> trapped(domain.uv.size(), 0);
+  bool any = false;
+  for (const Face& t : scaffold) {
+    double longest = 0.0;
+    for (int k = 0; k < 3; ++k) longest = std::max(longest, (domain.uv[t[(k + 1) % 3]] - domain.uv[t[k]]).norm());
+    if (2.0 * signed_area(UVTriangle{domain.uv[t[0]], domain.uv[t[1]], domain.uv[t[2]]}) >= 1e-3 * longest * longest) continue;
+    for (int v : t) trapped[v] = 1;
+    any = true;
+  }
+  if (!any) return false;
+  const size_t before = domain.filler_only_vertices.size();
+  std::erase_if(domain.filler_only_vertices, [&](int v) { return trapped[v] != 0; });
+  return domain.filler_only_vertices.size() != before;
+}
+
+}  // namespace
+
 void retriangulate_scaffold(UnfoldingDomain& domain) {
   if (!domain.scaffold.enabled) return;
   place_virtual_square(domain);
   std::vector<Face> scaffold = triangulate_scaffold(domain);
+  if (drop_trapped_filler_vertices(domain, scaffold)) scaffold = triangulate_scaffold(domain);
   domain.triangles.resize(domain.num_chart_triangles);
   domain.triangles.insert(domain.triangles.end(), scaffold.begin(), scaffold.end());
   domain.update_connectivity();

@@ -77,7 +77,9 @@ UnfoldingDomain make_unfolding_domain(const Chart& chart, const std::vector<Vec2
                                       const ScaffoldOptions& options, const std::string& chart_name);
 
 //! Rebuilds the scaffold for the current UVs (no-op without the scaffold) and refreshes the
-//! connectivity. Called after each sweep so that the scaffold never pins the boundary.
+//! connectivity. Called after each sweep so that the scaffold never pins the boundary. A
+//! filler-only vertex of a scaffold triangle thinner than 1e-3 (height over longest edge) leaves
+//! filler_only_vertices for good: the hole it was in is triangulated from its boundary.
 void retriangulate_scaffold(UnfoldingDomain& domain);
 
 //! The orientation test of every optimizer: counter-clockwise by CGAL's exact (filtered)

@@ -11,9 +11,14 @@
 #include <numbers>
 
 #include "core/shapes.hpp"
+#include "core/hole_filling.hpp"
+#include "core/cut_mesh.hpp"
 #include "core/topology.hpp"
 #include "core/tracked_submesh.hpp"
 #include "core/validation.hpp"
+#include "metrics/atlas_stats.hpp"
+#include "solvers/parameterizer.hpp"
+#include "solvers/packer.hpp"
 #include "segmenters/chart_filler.hpp"
 #include "segmenters/feature_segmenter.hpp"
 #include "solvers/disk_topology.hpp"
@@ -339,6 +344,37 @@ TEST(DegenerateCharts, SmallChartsJoinTheirNeighbourWhenTheUnionIsADisk) {
   merge_small_charts(ring, 3);
   ASSERT_EQ(ring.size(), 2u);
   EXPECT_EQ(ring[0].mesh.faces, c_shape.mesh.faces);
+}
+
+// bunny_nonmanifold.ply: the loader's cuts of its non-manifold edges and of its Moebius part leave
+// slits, which segmentation fills. Where the optimum closes such a slit, the free filler vertices
+// inside it were trapped between its sides: the scaffold triangles around them collapsed, bounded
+// every projected-Newton step (to 6e-8 of the way) and left the largest component's atlas at GL
+// mean 10^3. With such vertices dropped from the scaffold the holes are triangulated from their
+// boundaries, and the atlas reaches the stretch of a clean bunny's.
+TEST(DegenerateCharts, FilledSlitsOfBunnyNonmanifoldDoNotStallTheUnfolding) {
+  const fs::path path = fs::path(FEATUREATLAS_SHARED_MESHES_DIR) / "bunny_nonmanifold.ply";
+  if (!fs::exists(path)) GTEST_SKIP() << "no shared meshes at " << FEATUREATLAS_SHARED_MESHES_DIR;
+  const ValidatedMesh loaded = load_mesh(path.string());
+  const ComponentLabels components = connected_components(loaded.mesh);
+  std::vector<int> faces;
+  for (int f = 0; f < loaded.mesh.num_faces(); ++f)
+    if (components.face_component[f] == 0) faces.push_back(f);
+  const Submesh part = extract_submesh(loaded.mesh, faces);
+  Progress quiet;
+  const Segmentation segmentation = FeatureSegmenter(FeatureSegmenterOptions{}).segment(part.mesh, quiet);
+  register_solvers();
+  const auto parameterizer = ParameterizerRegistry::instance().create(
+      YAML::Load("{name: scaffold, metric: green-lagrange, optimizer: {name: projected-newton}}"), "parameterizer");
+  std::vector<ChartUV> charts;
+  for (size_t c = 0; c < segmentation.charts.size(); ++c) {
+    charts.push_back(parameterizer->parameterize(segmentation.charts[c], "chart " + std::to_string(c), 1, quiet));
+    EXPECT_TRUE(charts.back().warnings.empty()) << charts.back().warnings.front();
+  }
+  const AtlasStretchStats stats = measure_stretch(charts);
+  EXPECT_EQ(stats.flipped, 0);
+  EXPECT_EQ(stats.degenerate, 0);
+  EXPECT_LT(stats.gl_mean_e, 2.0);
 }
 
 TEST(DegenerateCharts, InvertedTrianglesChartsHaveOpenFloaterMaps) { expect_open_floater_maps("inverted_triangles.obj"); }
