@@ -150,17 +150,16 @@ TEST_F(UnwrapCli, DefaultAtlasOfTheBunnyHasNoOverlap) {
 }
 
 // ceres without the scaffold barrier stalls where a chart's boundary presses against the
-// scaffold: every step then flips a scaffold triangle and is rejected (Levenberg-Marquardt on the
-// bunny stayed at atlas GL ~24000 for any number of rounds; L-BFGS's line search fails). With the
-// barrier both get as far as projected Newton. The low-poly rabbit shows it in a second: GL 0.56 /
-// 0.57 / 0.75 (ceres, projected Newton, ceres without barrier), symmetric Dirichlet 4.39 / 4.40 / 8.5.
-TEST_F(UnwrapCli, CeresGetsAsFarAsProjectedNewtonOnlyWithTheScaffoldBarrier) {
-  const std::string input = std::string(FEATUREATLAS_DATA_DIR) + "/rabbit_lowpoly.off";
-  auto mean = [&](const std::string& metric, const std::string& optimizer) {
-    const fs::path output = dir_ / "rabbit.obj", report = dir_ / "rabbit.json";
-    const CliRun run = run_cli("unwrap " + input + " -o " + output.string() + " --report " + report.string() +
-                                   " --quiet" + kNoImageError + " --set parameterizer.metric=" + metric +
-                                   " --set parameterizer.optimizer=" + optimizer,
+// scaffold: every step then flips a scaffold triangle and is rejected. Levenberg-Marquardt (GL) on
+// the bunny: after 4 rounds atlas GL 0.66 with the barrier, 6182 without (and ~24000 after any
+// number of rounds; projected Newton 0.32). L-BFGS (symmetric Dirichlet) on the low-poly rabbit:
+// mean 4.39 with the barrier, 8.5 without, projected Newton 4.40.
+TEST_F(UnwrapCli, CeresNeedsTheScaffoldBarrier) {
+  auto mean = [&](const std::string& mesh, const std::string& metric, const std::string& optimizer) {
+    const fs::path output = dir_ / "atlas.obj", report = dir_ / "atlas.json";
+    const CliRun run = run_cli("unwrap " + std::string(FEATUREATLAS_DATA_DIR) + "/" + mesh + " -o " + output.string() +
+                                   " --report " + report.string() + " --quiet" + kNoImageError +
+                                   " --set parameterizer.metric=" + metric + " --set parameterizer.optimizer=" + optimizer,
                                dir_);
     EXPECT_EQ(run.exit_code, 0) << run.stderr_text;
     std::ifstream in(report);
@@ -168,12 +167,13 @@ TEST_F(UnwrapCli, CeresGetsAsFarAsProjectedNewtonOnlyWithTheScaffoldBarrier) {
     EXPECT_EQ(json["stretch"]["flipped"], 0);
     return json["stretch"]["metrics"][metric]["mean"].get<double>();
   };
-  for (const char* metric : {"green-lagrange", "symmetric-dirichlet"}) {
-    SCOPED_TRACE(metric);
-    const double newton = mean(metric, "projected-newton");
-    EXPECT_LT(mean(metric, "ceres"), 1.05 * newton);
-    EXPECT_GT(mean(metric, "'{name: ceres, scaffold_weight: 0}'"), 1.2 * newton);
-  }
+  const char* const lm = "'{name: ceres, max_sweeps: 4}'";
+  const char* const lm_pinned = "'{name: ceres, max_sweeps: 4, scaffold_weight: 0}'";
+  EXPECT_LT(mean("bunny.obj", "green-lagrange", lm), 1.0);
+  EXPECT_GT(mean("bunny.obj", "green-lagrange", lm_pinned), 100.0);
+  const double newton = mean("rabbit_lowpoly.off", "symmetric-dirichlet", "projected-newton");
+  EXPECT_LT(mean("rabbit_lowpoly.off", "symmetric-dirichlet", "ceres"), 1.05 * newton);
+  EXPECT_GT(mean("rabbit_lowpoly.off", "symmetric-dirichlet", "'{name: ceres, scaffold_weight: 0}'"), 1.5 * newton);
 }
 
 TEST_F(UnwrapCli, ManyComponentsAndPolygonsWithTheDefaultConfig) {
