@@ -218,17 +218,28 @@ struct VertexClasses {
   UnionFind sets;
   std::unordered_map<int, std::vector<int>> faces;  // root -> faces incident to any member (sorted)
 
-  // Neighbour class -> number of faces of the class's fan on the edge to it; faces already
-  // collapsed (two corners in one class) are skipped.
-  std::map<int, int> edge_face_counts(const std::vector<Face>& all_faces, int root) {
-    std::map<int, int> counts;
+  // What one pass over the fan of class `root` shows: for each neighbour class, the number of the
+  // fan's faces on the edge to it, and the third corners of the faces that also use class
+  // `other`. Faces already collapsed (two corners in one class) are skipped.
+  struct Fan {
+    std::map<int, int> edge_face_counts;
+    std::set<int> opposite_to_other;
+  };
+  Fan scan_fan(const std::vector<Face>& all_faces, int root, int other = -1) {
+    Fan fan;
     for (int f : faces[root]) {
       const std::array<int, 3> r = {sets.find(all_faces[f][0]), sets.find(all_faces[f][1]), sets.find(all_faces[f][2])};
       if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2]) continue;
-      for (int c : r)
-        if (c != root) ++counts[c];
+      bool uses_other = false;
+      int third = -1;
+      for (int c : r) {
+        if (c != root) ++fan.edge_face_counts[c];
+        if (c == other) uses_other = true;
+        if (c != root && c != other) third = c;
+      }
+      if (uses_other) fan.opposite_to_other.insert(third);
     }
-    return counts;
+    return fan;
   }
 };
 
@@ -264,21 +275,13 @@ int collapse_zero_length_edges(const std::vector<Vec3>& positions, std::vector<F
   for (const auto& [a, b] : candidates) {
     const int ra = classes.sets.find(a), rb = classes.sets.find(b);
     if (ra == rb) continue;
-    const std::map<int, int> around_a = classes.edge_face_counts(faces, ra);
-    const std::map<int, int> around_b = classes.edge_face_counts(faces, rb);
+    const VertexClasses::Fan fan_a = classes.scan_fan(faces, ra, rb);
+    const std::map<int, int>& around_a = fan_a.edge_face_counts;
+    const std::map<int, int> around_b = classes.scan_fan(faces, rb).edge_face_counts;
     const auto on_edge = around_a.find(rb);
     if (on_edge == around_a.end() || on_edge->second > 2) continue;
     // The third corners of the faces on the edge are the common neighbours they must be.
-    std::set<int> opposite;
-    for (int f : classes.faces[ra]) {
-      std::set<int> corners;
-      for (int v : faces[f]) corners.insert(classes.sets.find(v));
-      if (corners.size() == 3 && corners.count(ra) && corners.count(rb)) {
-        corners.erase(ra);
-        corners.erase(rb);
-        opposite.insert(*corners.begin());
-      }
-    }
+    const std::set<int>& opposite = fan_a.opposite_to_other;
     std::set<int> common;
     for (const auto& [n, count] : around_a)
       if (n != rb && around_b.count(n)) common.insert(n);

@@ -63,7 +63,7 @@ EmbeddingCheck check_embedding(const TrackedMesh& chart, const std::vector<Vec2>
   if (check.non_finite_vertices > 0) return check;
   Mesh input;
   input.positions = chart.mesh.positions;
-  std::vector<int> open_faces;  // positively oriented input faces
+  std::vector<double> open_area, open_uv_area;  // 3D and signed UV areas of the positively oriented input faces
   double surface = 0.0, uv_area = 0.0;
   for (int f = 0; f < chart.mesh.num_faces(); ++f) {
     if (chart.is_filler(f)) continue;
@@ -72,17 +72,20 @@ EmbeddingCheck check_embedding(const TrackedMesh& chart, const std::vector<Vec2>
     const CGAL::Orientation orientation =
         CGAL::orientation(Kernel::Point_2(uv[t[0]].x(), uv[t[0]].y()), Kernel::Point_2(uv[t[1]].x(), uv[t[1]].y()),
                           Kernel::Point_2(uv[t[2]].x(), uv[t[2]].y()));
+    const double area = face_area(chart.mesh, f), signed_area_uv = signed_uv_area(uv, t);
     if (orientation == CGAL::RIGHT_TURN) ++check.flipped_triangles;
     if (orientation == CGAL::COLLINEAR) ++check.degenerate_triangles;
-    if (orientation == CGAL::LEFT_TURN) open_faces.push_back(f);
-    surface += face_area(chart.mesh, f);
-    uv_area += std::abs(signed_uv_area(uv, t));
+    if (orientation == CGAL::LEFT_TURN) {
+      open_area.push_back(area);
+      open_uv_area.push_back(signed_area_uv);
+    }
+    surface += area;
+    uv_area += std::abs(signed_area_uv);
   }
   if (uv_area > 0.0 && surface > 0.0) {
     const double rho_squared = surface / uv_area;
-    for (int f : open_faces)
-      if (rho_squared * signed_uv_area(uv, chart.mesh.faces[f]) <= options.min_area_ratio * face_area(chart.mesh, f))
-        ++check.negligible_triangles;
+    for (size_t i = 0; i < open_area.size(); ++i)
+      if (rho_squared * open_uv_area[i] <= options.min_area_ratio * open_area[i]) ++check.negligible_triangles;
   }
   const Topology topology = build_topology(input);
   std::vector<std::array<int, 2>> boundary;
