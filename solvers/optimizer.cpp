@@ -28,10 +28,10 @@ nlohmann::json OptimizationReport::to_json() const {
 
 OptimizationReport run_sweeps(UnfoldingDomain& domain, const StretchMetric& metric, const SweepOptions& options,
                               const std::function<void(int, const UnfoldingObjective&)>& sweep, const std::string& stage,
-                              Progress& progress) {
+                              Progress& progress, double initial_energy) {
   const UnfoldingObjective objective(domain, metric);
   OptimizationReport report;
-  report.initial_energy = report.final_energy = objective.total();
+  report.initial_energy = report.final_energy = std::isnan(initial_energy) ? objective.total() : initial_energy;
   if (!std::isfinite(report.initial_energy))
     throw SolverError("chart '" + domain.chart_name + "': the map to optimize has a flipped triangle");
   const double floor = 1e-14 * domain.surface_area;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -58,9 +59,10 @@ using OptimizerRegistry = Registry<Optimizer>;
 
 //! The loop the optimizers share: `sweep(index, objective)` moves vertices once over the domain,
 //! then the scaffold is rebuilt and the objective compared with the previous sweep's.
+//! `initial_energy`, when the caller knows it, is the objective at the start (NaN: computed).
 OptimizationReport run_sweeps(UnfoldingDomain& domain, const StretchMetric& metric, const SweepOptions& options,
                               const std::function<void(int, const UnfoldingObjective&)>& sweep, const std::string& stage,
-                              Progress& progress);
+                              Progress& progress, double initial_energy = std::numeric_limits<double>::quiet_NaN());
 
 //! The largest t ≥ 0 for which moving v from its UV by t·d keeps every triangle around v
 //! positively oriented (+inf when none bounds it), and the same for negative t as a negative

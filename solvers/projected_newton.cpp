@@ -23,6 +23,9 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   options.read("extrapolation_armijo", extrapolation_armijo);
   options.read("supernodal_min_unknowns", supernodal_min_unknowns);
   options.read("pattern_rebuild_fraction", pattern_rebuild_fraction);
+  options.read("vertex_step_limits_below", vertex_step_limits_below);
+  if (!(vertex_step_limits_below >= 0.0))
+    throw ConfigError(options.where() + ": vertex_step_limits_below must be >= 0");
   options.read("coarse_to_fine_min_triangles", coarse_to_fine.min_triangles);
   options.read("coarsening", coarse_to_fine.coarsening);
   options.read("prolongation_local_sweeps", coarse_to_fine.local_sweeps);
@@ -34,32 +37,60 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
     throw ConfigError(options.where() + ": extrapolation_armijo must be in (0, 1)");
 }
 
+namespace {
+
+// The largest t ≥ 0 that keeps triangle f positively oriented when its corners move by
+// t·direction (+inf if it never flips).
+double triangle_flip_free_step(const UnfoldingDomain& domain, const Face& f, const std::vector<double>& direction) {
+  const Vec2 a = domain.uv[f[0]], b = domain.uv[f[1]], c = domain.uv[f[2]];
+  const Vec2 da(direction[2 * f[0]], direction[2 * f[0] + 1]), db(direction[2 * f[1]], direction[2 * f[1] + 1]),
+      dc(direction[2 * f[2]], direction[2 * f[2] + 1]);
+  const Vec2 e1 = b - a, e2 = c - a, d1 = db - da, d2 = dc - da;
+  auto cross = [](const Vec2& x, const Vec2& y) { return x.x() * y.y() - x.y() * y.x(); };
+  // Twice the area along the step: c0 + c1 t + c2 t²; the first positive root bounds t.
+  const double c0 = cross(e1, e2), c1 = cross(e1, d2) + cross(d1, e2), c2 = cross(d1, d2);
+  double root = std::numeric_limits<double>::infinity();
+  if (std::abs(c2) <= 1e-14 * (std::abs(c1) + std::abs(c0))) {
+    if (c1 < 0.0) root = -c0 / c1;
+  } else {
+    const double discriminant = c1 * c1 - 4.0 * c0 * c2;
+    if (discriminant >= 0.0) {
+      const double s = std::sqrt(discriminant);
+      // Numerically stable roots.
+      const double q = -0.5 * (c1 + (c1 >= 0.0 ? s : -s));
+      for (double r : {q / c2, q != 0.0 ? c0 / q : std::numeric_limits<double>::infinity()})
+        if (r > 0.0) root = std::min(root, r);
+    }
+  }
+  return root;
+}
+
+}  // namespace
+
 double flip_free_step(const UnfoldingDomain& domain, const std::vector<double>& direction) {
   double step = std::numeric_limits<double>::infinity();
-  for (const Face& f : domain.triangles) {
-    const Vec2 a = domain.uv[f[0]], b = domain.uv[f[1]], c = domain.uv[f[2]];
-    const Vec2 da(direction[2 * f[0]], direction[2 * f[0] + 1]), db(direction[2 * f[1]], direction[2 * f[1] + 1]),
-        dc(direction[2 * f[2]], direction[2 * f[2] + 1]);
-    const Vec2 e1 = b - a, e2 = c - a, d1 = db - da, d2 = dc - da;
-    auto cross = [](const Vec2& x, const Vec2& y) { return x.x() * y.y() - x.y() * y.x(); };
-    // Twice the area along the step: c0 + c1 t + c2 t²; the first positive root bounds t.
-    const double c0 = cross(e1, e2), c1 = cross(e1, d2) + cross(d1, e2), c2 = cross(d1, d2);
-    double root = std::numeric_limits<double>::infinity();
-    if (std::abs(c2) <= 1e-14 * (std::abs(c1) + std::abs(c0))) {
-      if (c1 < 0.0) root = -c0 / c1;
-    } else {
-      const double discriminant = c1 * c1 - 4.0 * c0 * c2;
-      if (discriminant >= 0.0) {
-        const double s = std::sqrt(discriminant);
-        // Numerically stable roots.
-        const double q = -0.5 * (c1 + (c1 >= 0.0 ? s : -s));
-        for (double r : {q / c2, q != 0.0 ? c0 / q : std::numeric_limits<double>::infinity()})
-          if (r > 0.0) root = std::min(root, r);
+  for (const Face& f : domain.triangles) step = std::min(step, triangle_flip_free_step(domain, f, direction));
+  return step;
+}
+
+void limit_vertex_steps(const UnfoldingDomain& domain, double fraction, std::vector<double>& direction) {
+  const int num_triangles = static_cast<int>(domain.triangles.size());
+  std::vector<double> bound(num_triangles);
+  for (int round = 0; round < 4; ++round) {
+    tbb::parallel_for(0, num_triangles,
+                      [&](int t) { bound[t] = triangle_flip_free_step(domain, domain.triangles[t], direction); });
+    bool limited = false;
+    for (int v = 0; v < static_cast<int>(domain.uv.size()); ++v) {
+      double factor = 1.0;
+      for (int t : domain.vertex_triangles.row(v)) factor = std::min(factor, fraction * bound[t]);
+      if (factor < 1.0) {
+        direction[2 * v] *= factor;
+        direction[2 * v + 1] *= factor;
+        limited = true;
       }
     }
-    step = std::min(step, root);
+    if (!limited) return;
   }
-  return step;
 }
 
 namespace {
@@ -353,10 +384,28 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
         direction[2 * v] = step[2 * variable[v]];
         direction[2 * v + 1] = step[2 * variable[v] + 1];
       }
-    // Chart energy + barrier; the barrier's value at the start is its minimum.
-    const double energy = chart_energy + weight * scaffold_barrier(domain, rest, barrier);
-    const double slope = -step.dot(rhs);
-    const double flip_limit = options_.line_search.kernel_fraction * flip_free_step(domain, direction);
+    // Chart energy + barrier; the barrier is at its minimum, symmetric Dirichlet's 4 per unit of
+    // rest area.
+    double rest_area = 0.0;
+    for (const SurfaceTriangle& shape : rest) rest_area += shape.area;
+    const double energy = chart_energy + weight * 4.0 * rest_area;
+    double slope = -step.dot(rhs);
+    double flip_limit = options_.line_search.kernel_fraction * flip_free_step(domain, direction);
+    if (flip_limit < options_.vertex_step_limits_below) {
+      // A few triangles about to flip bound the whole step to a small fraction: let them stop
+      // their own corners only, when that is still a descent direction that goes farther.
+      std::vector<double> limited = direction;
+      limit_vertex_steps(domain, options_.line_search.kernel_fraction, limited);
+      double limited_slope = 0.0;
+      for (int v = 0; v < num_uv; ++v)
+        limited_slope += gradient[2 * v] * limited[2 * v] + gradient[2 * v + 1] * limited[2 * v + 1];
+      const double limited_flip = options_.line_search.kernel_fraction * flip_free_step(domain, limited);
+      if (limited_slope < 0.0 && limited_flip > flip_limit) {
+        direction.swap(limited);
+        slope = limited_slope;
+        flip_limit = limited_flip;
+      }
+    }
     start = domain.uv;
     auto place = [&](double t) {
       for (int v = 0; v < num_uv; ++v)
@@ -391,9 +440,12 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       }
     }
   };
-  const double initial_energy = UnfoldingObjective(domain, metric).total();
-  if (std::isfinite(initial_energy)) start_from_coarse_level(domain, metric, seed, initial_energy);
-  OptimizationReport report = run_sweeps(domain, metric, options_.sweeps, iteration, "projected-newton", progress);
+  const UnfoldingObjective objective(domain, metric);
+  const double initial_energy = objective.total();
+  double energy = initial_energy;
+  if (std::isfinite(energy) && start_from_coarse_level(domain, metric, seed, energy)) energy = objective.total();
+  OptimizationReport report =
+      run_sweeps(domain, metric, options_.sweeps, iteration, "projected-newton", progress, energy);
   report.initial_energy = initial_energy;
   return report;
 }

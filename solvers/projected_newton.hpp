@@ -12,7 +12,9 @@
 // triangles — without it, a boundary that presses against the scaffold stops every other vertex,
 // because the whole step is bounded by the first triangle that would flip. As the barrier is at
 // its minimum at the start, any step that lowers chart energy + barrier lowers the chart energy.
-// The step is bounded by a fraction of the largest flip-free step, then backtracked (Armijo).
+// The step is bounded by a fraction of the largest flip-free step, then backtracked (Armijo);
+// when that bound is a small fraction of the Newton step, the vertices of the triangles about to
+// flip are held back instead of the whole chart (limit_vertex_steps).
 // The scaffold is rebuilt after every iteration. Large charts first solve a coarse level of
 // themselves and start from its result (solvers/coarse_to_fine.hpp). Deterministic for any
 // thread count.
@@ -43,6 +45,11 @@ struct ProjectedNewtonOptions {
   //! of the scaffold triangles join vertices it does not couple (default 0.02); the others then
   //! add only the diagonal blocks of their Hessians.
   double pattern_rebuild_fraction = 0.02;
+  //! When the first flip bounds the step below this fraction of the Newton step, each vertex's
+  //! move is cut to the flip-free step of its own triangles instead (limit_vertex_steps), if that
+  //! goes farther and still descends (default 0.1; 0 never): a scaffold triangle closing up, as
+  //! where the optimum wants a chart's hole shut, otherwise holds back the whole chart.
+  double vertex_step_limits_below = 0.1;
   //! Large charts start from the optimum of a coarse level (solvers/coarse_to_fine.hpp), which
   //! is optimized the same way. Options `coarse_to_fine_min_triangles` (default 4000; 0 never),
   //! `coarsening` (default 10) and `prolongation_local_sweeps` (default 4).
@@ -70,5 +77,10 @@ class ProjectedNewtonOptimizer : public Optimizer {
 //! The largest t ≥ 0 such that moving every vertex by t·direction keeps all triangles of the
 //! domain positively oriented (+inf if none ever flips). `direction` has 2·#uv entries.
 double flip_free_step(const UnfoldingDomain& domain, const std::vector<double>& direction);
+
+//! Shortens the direction of every vertex to `fraction` of the flip-free step of its own
+//! triangles, repeatedly (up to 4 rounds), so that a triangle about to flip stops its own corners
+//! instead of the whole step.
+void limit_vertex_steps(const UnfoldingDomain& domain, double fraction, std::vector<double>& direction);
 
 }  // namespace fa

@@ -178,8 +178,27 @@ TEST(ProjectedNewton, SupernodalAndSimplicialFactorizationsAgreeForAnyThreadCoun
   EXPECT_NEAR(one.second, simplicial.second, 1e-3 * simplicial.second);
 }
 
+TEST(ProjectedNewton, VertexStepLimitsStopOnlyTheCornersOfTheTriangleAboutToFlip) {
+  // Two separate triangles: the first flips after a tenth of the step (its corner 0 crosses the
+  // opposite edge), the second only translates.
+  UnfoldingDomain domain;
+  domain.uv = {Vec2(0, 1), Vec2(-1, 0), Vec2(1, 0), Vec2(3, 0), Vec2(4, 0), Vec2(3, 1)};
+  domain.triangles = {{1, 2, 0}, {3, 4, 5}};
+  domain.num_chart_triangles = 2;
+  domain.movable.assign(6, 1);
+  domain.update_connectivity();
+  std::vector<double> direction = {0, -10, 0, 0, 0, 0, 0.5, 0.25, 0.5, 0.25, 0.5, 0.25};
+  EXPECT_NEAR(flip_free_step(domain, direction), 0.1, 1e-12);
+  limit_vertex_steps(domain, 0.9, direction);
+  EXPECT_NEAR(direction[1], -10 * 0.09, 1e-12);  // 0.9 of the way to its flip
+  for (int k = 6; k < 12; ++k) EXPECT_EQ(direction[k], k % 2 == 0 ? 0.5 : 0.25) << k;  // untouched
+  EXPECT_GT(flip_free_step(domain, direction), 1.0);
+}
+
 TEST(ProjectedNewton, BadOptionsAreConfigErrors) {
   EXPECT_THROW(make_scaffold("{name: projected-newton, scaffold_weight: -1}", "green-lagrange"), ConfigError);
+  EXPECT_THROW(make_scaffold("{name: projected-newton, vertex_step_limits_below: -1}", "green-lagrange"),
+               ConfigError);
   EXPECT_THROW(make_scaffold("{name: projected-newton, kernel_fraction: 1.5}", "green-lagrange"), ConfigError);
   EXPECT_THROW(make_scaffold("{name: projected-newton, extrapolation_armijo: 0}", "green-lagrange"), ConfigError);
   EXPECT_THROW(make_scaffold("{name: projected-newton, scaffold_stiffness: 1}", "green-lagrange"), ConfigError);

@@ -1,13 +1,16 @@
 #include "apps/pipeline/pipeline.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <numeric>
 
-#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include "apps/pipeline/builtin.hpp"
 #include "apps/pipeline/image_quality.hpp"
@@ -164,16 +167,30 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
   std::vector<ChartUV> unfolded(num_charts);
   std::vector<std::string> failures(num_charts);
   std::atomic<int> done{0};
-  tbb::parallel_for(0, num_charts, [&](int c) {
-    const std::string name = path + ": component " + std::to_string(chart_component[c]) + ", chart " + std::to_string(c);
-    Progress quiet;
-    try {
-      unfolded[c] = parameterizer->parameterize(charts[c], name, chart_seed(options.seed, c), quiet);
-    } catch (const Error& e) {
-      failures[c] = e.what();
+  // Largest charts first, each to whichever thread is free: a mesh of a few large charts is
+  // otherwise bound by the thread whose static share holds two of them.
+  std::vector<int> by_size(num_charts);
+  std::iota(by_size.begin(), by_size.end(), 0);
+  std::stable_sort(by_size.begin(), by_size.end(),
+                   [&](int a, int b) { return charts[a].mesh.num_faces() > charts[b].mesh.num_faces(); });
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (int k = next++; k < num_charts; k = next++) {
+      const int c = by_size[k];
+      const std::string name =
+          path + ": component " + std::to_string(chart_component[c]) + ", chart " + std::to_string(c);
+      Progress quiet;
+      try {
+        unfolded[c] = parameterizer->parameterize(charts[c], name, chart_seed(options.seed, c), quiet);
+      } catch (const Error& e) {
+        failures[c] = e.what();
+      }
+      progress.report("parameterize", static_cast<double>(++done) / num_charts);
     }
-    progress.report("parameterize", static_cast<double>(++done) / num_charts);
-  });
+  };
+  tbb::task_group workers;
+  for (int w = 0; w < std::min(num_charts, tbb::this_task_arena::max_concurrency()); ++w) workers.run(worker);
+  workers.wait();
   for (int c = 0; c < num_charts; ++c)
     if (!failures[c].empty()) throw SolverError(failures[c]);
   nlohmann::json parameterize_warnings = nlohmann::json::array();
