@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "core/topology.hpp"
+#include "solvers/scaffold_barrier.hpp"
 
 namespace fa {
 
@@ -154,17 +155,25 @@ std::vector<std::array<int, 2>> chart_boundary(const UnfoldingDomain& domain) {
   return boundary;
 }
 
-// The whole objective over the movable vertices, for the gradient solvers.
+// The whole objective over the movable vertices, for the gradient solvers, plus the scaffold
+// barrier (scaffold_barrier.hpp) against the scaffold where the round starts.
 class WholeObjective : public ceres::FirstOrderFunction {
  public:
-  WholeObjective(UnfoldingDomain& domain, const UnfoldingObjective& objective, std::vector<int> variables)
-      : domain_(domain), objective_(objective), variables_(std::move(variables)) {}
+  WholeObjective(UnfoldingDomain& domain, const UnfoldingObjective& objective, std::vector<int> variables,
+                 double barrier_weight)
+      : domain_(domain),
+        objective_(objective),
+        variables_(std::move(variables)),
+        rest_(scaffold_rest_shapes(domain)),
+        barrier_weight_(barrier_weight) {}
   int NumParameters() const override { return 2 * static_cast<int>(variables_.size()); }
   bool Evaluate(const double* parameters, double* cost, double* gradient) const override {
     for (size_t i = 0; i < variables_.size(); ++i)
       domain_.uv[variables_[i]] = Vec2(parameters[2 * i], parameters[2 * i + 1]);
     std::vector<double> full;
     *cost = objective_.gradient(full);
+    if (!std::isfinite(*cost)) return false;
+    if (barrier_weight_ > 0.0) *cost += barrier_weight_ * scaffold_barrier(domain_, rest_, &full, barrier_weight_);
     if (!std::isfinite(*cost)) return false;
     if (gradient)
       for (size_t i = 0; i < variables_.size(); ++i) {
@@ -178,18 +187,21 @@ class WholeObjective : public ceres::FirstOrderFunction {
   UnfoldingDomain& domain_;
   const UnfoldingObjective& objective_;
   std::vector<int> variables_;
+  std::vector<SurfaceTriangle> rest_;
+  double barrier_weight_;
 };
 
-// Levenberg-Marquardt on the metric's residuals. Measured at the chart's 3D area, the layout is
-// first scaled to that area (the objective does not change) and the area held by the constraint
-// above, with the multiplier estimated where the round starts. The scaffold barrier is weighted
-// as projected Newton's (ProjectedNewtonOptions::scaffold_weight).
+// Levenberg-Marquardt on the metric's residuals. Measured at the chart's 3D area with
+// `hold_area`, the layout is first scaled to that area (the objective does not change) and the
+// area held by the constraint above, with the multiplier estimated where the round starts;
+// without it the round minimizes the metric at the layout's own scale. The scaffold barrier is
+// weighted as projected Newton's (ProjectedNewtonOptions::scaffold_weight).
 void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& objective, int iterations,
-                         double scaffold_weight) {
+                         double scaffold_weight, bool hold_area) {
   const StretchMetric& metric = objective.metric();
   ceres::Problem problem;
   double multiplier = 0.0;
-  if (objective.uses_global_scale()) {
+  if (objective.uses_global_scale() && hold_area) {
     const double factor = objective.uv_scale(objective.sums());
     if (!std::isfinite(factor)) return;
     for (Vec2& p : domain.uv) p *= factor;
@@ -213,7 +225,7 @@ void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& obje
       cost = new ScaffoldTriangleCost;
     problem.AddResidualBlock(cost, nullptr, &parameters[2 * f[0]], &parameters[2 * f[1]], &parameters[2 * f[2]]);
   }
-  if (objective.uses_global_scale()) {
+  if (objective.uses_global_scale() && hold_area) {
     std::vector<std::array<int, 2>> edges = chart_boundary(domain);
     std::vector<int> block_of(domain.uv.size(), -1);
     std::vector<double*> blocks;
@@ -252,7 +264,8 @@ void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& obje
   for (size_t v = 0; v < domain.uv.size(); ++v) domain.uv[v] = Vec2(parameters[2 * v], parameters[2 * v + 1]);
 }
 
-void gradient_round(UnfoldingDomain& domain, const UnfoldingObjective& objective, int iterations) {
+void gradient_round(UnfoldingDomain& domain, const UnfoldingObjective& objective, int iterations,
+                    double scaffold_weight) {
   std::vector<int> variables;
   for (size_t v = 0; v < domain.uv.size(); ++v)
     if (domain.movable[v] && domain.vertex_triangles.row_size(static_cast<int>(v)) > 0)
@@ -263,7 +276,8 @@ void gradient_round(UnfoldingDomain& domain, const UnfoldingObjective& objective
     parameters[2 * i + 1] = domain.uv[variables[i]].y();
   }
   std::vector<Vec2> start = domain.uv;
-  ceres::GradientProblem problem(new WholeObjective(domain, objective, variables));
+  const double barrier_weight = scaffold_weight * objective.total() / domain.surface_area;
+  ceres::GradientProblem problem(new WholeObjective(domain, objective, variables, barrier_weight));
   ceres::GradientProblemSolver::Options options;
   options.line_search_direction_type = ceres::LBFGS;
   options.max_num_iterations = iterations;
@@ -285,11 +299,15 @@ void gradient_round(UnfoldingDomain& domain, const UnfoldingObjective& objective
 
 OptimizationReport CeresOptimizer::optimize(UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t,
                                             Progress& progress) const {
-  auto round = [&](int, const UnfoldingObjective& objective) {
+  // Floater's map scaled to the chart's 3D area can cost 1e33 (a protrusion compressed by 1e8 then
+  // carries triangles stretched by 1e4), where Levenberg-Marquardt cannot take a single step that
+  // changes the cost in double precision; at the map's own scale the compressed start costs
+  // little. So the first round runs there, the later ones at the 3D area.
+  auto round = [&](int sweep, const UnfoldingObjective& objective) {
     if (metric.is_sum_of_squares())
-      least_squares_round(domain, objective, options_.iterations_per_round, options_.scaffold_weight);
+      least_squares_round(domain, objective, options_.iterations_per_round, options_.scaffold_weight, sweep > 0);
     else
-      gradient_round(domain, objective, options_.iterations_per_round);
+      gradient_round(domain, objective, options_.iterations_per_round, options_.scaffold_weight);
   };
   return run_sweeps(domain, metric, options_.sweeps, round, "ceres", progress);
 }
