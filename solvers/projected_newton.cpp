@@ -13,6 +13,7 @@
 #include "metrics/symmetric_dirichlet.hpp"
 #include "solvers/parallel_newton.hpp"
 #include "solvers/projected_hessian.hpp"
+#include "solvers/scaffold_barrier.hpp"
 
 namespace fa {
 
@@ -96,32 +97,6 @@ void limit_vertex_steps(const UnfoldingDomain& domain, double fraction, std::vec
 namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
-
-// The scaffold triangles' shapes at the start of an iteration, which their barrier measures
-// against (the plane's own coordinates serve as the "surface" of each).
-std::vector<SurfaceTriangle> scaffold_rest_shapes(const UnfoldingDomain& domain) {
-  std::vector<SurfaceTriangle> rest(domain.triangles.size() - domain.num_chart_triangles);
-  for (size_t s = 0; s < rest.size(); ++s) {
-    const Face& f = domain.triangles[domain.num_chart_triangles + s];
-    auto lift = [&](int v) { return Vec3(domain.uv[v].x(), domain.uv[v].y(), 0.0); };
-    rest[s] = flatten_triangle(lift(f[0]), lift(f[1]), lift(f[2]));
-  }
-  return rest;
-}
-
-// Σ rest area · symmetric Dirichlet of the scaffold triangles at the current UVs, in a fixed
-// order (+inf if one is degenerate or flipped).
-double scaffold_barrier(const UnfoldingDomain& domain, const std::vector<SurfaceTriangle>& rest,
-                        const StretchMetric& barrier) {
-  double sum = 0.0;
-  for (size_t s = 0; s < rest.size(); ++s) {
-    const Face& f = domain.triangles[domain.num_chart_triangles + s];
-    const UVTriangle uv = {domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]};
-    if (!(signed_area(uv) > 0.0)) return std::numeric_limits<double>::infinity();
-    sum += rest[s].area * barrier.energy(rest[s], uv);
-  }
-  return sum;
-}
 
 // The Newton system: its sparsity pattern, where each triangle's 6×6 block lands in the value
 // array, and the symbolic factorization (fill-reducing ordering, elimination tree). The chart's
@@ -416,7 +391,7 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       place(t);
       const double chart_trial = objective.total();
       if (!(chart_trial < chart_energy)) return std::numeric_limits<double>::infinity();
-      return chart_trial + weight * scaffold_barrier(domain, rest, barrier);
+      return chart_trial + weight * scaffold_barrier(domain, rest);
     };
     double t = std::min(1.0, flip_limit), value = trial(t);
     for (int k = 0; k < options_.line_search.backtracking_steps && !(value <= energy + 1e-4 * t * slope); ++k)
