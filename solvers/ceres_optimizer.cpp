@@ -173,7 +173,7 @@ class WholeObjective : public ceres::FirstOrderFunction {
     std::vector<double> full;
     *cost = objective_.gradient(full);
     if (!std::isfinite(*cost)) return false;
-    if (barrier_weight_ > 0.0) *cost += barrier_weight_ * scaffold_barrier(domain_, rest_, &full, barrier_weight_);
+    if (barrier_weight_ > 0.0) *cost += scaffold_barrier(domain_, rest_, barrier_weight_, &full);
     if (!std::isfinite(*cost)) return false;
     if (gradient)
       for (size_t i = 0; i < variables_.size(); ++i) {
@@ -207,7 +207,7 @@ void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& obje
     for (Vec2& p : domain.uv) p *= factor;
     multiplier = -objective.area_derivative(objective.sums());
   }
-  const double barrier_weight = scaffold_weight * objective.total() / domain.surface_area;
+  const double barrier_weight = scaffold_barrier_weight(scaffold_weight, objective.total(), domain);
   std::vector<double> parameters(2 * domain.uv.size());
   for (size_t v = 0; v < domain.uv.size(); ++v) {
     parameters[2 * v] = domain.uv[v].x();
@@ -276,7 +276,7 @@ void gradient_round(UnfoldingDomain& domain, const UnfoldingObjective& objective
     parameters[2 * i + 1] = domain.uv[variables[i]].y();
   }
   std::vector<Vec2> start = domain.uv;
-  const double barrier_weight = scaffold_weight * objective.total() / domain.surface_area;
+  const double barrier_weight = scaffold_barrier_weight(scaffold_weight, objective.total(), domain);
   ceres::GradientProblem problem(new WholeObjective(domain, objective, variables, barrier_weight));
   ceres::GradientProblemSolver::Options options;
   options.line_search_direction_type = ceres::LBFGS;

@@ -309,7 +309,7 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       return;
     }
     const std::vector<SurfaceTriangle> rest = scaffold_rest_shapes(domain);
-    const double weight = options_.scaffold_weight * chart_energy / domain.surface_area;
+    const double weight = scaffold_barrier_weight(options_.scaffold_weight, chart_energy, domain);
 
     const int num_triangles = static_cast<int>(domain.triangles.size());
     blocks.resize(num_triangles);
@@ -391,7 +391,7 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       place(t);
       const double chart_trial = objective.total();
       if (!(chart_trial < chart_energy)) return std::numeric_limits<double>::infinity();
-      return chart_trial + weight * scaffold_barrier(domain, rest);
+      return chart_trial + scaffold_barrier(domain, rest, weight);
     };
     double t = std::min(1.0, flip_limit), value = trial(t);
     for (int k = 0; k < options_.line_search.backtracking_steps && !(value <= energy + 1e-4 * t * slope); ++k)

@@ -16,8 +16,12 @@ std::vector<SurfaceTriangle> scaffold_rest_shapes(const UnfoldingDomain& domain)
   return rest;
 }
 
-double scaffold_barrier(const UnfoldingDomain& domain, const std::vector<SurfaceTriangle>& rest,
-                        std::vector<double>* gradient, double weight) {
+double scaffold_barrier_weight(double relative_weight, double chart_energy, const UnfoldingDomain& domain) {
+  return relative_weight * chart_energy / domain.surface_area;
+}
+
+double scaffold_barrier(const UnfoldingDomain& domain, const std::vector<SurfaceTriangle>& rest, double weight,
+                        std::vector<double>* gradient) {
   const SymmetricDirichletMetric barrier;
   double sum = 0.0;
   Vector6 local;
@@ -35,7 +39,7 @@ double scaffold_barrier(const UnfoldingDomain& domain, const std::vector<Surface
       (*gradient)[2 * f[k] + 1] += weight * rest[s].area * local[2 * k + 1];
     }
   }
-  return sum;
+  return weight * sum;
 }
 
 }  // namespace fa

@@ -17,10 +17,16 @@ namespace fa {
 //! of each), in the order of domain.triangles after the chart's.
 std::vector<SurfaceTriangle> scaffold_rest_shapes(const UnfoldingDomain& domain);
 
-//! Σ rest area · symmetric Dirichlet of the scaffold triangles at the current UVs, summed in a
-//! fixed order; +inf if one is degenerate or flipped. With `gradient` (2 per domain vertex), adds
-//! `weight` times the barrier's gradient to it.
-double scaffold_barrier(const UnfoldingDomain& domain, const std::vector<SurfaceTriangle>& rest,
-                        std::vector<double>* gradient = nullptr, double weight = 1.0);
+//! The barrier's weight per unit of scaffold area for a chart of energy `chart_energy`:
+//! `relative_weight` times the chart's energy per unit of 3D area, so the barrier keeps the same
+//! share of the objective whatever the chart's stretch.
+double scaffold_barrier_weight(double relative_weight, double chart_energy, const UnfoldingDomain& domain);
+
+//! weight · Σ rest area · symmetric Dirichlet of the scaffold triangles at the current UVs,
+//! summed in a fixed order; +inf if one is degenerate or flipped. With `gradient` (2 per domain
+//! vertex), adds the weighted barrier's gradient to it. At the rest shapes it is weight · 4 · Σ
+//! rest area, its minimum.
+double scaffold_barrier(const UnfoldingDomain& domain, const std::vector<SurfaceTriangle>& rest, double weight,
+                        std::vector<double>* gradient = nullptr);
 
 }  // namespace fa
