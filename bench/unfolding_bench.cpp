@@ -17,8 +17,17 @@ namespace fa {
 namespace {
 
 // YAML of each optimizer; the last is projected-newton without its coarse-to-fine start.
-const char* const kOptimizers[] = {"random-line-search", "parallel-newton", "projected-newton", "ceres",
-                                   "{name: projected-newton, coarse_to_fine_min_triangles: 0}"};
+// Label and configuration of each optimizer the benchmarks take by index.
+struct BenchOptimizer {
+  const char* label;
+  const char* config;
+};
+const BenchOptimizer kOptimizers[] = {
+    {"random-line-search", "random-line-search"},
+    {"parallel-newton", "parallel-newton"},
+    {"projected-newton", "projected-newton"},
+    {"ceres", "ceres"},
+    {"projected-newton (no coarse-to-fine)", "{name: projected-newton, coarse_to_fine_min_triangles: 0}"}};
 
 // 71² · 2 = 10082 and 224² · 2 = 100352 faces.
 const Chart& chart_with_faces(int faces) {
@@ -32,16 +41,11 @@ double gl_mean(const Chart& chart, const std::vector<Vec2>& uv) {
 }
 
 YAML::Node optimizer_node(int index) {
-  const YAML::Node node = YAML::Load(kOptimizers[index]);
+  const YAML::Node node = YAML::Load(kOptimizers[index].config);
   if (node.IsMap()) return node;
   YAML::Node map;
-  map["name"] = kOptimizers[index];
+  map["name"] = kOptimizers[index].config;
   return map;
-}
-
-std::string optimizer_label(int index) {
-  const YAML::Node node = optimizer_node(index);
-  return node["name"].as<std::string>() + (node.size() > 1 ? " (no coarse-to-fine)" : "");
 }
 
 std::unique_ptr<Optimizer> make_optimizer(int index, int max_sweeps) {
@@ -76,11 +80,13 @@ void BM_OneSweep(benchmark::State& state) {
     optimizer->optimize(domain, *metric, 1, quiet);
     benchmark::DoNotOptimize(domain.uv.data());
   }
-  state.SetLabel(optimizer_label(index));
+  state.SetLabel(kOptimizers[index].label);
 }
+// projected-newton without its coarse start (index 4): with it, "one sweep" would include the
+// whole coarse level's optimization.
 BENCHMARK(BM_OneSweep)
     ->ArgNames({"optimizer", "faces"})
-    ->ArgsProduct({{0, 1, 2, 3}, {10000, 100000}})
+    ->ArgsProduct({{0, 1, 4, 3}, {10000, 100000}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -98,7 +104,7 @@ void BM_FullOptimization(benchmark::State& state) {
   OptimizationReport report;
   for (auto _ : state)
     result = static_cast<const ScaffoldParameterizer&>(*parameterizer).parameterize(chart, "bench", 1, quiet, report);
-  state.SetLabel(optimizer_label(index));
+  state.SetLabel(kOptimizers[index].label);
   state.counters["gl_mean_E"] = gl_mean(chart, result.uv);
   state.counters["sweeps"] = report.sweeps;
 }

@@ -41,7 +41,9 @@ void check_agd_options(const AgdOptions& options);
 //! The quadrature's sources on one connected component.
 struct AgdSources {
   std::vector<int> vertices;  //!< the source vertices, in the order taken
-  std::vector<int> cell;      //!< per vertex of the component (same order): index of its source's cell
+  //! Per vertex of the component (same order): index of its source's cell. Not per mesh vertex:
+  //! a soup of many small components would then cost #components × #V.
+  std::vector<int> cell;
 };
 
 //! Every vertex of `component` (its vertices, ascending) when `count` is 0 or at least their

@@ -222,6 +222,11 @@ std::vector<Chart> trim_chart_filler(const Chart& chart, FillerTrimReport* repor
 }
 
 void merge_small_charts(std::vector<Chart>& charts, int min_input_faces, FillerTrimReport* report) {
+  const auto small_chart = [&](const Chart& c) {
+    const int faces = c.num_input_faces();
+    return faces > 0 && faces < min_input_faces;
+  };
+  if (std::none_of(charts.begin(), charts.end(), small_chart)) return;
   FillerTrimReport local;
   FillerTrimReport& counts = report ? *report : local;
   const int num_charts = static_cast<int>(charts.size());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <optional>
 
 #include "core/close_boundaries.hpp"
 #include "core/cut_mesh.hpp"
@@ -193,12 +194,17 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const PieceAgd
     progress.report("feature identification",
                     static_cast<double>(done.size()) / static_cast<double>(done.size() + work.size() + 1));
     const Mesh& mesh = piece.surface.mesh;
-    const Topology topology = build_topology(mesh);
+    // Built on first use: the fallback solver and the tip search need it, a finished piece does not.
+    std::optional<Topology> built_topology;
+    const auto topology_of_piece = [&]() -> const Topology& {
+      if (!built_topology) built_topology = build_topology(mesh);
+      return *built_topology;
+    };
     std::unique_ptr<GeodesicSolver> solver;
     std::vector<double> agd =
         samples.piece_agd(piece.surface, std::min(options.min_piece_samples, samples.num_samples()));
     if (agd.empty()) {
-      solver = make_geodesic_solver(mesh, topology, options.agd.backend);
+      solver = make_geodesic_solver(mesh, topology_of_piece(), options.agd.backend);
       AgdOptions own = options.agd;
       own.sources = options.min_piece_samples;
       agd = average_geodesic_distance(mesh, *solver, own);
@@ -215,6 +221,7 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const PieceAgd
       done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});
       continue;
     }
+    const Topology& topology = topology_of_piece();
     const std::vector<int> tips = agd_local_maxima(topology, agd, options.threshold);
     if (tips.empty()) {
       done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});

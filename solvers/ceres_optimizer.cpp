@@ -61,7 +61,7 @@ class ChartTriangleCost : public ceres::CostFunction {
 // A scaffold triangle's barrier: √(w·A) times the entries of J and of J⁻¹, J the affine map from
 // the triangle's shape where the round starts (area A) to its current one, so that ½Σr² is
 // ½ w A · symmetric Dirichlet: at its minimum where the round starts, infinite as the triangle
-// degenerates; a flip makes the evaluation fail.
+// degenerates.
 class ScaffoldBarrierResiduals {
  public:
   ScaffoldBarrierResiduals(const UVTriangle& rest, double weight) : root_(std::sqrt(weight * signed_area(rest))) {
@@ -74,8 +74,7 @@ class ScaffoldBarrierResiduals {
     const T e00 = b[0] - a[0], e01 = c[0] - a[0], e10 = b[1] - a[1], e11 = c[1] - a[1];
     const T j00 = e00 * inverse_(0, 0) + e01 * inverse_(1, 0), j01 = e00 * inverse_(0, 1) + e01 * inverse_(1, 1);
     const T j10 = e10 * inverse_(0, 0) + e11 * inverse_(1, 0), j11 = e10 * inverse_(0, 1) + e11 * inverse_(1, 1);
-    const T det = j00 * j11 - j01 * j10;
-    if (!(det > T(0.0))) return false;
+    const T det = j00 * j11 - j01 * j10;  // > 0: ScaffoldBarrierCost checked the orientation
     residuals[0] = root_ * j00;
     residuals[1] = root_ * j01;
     residuals[2] = root_ * j10;
@@ -90,6 +89,20 @@ class ScaffoldBarrierResiduals {
  private:
   double root_;
   Eigen::Matrix2d inverse_;
+};
+
+// The barrier's residuals by automatic differentiation, after the exact orientation test every
+// optimizer uses (is_well_oriented): a flip or degenerate triangle makes the evaluation fail.
+class ScaffoldBarrierCost : public ceres::SizedCostFunction<8, 2, 2, 2> {
+ public:
+  ScaffoldBarrierCost(const UVTriangle& rest, double weight) : residuals_(new ScaffoldBarrierResiduals(rest, weight)) {}
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    if (!is_well_oriented(corners(parameters))) return false;
+    return residuals_.Evaluate(parameters, residuals, jacobians);
+  }
+
+ private:
+  ceres::AutoDiffCostFunction<ScaffoldBarrierResiduals, 8, 2, 2, 2> residuals_;
 };
 
 // A scaffold triangle without barrier: no cost, but a flip makes the evaluation fail.
@@ -205,9 +218,10 @@ void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& obje
     const double factor = objective.uv_scale(objective.sums());
     if (!std::isfinite(factor)) return;
     for (Vec2& p : domain.uv) p *= factor;
-    multiplier = -objective.area_derivative(objective.sums());
   }
-  const double barrier_weight = scaffold_barrier_weight(scaffold_weight, objective.total(), domain);
+  const UnfoldingObjective::Sums sums = objective.sums();
+  if (objective.uses_global_scale() && hold_area) multiplier = -objective.area_derivative(sums);
+  const double barrier_weight = scaffold_barrier_weight(scaffold_weight, objective.value(sums), domain);
   std::vector<double> parameters(2 * domain.uv.size());
   for (size_t v = 0; v < domain.uv.size(); ++v) {
     parameters[2 * v] = domain.uv[v].x();
@@ -219,8 +233,7 @@ void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& obje
     if (domain.is_chart_triangle(t))
       cost = new ChartTriangleCost(metric, domain.surface[t]);
     else if (barrier_weight > 0.0)
-      cost = new ceres::AutoDiffCostFunction<ScaffoldBarrierResiduals, 8, 2, 2, 2>(new ScaffoldBarrierResiduals(
-          {domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]}, barrier_weight));
+      cost = new ScaffoldBarrierCost({domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]}, barrier_weight);
     else
       cost = new ScaffoldTriangleCost;
     problem.AddResidualBlock(cost, nullptr, &parameters[2 * f[0]], &parameters[2 * f[1]], &parameters[2 * f[2]]);

@@ -68,7 +68,10 @@ ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::strin
       std::vector<Vec2> scaled = result.uv;
       const double factor = objective.uv_scale(objective.sums());
       for (Vec2& p : scaled) p *= factor;
-      if (std::isfinite(factor) && check_embedding(chart, scaled).ok()) result.uv = std::move(scaled);
+      if (std::isfinite(factor) && check_embedding(chart, scaled).ok()) {
+        result.uv = std::move(scaled);
+        return result;
+      }
     }
     const EmbeddingCheck check = check_embedding(chart, result.uv);
     if (check.ok()) return result;

@@ -74,7 +74,7 @@ class UnfoldingObjective {
  private:
   UVTriangle triangle_uv(int t, int v, const Vec2& p) const;
   Sums around(int v, const Vec2& p, bool robust_scaffold) const;
-  //! Adds chart triangle t's area-weighted terms and UV area; false if it is not well oriented.
+  //! Adds chart triangle t's area-weighted terms and UV area.
   void add_triangle(int t, const UVTriangle& uv, Sums& sums) const;
 
   const UnfoldingDomain& domain_;

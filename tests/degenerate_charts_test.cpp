@@ -12,8 +12,6 @@
 #include <optional>
 
 #include "core/shapes.hpp"
-#include "core/hole_filling.hpp"
-#include "core/cut_mesh.hpp"
 #include "core/topology.hpp"
 #include "core/tracked_submesh.hpp"
 #include "core/validation.hpp"

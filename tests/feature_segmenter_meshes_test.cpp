@@ -46,7 +46,7 @@ Counts segment_and_check(const Mesh& mesh, const std::string& name) {
       for (int f = 0; f < chart.mesh.num_faces(); ++f)
         if (!chart.is_filler(f)) ++seen[part.face_source[chart.face_source[f]]];
       regions = std::max(regions, chart.region + 1);
-      if (chart.num_input_faces() < 3) ++counts.small_charts;
+      if (chart.num_input_faces() < FeatureSegmenterOptions{}.min_chart_faces) ++counts.small_charts;
     }
     counts.charts += static_cast<int>(segmentation.charts.size());
     counts.regions += regions;

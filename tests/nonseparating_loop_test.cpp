@@ -31,6 +31,16 @@ void expect_nonseparating_cycle(const Mesh& mesh, const std::vector<int>& cycle,
   EXPECT_EQ(info[0].genus, genus - 1);
 }
 
+// The loop T(u) + uv + T(v) without the stem the two tree paths share from the root: a simple cycle.
+std::vector<int> tree_loop(const EdgePaths& tree, int u, int v) {
+  const std::vector<int> walk = extract_edge_path(tree, u), back = extract_edge_path(tree, v);
+  size_t stem = 0;
+  while (stem + 1 < walk.size() && stem + 1 < back.size() && walk[stem + 1] == back[stem + 1]) ++stem;
+  std::vector<int> cycle(walk.begin() + static_cast<long>(stem), walk.end());
+  for (size_t i = back.size() - 1; i > stem; --i) cycle.push_back(back[i]);
+  return cycle;
+}
+
 // Through a vertex of the outer equator of a torus the shortest nonseparating loop is the
 // meridian ring of edges there: 2 n r sin(pi / n) for n tube segments.
 TEST(NonseparatingLoop, TorusGivesTheMeridian) {
@@ -61,13 +71,7 @@ TEST(NonseparatingLoop, MatchesBruteForceOnACoarseDoubleTorus) {
     for (int e = 0; e < topo.num_edges(); ++e) {
       const auto [u, v] = topo.edges[e];
       if (tree.predecessor[u] == v || tree.predecessor[v] == u) continue;
-      std::vector<int> walk = extract_edge_path(tree, u);
-      std::vector<int> back = extract_edge_path(tree, v);
-      // Drop the common stem from the base so the walk is a simple cycle.
-      size_t stem = 0;
-      while (stem + 1 < walk.size() && stem + 1 < back.size() && walk[stem + 1] == back[stem + 1]) ++stem;
-      std::vector<int> cycle(walk.begin() + static_cast<long>(stem), walk.end());
-      for (size_t i = back.size() - 1; i > stem; --i) cycle.push_back(back[i]);
+      const std::vector<int> cycle = tree_loop(tree, u, v);
       const CutResult cut = cut_along_cycle(TrackedMesh::from_input(mesh), cycle);
       if (component_info(cut.mesh.mesh).size() != 1) continue;
       best = std::min(best, tree.distance[u] + tree.distance[v] + (mesh.positions[u] - mesh.positions[v]).norm());
@@ -86,8 +90,8 @@ TEST(NonseparatingLoop, EverySurfaceOfGenusAboveZeroGetsOne) {
   EXPECT_TRUE(shortest_nonseparating_loop(sphere, build_topology(sphere), 0).empty());
 }
 
-// Euler's formula: T has V - 1 edges, C* has F - 1, so 2g edges are left in neither; and C* is
-// a spanning tree of the dual graph (it joins every face, so cutting the rest leaves a disk).
+// T has V - 1 edges and C* F - 1 (spanning trees), disjoint, so by Euler's formula 2g edges are
+// left in neither; each of them closes a nonseparating loop with T.
 TEST(TreeCotree, LeavesTwoGEdgesOnClosedSurfacesAndSpansTheFaces) {
   const std::pair<Mesh, int> cases[] = {{shapes::icosphere(2), 0},
                                         {shapes::torus(2.0, 0.5, 20, 9), 1},
@@ -107,6 +111,11 @@ TEST(TreeCotree, LeavesTwoGEdgesOnClosedSurfacesAndSpansTheFaces) {
     EXPECT_EQ(tree_edges, mesh.num_vertices() - 1);
     EXPECT_EQ(cotree_edges, mesh.num_faces() - 1);
     EXPECT_EQ(left, 2 * genus);
+    // What the construction is for: the loop each leftover edge closes with T does not separate.
+    for (int e = 0; e < topo.num_edges(); ++e) {
+      if (tc.in_tree[e] || tc.in_cotree[e]) continue;
+      expect_nonseparating_cycle(mesh, tree_loop(tc.tree, topo.edges[e][0], topo.edges[e][1]), genus);
+    }
   }
   EXPECT_THROW(greedy_tree_cotree(shapes::icosphere(1), build_topology(shapes::icosphere(1)), -1), InputError);
 }

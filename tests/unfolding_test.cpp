@@ -105,24 +105,25 @@ TEST(Unfolding, MeasuredAtItsSurfaceAreaAChartHasLessStretchAtThatArea) {
   // undersampling more) and loses when scaled back; measured at the 3D area it does not. The
   // difference shows where Floater's start is strongly compressed, as on protrusions: from there
   // the optimizers at the absolute scale stop far from the minimum at ρ = 1 (on this finger
-  // RMS E 3.6 against 2.1 with projected Newton).
+  // projected Newton's RMS E was 3.6 against 2.1 when this was written; asserted: 5 % lower for
+  // every optimizer).
   register_solvers();
   Progress progress;
-  for (const Chart& chart : {finger(14, 24, 3.0)})
-    for (const char* optimizer : {"projected-newton", "ceres", "parallel-newton"}) {
-      YAML::Node node = YAML::Load("{name: scaffold, metric: green-lagrange}");
-      node["optimizer"] = optimizer;
-      node["scale"] = "absolute";
-      const ChartUV absolute = ParameterizerRegistry::instance().create(node, "p")->parameterize(chart, "c", 1, progress);
-      node["scale"] = "surface-area";
-      const ChartUV surface = ParameterizerRegistry::instance().create(node, "p")->parameterize(chart, "c", 1, progress);
-      const AtlasStretchStats at_absolute = measure_stretch(std::vector<ChartUV>{absolute});
-      const AtlasStretchStats at_surface = measure_stretch(std::vector<ChartUV>{surface});
-      // What is minimized is Σ A·E² at ρ = 1, i.e. the RMS of E.
-      EXPECT_LT(at_surface.metrics[0].rms, 0.95 * at_absolute.metrics[0].rms) << optimizer;
-      EXPECT_TRUE(check_embedding(surface.chart, surface.uv).ok()) << optimizer;
-      EXPECT_NEAR(at_surface.rho, 1.0, 1e-9) << optimizer;  // it leaves at its 3D area
-    }
+  const Chart chart = finger(14, 24, 3.0);
+  for (const char* optimizer : {"projected-newton", "ceres", "parallel-newton"}) {
+    YAML::Node node = YAML::Load("{name: scaffold, metric: green-lagrange}");
+    node["optimizer"] = optimizer;
+    node["scale"] = "absolute";
+    const ChartUV absolute = ParameterizerRegistry::instance().create(node, "p")->parameterize(chart, "c", 1, progress);
+    node["scale"] = "surface-area";
+    const ChartUV surface = ParameterizerRegistry::instance().create(node, "p")->parameterize(chart, "c", 1, progress);
+    const AtlasStretchStats at_absolute = measure_stretch(std::vector<ChartUV>{absolute});
+    const AtlasStretchStats at_surface = measure_stretch(std::vector<ChartUV>{surface});
+    // What is minimized is Σ A·E² at ρ = 1, i.e. the RMS of E.
+    EXPECT_LT(at_surface.metrics[0].rms, 0.95 * at_absolute.metrics[0].rms) << optimizer;
+    EXPECT_TRUE(check_embedding(surface.chart, surface.uv).ok()) << optimizer;
+    EXPECT_NEAR(at_surface.rho, 1.0, 1e-9) << optimizer;  // it leaves at its 3D area
+  }
 }
 
 TEST(Unfolding, SameSeedSameUVsForAnyThreadCount) {
