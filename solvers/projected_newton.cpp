@@ -7,6 +7,7 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#include <omp.h>
 #include <tbb/parallel_for.h>
 
 #include "core/errors.hpp"
@@ -98,6 +99,22 @@ namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
+// CHOLMOD's supernodal factorization (SuiteSparse 5) opens an OpenMP region of a compile-time 4
+// threads for each large supernode. Beside the charts' own threads on a machine of few cores they
+// mostly wait on each other (on kitten_106k a fifth of the process's CPU time went to futex
+// calls and spinning), so they are kept on the calling thread: the limit is a per-thread ICV
+// (max-active-levels), which leaves OpenMP elsewhere in the process alone.
+class SerialOpenMpScope {
+ public:
+  SerialOpenMpScope() : previous_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
+  ~SerialOpenMpScope() { omp_set_max_active_levels(previous_); }
+  SerialOpenMpScope(const SerialOpenMpScope&) = delete;
+  SerialOpenMpScope& operator=(const SerialOpenMpScope&) = delete;
+
+ private:
+  int previous_;
+};
+
 // The Newton system: its sparsity pattern, where each triangle's 6×6 block lands in the value
 // array, and the symbolic factorization (fill-reducing ordering, elimination tree). The chart's
 // triangles never change; the scaffold is rebuilt after every iteration. The pattern keeps every
@@ -150,6 +167,7 @@ class NewtonSystem {
   bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, int supernodal_min_unknowns) {
     const bool supernodal = matrix_.rows() >= supernodal_min_unknowns;
     supernodal_factored_ = supernodal;
+    const SerialOpenMpScope serial;
     if (!analyzed_) {
       if (supernodal)
         supernodal_.analyzePattern(matrix_);
