@@ -8,6 +8,14 @@ int TrackedMesh::num_input_faces() const {
   return static_cast<int>(std::count_if(face_source.begin(), face_source.end(), [](int f) { return f >= 0; }));
 }
 
+Chart make_chart(TrackedMesh mesh, std::string profile, int region) {
+  Chart chart;
+  static_cast<TrackedMesh&>(chart) = std::move(mesh);
+  chart.profile = std::move(profile);
+  chart.region = region;
+  return chart;
+}
+
 TrackedMesh TrackedMesh::from_input(Mesh mesh) {
   TrackedMesh tracked;
   tracked.vertex_source.resize(mesh.positions.size());

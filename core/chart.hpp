@@ -36,6 +36,9 @@ struct Chart : TrackedMesh {
   int region = -1;               //!< feature region id, -1 when the segmenter has none
 };
 
+//! `mesh` as a chart of the given profile and feature region.
+Chart make_chart(TrackedMesh mesh, std::string profile, int region);
+
 //! The result of segmenting one connected component.
 struct Segmentation {
   std::vector<Chart> charts;

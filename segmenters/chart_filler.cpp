@@ -78,11 +78,7 @@ std::vector<int> edge_components(const Topology& topology, const std::vector<cha
 }
 
 Chart chart_of_faces(const Chart& chart, const std::vector<int>& faces) {
-  Chart piece;
-  static_cast<TrackedMesh&>(piece) = extract_tracked_submesh(chart, faces);
-  piece.profile = chart.profile;
-  piece.region = chart.region;
-  return piece;
+  return make_chart(extract_tracked_submesh(chart, faces), chart.profile, chart.region);
 }
 
 // An edge of an input face of a chart, from corner `corner` of `face` to the next corner.
@@ -149,7 +145,7 @@ std::optional<Chart> glue_charts(const Chart& host, const Chart& piece,
   }
   if (!is_topological_disk(merged.mesh)) return std::nullopt;
   FillerTrimReport trim_report;
-  std::vector<Chart> trimmed = trim_chart_filler(merged, &trim_report);
+  std::vector<Chart> trimmed = trim_chart_filler(std::move(merged), &trim_report);
   if (trimmed.size() != 1) return std::nullopt;
   report.filler_faces_removed += trim_report.filler_faces_removed;
   return std::move(trimmed[0]);
@@ -157,11 +153,15 @@ std::optional<Chart> glue_charts(const Chart& host, const Chart& piece,
 
 }  // namespace
 
-std::vector<Chart> trim_chart_filler(const Chart& chart, FillerTrimReport* report) {
+std::vector<Chart> trim_chart_filler(Chart chart, FillerTrimReport* report) {
   const int num_faces = chart.mesh.num_faces();
   const int input_faces = chart.num_input_faces();
   if (input_faces == 0) return {};
-  if (input_faces == num_faces) return {chart};
+  if (input_faces == num_faces) {
+    std::vector<Chart> unchanged;
+    unchanged.push_back(std::move(chart));
+    return unchanged;
+  }
   const Topology topology = build_topology(chart.mesh);
   const std::vector<char> alive = peel_boundary_filler(chart, topology);
 

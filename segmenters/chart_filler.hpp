@@ -29,7 +29,7 @@ struct FillerTrimReport {
 //!     piece so formed is a disk; otherwise the peeled chart is kept whole.
 //! The charts keep the chart's profile, region and tracking. A chart without filler comes back
 //! unchanged; a chart without input faces gives no chart (nothing to parameterize).
-std::vector<Chart> trim_chart_filler(const Chart& chart, FillerTrimReport* report = nullptr);
+std::vector<Chart> trim_chart_filler(Chart chart, FillerTrimReport* report = nullptr);
 
 //! Glues every chart with fewer than `min_input_faces` input faces (the pieces of one or two
 //! triangles that trim_chart_filler splits off where input faces met only through filler) to a

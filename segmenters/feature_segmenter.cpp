@@ -170,8 +170,9 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
     std::vector<Chart> charts = create_patches(regions[r], r, options.patches, patch_report);
     // Only the filler that closes holes of a chart's input faces stays (a chart of filler faces
     // only, a patch inside a filled hole, has nothing to parameterize and goes).
-    for (const Chart& chart : charts)
-      for (Chart& trimmed : trim_chart_filler(chart, &filler_report)) segmentation.charts.push_back(std::move(trimmed));
+    for (Chart& chart : charts)
+      for (Chart& trimmed : trim_chart_filler(std::move(chart), &filler_report))
+        segmentation.charts.push_back(std::move(trimmed));
   }
   merge_small_charts(segmentation.charts, options.min_chart_faces, &filler_report);
   progress.report("patch creation", 1.0);

@@ -15,14 +15,6 @@
 namespace fa {
 namespace {
 
-Chart make_chart(TrackedMesh mesh, const std::string& profile, int region) {
-  Chart chart;
-  static_cast<TrackedMesh&>(chart) = std::move(mesh);
-  chart.profile = profile;
-  chart.region = region;
-  return chart;
-}
-
 // `part` as one chart when it is a disk, else split into disks (and counted as a repair).
 void add_disk_charts(TrackedMesh part, const std::string& profile, int region, PatchCreationReport& report,
                      std::vector<Chart>& charts) {

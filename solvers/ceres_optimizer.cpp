@@ -206,19 +206,17 @@ class WholeObjective : public ceres::FirstOrderFunction {
 
 // Levenberg-Marquardt on the metric's residuals. Measured at the chart's 3D area with
 // `hold_area`, the layout is first scaled to that area (the objective does not change) and the
-// area held by the constraint above, with the multiplier estimated where the round starts;
-// without it the round minimizes the metric at the layout's own scale. The scaffold barrier is
-// weighted as projected Newton's (ProjectedNewtonOptions::scaffold_weight).
-void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& objective, int iterations,
-                         double scaffold_weight, bool hold_area) {
+// area held by the constraint above on the chart's `boundary` half-edges, with the multiplier
+// estimated where the round starts; without it the round minimizes the metric at the layout's
+// own scale. The scaffold barrier is weighted as projected Newton's
+// (ProjectedNewtonOptions::scaffold_weight).
+void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& objective,
+                         const std::vector<std::array<int, 2>>& boundary, int iterations, double scaffold_weight,
+                         bool hold_area) {
   const StretchMetric& metric = objective.metric();
   ceres::Problem problem;
   double multiplier = 0.0;
-  if (objective.uses_global_scale() && hold_area) {
-    const double factor = objective.uv_scale(objective.sums());
-    if (!std::isfinite(factor)) return;
-    for (Vec2& p : domain.uv) p *= factor;
-  }
+  if (objective.uses_global_scale() && hold_area && !(objective.scale_to_surface_area(domain.uv) > 0.0)) return;
   const UnfoldingObjective::Sums sums = objective.sums();
   if (objective.uses_global_scale() && hold_area) multiplier = -objective.area_derivative(sums);
   const double barrier_weight = scaffold_barrier_weight(scaffold_weight, objective.value(sums), domain);
@@ -239,7 +237,7 @@ void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& obje
     problem.AddResidualBlock(cost, nullptr, &parameters[2 * f[0]], &parameters[2 * f[1]], &parameters[2 * f[2]]);
   }
   if (objective.uses_global_scale() && hold_area) {
-    std::vector<std::array<int, 2>> edges = chart_boundary(domain);
+    std::vector<std::array<int, 2>> edges = boundary;
     std::vector<int> block_of(domain.uv.size(), -1);
     std::vector<double*> blocks;
     for (auto& edge : edges)
@@ -316,9 +314,12 @@ OptimizationReport CeresOptimizer::optimize(UnfoldingDomain& domain, const Stret
   // carries triangles stretched by 1e4), where Levenberg-Marquardt cannot take a single step that
   // changes the cost in double precision; at the map's own scale the compressed start costs
   // little. So the first round runs there, the later ones at the 3D area.
+  const std::vector<std::array<int, 2>> boundary =
+      metric.is_sum_of_squares() ? chart_boundary(domain) : std::vector<std::array<int, 2>>{};
   auto round = [&](int sweep, const UnfoldingObjective& objective) {
     if (metric.is_sum_of_squares())
-      least_squares_round(domain, objective, options_.iterations_per_round, options_.scaffold_weight, sweep > 0);
+      least_squares_round(domain, objective, boundary, options_.iterations_per_round, options_.scaffold_weight,
+                          sweep > 0);
     else
       gradient_round(domain, objective, options_.iterations_per_round, options_.scaffold_weight);
   };

@@ -24,9 +24,11 @@ namespace {
 // One damped Newton step of vertex v; returns whether v moved.
 bool newton_step(UnfoldingDomain& domain, const UnfoldingObjective& objective, const UnfoldingObjective::Sums& global,
                  int v, const ParallelNewtonOptions& options) {
+  const Vec2 start = domain.uv[v];
+  const UnfoldingObjective::Sums before = objective.local(v, start);
   Vec2 gradient;
   Matrix2 hessian;
-  objective.local_derivatives(v, global, gradient, hessian);
+  objective.local_derivatives(v, global, before, gradient, hessian);
   if (!gradient.allFinite() || gradient.squaredNorm() == 0.0) return false;
   Vec2 step = Vec2::Zero();
   const double det = hessian.determinant();
@@ -42,8 +44,6 @@ bool newton_step(UnfoldingDomain& domain, const UnfoldingObjective& objective, c
   const double kernel = kernel_interval(domain, v, step).first;
   double t = std::min(1.0, options.line_search.kernel_fraction * kernel);
   if (!(t > 0.0)) return false;
-  const Vec2 start = domain.uv[v];
-  const UnfoldingObjective::Sums before = objective.local(v, start);
   const double current = objective.moved_value(global, before, before);
   const double slope = gradient.dot(step);
   for (int k = 0; k <= options.line_search.backtracking_steps; ++k, t *= 0.5) {

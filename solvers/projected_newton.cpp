@@ -247,10 +247,10 @@ class NewtonSystem {
 
 }  // namespace
 
-bool ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric,
-                                                       std::uint64_t seed, double initial_energy) const {
+void ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric,
+                                                       std::uint64_t seed, double& energy) const {
   std::optional<CoarseLevel> coarse = make_coarse_level(domain, options_.coarse_to_fine);
-  if (!coarse) return false;
+  if (!coarse) return;
   Progress quiet;
   optimize(coarse->domain, metric, seed, quiet);
   const std::vector<Vec2> initial = domain.uv;
@@ -264,7 +264,9 @@ bool ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, 
         parallel_newton_sweep(domain, objective, local);
         retriangulate_scaffold(domain);
       }
-      better = objective.total() < initial_energy;  // +inf if any triangle is flipped
+      const double coarse_energy = objective.total();  // +inf if any triangle is flipped
+      better = coarse_energy < energy;
+      if (better) energy = coarse_energy;
     } catch (const SolverError&) {
       better = false;
     }
@@ -273,7 +275,6 @@ bool ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, 
     domain.uv = initial;
     retriangulate_scaffold(domain);
   }
-  return better;
 }
 
 OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, const StretchMetric& metric,
@@ -295,12 +296,8 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
     // triangles' Hessians but for λ's dependence on the boundary, which the step accounts for by
     // keeping the UV area fixed to first order (below).
     if (objective.uses_global_scale()) {
-      const double area = objective.uv_area_gradient(area_gradient);
-      if (!(area > 0.0)) return;
-      const double factor = std::sqrt(domain.surface_area / area);
       start = domain.uv;
-      if (factor != 1.0)
-        for (Vec2& p : domain.uv) p *= factor;
+      if (!(objective.scale_to_surface_area(domain.uv) > 0.0)) return;
     }
     const double chart_energy = objective.gradient(gradient);
     if (!std::isfinite(chart_energy)) {
@@ -418,7 +415,7 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
   const UnfoldingObjective objective(domain, metric);
   const double initial_energy = objective.total();
   double energy = initial_energy;
-  if (std::isfinite(energy) && start_from_coarse_level(domain, metric, seed, energy)) energy = objective.total();
+  if (std::isfinite(energy)) start_from_coarse_level(domain, metric, seed, energy);
   OptimizationReport report =
       run_sweeps(domain, metric, options_.sweeps, iteration, "projected-newton", progress, energy);
   report.initial_energy = initial_energy;

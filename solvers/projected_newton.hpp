@@ -66,10 +66,11 @@ class ProjectedNewtonOptimizer : public Optimizer {
 
  private:
   //! Replaces the domain's map by the coarse level's optimum carried over to it, when there is a
-  //! coarse level and the result is flip-free, its boundary simple and its energy below
-  //! `initial_energy`; otherwise leaves the domain as it was. Returns whether it did.
-  bool start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t seed,
-                               double initial_energy) const;
+  //! coarse level and the result is flip-free, its boundary simple and its energy below `energy`
+  //! (the objective now; then set to the objective of the new map); otherwise leaves the domain as
+  //! it was.
+  void start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t seed,
+                               double& energy) const;
 
   ProjectedNewtonOptions options_;
 };

@@ -66,9 +66,7 @@ ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::strin
       // size that was measured. Rounding the scaled coordinates can make two parts of the
       // boundary left within rounding of each other cross; then the map as optimized is kept.
       std::vector<Vec2> scaled = result.uv;
-      const double factor = objective.uv_scale(objective.sums());
-      for (Vec2& p : scaled) p *= factor;
-      if (std::isfinite(factor) && check_embedding(chart, scaled).ok()) {
+      if (objective.scale_to_surface_area(scaled) > 0.0 && check_embedding(chart, scaled).ok()) {
         result.uv = std::move(scaled);
         return result;
       }

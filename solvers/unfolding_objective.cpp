@@ -86,6 +86,23 @@ double UnfoldingObjective::uv_scale(const Sums& s) const {
   return scaled_ && s.uv_area > 0.0 ? std::sqrt(domain_.surface_area / s.uv_area) : 1.0;
 }
 
+double UnfoldingObjective::uv_area() const {
+  double area = 0.0;
+  for (int t = 0; t < domain_.num_chart_triangles; ++t) {
+    const Face& f = domain_.triangles[t];
+    area += signed_area(UVTriangle{domain_.uv[f[0]], domain_.uv[f[1]], domain_.uv[f[2]]});
+  }
+  return area;
+}
+
+double UnfoldingObjective::scale_to_surface_area(std::vector<Vec2>& points) const {
+  const double area = uv_area();
+  if (!(area > 0.0)) return 0.0;
+  const double factor = std::sqrt(domain_.surface_area / area);
+  for (Vec2& p : points) p *= factor;
+  return factor;
+}
+
 double UnfoldingObjective::area_derivative(const Sums& s) const {
   if (!scaled_ || !(s.uv_area > 0.0)) return 0.0;
   double d_dr = 0.0;
@@ -115,8 +132,8 @@ double UnfoldingObjective::moved_value(const Sums& global, const Sums& before, c
 // The objective is F(u) = Σ A·D(J(λu)) with λ depending on u through A_UV; with λ held fixed its
 // gradient is λ·(∇D)(λu), and λ's own dependence adds dF/dA_UV · ∇A_UV (only boundary vertices
 // change A_UV).
-Vec2 UnfoldingObjective::local_gradient(int v, const Sums& global, const Vec2& p) const {
-  const Sums at_p = scaled_ ? global.moved(local(v, domain_.uv[v]), local(v, p)) : global;
+Vec2 UnfoldingObjective::local_gradient(int v, const Sums& global, const Sums& here, const Vec2& p) const {
+  const Sums at_p = scaled_ && p != domain_.uv[v] ? global.moved(here, local(v, p)) : global;
   const double factor = uv_scale(at_p), d_area = area_derivative(at_p);
   Vec2 gradient = Vec2::Zero();
   for (int t : domain_.vertex_triangles.row(v)) {
@@ -133,7 +150,8 @@ Vec2 UnfoldingObjective::local_gradient(int v, const Sums& global, const Vec2& p
   return gradient;
 }
 
-void UnfoldingObjective::local_derivatives(int v, const Sums& global, Vec2& gradient, Matrix2& hessian) const {
+void UnfoldingObjective::local_derivatives(int v, const Sums& global, const Sums& here, Vec2& gradient,
+                                           Matrix2& hessian) const {
   const Vec2 p = domain_.uv[v];
   if (metric_.is_sum_of_squares() && !scaled_) {
     gradient.setZero();
@@ -154,7 +172,7 @@ void UnfoldingObjective::local_derivatives(int v, const Sums& global, Vec2& grad
     }
     return;
   }
-  gradient = local_gradient(v, global, p);
+  gradient = local_gradient(v, global, here, p);
   // Finite differences of the analytic gradient, at a step relative to the one-ring's size.
   double scale = 0.0;
   int count = 0;
@@ -167,7 +185,8 @@ void UnfoldingObjective::local_derivatives(int v, const Sums& global, Vec2& grad
   for (int axis = 0; axis < 2; ++axis) {
     Vec2 step = Vec2::Zero();
     step[axis] = h;
-    hessian.col(axis) = (local_gradient(v, global, p + step) - local_gradient(v, global, p - step)) / (2.0 * h);
+    hessian.col(axis) =
+        (local_gradient(v, global, here, p + step) - local_gradient(v, global, here, p - step)) / (2.0 * h);
   }
   hessian = 0.5 * (hessian + hessian.transpose()).eval();
   // Keep the model convex: clamp negative curvature to a small positive one.

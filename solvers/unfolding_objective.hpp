@@ -42,6 +42,13 @@ class UnfoldingObjective {
   double total() const { return value(sums()); }
   //! λ, the factor the layout is scaled by before it is measured (1 at the absolute scale).
   double uv_scale(const Sums& sums) const;
+  //! Σ signed UV area of the chart triangles (sums().uv_area without measuring anything).
+  double uv_area() const;
+  //! Multiplies `points` (the domain's UVs, or a copy of some of them) by λ of the current layout,
+  //! √(A_3D / A_UV): measured at its 3D area the objective does not change, and afterwards the
+  //! layout has the size it is measured at. Returns λ; nothing is scaled, and 0 returned, when the
+  //! UV area is not positive.
+  double scale_to_surface_area(std::vector<Vec2>& points) const;
 
   //! The sums of the chart triangles around v with v placed at p; terms +inf if any triangle
   //! around v (chart or scaffold) would not be positively oriented.
@@ -56,10 +63,10 @@ class UnfoldingObjective {
 
   //! Gradient of the objective with respect to v's UV, and a positive semi-definite 2×2 model of
   //! its Hessian (Gauss-Newton for sums of squares at the absolute scale, finite differences of
-  //! the gradient otherwise).
-  void local_derivatives(int v, const Sums& global, Vec2& gradient, Matrix2& hessian) const;
-  //! Only the gradient (cheaper), with v placed at p.
-  Vec2 local_gradient(int v, const Sums& global, const Vec2& p) const;
+  //! the gradient otherwise). `here` is local(v, uv[v]), which the caller's line search needs too.
+  void local_derivatives(int v, const Sums& global, const Sums& here, Vec2& gradient, Matrix2& hessian) const;
+  //! Only the gradient (cheaper), with v placed at p; `here` as for local_derivatives.
+  Vec2 local_gradient(int v, const Sums& global, const Sums& here, const Vec2& p) const;
 
   //! d(objective)/d(uv) for all vertices (2·#uv), for the global solvers; returns the objective.
   double gradient(std::vector<double>& gradient) const;

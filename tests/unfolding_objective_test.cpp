@@ -111,7 +111,8 @@ TEST(UnfoldingObjective, GradientsMatchFiniteDifferencesAndMovesAreExact) {
       const UnfoldingObjective::Sums global = objective.sums();
       // Vertex 0 is on the chart's boundary (Floater's circle), the middle one inside.
       for (int v : {0, domain.num_chart_vertices / 2}) {
-        const Vec2 local = objective.local_gradient(v, global, domain.uv[v]);
+        const UnfoldingObjective::Sums here = objective.local(v, domain.uv[v]);
+        const Vec2 local = objective.local_gradient(v, global, here, domain.uv[v]);
         for (int axis = 0; axis < 2; ++axis) {
           const double h = 1e-6;
           const Vec2 start = domain.uv[v];
@@ -127,11 +128,18 @@ TEST(UnfoldingObjective, GradientsMatchFiniteDifferencesAndMovesAreExact) {
         }
         // The one-ring predicts the whole objective after a move exactly.
         const Vec2 target = domain.uv[v] + Vec2(1e-3, -5e-4);
-        const double predicted =
-            objective.moved_value(global, objective.local(v, domain.uv[v]), objective.local(v, target));
+        const double predicted = objective.moved_value(global, here, objective.local(v, target));
+        // And its gradient there, from the sums before the move, is the whole objective's.
+        const Vec2 local_there = objective.local_gradient(v, global, here, target);
         const Vec2 start = domain.uv[v];
         domain.uv[v] = target;
         EXPECT_NEAR(predicted, objective.total(), 1e-10 * energy) << name;
+        std::vector<double> moved_gradient;
+        objective.gradient(moved_gradient);
+        for (int axis = 0; axis < 2; ++axis)
+          EXPECT_NEAR(local_there[axis], moved_gradient[2 * v + axis],
+                      1e-8 * (std::abs(moved_gradient[2 * v + axis]) + energy))
+              << name << " vertex " << v;
         domain.uv[v] = start;
       }
     }
