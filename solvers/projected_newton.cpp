@@ -1,6 +1,8 @@
 #include "solvers/projected_newton.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <optional>
 
@@ -132,6 +134,7 @@ class NewtonSystem {
                double rebuild_fraction) {
     if (variable != variable_) {
       variable_ = variable;
+      chart_pairs_ = coupled_pairs(domain, 0, domain.num_chart_triangles);
       pairs_.clear();
       rebuild(domain, unknowns);
     }
@@ -198,11 +201,17 @@ class NewtonSystem {
     return solver.info() == Eigen::Success;
   }
 
+  // The pattern is kept per variable b as the sorted list of the variables a ≥ b it couples
+  // with (b itself first); column 2b of the matrix holds rows 2a, 2a+1 for each of them, column
+  // 2b + 1 the same but for row 2b, so an entry's slot follows from a's place in b's list.
   int slot_of(int row, int col) const {
-    const int* begin = matrix_.innerIndexPtr() + matrix_.outerIndexPtr()[col];
-    const int* end = matrix_.innerIndexPtr() + matrix_.outerIndexPtr()[col + 1];
-    const int* found = std::lower_bound(begin, end, row);
-    return found != end && *found == row ? static_cast<int>(found - matrix_.innerIndexPtr()) : -1;
+    const int a = row / 2, b = col / 2;
+    const int* begin = coupled_.data() + coupled_offsets_[b];
+    const int* end = coupled_.data() + coupled_offsets_[b + 1];
+    const int* found = std::lower_bound(begin, end, a);
+    if (found == end || *found != a) return -1;
+    const int k = static_cast<int>(found - begin);
+    return matrix_.outerIndexPtr()[col] + 2 * k + row % 2 - col % 2;
   }
 
   // The 36 slots of a triangle's block (−1 where a vertex is fixed and, as the matrix stores the
@@ -221,39 +230,64 @@ class NewtonSystem {
     return found;
   }
 
-  void rebuild(const UnfoldingDomain& domain, int unknowns) {
-    for (size_t t = domain.num_chart_triangles; t < domain.triangles.size(); ++t)
+  // The variable pairs (b, a), b < a, that triangles [first, last) of the domain join, sorted.
+  std::vector<std::pair<int, int>> coupled_pairs(const UnfoldingDomain& domain, size_t first, size_t last) const {
+    std::vector<std::pair<int, int>> pairs;
+    for (size_t t = first; t < last; ++t)
       for (int a : domain.triangles[t])
         for (int b : domain.triangles[t])
           if (variable_[a] >= 0 && variable_[b] >= 0 && variable_[a] > variable_[b])
-            pairs_.emplace_back(variable_[a], variable_[b]);
-    std::sort(pairs_.begin(), pairs_.end());
-    pairs_.erase(std::unique(pairs_.begin(), pairs_.end()), pairs_.end());
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(21 * domain.num_chart_triangles + 4 * pairs_.size() + 3 * unknowns);
-    auto add_block = [&](int a, int b) {  // variables a ≥ b
-      for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 2; ++j)
-          if (2 * a + i >= 2 * b + j) entries.emplace_back(2 * a + i, 2 * b + j, 0.0);
-    };
-    for (int t = 0; t < domain.num_chart_triangles; ++t)
-      for (int a : domain.triangles[t])
-        for (int b : domain.triangles[t])
-          if (variable_[a] >= 0 && variable_[b] >= 0 && variable_[a] >= variable_[b]) add_block(variable_[a], variable_[b]);
-    for (const auto& [a, b] : pairs_) add_block(a, b);
-    for (int v = 0; 2 * v < unknowns; ++v) add_block(v, v);
-    matrix_.resize(unknowns, unknowns);
-    matrix_.setFromTriplets(entries.begin(), entries.end());
-    matrix_.makeCompressed();
+            pairs.emplace_back(variable_[b], variable_[a]);
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    return pairs;
+  }
+
+  void rebuild(const UnfoldingDomain& domain, int unknowns) {
+    std::vector<std::pair<int, int>> scaffold = coupled_pairs(domain, domain.num_chart_triangles, domain.triangles.size());
+    std::vector<std::pair<int, int>> merged;
+    merged.reserve(pairs_.size() + scaffold.size());
+    std::set_union(pairs_.begin(), pairs_.end(), scaffold.begin(), scaffold.end(), std::back_inserter(merged));
+    pairs_.swap(merged);
+    std::vector<std::pair<int, int>> all;
+    all.reserve(chart_pairs_.size() + pairs_.size());
+    std::set_union(chart_pairs_.begin(), chart_pairs_.end(), pairs_.begin(), pairs_.end(), std::back_inserter(all));
+
+    const int variables = unknowns / 2;
+    coupled_offsets_.assign(variables + 1, 0);
+    coupled_.clear();
+    coupled_.reserve(variables + all.size());
+    size_t next = 0;
+    for (int b = 0; b < variables; ++b) {
+      coupled_.push_back(b);
+      for (; next < all.size() && all[next].first == b; ++next) coupled_.push_back(all[next].second);
+      coupled_offsets_[b + 1] = static_cast<int>(coupled_.size());
+    }
+    matrix_ = SparseMatrix(unknowns, unknowns);
+    matrix_.resizeNonZeros(4 * static_cast<Eigen::Index>(coupled_.size()) - variables);
+    int* outer = matrix_.outerIndexPtr();
+    int* inner = matrix_.innerIndexPtr();
+    int filled = 0;
+    for (int b = 0; b < variables; ++b)
+      for (int j = 0; j < 2; ++j) {
+        outer[2 * b + j] = filled;
+        for (int k = coupled_offsets_[b]; k < coupled_offsets_[b + 1]; ++k)
+          for (int i = 0; i < 2; ++i)
+            if (2 * coupled_[k] + i >= 2 * b + j) inner[filled++] = 2 * coupled_[k] + i;
+      }
+    outer[unknowns] = filled;
+    std::fill(matrix_.valuePtr(), matrix_.valuePtr() + filled, 0.0);
     slots_.assign(36 * domain.triangles.size(), -1);
     for (int t = 0; t < domain.num_chart_triangles; ++t) locate(domain.triangles[t], &slots_[36 * t], false);
     diagonal_.resize(unknowns);
-    for (int i = 0; i < unknowns; ++i) diagonal_[i] = slot_of(i, i);
+    for (int i = 0; i < unknowns; ++i) diagonal_[i] = outer[i];
     analyzed_ = false;
   }
 
   std::vector<int> variable_;                // uv vertex → variable (−1: fixed)
-  std::vector<std::pair<int, int>> pairs_;   // variable pairs (a > b) the scaffold has joined
+  std::vector<std::pair<int, int>> chart_pairs_;  // variable pairs (b, a), b < a, the chart's triangles join
+  std::vector<std::pair<int, int>> pairs_;        // those the scaffold has joined since the variables changed
+  std::vector<int> coupled_offsets_, coupled_;    // per variable b, the variables a ≥ b the pattern couples
   SparseMatrix matrix_;                      // lower triangle
   std::vector<int> slots_;                   // 36 per triangle of the domain
   std::vector<int> diagonal_;                // per unknown: its diagonal entry's slot
