@@ -3,6 +3,7 @@
 #include <random>
 
 #include <Eigen/Eigenvalues>
+#include <omp.h>
 #include <tbb/task_arena.h>
 
 #include "core/errors.hpp"
@@ -171,7 +172,11 @@ TEST(ProjectedNewton, SupernodalAndSimplicialFactorizationsAgreeForAnyThreadCoun
     arena.execute([&] { result = run(*make_scaffold(optimizer, "green-lagrange"), chart, report); });
     return std::make_pair(result.uv, report.final_energy);
   };
+  // CHOLMOD's OpenMP regions run on the calling thread only while it factors (a per-thread
+  // limit that is put back afterwards).
+  omp_set_max_active_levels(3);
   const auto one = solve("{name: projected-newton, supernodal_min_unknowns: 0}", 1);
+  EXPECT_EQ(omp_get_max_active_levels(), 3);
   const auto two = solve("{name: projected-newton, supernodal_min_unknowns: 0}", 2);
   EXPECT_EQ(one.first, two.first);
   const auto simplicial = solve("projected-newton", 2);
