@@ -174,6 +174,10 @@ TEST(ShippedExperiments, LoadAndValidateEveryVariant) {
   const Experiment ablations = load_experiment(testing::configs_dir() + "/ablations.yaml");
   EXPECT_EQ(ablations.meshes.size(), 6u);
   EXPECT_EQ(ablations.variants.size(), 1u + 4 + 3 + 1 + 1 + 3);
+  const Experiment optimizers = load_experiment(testing::configs_dir() + "/optimizers.yaml");
+  EXPECT_EQ(optimizers.meshes.size(), table1.meshes.size());
+  ASSERT_EQ(optimizers.variants.size(), 5u);
+  EXPECT_EQ(optimizers.variants[0].name, "floater");
 }
 
 }  // namespace
