@@ -14,6 +14,7 @@
 #include "solvers/parallel_newton.hpp"
 #include "solvers/projected_hessian.hpp"
 #include "solvers/scaffold_barrier.hpp"
+#include "solvers/scaffold_contact.hpp"
 
 namespace fa {
 
@@ -25,6 +26,14 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   options.read("supernodal_min_unknowns", supernodal_min_unknowns);
   options.read("pattern_rebuild_fraction", pattern_rebuild_fraction);
   options.read("vertex_step_limits_below", vertex_step_limits_below);
+  options.read("scaffold_slides", scaffold_slides);
+  options.read("contact_thinness", contact.max_thinness);
+  options.read("contact_closing", contact.max_closing);
+  if (scaffold_slides < 0) throw ConfigError(options.where() + ": scaffold_slides must be >= 0");
+  if (!(contact.max_thinness >= 0.0 && contact.max_thinness < 1.0))
+    throw ConfigError(options.where() + ": contact_thinness must be in [0, 1)");
+  if (!(contact.max_closing > 0.0 && contact.max_closing < 1.0))
+    throw ConfigError(options.where() + ": contact_closing must be in (0, 1)");
   if (!(vertex_step_limits_below >= 0.0))
     throw ConfigError(options.where() + ": vertex_step_limits_below must be >= 0");
   options.read("coarse_to_fine_min_triangles", coarse_to_fine.min_triangles);
@@ -95,6 +104,41 @@ void limit_vertex_steps(const UnfoldingDomain& domain, double fraction, std::vec
 }
 
 namespace {
+
+// The step of the iteration went `t` along `direction` and stopped at `flip_limit`, a fraction of
+// the way to the first triangle that would flip. When that triangle is a scaffold triangle, it is
+// often a sliver the triangulation put between two parts of the boundary that slide along each
+// other or across a hole; rebuilt where the step stopped, the scaffold no longer has it. So while
+// a scaffold triangle stops each piece and the rebuilt scaffold no longer has it, the step goes
+// on along the same direction, up to the Newton step's length (1). `search(limit)` is the line
+// search of one piece from the current map, at most `limit` along the direction; it returns how
+// far it went (0: not at all). A triangle still there after the rebuild joins parts of the
+// boundary that truly approach each other (limit_contact_closing), and ends the step.
+template <class Search>
+void slide_through_scaffold(UnfoldingDomain& domain, const std::vector<double>& direction, double t,
+                            double flip_limit, int max_slides, double kernel_fraction, Search search) {
+  double travelled = t;
+  for (int slide = 0; slide < max_slides && t == flip_limit && travelled < 1.0; ++slide) {
+    int first = -1;  // the triangle that stopped the piece
+    double bound = std::numeric_limits<double>::infinity();
+    for (int f = 0; f < static_cast<int>(domain.triangles.size()); ++f) {
+      const double step = triangle_flip_free_step(domain, domain.triangles[f], direction);
+      if (step < bound) bound = step, first = f;
+    }
+    if (first < 0 || domain.is_chart_triangle(first)) return;
+    Face corners = domain.triangles[first];
+    std::sort(corners.begin(), corners.end());
+    retriangulate_scaffold(domain);
+    for (int f : domain.vertex_triangles.row(corners[0])) {
+      Face other = domain.triangles[f];
+      std::sort(other.begin(), other.end());
+      if (other == corners) return;
+    }
+    flip_limit = std::min(1.0 - travelled, kernel_fraction * flip_free_step(domain, direction));
+    t = search(flip_limit);
+    travelled += t;
+  }
+}
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
@@ -308,7 +352,7 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       if (objective.uses_global_scale()) domain.uv = start;
       return;
     }
-    const std::vector<SurfaceTriangle> rest = scaffold_rest_shapes(domain);
+    std::vector<SurfaceTriangle> rest = scaffold_rest_shapes(domain);
     const double weight = scaffold_barrier_weight(options_.scaffold_weight, chart_energy, domain);
 
     const int num_triangles = static_cast<int>(domain.triangles.size());
@@ -365,6 +409,20 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
     for (const SurfaceTriangle& shape : rest) rest_area += shape.area;
     const double energy = chart_energy + weight * 4.0 * rest_area;
     double slope = -step.dot(rhs);
+    if (options_.contact.max_thinness > 0.0) {
+      // Parts of the boundary in contact may slide along each other but close only a fraction of
+      // their gap: the Newton step knows nothing of the scaffold between them.
+      std::vector<double> sliding = direction;
+      if (limit_contact_closing(domain, options_.contact, sliding) > 0) {
+        double sliding_slope = 0.0;
+        for (int v = 0; v < num_uv; ++v)
+          sliding_slope += gradient[2 * v] * sliding[2 * v] + gradient[2 * v + 1] * sliding[2 * v + 1];
+        if (sliding_slope < 0.0) {
+          direction.swap(sliding);
+          slope = sliding_slope;
+        }
+      }
+    }
     double flip_limit = options_.line_search.kernel_fraction * flip_free_step(domain, direction);
     if (flip_limit < options_.vertex_step_limits_below) {
       // A few triangles about to flip bound the whole step to a small fraction: let them stop
@@ -387,10 +445,11 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
         if (variable[v] >= 0) domain.uv[v] = start[v] + t * Vec2(direction[2 * v], direction[2 * v + 1]);
     };
     // The combined energy at start + t·direction, +inf where the chart energy does not fall.
+    double reference = chart_energy;  // the chart energy where the piece of the step starts
     auto trial = [&](double t) {
       place(t);
       const double chart_trial = objective.total();
-      if (!(chart_trial < chart_energy)) return std::numeric_limits<double>::infinity();
+      if (!(chart_trial < reference)) return std::numeric_limits<double>::infinity();
       return chart_trial + scaffold_barrier(domain, rest, weight);
     };
     double t = std::min(1.0, flip_limit), value = trial(t);
@@ -414,6 +473,28 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
         value = longer;
       }
     }
+    slide_through_scaffold(domain, direction, t, flip_limit, options_.scaffold_slides,
+                           options_.line_search.kernel_fraction, [&](double limit) {
+      // The line search above from the current map, its scaffold rebuilt: the barrier at the
+      // new scaffold's shapes, Armijo with the slope there.
+      start = domain.uv;
+      rest = scaffold_rest_shapes(domain);
+      reference = objective.gradient(gradient);
+      double piece_slope = 0.0, piece_rest_area = 0.0;
+      for (int v = 0; v < num_uv; ++v)
+        piece_slope += gradient[2 * v] * direction[2 * v] + gradient[2 * v + 1] * direction[2 * v + 1];
+      for (const SurfaceTriangle& shape : rest) piece_rest_area += shape.area;
+      if (!(piece_slope < 0.0)) return 0.0;
+      const double piece_energy = reference + weight * 4.0 * piece_rest_area;
+      double s = limit, piece_value = trial(s);
+      for (int k = 0; k < options_.line_search.backtracking_steps &&
+                      !(piece_value <= piece_energy + 1e-4 * s * piece_slope);
+           ++k)
+        piece_value = trial(s *= 0.5);
+      if (piece_value <= piece_energy + 1e-4 * s * piece_slope) return s;
+      domain.uv = start;
+      return 0.0;
+    });
   };
   const UnfoldingObjective objective(domain, metric);
   const double initial_energy = objective.total();

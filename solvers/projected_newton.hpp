@@ -14,13 +14,17 @@
 // its minimum at the start, any step that lowers chart energy + barrier lowers the chart energy.
 // The step is bounded by a fraction of the largest flip-free step, then backtracked (Armijo);
 // when that bound is a small fraction of the Newton step, the vertices of the triangles about to
-// flip are held back instead of the whole chart (limit_vertex_steps).
+// flip are held back instead of the whole chart (limit_vertex_steps). Parts of the boundary in
+// contact may close only a fraction of their gap per step (limit_contact_closing), and when a
+// scaffold sliver that the rebuilt scaffold no longer has stopped the step, the step goes on from
+// there along the same direction.
 // The scaffold is rebuilt after every iteration. Large charts first solve a coarse level of
 // themselves and start from its result (solvers/coarse_to_fine.hpp). Deterministic for any
 // thread count.
 
 #include "solvers/coarse_to_fine.hpp"
 #include "solvers/optimizer.hpp"
+#include "solvers/scaffold_contact.hpp"
 
 namespace fa {
 
@@ -50,6 +54,14 @@ struct ProjectedNewtonOptions {
   //! goes farther and still descends (default 0.1; 0 never): a scaffold triangle closing up, as
   //! where the optimum wants a chart's hole shut, otherwise holds back the whole chart.
   double vertex_step_limits_below = 0.1;
+  //! Parts of the chart's boundary in contact (solvers/scaffold_contact.hpp) may close at most a
+  //! fraction of their gap per step: options `contact_thinness` (default 0.01; 0 never) and
+  //! `contact_closing` (default 0.5).
+  ContactOptions contact;
+  //! When a scaffold triangle, not a chart triangle, stops the step and the scaffold rebuilt there
+  //! no longer has it, the step goes on along the same direction, up to this many times per
+  //! iteration (default 8; 0 never).
+  int scaffold_slides = 8;
   //! Large charts start from the optimum of a coarse level (solvers/coarse_to_fine.hpp), which
   //! is optimized the same way. Options `coarse_to_fine_min_triangles` (default 4000; 0 never),
   //! `coarsening` (default 10) and `prolongation_local_sweeps` (default 4).

@@ -25,6 +25,7 @@
 #include "solvers/floater.hpp"
 #include "solvers/grid_packer.hpp"
 #include "tests/packing_fixtures.hpp"
+#include "tests/unfolding_fixtures.hpp"
 
 namespace fa {
 namespace {
@@ -122,22 +123,10 @@ TEST(DegenerateCharts, FloaterKeepsEveryTriangleOpenAtAFold) {
   for (const Face& t : fan.faces) EXPECT_GT(signed_uv_area(uv, t), 0.01 * total / fan.num_faces());
 }
 
-// The first connected component of a shared mesh as loaded, or nothing without the shared meshes.
-std::optional<Submesh> first_component_of_shared_mesh(const std::string& file) {
-  const fs::path path = fs::path(FEATUREATLAS_SHARED_MESHES_DIR) / file;
-  if (!fs::exists(path)) return std::nullopt;
-  const ValidatedMesh loaded = load_mesh(path.string());
-  const ComponentLabels components = connected_components(loaded.mesh);
-  std::vector<int> faces;
-  for (int f = 0; f < loaded.mesh.num_faces(); ++f)
-    if (components.face_component[f] == 0) faces.push_back(f);
-  return extract_submesh(loaded.mesh, faces);
-}
-
 // Floater's map of every chart the feature segmenter cuts from `file`: defined, an embedding,
 // and no input triangle squeezed below 1e-6 of its share of the chart's area.
 void expect_open_floater_maps(const std::string& file) {
-  const std::optional<Submesh> part = first_component_of_shared_mesh(file);
+  const std::optional<Submesh> part = fixtures::first_component_of_shared_mesh(file);
   if (!part) GTEST_SKIP() << "no shared meshes at " << FEATUREATLAS_SHARED_MESHES_DIR;
   Progress quiet;
   const Segmentation segmentation = FeatureSegmenter(FeatureSegmenterOptions{}).segment(part->mesh, quiet);
@@ -358,7 +347,7 @@ TEST(DegenerateCharts, SmallChartsJoinTheirNeighbourWhenTheUnionIsADisk) {
 // mean 10^3. With such vertices dropped from the scaffold the holes are triangulated from their
 // boundaries, and the atlas reaches the stretch of a clean bunny's.
 TEST(DegenerateCharts, FilledSlitsOfBunnyNonmanifoldDoNotStallTheUnfolding) {
-  const std::optional<Submesh> part = first_component_of_shared_mesh("bunny_nonmanifold.ply");
+  const std::optional<Submesh> part = fixtures::first_component_of_shared_mesh("bunny_nonmanifold.ply");
   if (!part) GTEST_SKIP() << "no shared meshes at " << FEATUREATLAS_SHARED_MESHES_DIR;
   Progress quiet;
   const Segmentation segmentation = FeatureSegmenter(FeatureSegmenterOptions{}).segment(part->mesh, quiet);

@@ -4,14 +4,30 @@
 // that filler faces close, as segmentation leaves it.
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/chart.hpp"
 #include "core/shapes.hpp"
 #include "core/topology.hpp"
+#include "core/validation.hpp"
 
 namespace fa::fixtures {
+
+// The first connected component of a shared mesh as loaded, or nothing without the shared meshes.
+inline std::optional<Submesh> first_component_of_shared_mesh(const std::string& file) {
+  const std::filesystem::path path = std::filesystem::path(FEATUREATLAS_SHARED_MESHES_DIR) / file;
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  const ValidatedMesh loaded = load_mesh(path.string());
+  const ComponentLabels components = connected_components(loaded.mesh);
+  std::vector<int> faces;
+  for (int f = 0; f < loaded.mesh.num_faces(); ++f)
+    if (components.face_component[f] == 0) faces.push_back(f);
+  return extract_submesh(loaded.mesh, faces);
+}
 
 inline Chart chart_of(const Mesh& mesh) {
   Chart chart;

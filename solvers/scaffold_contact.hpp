@@ -1,0 +1,30 @@
+#pragma once
+// Contact between parts of a chart's boundary in the plane. Where a part of the boundary presses
+// onto another (the sides of a crack the optimum wants shut, a protrusion pressed onto its
+// neighbour), a scaffold triangle between them flattens, and the first step that would flip it
+// bounds the whole step: the optimizer stalls with the parts still sliding past each other. The
+// step is therefore changed so that every such contact closes by at most a fraction of its gap per
+// unit step, while the motion along the contact (sliding) stays free.
+
+#include <vector>
+
+#include "solvers/unfolding_domain.hpp"
+
+namespace fa {
+
+struct ContactOptions {
+  //! A scaffold triangle whose corners are all on the chart's boundary is a contact when its
+  //! height over its longest edge is below this (default 0.01).
+  double max_thinness = 0.01;
+  //! A contact may close by at most this fraction of its gap along a unit step (default 0.5).
+  double max_closing = 0.5;
+};
+
+//! Removes from `direction` (2 per domain vertex) the part of every contact's closing motion that
+//! goes beyond options.max_closing of its gap: each contact's corners get the smallest change
+//! (least squares) that brings the closing speed down to that bound, in a few Gauss-Seidel passes
+//! in a fixed order (deterministic). Returns the number of contacts changed.
+int limit_contact_closing(const UnfoldingDomain& domain, const ContactOptions& options,
+                          std::vector<double>& direction);
+
+}  // namespace fa
