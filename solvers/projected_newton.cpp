@@ -7,6 +7,7 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#include <omp.h>
 #include <tbb/parallel_for.h>
 
 #include "core/errors.hpp"
@@ -142,6 +143,22 @@ void slide_through_scaffold(UnfoldingDomain& domain, const std::vector<double>& 
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
+// CHOLMOD's supernodal factorization (SuiteSparse 5) opens an OpenMP region of a compile-time 4
+// threads for each large supernode. Beside the charts' own threads on a machine of few cores they
+// mostly wait on each other (on kitten_106k a fifth of the process's CPU time went to futex
+// calls and spinning), so they are kept on the calling thread: the limit is a per-thread ICV
+// (max-active-levels), which leaves OpenMP elsewhere in the process alone.
+class SerialOpenMpScope {
+ public:
+  SerialOpenMpScope() : previous_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
+  ~SerialOpenMpScope() { omp_set_max_active_levels(previous_); }
+  SerialOpenMpScope(const SerialOpenMpScope&) = delete;
+  SerialOpenMpScope& operator=(const SerialOpenMpScope&) = delete;
+
+ private:
+  int previous_;
+};
+
 // The Newton system: its sparsity pattern, where each triangle's 6×6 block lands in the value
 // array, and the symbolic factorization (fill-reducing ordering, elimination tree). The chart's
 // triangles never change; the scaffold is rebuilt after every iteration. The pattern keeps every
@@ -194,6 +211,7 @@ class NewtonSystem {
   bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, int supernodal_min_unknowns) {
     const bool supernodal = matrix_.rows() >= supernodal_min_unknowns;
     supernodal_factored_ = supernodal;
+    const SerialOpenMpScope serial;
     if (!analyzed_) {
       if (supernodal)
         supernodal_.analyzePattern(matrix_);
@@ -291,10 +309,10 @@ class NewtonSystem {
 
 }  // namespace
 
-bool ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric,
-                                                       std::uint64_t seed, double initial_energy) const {
+void ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric,
+                                                       std::uint64_t seed, double& energy) const {
   std::optional<CoarseLevel> coarse = make_coarse_level(domain, options_.coarse_to_fine);
-  if (!coarse) return false;
+  if (!coarse) return;
   Progress quiet;
   optimize(coarse->domain, metric, seed, quiet);
   const std::vector<Vec2> initial = domain.uv;
@@ -308,7 +326,9 @@ bool ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, 
         parallel_newton_sweep(domain, objective, local);
         retriangulate_scaffold(domain);
       }
-      better = objective.total() < initial_energy;  // +inf if any triangle is flipped
+      const double coarse_energy = objective.total();  // +inf if any triangle is flipped
+      better = coarse_energy < energy;
+      if (better) energy = coarse_energy;
     } catch (const SolverError&) {
       better = false;
     }
@@ -317,7 +337,6 @@ bool ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, 
     domain.uv = initial;
     retriangulate_scaffold(domain);
   }
-  return better;
 }
 
 OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, const StretchMetric& metric,
@@ -339,12 +358,8 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
     // triangles' Hessians but for λ's dependence on the boundary, which the step accounts for by
     // keeping the UV area fixed to first order (below).
     if (objective.uses_global_scale()) {
-      const double area = objective.uv_area_gradient(area_gradient);
-      if (!(area > 0.0)) return;
-      const double factor = std::sqrt(domain.surface_area / area);
       start = domain.uv;
-      if (factor != 1.0)
-        for (Vec2& p : domain.uv) p *= factor;
+      if (!(objective.scale_to_surface_area(domain.uv) > 0.0)) return;
     }
     const double chart_energy = objective.gradient(gradient);
     if (!std::isfinite(chart_energy)) {
@@ -499,7 +514,7 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
   const UnfoldingObjective objective(domain, metric);
   const double initial_energy = objective.total();
   double energy = initial_energy;
-  if (std::isfinite(energy) && start_from_coarse_level(domain, metric, seed, energy)) energy = objective.total();
+  if (std::isfinite(energy)) start_from_coarse_level(domain, metric, seed, energy);
   OptimizationReport report =
       run_sweeps(domain, metric, options_.sweeps, iteration, "projected-newton", progress, energy);
   report.initial_energy = initial_energy;
