@@ -4,9 +4,11 @@
 #include <tbb/parallel_for.h>
 #include <yaml-cpp/yaml.h>
 
+#include "core/errors.hpp"
 #include "metrics/atlas_stats.hpp"
 #include "segmenters/segmenter.hpp"
 #include "solvers/embedding_check.hpp"
+#include "solvers/optimizer.hpp"
 #include "solvers/packer.hpp"
 #include "solvers/parameterizer.hpp"
 #include "tests/unfolding_fixtures.hpp"
@@ -77,6 +79,17 @@ TEST(ScaffoldContact, OnlyThinTrianglesBetweenBoundaryVerticesAreContacts) {
     EXPECT_EQ(direction[1], 0.0);
     EXPECT_NEAR(direction[5], -0.5e-3, 1e-15);
   }
+}
+
+TEST(ScaffoldContact, BadContactOptionsAreConfigErrors) {
+  register_solvers();
+  for (const char* bad :
+       {"{name: projected-newton, contact_thinness: -0.1}", "{name: projected-newton, contact_thinness: 1}",
+        "{name: projected-newton, contact_closing: 0}", "{name: projected-newton, contact_closing: 1}",
+        "{name: projected-newton, scaffold_slides: -1}"})
+    EXPECT_THROW(OptimizerRegistry::instance().create(YAML::Load(bad), "optimizer"), ConfigError) << bad;
+  EXPECT_NO_THROW(OptimizerRegistry::instance().create(
+      YAML::Load("{name: projected-newton, contact_thinness: 0, scaffold_slides: 0}"), "optimizer"));
 }
 
 // kitten_cracked.off: its cracks are real gaps, which segmentation fills. Where the optimum presses
