@@ -114,7 +114,8 @@ namespace {
 // on along the same direction, up to the Newton step's length (1). `search(limit)` is the line
 // search of one piece from the current map, at most `limit` along the direction; it returns how
 // far it went (0: not at all). A triangle still there after the rebuild joins parts of the
-// boundary that truly approach each other (limit_contact_closing), and ends the step.
+// boundary that truly approach each other (limit_contact_closing), and ends the step, as does a
+// triangle with a free filler vertex.
 template <class Search>
 void slide_through_scaffold(UnfoldingDomain& domain, const std::vector<double>& direction, double t,
                             double flip_limit, int max_slides, double kernel_fraction, Search search) {
@@ -128,6 +129,12 @@ void slide_through_scaffold(UnfoldingDomain& domain, const std::vector<double>& 
     }
     if (first < 0 || domain.is_chart_triangle(first)) return;
     Face corners = domain.triangles[first];
+    // A free filler vertex inside a hole is no sliver of the triangulation: left within 1e-3 of
+    // an edge, the rebuild would drop it from the hole for good (retriangulate_scaffold).
+    for (int v : corners)
+      if (std::find(domain.filler_only_vertices.begin(), domain.filler_only_vertices.end(), v) !=
+          domain.filler_only_vertices.end())
+        return;
     std::sort(corners.begin(), corners.end());
     retriangulate_scaffold(domain);
     for (int f : domain.vertex_triangles.row(corners[0])) {
