@@ -459,20 +459,26 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
         direction[2 * v] = step[2 * variable[v]];
         direction[2 * v + 1] = step[2 * variable[v] + 1];
       }
-    // Chart energy + barrier; the barrier is at its minimum, symmetric Dirichlet's 4 per unit of
-    // rest area.
-    double rest_area = 0.0;
-    for (const SurfaceTriangle& shape : rest) rest_area += shape.area;
-    const double energy = chart_energy + weight * 4.0 * rest_area;
+    // Chart energy + barrier where the scaffold's rest shapes were taken: the barrier is at its
+    // minimum there, symmetric Dirichlet's 4 per unit of rest area.
+    auto with_barrier_at_rest = [&](double chart) {
+      double rest_area = 0.0;
+      for (const SurfaceTriangle& shape : rest) rest_area += shape.area;
+      return chart + weight * 4.0 * rest_area;
+    };
+    auto slope_along = [&](const std::vector<double>& d) {
+      double sum = 0.0;
+      for (int v = 0; v < num_uv; ++v) sum += gradient[2 * v] * d[2 * v] + gradient[2 * v + 1] * d[2 * v + 1];
+      return sum;
+    };
+    const double energy = with_barrier_at_rest(chart_energy);
     double slope = -step.dot(rhs);
     if (options_.contact.max_thinness > 0.0) {
       // Parts of the boundary in contact may slide along each other but close only a fraction of
       // their gap: the Newton step knows nothing of the scaffold between them.
       std::vector<double> sliding = direction;
       if (limit_contact_closing(domain, options_.contact, sliding) > 0) {
-        double sliding_slope = 0.0;
-        for (int v = 0; v < num_uv; ++v)
-          sliding_slope += gradient[2 * v] * sliding[2 * v] + gradient[2 * v + 1] * sliding[2 * v + 1];
+        const double sliding_slope = slope_along(sliding);
         if (sliding_slope < 0.0) {
           direction.swap(sliding);
           slope = sliding_slope;
@@ -485,9 +491,7 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       // their own corners only, when that is still a descent direction that goes farther.
       std::vector<double> limited = direction;
       limit_vertex_steps(domain, options_.line_search.kernel_fraction, limited);
-      double limited_slope = 0.0;
-      for (int v = 0; v < num_uv; ++v)
-        limited_slope += gradient[2 * v] * limited[2 * v] + gradient[2 * v + 1] * limited[2 * v + 1];
+      const double limited_slope = slope_along(limited);
       const double limited_flip = options_.line_search.kernel_fraction * flip_free_step(domain, limited);
       if (limited_slope < 0.0 && limited_flip > flip_limit) {
         direction.swap(limited);
@@ -508,13 +512,19 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       if (!(chart_trial < reference)) return std::numeric_limits<double>::infinity();
       return chart_trial + scaffold_barrier(domain, rest, weight);
     };
-    double t = std::min(1.0, flip_limit), value = trial(t);
-    for (int k = 0; k < options_.line_search.backtracking_steps && !(value <= energy + 1e-4 * t * slope); ++k)
-      value = trial(t *= 0.5);
-    if (!(value <= energy + 1e-4 * t * slope)) {
+    // Backtracking from t until Armijo holds against `from` and `along`; the step taken, or 0 with
+    // the map back at start.
+    auto backtrack = [&](double t, double from, double along, double& value) {
+      value = trial(t);
+      for (int k = 0; k < options_.line_search.backtracking_steps && !(value <= from + 1e-4 * t * along); ++k)
+        value = trial(t *= 0.5);
+      if (value <= from + 1e-4 * t * along) return t;
       domain.uv = start;
-      return;
-    }
+      return 0.0;
+    };
+    double value = 0.0;
+    double t = backtrack(std::min(1.0, flip_limit), energy, slope, value);
+    if (t == 0.0) return;
     // A full Newton step that still lowers the energy steeply (Armijo with a large fraction) is
     // often far too short: power-law energies such as Green-Lagrange on a strongly compressed
     // triangle (E ~ σ⁻⁴) gain only 1.2× in scale per Newton step. Keep doubling while that pays.
@@ -536,20 +546,10 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       start = domain.uv;
       rest = scaffold_rest_shapes(domain);
       reference = objective.gradient(gradient);
-      double piece_slope = 0.0, piece_rest_area = 0.0;
-      for (int v = 0; v < num_uv; ++v)
-        piece_slope += gradient[2 * v] * direction[2 * v] + gradient[2 * v + 1] * direction[2 * v + 1];
-      for (const SurfaceTriangle& shape : rest) piece_rest_area += shape.area;
+      const double piece_slope = slope_along(direction);
       if (!(piece_slope < 0.0)) return 0.0;
-      const double piece_energy = reference + weight * 4.0 * piece_rest_area;
-      double s = limit, piece_value = trial(s);
-      for (int k = 0; k < options_.line_search.backtracking_steps &&
-                      !(piece_value <= piece_energy + 1e-4 * s * piece_slope);
-           ++k)
-        piece_value = trial(s *= 0.5);
-      if (piece_value <= piece_energy + 1e-4 * s * piece_slope) return s;
-      domain.uv = start;
-      return 0.0;
+      double piece_value = 0.0;
+      return backtrack(limit, with_barrier_at_rest(reference), piece_slope, piece_value);
     });
   };
   const UnfoldingObjective objective(domain, metric);
