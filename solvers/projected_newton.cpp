@@ -80,9 +80,16 @@ double triangle_flip_free_step(const UnfoldingDomain& domain, const Face& f, con
 
 }  // namespace
 
-double flip_free_step(const UnfoldingDomain& domain, const std::vector<double>& direction) {
+double flip_free_step(const UnfoldingDomain& domain, const std::vector<double>& direction, int* bounding) {
   double step = std::numeric_limits<double>::infinity();
-  for (const Face& f : domain.triangles) step = std::min(step, triangle_flip_free_step(domain, f, direction));
+  if (bounding) *bounding = -1;
+  for (int t = 0; t < static_cast<int>(domain.triangles.size()); ++t) {
+    const double bound = triangle_flip_free_step(domain, domain.triangles[t], direction);
+    if (bound < step) {
+      step = bound;
+      if (bounding) *bounding = t;
+    }
+  }
   return step;
 }
 
@@ -124,11 +131,7 @@ void slide_through_scaffold(UnfoldingDomain& domain, const std::vector<double>& 
   double travelled = t;
   for (int slide = 0; slide < max_slides && t == flip_limit && travelled < 1.0; ++slide) {
     int first = -1;  // the triangle that stopped the piece
-    double bound = std::numeric_limits<double>::infinity();
-    for (int f = 0; f < static_cast<int>(domain.triangles.size()); ++f) {
-      const double step = triangle_flip_free_step(domain, domain.triangles[f], direction);
-      if (step < bound) bound = step, first = f;
-    }
+    flip_free_step(domain, direction, &first);
     if (first < 0 || domain.is_chart_triangle(first)) return;
     Face corners = domain.triangles[first];
     // A free filler vertex inside a hole is no sliver of the triangulation: left within 1e-3 of
@@ -459,13 +462,8 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
         direction[2 * v] = step[2 * variable[v]];
         direction[2 * v + 1] = step[2 * variable[v] + 1];
       }
-    // Chart energy + barrier where the scaffold's rest shapes were taken: the barrier is at its
-    // minimum there, symmetric Dirichlet's 4 per unit of rest area.
-    auto with_barrier_at_rest = [&](double chart) {
-      double rest_area = 0.0;
-      for (const SurfaceTriangle& shape : rest) rest_area += shape.area;
-      return chart + weight * 4.0 * rest_area;
-    };
+    // Chart energy + barrier where the scaffold's rest shapes were taken.
+    auto with_barrier_at_rest = [&](double chart) { return chart + scaffold_barrier_at_rest(rest, weight); };
     auto slope_along = [&](const std::vector<double>& d) {
       double sum = 0.0;
       for (int v = 0; v < num_uv; ++v) sum += gradient[2 * v] * d[2 * v] + gradient[2 * v + 1] * d[2 * v + 1];

@@ -88,8 +88,9 @@ class ProjectedNewtonOptimizer : public Optimizer {
 };
 
 //! The largest t ≥ 0 such that moving every vertex by t·direction keeps all triangles of the
-//! domain positively oriented (+inf if none ever flips). `direction` has 2·#uv entries.
-double flip_free_step(const UnfoldingDomain& domain, const std::vector<double>& direction);
+//! domain positively oriented (+inf if none ever flips). `direction` has 2·#uv entries. With
+//! `bounding`, also the index of the triangle that flips first (−1 if none does).
+double flip_free_step(const UnfoldingDomain& domain, const std::vector<double>& direction, int* bounding = nullptr);
 
 //! Shortens the direction of every vertex to `fraction` of the flip-free step of its own
 //! triangles, repeatedly (up to 4 rounds), so that a triangle about to flip stops its own corners

@@ -20,6 +20,12 @@ double scaffold_barrier_weight(double relative_weight, double chart_energy, cons
   return relative_weight * chart_energy / domain.surface_area;
 }
 
+double scaffold_barrier_at_rest(const std::vector<SurfaceTriangle>& rest, double weight) {
+  double rest_area = 0.0;
+  for (const SurfaceTriangle& shape : rest) rest_area += shape.area;
+  return weight * 4.0 * rest_area;  // symmetric Dirichlet of an isometry is 4
+}
+
 double scaffold_barrier(const UnfoldingDomain& domain, const std::vector<SurfaceTriangle>& rest, double weight,
                         std::vector<double>* gradient) {
   const SymmetricDirichletMetric barrier;

@@ -24,9 +24,12 @@ double scaffold_barrier_weight(double relative_weight, double chart_energy, cons
 
 //! weight · Σ rest area · symmetric Dirichlet of the scaffold triangles at the current UVs,
 //! summed in a fixed order; +inf if one is degenerate or flipped. With `gradient` (2 per domain
-//! vertex), adds the weighted barrier's gradient to it. At the rest shapes it is weight · 4 · Σ
-//! rest area, its minimum.
+//! vertex), adds the weighted barrier's gradient to it. At the rest shapes it is
+//! scaffold_barrier_at_rest, its minimum.
 double scaffold_barrier(const UnfoldingDomain& domain, const std::vector<SurfaceTriangle>& rest, double weight,
                         std::vector<double>* gradient = nullptr);
+
+//! The barrier at the rest shapes themselves: weight · 4 · Σ rest area (without evaluating them).
+double scaffold_barrier_at_rest(const std::vector<SurfaceTriangle>& rest, double weight);
 
 }  // namespace fa

@@ -15,6 +15,7 @@
 #include "solvers/packer.hpp"
 #include "solvers/projected_hessian.hpp"
 #include "solvers/projected_newton.hpp"
+#include "solvers/scaffold_barrier.hpp"
 #include "solvers/scaffold_parameterizer.hpp"
 #include "tests/unfolding_fixtures.hpp"
 
@@ -193,11 +194,35 @@ TEST(ProjectedNewton, VertexStepLimitsStopOnlyTheCornersOfTheTriangleAboutToFlip
   domain.movable.assign(6, 1);
   domain.update_connectivity();
   std::vector<double> direction = {0, -10, 0, 0, 0, 0, 0.5, 0.25, 0.5, 0.25, 0.5, 0.25};
-  EXPECT_NEAR(flip_free_step(domain, direction), 0.1, 1e-12);
+  int bounding = -2;
+  EXPECT_NEAR(flip_free_step(domain, direction, &bounding), 0.1, 1e-12);
+  EXPECT_EQ(bounding, 0);
   limit_vertex_steps(domain, 0.9, direction);
   EXPECT_NEAR(direction[1], -10 * 0.09, 1e-12);  // 0.9 of the way to its flip
   for (int k = 6; k < 12; ++k) EXPECT_EQ(direction[k], k % 2 == 0 ? 0.5 : 0.25) << k;  // untouched
   EXPECT_GT(flip_free_step(domain, direction), 1.0);
+}
+
+TEST(ScaffoldBarrier, IsSmallestAtTheRestShapesAndInfiniteForAFlip) {
+  // Two scaffold triangles around a chart triangle; the barrier measures them against their own
+  // shapes at the start.
+  UnfoldingDomain domain;
+  domain.uv = {Vec2(0, 0), Vec2(1, 0), Vec2(0, 1), Vec2(1, 1), Vec2(-1, 1)};
+  domain.triangles = {{0, 1, 2}, {1, 3, 2}, {0, 2, 4}};
+  domain.num_chart_triangles = 1;
+  domain.movable.assign(5, 1);
+  domain.update_connectivity();
+  const std::vector<SurfaceTriangle> rest = scaffold_rest_shapes(domain);
+  ASSERT_EQ(rest.size(), 2u);
+  const double weight = 0.7;
+  EXPECT_NEAR(scaffold_barrier_at_rest(rest, weight), weight * 4.0 * (0.5 + 0.5), 1e-15);
+  std::vector<double> gradient(2 * domain.uv.size(), 0.0);
+  EXPECT_NEAR(scaffold_barrier(domain, rest, weight, &gradient), scaffold_barrier_at_rest(rest, weight), 1e-12);
+  for (double g : gradient) EXPECT_NEAR(g, 0.0, 1e-12);  // a minimum
+  domain.uv[3] = Vec2(1.5, 1.2);
+  EXPECT_GT(scaffold_barrier(domain, rest, weight), scaffold_barrier_at_rest(rest, weight) + 1e-3);
+  domain.uv[3] = Vec2(0.2, 0.2);  // across the edge 1-2
+  EXPECT_EQ(scaffold_barrier(domain, rest, weight), std::numeric_limits<double>::infinity());
 }
 
 TEST(ProjectedNewton, BadOptionsAreConfigErrors) {
