@@ -32,6 +32,21 @@ double signed_area(const UVTriangle& uv) {
   return 0.5 * (a.x() * b.y() - a.y() * b.x());
 }
 
+int longest_edge(const UVTriangle& uv) {
+  int longest = 0;
+  double length = (uv[1] - uv[0]).squaredNorm();
+  for (int k = 1; k < 3; ++k) {
+    const double l = (uv[(k + 1) % 3] - uv[k]).squaredNorm();
+    if (l > length) length = l, longest = k;
+  }
+  return longest;
+}
+
+double thinness(const UVTriangle& uv) {
+  const int k = longest_edge(uv);
+  return 2.0 * signed_area(uv) / (uv[(k + 1) % 3] - uv[k]).squaredNorm();
+}
+
 Matrix2 surface_edges(const SurfaceTriangle& surface) {
   Matrix2 x;
   x.col(0) = surface.q1;

@@ -57,6 +57,15 @@ Matrix2 surface_jacobian(const SurfaceTriangle& surface, const UVTriangle& uv);
 //! Signed area of a UV triangle (positive counter-clockwise).
 double signed_area(const UVTriangle& uv);
 
+//! The corner k at which the longest edge of a UV triangle starts (it ends at corner k + 1 mod
+//! 3); the first of equally long ones.
+int longest_edge(const UVTriangle& uv);
+
+//! How thin a UV triangle is: its height over its longest edge divided by that edge's length
+//! (2 · signed area / longest²). √3/2 for an equilateral triangle, 0 for a degenerate one,
+//! negative for a flipped one, NaN when all corners coincide.
+double thinness(const UVTriangle& uv);
+
 class StretchMetric {
  public:
   virtual ~StretchMetric() = default;

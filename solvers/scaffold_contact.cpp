@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "metrics/stretch_metric.hpp"
+
 namespace fa {
 namespace {
 
@@ -27,19 +29,14 @@ int limit_contact_closing(const UnfoldingDomain& domain, const ContactOptions& o
   for (int t = domain.num_chart_triangles; t < static_cast<int>(domain.triangles.size()); ++t) {
     const Face& f = domain.triangles[t];
     if (!on_boundary[f[0]] || !on_boundary[f[1]] || !on_boundary[f[2]]) continue;
-    int longest = 0;  // the edge from corner k to k + 1
-    double length = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      const double l = (domain.uv[f[(k + 1) % 3]] - domain.uv[f[k]]).norm();
-      if (l > length) length = l, longest = k;
-    }
+    const UVTriangle uv{domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]};
+    if (!(thinness(uv) < options.max_thinness)) continue;
+    const int longest = longest_edge(uv);
     Contact contact{f[longest], f[(longest + 1) % 3], f[(longest + 2) % 3]};
     const Vec2 a = domain.uv[contact.a], edge = domain.uv[contact.b] - a;
-    const double area2 =
-        edge.x() * (domain.uv[contact.c] - a).y() - edge.y() * (domain.uv[contact.c] - a).x();
-    if (!(area2 < options.max_thinness * length * length)) continue;
+    const double length = edge.norm();
     contact.normal = Vec2(-edge.y(), edge.x()) / length;  // counter-clockwise: c lies on this side
-    contact.gap = area2 / length;
+    contact.gap = 2.0 * signed_area(uv) / length;
     contact.s = std::clamp((domain.uv[contact.c] - a).dot(edge) / (length * length), 0.0, 1.0);
     contacts.push_back(contact);
   }

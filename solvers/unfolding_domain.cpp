@@ -149,9 +149,7 @@ bool drop_trapped_filler_vertices(UnfoldingDomain& domain, const std::vector<Fac
   std::vector<char> trapped(domain.uv.size(), 0);
   bool any = false;
   for (const Face& t : scaffold) {
-    double longest = 0.0;
-    for (int k = 0; k < 3; ++k) longest = std::max(longest, (domain.uv[t[(k + 1) % 3]] - domain.uv[t[k]]).norm());
-    if (2.0 * signed_area(UVTriangle{domain.uv[t[0]], domain.uv[t[1]], domain.uv[t[2]]}) >= 1e-3 * longest * longest) continue;
+    if (thinness({domain.uv[t[0]], domain.uv[t[1]], domain.uv[t[2]]}) >= 1e-3) continue;
     for (int v : t) trapped[v] = 1;
     any = true;
   }

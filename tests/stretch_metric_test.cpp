@@ -54,6 +54,23 @@ TEST(StretchMetric, FlattenedTriangleKeepsLengthsAndArea) {
   EXPECT_NEAR(signed_area({Vec2::Zero(), t.q1, t.q2}), t.area, 1e-12);
 }
 
+TEST(StretchMetric, ThinnessIsHeightOverTheLongestEdge) {
+  // Longest edge from corner 2 to corner 0 (length 4); the apex at height 0.5 above it.
+  const UVTriangle thin{Vec2(4.0, 0.0), Vec2(1.0, 0.5), Vec2(0.0, 0.0)};
+  EXPECT_EQ(longest_edge(thin), 2);
+  EXPECT_NEAR(thinness(thin), 0.5 / 4.0, 1e-15);
+  const UVTriangle flipped{thin[0], thin[2], thin[1]};
+  EXPECT_NEAR(thinness(flipped), -0.5 / 4.0, 1e-15);
+  const UVTriangle equilateral{Vec2(0.0, 0.0), Vec2(1.0, 0.0), Vec2(0.5, std::sqrt(3.0) / 2.0)};
+  EXPECT_NEAR(thinness(equilateral), std::sqrt(3.0) / 2.0, 1e-15);
+  // Invariant to rotating, moving and scaling the triangle.
+  const Eigen::Rotation2Dd rotation(0.7);
+  const UVTriangle moved{2.5 * (rotation * thin[0]) + Vec2(3, -1), 2.5 * (rotation * thin[1]) + Vec2(3, -1),
+                         2.5 * (rotation * thin[2]) + Vec2(3, -1)};
+  EXPECT_NEAR(thinness(moved), thinness(thin), 1e-14);
+  EXPECT_EQ(thinness({Vec2(0, 0), Vec2(1, 1), Vec2(2, 2)}), 0.0);
+}
+
 TEST(StretchMetric, GradientsMatchFiniteDifferences) {
   std::mt19937_64 rng(7);
   for (const std::string& name : kMetrics) {
