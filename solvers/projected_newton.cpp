@@ -115,44 +115,6 @@ void limit_vertex_steps(const UnfoldingDomain& domain, double fraction, std::vec
 
 namespace {
 
-// The step of the iteration went `t` along `direction` and stopped at `flip_limit`, a fraction of
-// the way to the first triangle that would flip. When that triangle is a scaffold triangle, it is
-// often a sliver the triangulation put between two parts of the boundary that slide along each
-// other or across a hole; rebuilt where the step stopped, the scaffold no longer has it. So while
-// a scaffold triangle stops each piece and the rebuilt scaffold no longer has it, the step goes
-// on along the same direction, up to the Newton step's length (1). `search(limit)` is the line
-// search of one piece from the current map, at most `limit` along the direction; it returns how
-// far it went (0: not at all). A triangle still there after the rebuild joins parts of the
-// boundary that truly approach each other (limit_contact_closing), and ends the step, as does a
-// triangle with a free filler vertex.
-template <class Search>
-void slide_through_scaffold(UnfoldingDomain& domain, const std::vector<double>& direction, double t,
-                            double flip_limit, int max_slides, double kernel_fraction, Search search) {
-  double travelled = t;
-  for (int slide = 0; slide < max_slides && t == flip_limit && travelled < 1.0; ++slide) {
-    int first = -1;  // the triangle that stopped the piece
-    flip_free_step(domain, direction, &first);
-    if (first < 0 || domain.is_chart_triangle(first)) return;
-    Face corners = domain.triangles[first];
-    // A free filler vertex inside a hole is no sliver of the triangulation: left within 1e-3 of
-    // an edge, the rebuild would drop it from the hole for good (retriangulate_scaffold).
-    for (int v : corners)
-      if (std::find(domain.filler_only_vertices.begin(), domain.filler_only_vertices.end(), v) !=
-          domain.filler_only_vertices.end())
-        return;
-    std::sort(corners.begin(), corners.end());
-    retriangulate_scaffold(domain);
-    for (int f : domain.vertex_triangles.row(corners[0])) {
-      Face other = domain.triangles[f];
-      std::sort(other.begin(), other.end());
-      if (other == corners) return;
-    }
-    flip_limit = std::min(1.0 - travelled, kernel_fraction * flip_free_step(domain, direction));
-    t = search(flip_limit);
-    travelled += t;
-  }
-}
-
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
 // CHOLMOD's supernodal factorization (SuiteSparse 5) opens an OpenMP region of a compile-time 4

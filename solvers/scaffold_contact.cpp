@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "metrics/stretch_metric.hpp"
+#include "solvers/projected_newton.hpp"
 
 namespace fa {
 namespace {
@@ -68,6 +69,33 @@ int limit_contact_closing(const UnfoldingDomain& domain, const ContactOptions& o
     if (!any) break;
   }
   return changed;
+}
+
+int slide_through_scaffold(UnfoldingDomain& domain, const std::vector<double>& direction, double t,
+                           double flip_limit, int max_slides, double kernel_fraction,
+                           const std::function<double(double)>& search) {
+  double travelled = t;
+  int slides = 0;
+  for (; slides < max_slides && t == flip_limit && travelled < 1.0; ++slides) {
+    int first = -1;  // the triangle that stopped the piece
+    flip_free_step(domain, direction, &first);
+    if (first < 0 || domain.is_chart_triangle(first)) break;
+    Face corners = domain.triangles[first];
+    if (std::ranges::any_of(corners, [&](int v) { return std::ranges::count(domain.filler_only_vertices, v) > 0; }))
+      break;
+    std::sort(corners.begin(), corners.end());
+    retriangulate_scaffold(domain);
+    if (std::ranges::any_of(domain.vertex_triangles.row(corners[0]), [&](int f) {
+          Face other = domain.triangles[f];
+          std::sort(other.begin(), other.end());
+          return other == corners;
+        }))
+      break;
+    flip_limit = std::min(1.0 - travelled, kernel_fraction * flip_free_step(domain, direction));
+    t = search(flip_limit);
+    travelled += t;
+  }
+  return slides;
 }
 
 }  // namespace fa

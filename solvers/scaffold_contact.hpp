@@ -6,6 +6,7 @@
 // step is therefore changed so that every such contact closes by at most a fraction of its gap per
 // unit step, while the motion along the contact (sliding) stays free.
 
+#include <functional>
 #include <vector>
 
 #include "solvers/unfolding_domain.hpp"
@@ -26,5 +27,21 @@ struct ContactOptions {
 //! in a fixed order (deterministic). Returns the number of contacts changed.
 int limit_contact_closing(const UnfoldingDomain& domain, const ContactOptions& options,
                           std::vector<double>& direction);
+
+//! A step went `t` along `direction` and stopped at `flip_limit`, `kernel_fraction` of the way to
+//! the first triangle that would flip. When that triangle is a scaffold triangle, it is often a
+//! sliver the triangulation put between two parts of the boundary that slide along each other or
+//! across a hole; rebuilt where the step stopped, the scaffold no longer has it. So while a
+//! scaffold triangle stops each piece and the rebuilt scaffold no longer has it, the step goes on
+//! along the same direction, up to the Newton step's length (1) and at most `max_slides` pieces.
+//! `search(limit)` is the line search of one piece from the current map, at most `limit` along the
+//! direction; it returns how far it went (0: not at all). A triangle still there after the rebuild
+//! joins parts of the boundary that truly approach each other (limit_contact_closing) and ends the
+//! step, as does a triangle with a free filler vertex, which is no sliver: left within 1e-3 of an
+//! edge, the rebuild would drop it from its hole for good (retriangulate_scaffold). Returns the
+//! number of pieces searched.
+int slide_through_scaffold(UnfoldingDomain& domain, const std::vector<double>& direction, double t,
+                           double flip_limit, int max_slides, double kernel_fraction,
+                           const std::function<double(double)>& search);
 
 }  // namespace fa

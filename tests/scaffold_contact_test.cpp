@@ -8,9 +8,11 @@
 #include "metrics/atlas_stats.hpp"
 #include "segmenters/segmenter.hpp"
 #include "solvers/embedding_check.hpp"
+#include "solvers/floater.hpp"
 #include "solvers/optimizer.hpp"
 #include "solvers/packer.hpp"
 #include "solvers/parameterizer.hpp"
+#include "solvers/projected_newton.hpp"
 #include "tests/unfolding_fixtures.hpp"
 
 namespace fa {
@@ -79,6 +81,44 @@ TEST(ScaffoldContact, OnlyThinTrianglesBetweenBoundaryVerticesAreContacts) {
     EXPECT_EQ(direction[1], 0.0);
     EXPECT_NEAR(direction[5], -0.5e-3, 1e-15);
   }
+}
+
+// A scaffold triangle with a free filler vertex that a step pressed almost onto the opposite
+// edge: rebuilt there, the scaffold would drop the vertex from its hole for good, so the step does
+// not slide on through the rebuilt scaffold but ends.
+TEST(ScaffoldContact, StepsDoNotSlideThroughTrianglesWithAFreeFillerVertex) {
+  const Chart chart = fixtures::wavy_patch_with_filled_hole(12);
+  UnfoldingDomain domain = make_unfolding_domain(chart, floater_parameterization(chart.mesh, "chart"),
+                                                 ScaffoldOptions{}, "chart");
+  ASSERT_FALSE(domain.filler_only_vertices.empty());
+  const int v = domain.filler_only_vertices.front();
+  const int t = domain.vertex_triangles.row(v)[0];
+  ASSERT_FALSE(domain.is_chart_triangle(t));
+  // v moves across the middle of the opposite edge of t; nothing else moves.
+  Vec2 middle = Vec2::Zero();
+  for (int c : domain.triangles[t])
+    if (c != v) middle += 0.5 * domain.uv[c];
+  std::vector<double> direction(2 * domain.uv.size(), 0.0);
+  direction[2 * v] = 2.0 * (middle.x() - domain.uv[v].x());
+  direction[2 * v + 1] = 2.0 * (middle.y() - domain.uv[v].y());
+  int first = -1;
+  const double flip_limit = 0.9999 * flip_free_step(domain, direction, &first);
+  ASSERT_LE(flip_limit, 1.0);
+  ASSERT_TRUE(std::ranges::count(domain.triangles[first], v) == 1);
+  domain.uv[v] += flip_limit * Vec2(direction[2 * v], direction[2 * v + 1]);
+  {  // the premise: the rebuild drops v
+    UnfoldingDomain rebuilt = domain;
+    retriangulate_scaffold(rebuilt);
+    EXPECT_EQ(std::ranges::count(rebuilt.filler_only_vertices, v), 0);
+  }
+  const std::vector<Face> triangles = domain.triangles;
+  int searches = 0;
+  EXPECT_EQ(slide_through_scaffold(domain, direction, flip_limit, flip_limit, 8, 0.9,
+                                   [&](double limit) { return ++searches, limit; }),
+            0);
+  EXPECT_EQ(searches, 0);
+  EXPECT_EQ(domain.triangles, triangles);
+  EXPECT_EQ(std::ranges::count(domain.filler_only_vertices, v), 1);
 }
 
 TEST(ScaffoldContact, BadContactOptionsAreConfigErrors) {
