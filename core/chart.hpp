@@ -51,6 +51,9 @@ struct ChartUV {
   Chart chart;
   std::vector<Vec2> uv;  //!< #V of chart.mesh
   std::vector<std::string> warnings;  //!< what the parameterizer had to give up on, for the report
+  //! How the parameterizer reached the map (initializer, optimizer, its sweeps and energies), for
+  //! the report; empty when it has nothing to say.
+  nlohmann::json unfolding = nlohmann::json::object();
 };
 
 }  // namespace fa

@@ -58,6 +58,9 @@ ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::strin
     UnfoldingDomain domain = make_unfolding_domain(chart, initial, options_.scaffold, chart_name);
     domain.scale = options_.scale;
     report = optimizer_->optimize(domain, *metric_, seed, progress);
+    result.unfolding = report.to_json();
+    result.unfolding["initializer"] = options_.initializer;
+    result.unfolding["optimizer"] = optimizer_->name();
     result.uv.assign(domain.uv.begin(), domain.uv.begin() + domain.num_chart_vertices);
     const UnfoldingObjective objective(domain, *metric_);
     if (objective.uses_global_scale()) {
@@ -80,6 +83,7 @@ ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::strin
   // The initial map is an embedding whenever the solve succeeded: keep it rather than lose the
   // whole atlas, and say so. Only when it is invalid too is the chart an error.
   result.uv = initial;
+  result.unfolding["kept_initial_map"] = true;
   const EmbeddingCheck initial_check = check_embedding(chart, result.uv);
   if (!initial_check.ok())
     throw SolverError("chart '" + chart_name + "': " + failure + "; the initial map is invalid too: " +

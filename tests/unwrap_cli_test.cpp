@@ -165,6 +165,17 @@ TEST_F(UnwrapCli, CeresNeedsTheScaffoldBarrier) {
     std::ifstream in(report);
     const nlohmann::json json = nlohmann::json::parse(in);
     EXPECT_EQ(json["stretch"]["flipped"], 0);
+    // Each chart's account of its unfolding: the optimizer never raises the energy it starts from.
+    const nlohmann::json& charts = json["parameterize_charts"];
+    EXPECT_EQ(charts.size(), json["charts"].get<size_t>());
+    int faces = 0;
+    for (size_t c = 0; c < charts.size(); ++c) {
+      EXPECT_EQ(charts[c]["chart"], c);
+      EXPECT_LE(charts[c]["final_energy"].get<double>(), charts[c]["initial_energy"].get<double>());
+      EXPECT_EQ(charts[c]["initializer"], "floater");
+      faces += charts[c]["faces"].get<int>();
+    }
+    EXPECT_GE(faces, json["input"]["faces"].get<int>());  // filler faces come on top
     return json["stretch"]["metrics"][metric]["mean"].get<double>();
   };
   const char* const lm = "'{name: ceres, max_sweeps: 4}'";

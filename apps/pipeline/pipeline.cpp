@@ -166,6 +166,7 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
   const int num_charts = static_cast<int>(charts.size());
   std::vector<ChartUV> unfolded(num_charts);
   std::vector<std::string> failures(num_charts);
+  std::vector<double> chart_seconds(num_charts, 0.0);
   std::atomic<int> done{0};
   // Largest charts first, each to whichever thread is free: a mesh of a few large charts is
   // otherwise bound by the thread whose static share holds two of them.
@@ -180,11 +181,13 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
       const std::string name =
           path + ": component " + std::to_string(chart_component[c]) + ", chart " + std::to_string(c);
       Progress quiet;
+      const Clock::time_point chart_start = Clock::now();
       try {
         unfolded[c] = parameterizer->parameterize(charts[c], name, chart_seed(options.seed, c), quiet);
       } catch (const Error& e) {
         failures[c] = e.what();
       }
+      chart_seconds[c] = seconds_since(chart_start);
       progress.report("parameterize", static_cast<double>(++done) / num_charts);
     }
   };
@@ -197,6 +200,15 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
   for (const ChartUV& chart : unfolded)
     for (const std::string& warning : chart.warnings) parameterize_warnings.push_back(warning);
   report["parameterize_warnings"] = parameterize_warnings;
+  nlohmann::json parameterize_charts = nlohmann::json::array();
+  for (int c = 0; c < num_charts; ++c) {
+    nlohmann::json chart = unfolded[c].unfolding;
+    chart["chart"] = c;
+    chart["faces"] = charts[c].mesh.num_faces();
+    chart["seconds"] = chart_seconds[c];
+    parameterize_charts.push_back(chart);
+  }
+  report["parameterize_charts"] = parameterize_charts;
   stages["parameterize"] = seconds_since(start);
 
   // Pack all charts into one atlas.
