@@ -110,6 +110,12 @@ Mesh icosphere(int subdivisions) {
   return mesh;
 }
 
+Mesh ellipsoid(double a, double b, double c, int subdivisions) {
+  Mesh mesh = icosphere(subdivisions);
+  for (Vec3& p : mesh.positions) p = Vec3(a * p.x(), b * p.y(), c * p.z());
+  return mesh;
+}
+
 Mesh uv_sphere(int stacks, int slices) {
   Mesh mesh;
   mesh.positions.emplace_back(0.0, 0.0, 1.0);

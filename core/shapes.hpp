@@ -19,6 +19,9 @@ Mesh cube(int n = 1);
 //! Unit icosphere: an icosahedron subdivided `subdivisions` times (20 * 4^s faces). Genus 0.
 Mesh icosphere(int subdivisions);
 
+//! Ellipsoid with semi-axes a, b, c along x, y, z: the icosphere of `subdivisions` scaled. Genus 0.
+Mesh ellipsoid(double a, double b, double c, int subdivisions);
+
 //! Unit sphere by latitude/longitude: `stacks` bands, `slices` around, poles as single vertices.
 Mesh uv_sphere(int stacks, int slices);
 

@@ -42,9 +42,7 @@ TEST(Covariance, SphereSurfaceHasVarianceOneThirdPerAxis) {
 }
 
 TEST(Covariance, ScaledAxesOrderTheEigenvectors) {
-  Mesh ellipsoid = shapes::icosphere(3);
-  for (Vec3& p : ellipsoid.positions) p = Vec3(0.5 * p.x(), 1.0 * p.y(), 3.0 * p.z());
-  const SurfaceCovariance c = surface_covariance(ellipsoid);
+  const SurfaceCovariance c = surface_covariance(shapes::ellipsoid(0.5, 1.0, 3.0, 3));
   EXPECT_GT(c.eigenvalues[0], c.eigenvalues[1]);
   EXPECT_GT(c.eigenvalues[1], c.eigenvalues[2]);
   EXPECT_NEAR(std::abs(c.axes.col(0).z()), 1.0, 1e-9);

@@ -12,12 +12,6 @@
 namespace fa {
 namespace {
 
-Mesh scaled_sphere(double sx, double sy, double sz, int subdivisions = 4) {
-  Mesh mesh = shapes::icosphere(subdivisions);
-  for (Vec3& p : mesh.positions) p = Vec3(sx * p.x(), sy * p.y(), sz * p.z());
-  return mesh;
-}
-
 FeatureIdentificationReport run(const Mesh& mesh, std::vector<FeatureRegion>& regions) {
   FeatureIdentificationReport report;
   regions = identify_features(TrackedMesh::from_input(mesh), {}, report);
@@ -38,7 +32,7 @@ void expect_closed_genus_zero(const std::vector<FeatureRegion>& regions, int inp
 }
 
 TEST(FeatureIdentification, SmoothConvexShapesHaveNoFeature) {
-  for (const Mesh& mesh : {scaled_sphere(1, 1, 3), scaled_sphere(2, 2, 0.5), scaled_sphere(1, 1, 1),
+  for (const Mesh& mesh : {shapes::ellipsoid(1, 1, 3, 4), shapes::ellipsoid(2, 2, 0.5, 4), shapes::ellipsoid(1, 1, 1, 4),
                            shapes::capsule(1.0, 4.0, 48, 40, 12)}) {
     std::vector<FeatureRegion> regions;
     const FeatureIdentificationReport report = run(mesh, regions);

@@ -14,12 +14,6 @@
 namespace fa {
 namespace {
 
-Mesh scaled_sphere(double sx, double sy, double sz) {
-  Mesh mesh = shapes::icosphere(4);
-  for (Vec3& p : mesh.positions) p = Vec3(sx * p.x(), sy * p.y(), sz * p.z());
-  return mesh;
-}
-
 // The segmenter's contract: every chart a disk, every input face in exactly one chart once
 // (filler faces flagged), vertex sources valid, seams consistent with the charts.
 void expect_valid_segmentation(const Mesh& mesh, const Segmentation& segmentation) {
@@ -49,7 +43,7 @@ Segmentation segment(const Mesh& mesh) {
 }
 
 TEST(FeatureSegmenter, ElongatedEllipsoidIsOneLinearPatch) {
-  const Segmentation s = segment(scaled_sphere(1, 1, 3));
+  const Segmentation s = segment(shapes::ellipsoid(1, 1, 3, 4));
   ASSERT_EQ(s.charts.size(), 1u);
   EXPECT_EQ(s.charts[0].profile, "linear");
   EXPECT_EQ(s.diagnostics["regions"], 1);
@@ -58,13 +52,13 @@ TEST(FeatureSegmenter, ElongatedEllipsoidIsOneLinearPatch) {
 }
 
 TEST(FeatureSegmenter, FlattenedEllipsoidIsTwoPatches) {
-  const Segmentation s = segment(scaled_sphere(2, 2, 0.5));
+  const Segmentation s = segment(shapes::ellipsoid(2, 2, 0.5, 4));
   ASSERT_EQ(s.charts.size(), 2u);
   for (const Chart& chart : s.charts) EXPECT_EQ(chart.profile, "flat");
 }
 
 TEST(FeatureSegmenter, SphereIsTwoBaseballPatchesOfNearlyEqualArea) {
-  const Segmentation s = segment(scaled_sphere(1, 1.01, 0.99));
+  const Segmentation s = segment(shapes::ellipsoid(1, 1.01, 0.99, 4));
   ASSERT_EQ(s.charts.size(), 2u);
   for (const Chart& chart : s.charts) EXPECT_EQ(chart.profile, "sphere");
   EXPECT_NEAR(surface_area(s.charts[0].mesh) / surface_area(s.charts[1].mesh), 1.0, 0.1);
@@ -73,7 +67,7 @@ TEST(FeatureSegmenter, SphereIsTwoBaseballPatchesOfNearlyEqualArea) {
 // Meshes oriented inward (the Stanford bunny is one) must not lose their sphere or flat profile:
 // the centre's winding number is -1 then.
 TEST(FeatureSegmenter, InwardOrientedSphereIsStillABaseball) {
-  Mesh mesh = scaled_sphere(1, 1.01, 0.99);
+  Mesh mesh = shapes::ellipsoid(1, 1.01, 0.99, 4);
   for (Face& face : mesh.faces) std::swap(face[1], face[2]);
   const Segmentation s = segment(mesh);
   ASSERT_EQ(s.charts.size(), 2u);
@@ -130,7 +124,7 @@ TEST(FeatureSegmenter, RegisteredWithOptionsFromYaml) {
   const std::unique_ptr<Segmenter> segmenter = SegmenterRegistry::instance().create(config, "segmenter");
   EXPECT_EQ(segmenter->name(), "feature");
   Progress progress;
-  expect_valid_segmentation(scaled_sphere(1, 1, 3), segmenter->segment(scaled_sphere(1, 1, 3), progress));
+  expect_valid_segmentation(shapes::ellipsoid(1, 1, 3, 4), segmenter->segment(shapes::ellipsoid(1, 1, 3, 4), progress));
   EXPECT_THROW(SegmenterRegistry::instance().create(YAML::Load("{name: feature, treshold: 1.3}"), "segmenter"),
                ConfigError);
   EXPECT_THROW(SegmenterRegistry::instance().create(YAML::Load("{name: feature, epsilon: 0.7}"), "segmenter"),

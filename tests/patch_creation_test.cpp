@@ -12,12 +12,6 @@
 namespace fa {
 namespace {
 
-Mesh scaled_sphere(double sx, double sy, double sz, int subdivisions = 4) {
-  Mesh mesh = shapes::icosphere(subdivisions);
-  for (Vec3& p : mesh.positions) p = Vec3(sx * p.x(), sy * p.y(), sz * p.z());
-  return mesh;
-}
-
 std::vector<Chart> patches(const Mesh& mesh, PatchCreationReport& report, const PatchCreationOptions& options = {}) {
   FeatureRegion region;
   region.surface = TrackedMesh::from_input(mesh);
@@ -36,7 +30,7 @@ std::vector<Chart> patches(const Mesh& mesh, PatchCreationReport& report, const 
 
 TEST(PatchCreation, ElongatedEllipsoidIsOneLinearPatch) {
   PatchCreationReport report;
-  const std::vector<Chart> charts = patches(scaled_sphere(1, 1, 3), report);
+  const std::vector<Chart> charts = patches(shapes::ellipsoid(1, 1, 3, 4), report);
   ASSERT_EQ(charts.size(), 1u);
   EXPECT_EQ(charts[0].profile, "linear");
   EXPECT_EQ(report.linear, 1);
@@ -60,7 +54,7 @@ TEST(PatchCreation, CapsuleIsLinear) {
 
 TEST(PatchCreation, FlattenedEllipsoidIsTwoFlatPatches) {
   PatchCreationReport report;
-  const std::vector<Chart> charts = patches(scaled_sphere(2, 2, 0.5), report);
+  const std::vector<Chart> charts = patches(shapes::ellipsoid(2, 2, 0.5, 4), report);
   ASSERT_EQ(charts.size(), 2u);
   EXPECT_EQ(report.flat, 1);
   EXPECT_EQ(report.repairs, 0);
@@ -77,7 +71,7 @@ TEST(PatchCreation, FlattenedEllipsoidIsTwoFlatPatches) {
 
 TEST(PatchCreation, SphereIsTwoBaseballPatchesOfNearlyEqualArea) {
   PatchCreationReport report;
-  const std::vector<Chart> charts = patches(scaled_sphere(1.0, 1.02, 0.98), report);
+  const std::vector<Chart> charts = patches(shapes::ellipsoid(1.0, 1.02, 0.98, 4), report);
   ASSERT_EQ(charts.size(), 2u);
   EXPECT_EQ(report.sphere, 1);
   EXPECT_EQ(report.repairs, 0);
@@ -96,7 +90,7 @@ TEST(PatchCreation, SphereWithoutBaseballGivesHemispheres) {
   PatchCreationOptions options;
   options.baseball = false;
   PatchCreationReport report;
-  EXPECT_EQ(patches(scaled_sphere(1.0, 1.02, 0.98), report, options).size(), 2u);
+  EXPECT_EQ(patches(shapes::ellipsoid(1.0, 1.02, 0.98, 4), report, options).size(), 2u);
   EXPECT_EQ(report.flat, 1);
 }
 

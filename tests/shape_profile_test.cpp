@@ -10,12 +10,6 @@
 namespace fa {
 namespace {
 
-Mesh scaled_sphere(double sx, double sy, double sz) {
-  Mesh mesh = shapes::icosphere(3);
-  for (Vec3& p : mesh.positions) p = Vec3(sx * p.x(), sy * p.y(), sz * p.z());
-  return mesh;
-}
-
 TEST(ShapeProfile, SpecialConfigurationsClassifyAsThemselves) {
   for (const SpecialConfiguration& c : special_configurations()) {
     const ProfileClassification result = classify_profile(3.0 * c.point);
@@ -35,11 +29,11 @@ TEST(ShapeProfile, VoronoiBoundariesOnTheSphericalTriangle) {
 }
 
 TEST(ShapeProfile, EllipsoidsTakeTheirProfiles) {
-  EXPECT_EQ(classify_profile(surface_covariance(scaled_sphere(1, 1, 3)).eigenvalues).profile,
+  EXPECT_EQ(classify_profile(surface_covariance(shapes::ellipsoid(1, 1, 3, 3)).eigenvalues).profile,
             ShapeProfile::Linear);
-  EXPECT_EQ(classify_profile(surface_covariance(scaled_sphere(2, 2, 0.5)).eigenvalues).profile,
+  EXPECT_EQ(classify_profile(surface_covariance(shapes::ellipsoid(2, 2, 0.5, 3)).eigenvalues).profile,
             ShapeProfile::Flat);
-  EXPECT_EQ(classify_profile(surface_covariance(scaled_sphere(1, 1.1, 0.95)).eigenvalues).profile,
+  EXPECT_EQ(classify_profile(surface_covariance(shapes::ellipsoid(1, 1.1, 0.95, 3)).eigenvalues).profile,
             ShapeProfile::Sphere);
   EXPECT_EQ(profile_name(ShapeProfile::Linear), "linear");
   EXPECT_EQ(profile_name(ShapeProfile::Flat), "flat");

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "core/shapes.hpp"
 #include "core/topology.hpp"
 #include "core/union_find.hpp"
@@ -19,6 +21,7 @@ TEST(Topology, GeneratedShapesHaveExactFigures) {
       {"disk", shapes::disk(4, 12), 1, 0, 1},
       {"cube", shapes::cube(3), 2, 0, 0},
       {"icosphere", shapes::icosphere(2), 2, 0, 0},
+      {"ellipsoid", shapes::ellipsoid(1.0, 2.0, 0.5, 2), 2, 0, 0},
       {"uv_sphere", shapes::uv_sphere(8, 12), 2, 0, 0},
       {"torus", shapes::torus(2.0, 0.5, 24, 12), 0, 1, 0},
       {"cylinder", shapes::open_cylinder(1.0, 2.0, 16, 4), 0, 0, 2},
@@ -39,6 +42,8 @@ TEST(Topology, GeneratedShapesHaveExactFigures) {
 TEST(Topology, ClosedShapesAreOrientedOutward) {
   EXPECT_GT(signed_volume(shapes::cube(2)), 7.9);
   EXPECT_GT(signed_volume(shapes::icosphere(3)), 4.0);
+  // 4/3 π a b c, less what the inscribed polyhedron misses.
+  EXPECT_NEAR(signed_volume(shapes::ellipsoid(1.0, 2.0, 0.5, 4)), 4.0 / 3.0 * std::numbers::pi, 0.02);
   EXPECT_GT(signed_volume(shapes::uv_sphere(16, 32)), 4.0);
   EXPECT_GT(signed_volume(shapes::torus(2.0, 0.5, 32, 16)), 9.0);
 }
