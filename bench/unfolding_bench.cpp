@@ -1,8 +1,8 @@
-// Speed of patch unfolding (paper §4): Floater's map, one sweep and a full optimization of
-// Green-Lagrange with the scaffold, per optimizer, on curved charts of about 10k and 100k faces
-// (a height field over [0,2]² with a filled hole). Counters: GL mean E after (and, for the full
-// runs, the Floater map's), sweeps. Optimizer 4 is projected-newton without its coarse-to-fine
-// start, for comparison.
+// Speed of patch unfolding (paper §4): Floater's map, the `arap` initializer's start, one sweep
+// and a full optimization of Green-Lagrange with the scaffold, per optimizer, on curved charts of
+// about 10k and 100k faces (a height field over [0,2]² with a filled hole). Counters: GL mean E
+// after (and, for the full runs, the Floater map's), sweeps. Optimizer 4 is projected-newton
+// without its coarse-to-fine start, for comparison.
 
 #include <benchmark/benchmark.h>
 
@@ -63,6 +63,21 @@ void BM_Floater(benchmark::State& state) {
   state.counters["gl_mean_E"] = gl_mean(chart, uv);
 }
 BENCHMARK(BM_Floater)->ArgName("faces")->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The `arap` initializer's whole start: LSCM, its embedding check, ARAP's 10 iterations and theirs.
+void BM_ArapStart(benchmark::State& state) {
+  const Chart& chart = chart_with_faces(static_cast<int>(state.range(0)));
+  register_solvers();
+  const auto parameterizer = ParameterizerRegistry::instance().create(
+      YAML::Load("{name: scaffold, initializer: arap, optimizer: projected-newton}"), "parameterizer");
+  std::vector<Vec2> uv;
+  std::string used;
+  for (auto _ : state)
+    uv = static_cast<const ScaffoldParameterizer&>(*parameterizer).initial_map(chart, "bench", used);
+  state.SetLabel(used);
+  state.counters["gl_mean_E"] = gl_mean(chart, uv);
+}
+BENCHMARK(BM_ArapStart)->ArgName("faces")->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_OneSweep(benchmark::State& state) {
   const int index = static_cast<int>(state.range(0));

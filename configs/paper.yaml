@@ -39,7 +39,9 @@ segmenter:
 parameterizer:
   name: scaffold
   metric: green-lagrange   # eq. 19
-  initializer: floater     # Floater 1997, boundary on a circle
+  initializer: floater     # Floater 1997, boundary on a circle | lscm | arap (ARAP from LSCM; Floater where
+                           # that is not an embedding)
+  arap_iterations: 10      # ARAP local/global iterations (initializer: arap)
   scaffold: true           # virtual square boundary + scaffold triangles (section 4.2)
   scale: surface-area      # each chart measured at UV area = 3D area (rho of eq. 16-17) | absolute
   optimizer:

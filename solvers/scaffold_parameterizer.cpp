@@ -4,10 +4,12 @@
 
 #include "core/errors.hpp"
 #include "metrics/register.hpp"
+#include "solvers/arap.hpp"
 #include "solvers/embedding_check.hpp"
 #include "solvers/floater.hpp"
 #include "solvers/lscm.hpp"
 #include "solvers/packer.hpp"
+#include "solvers/unfolding_domain.hpp"
 
 namespace fa {
 
@@ -22,11 +24,14 @@ std::unique_ptr<Parameterizer> ScaffoldParameterizer::from_options(OptionReader&
   ScaffoldParameterizerOptions parsed;
   options.read("metric", parsed.metric);
   options.read("initializer", parsed.initializer);
+  options.read("arap_iterations", parsed.arap.iterations);
+  if (parsed.arap.iterations < 0) throw ConfigError(options.where() + ": arap_iterations must be >= 0");
   options.read("scaffold", parsed.scaffold.enabled);
   std::string scale = "surface-area";
   options.read("scale", scale);
-  if (parsed.initializer != "floater" && parsed.initializer != "lscm")
-    throw ConfigError(options.where() + ": initializer must be 'floater' or 'lscm', not '" + parsed.initializer + "'");
+  if (parsed.initializer != "floater" && parsed.initializer != "lscm" && parsed.initializer != "arap")
+    throw ConfigError(options.where() + ": initializer must be 'floater', 'lscm' or 'arap', not '" +
+                      parsed.initializer + "'");
   if (scale != "surface-area" && scale != "absolute")
     throw ConfigError(options.where() + ": scale must be 'surface-area' or 'absolute', not '" + scale + "'");
   parsed.scale = scale == "absolute" ? UnfoldingScale::Absolute : UnfoldingScale::SurfaceArea;
@@ -47,10 +52,44 @@ ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::strin
   return parameterize(chart, chart_name, seed, progress, report);
 }
 
+std::vector<Vec2> ScaffoldParameterizer::initial_map(const Chart& chart, const std::string& chart_name,
+                                                    std::string& used) const {
+  used = "floater";
+  if (options_.initializer == "floater") return floater_parameterization(chart.mesh, chart_name);
+  // The free-boundary maps need not be embeddings: LSCM can fold a strongly curved chart or lay
+  // two parts of its boundary over each other, and ARAP's steps, though flip-free, can still
+  // make the boundary cross itself. Floater's map always is one (a convex boundary).
+  auto embeds = [&](const std::vector<Vec2>& uv) {
+    if (!check_embedding(chart, uv).ok()) return false;
+    // Filler faces too: without the virtual square they are the scaffold, and ARAP's flip-free
+    // steps start from them.
+    for (const Face& f : chart.mesh.faces)
+      if (!is_well_oriented({uv[f[0]], uv[f[1]], uv[f[2]]})) return false;
+    return true;
+  };
+  try {
+    std::vector<Vec2> lscm = lscm_parameterization(chart.mesh, chart_name);
+    if (embeds(lscm)) {
+      if (options_.initializer == "lscm") {
+        used = "lscm";
+        return lscm;
+      }
+      std::vector<Vec2> arap = arap_parameterization(chart.mesh, std::move(lscm), options_.arap, chart_name);
+      if (embeds(arap)) {
+        used = "arap";
+        return arap;
+      }
+    }
+  } catch (const SolverError&) {
+    // LSCM's solve failed or folded the whole map over (negative area): Floater's map below.
+  }
+  return floater_parameterization(chart.mesh, chart_name);
+}
+
 ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::string& chart_name, std::uint64_t seed,
                                             Progress& progress, OptimizationReport& report) const {
-  const std::vector<Vec2> initial = options_.initializer == "lscm" ? lscm_parameterization(chart.mesh, chart_name)
-                                                                   : floater_parameterization(chart.mesh, chart_name);
+  std::string used;
+  const std::vector<Vec2> initial = initial_map(chart, chart_name, used);
   ChartUV result;
   result.chart = chart;
   std::string failure;
@@ -84,8 +123,7 @@ ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::strin
   if (!initial_check.ok())
     throw SolverError("chart '" + chart_name + "': " + failure + "; the initial map is invalid too: " +
                       initial_check.describe());
-  result.warnings.push_back("chart '" + chart_name + "': " + failure + "; kept the initial " + options_.initializer +
-                            " map");
+  result.warnings.push_back("chart '" + chart_name + "': " + failure + "; kept the initial " + used + " map");
   return result;
 }
 
