@@ -98,7 +98,7 @@ ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::strin
     domain.scale = options_.scale;
     report = optimizer_->optimize(domain, *metric_, seed, progress);
     result.unfolding = report.to_json();
-    result.unfolding["initializer"] = options_.initializer;
+    result.unfolding["initializer"] = used;  // the configured one, or floater where it fell back
     result.unfolding["optimizer"] = optimizer_->name();
     result.uv.assign(domain.uv.begin(), domain.uv.begin() + domain.num_chart_vertices);
     const UnfoldingObjective objective(domain, *metric_);
