@@ -1,10 +1,11 @@
 // The ARAP starting map (solvers/arap.hpp) and the scaffold parameterizer's initializers: ARAP
-// recovers isometries, lowers stretch against LSCM and Floater's circle, and the `arap` and `lscm`
-// initializers fall back on Floater's map wherever theirs is not an embedding.
+// recovers isometries, lowers stretch against LSCM and Floater's circle, is the same for any thread
+// count, and `arap` and `lscm` fall back on Floater's map where theirs flips or overlaps itself.
 
 #include "solvers/arap.hpp"
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <filesystem>
@@ -79,6 +80,17 @@ Chart pleated_disk(double height, double radius) {
   return chart_of(mesh);
 }
 
+// A ramp of `turns` turns around the z axis (radii 1 to 1.3, rising slowly): nearly isometric to an
+// annulus sector of 2π·turns, so beyond one turn its free-boundary maps lay it over itself.
+Chart spiral_ramp(double turns) {
+  Mesh mesh = shapes::grid(120, 6, 1.0, 1.0);
+  for (Vec3& p : mesh.positions) {
+    const double theta = 2.0 * std::numbers::pi * turns * p.x(), r = 1.0 + 0.3 * p.y();
+    p = Vec3(r * std::cos(theta), r * std::sin(theta), 0.05 * theta);
+  }
+  return chart_of(mesh);
+}
+
 TEST(Arap, RecoversTheIsometryOfDevelopableCharts) {
   // Two faces of a cube (a non-convex, developable chart) from Floater's circle, whose boundary
   // and interior are far from isometric: ARAP lays them out flat.
@@ -113,22 +125,31 @@ TEST(Arap, LowersStretchAgainstLscmAndFloaterOnACurvedChart) {
   }
 }
 
-TEST(Arap, InitializersFallBackOnFloaterWhereTheirMapFolds) {
-  // The pleat folds LSCM's map (and ARAP's from it): both initializers give Floater's map.
-  const Chart chart = pleated_disk(1.0, 0.3);
-  ASSERT_FALSE(check_embedding(chart, lscm_parameterization(chart.mesh, "pleat")).ok());
-  const std::vector<Vec2> floater = floater_parameterization(chart.mesh, "pleat");
-  for (const char* initializer : {"lscm", "arap"}) {
-    std::string used;
-    EXPECT_EQ(scaffold_with_initializer(initializer).initial_map(chart, "pleat", used), floater)
-        << initializer;
-    EXPECT_EQ(used, "floater") << initializer;
-    // And the unfolding from there is an embedding, as from Floater's map.
-    Progress quiet;
-    const ChartUV result = scaffold_with_initializer(initializer).parameterize(chart, "pleat", 1, quiet);
-    EXPECT_TRUE(check_embedding(chart, result.uv).ok()) << initializer;
-    EXPECT_TRUE(result.warnings.empty()) << initializer;
-  }
+TEST(Arap, InitializersFallBackOnFloaterWhereTheirMapIsNoEmbedding) {
+  // The pleat folds LSCM's map (flipped triangles); the ramp's maps have no flip, but their
+  // boundary crosses itself. Both initializers then give Floater's map.
+  const Chart pleat = pleated_disk(1.0, 0.3), ramp = spiral_ramp(1.25);
+  EXPECT_GT(check_embedding(pleat, lscm_parameterization(pleat.mesh, "pleat")).flipped_triangles, 0);
+  const EmbeddingCheck ramp_lscm = check_embedding(ramp, lscm_parameterization(ramp.mesh, "ramp"));
+  EXPECT_EQ(ramp_lscm.flipped_triangles, 0);
+  EXPECT_GT(ramp_lscm.boundary_crossings, 0);
+  const EmbeddingCheck ramp_arap = check_embedding(
+      ramp, arap_parameterization(ramp.mesh, lscm_parameterization(ramp.mesh, "ramp"), {}, "ramp"));
+  EXPECT_EQ(ramp_arap.flipped_triangles, 0);
+  EXPECT_GT(ramp_arap.boundary_crossings, 0);
+  for (const Chart* chart : {&pleat, &ramp})
+    for (const char* initializer : {"lscm", "arap"}) {
+      std::string used;
+      EXPECT_EQ(scaffold_with_initializer(initializer).initial_map(*chart, "c", used),
+                floater_parameterization(chart->mesh, "c"))
+          << initializer;
+      EXPECT_EQ(used, "floater") << initializer;
+      // And the unfolding from there is an embedding, as from Floater's map.
+      Progress quiet;
+      const ChartUV result = scaffold_with_initializer(initializer).parameterize(*chart, "c", 1, quiet);
+      EXPECT_TRUE(check_embedding(*chart, result.uv).ok()) << initializer;
+      EXPECT_TRUE(result.warnings.empty()) << initializer;
+    }
   // Where LSCM's map is an embedding, `lscm` keeps it and `arap` starts ARAP from it.
   const Chart smooth = finger(12, 24, 1.0);
   std::string used;
@@ -172,6 +193,17 @@ TEST(Arap, StartsAreEmbeddingsOnRealCharts) {
   EXPECT_GE(charts, 15);
   EXPECT_GE(arap_charts, charts / 2);
   EXPECT_GE(much_lower, arap_charts * 3 / 4);
+}
+
+TEST(Arap, SameMapForOneAndTwoThreads) {
+  const Chart chart = wavy_patch_with_filled_hole(40);
+  std::vector<Vec2> maps[2];
+  std::string used;
+  for (int threads : {1, 2})
+    tbb::task_arena(threads).execute(
+        [&] { maps[threads - 1] = scaffold_with_initializer("arap").initial_map(chart, "patch", used); });
+  EXPECT_EQ(used, "arap");
+  EXPECT_EQ(maps[0], maps[1]);
 }
 
 TEST(Arap, ConfiguredInYaml) {
