@@ -4,7 +4,15 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <algorithm>
 #include <cmath>
+#include <queue>
+#include <functional>
+#include <numbers>
+#include <tuple>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
 #include <unordered_map>
 
 #include "core/errors.hpp"
@@ -72,13 +80,61 @@ std::vector<int> sample_evenly(const std::vector<Vec3>& positions, const std::ve
 
 }  // namespace
 
-std::optional<CoarseLevel> make_coarse_level(const UnfoldingDomain& fine,
-                                             const CoarseToFineOptions& options) {
-  if (options.min_triangles <= 0 || fine.num_chart_triangles < options.min_triangles ||
-      !fine.scaffold.enabled)
-    return std::nullopt;
-  if (!is_convex(fine.uv, fine.outer_boundary)) return std::nullopt;
+namespace {
 
+// The coarse chart on `kept` (fine vertices) with `faces` (indices into kept), starting from the
+// fine map's restriction.
+std::optional<CoarseLevel> make_level(const UnfoldingDomain& fine, const std::vector<int>& kept,
+                                      std::vector<Face> faces) {
+  if (2 * static_cast<int>(faces.size()) > fine.num_chart_triangles) return std::nullopt;
+  Chart coarse_chart;
+  Mesh coarse_mesh;
+  std::vector<Vec2> coarse_uv;
+  for (int v : kept) {
+    coarse_mesh.positions.push_back(fine.positions[v]);
+    coarse_uv.push_back(fine.uv[v]);
+  }
+  coarse_mesh.faces = std::move(faces);
+  static_cast<TrackedMesh&>(coarse_chart) = TrackedMesh::from_input(std::move(coarse_mesh));
+  CoarseLevel level;
+  try {
+    level.domain =
+        make_unfolding_domain(coarse_chart, coarse_uv, fine.scaffold, fine.chart_name + " (coarse level)");
+  } catch (const SolverError&) {
+    return std::nullopt;
+  }
+  level.domain.scale = fine.scale;
+  level.fine_vertex = kept;
+  level.corners.assign(fine.num_chart_vertices, {-1, -1, -1});
+  level.weights.assign(fine.num_chart_vertices, {0.0, 0.0, 0.0});
+  return level;
+}
+
+// Each of `vertices` in the triangle of `triangulation` (of the coarse vertices, in the initial
+// map's plane) it lies in, as barycentric coordinates; outside the triangulation (between a coarse
+// boundary edge and the chart's boundary), in the triangle on the nearest edge.
+void locate(const UnfoldingDomain& fine, const Delaunay& triangulation, const std::vector<int>& vertices,
+            CoarseLevel& level) {
+  const std::vector<Vec2>& coarse_uv = level.domain.uv;
+  Delaunay::Face_handle hint;
+  for (int v : vertices) {
+    const Delaunay::Point p(fine.uv[v].x(), fine.uv[v].y());
+    Delaunay::Face_handle face = triangulation.locate(p, hint);
+    hint = face;
+    if (triangulation.is_infinite(face)) face = face->neighbor(face->index(triangulation.infinite_vertex()));
+    UVTriangle corner;
+    for (int k = 0; k < 3; ++k) {
+      level.corners[v][k] = face->vertex(k)->info().index;
+      corner[k] = coarse_uv[level.corners[v][k]];
+    }
+    const double area = signed_area(corner);
+    for (int k = 0; k < 3; ++k)  // a sliver too thin for doubles: its centroid
+      level.weights[v][k] =
+          area > 0.0 ? signed_area({fine.uv[v], corner[(k + 1) % 3], corner[(k + 2) % 3]}) / area : 1.0 / 3.0;
+  }
+}
+
+std::optional<CoarseLevel> delaunay_level(const UnfoldingDomain& fine, const CoarseToFineOptions& options) {
   // The outer boundary first, so that the coarse level's boundary follows the chart's.
   std::vector<char> listed(fine.num_chart_vertices, 0);
   std::vector<int> candidates;
@@ -103,106 +159,444 @@ std::optional<CoarseLevel> make_coarse_level(const UnfoldingDomain& fine,
     sample_of_coarse.push_back(v);
   }
   if (triangulation.dimension() < 2) return std::nullopt;
-
-  Chart coarse_chart;
-  Mesh coarse_mesh;
-  std::vector<Vec2> coarse_uv;
-  for (int v : sample_of_coarse) {
-    coarse_mesh.positions.push_back(fine.positions[v]);
-    coarse_uv.push_back(fine.uv[v]);
-  }
+  std::vector<Face> faces;
   for (auto face = triangulation.finite_faces_begin(); face != triangulation.finite_faces_end(); ++face)
-    coarse_mesh.faces.push_back(
-        {face->vertex(0)->info().index, face->vertex(1)->info().index, face->vertex(2)->info().index});
-  if (2 * coarse_mesh.num_faces() > fine.num_chart_triangles) return std::nullopt;
-  static_cast<TrackedMesh&>(coarse_chart) = TrackedMesh::from_input(std::move(coarse_mesh));
+    faces.push_back({face->vertex(0)->info().index, face->vertex(1)->info().index, face->vertex(2)->info().index});
+  std::optional<CoarseLevel> level = make_level(fine, sample_of_coarse, std::move(faces));
+  if (!level) return std::nullopt;
 
-  CoarseLevel level;
-  try {
-    level.domain =
-        make_unfolding_domain(coarse_chart, coarse_uv, fine.scaffold, fine.chart_name + " (coarse level)");
-  } catch (const SolverError&) {
-    return std::nullopt;
-  }
-  level.domain.scale = fine.scale;
+  std::vector<int> all;
+  for (int v = 0; v < fine.num_chart_vertices; ++v)
+    if (fine.movable[v]) all.push_back(v);
+  locate(fine, triangulation, all, *level);
+  return level;
+}
 
-  // Each fine vertex in the coarse triangle it lies in; outside the coarse boundary (between a
-  // coarse boundary edge and the chart's boundary), in the triangle on that edge.
-  level.corners.assign(fine.num_chart_vertices, {-1, -1, -1});
-  level.weights.assign(fine.num_chart_vertices, {0.0, 0.0, 0.0});
-  Delaunay::Face_handle hint;
-  for (int v = 0; v < fine.num_chart_vertices; ++v) {
-    if (!fine.movable[v]) continue;
-    const Delaunay::Point p(fine.uv[v].x(), fine.uv[v].y());
-    Delaunay::Face_handle face = triangulation.locate(p, hint);
-    hint = face;
-    if (triangulation.is_infinite(face)) face = face->neighbor(face->index(triangulation.infinite_vertex()));
-    UVTriangle corner;
-    for (int k = 0; k < 3; ++k) {
-      level.corners[v][k] = face->vertex(k)->info().index;
-      corner[k] = coarse_uv[level.corners[v][k]];
+// Half-edge collapses of the chart's own triangles, shortest 3D edge first, each moving a vertex
+// onto a neighbour only where that keeps the triangulation a disk (the link condition), flips no
+// triangle of the current map and collapses none in 3D; the outer boundary's vertices move only
+// along it, the holes' boundaries stay. Stops at a coarsening-th of the vertices or when no
+// collapse is left.
+std::optional<CoarseLevel> collapse_level(const UnfoldingDomain& fine, const CoarseToFineOptions& options) {
+  const int n = fine.num_chart_vertices;
+  std::vector<Face> faces(fine.triangles.begin(), fine.triangles.begin() + fine.num_chart_triangles);
+  std::vector<char> face_alive(faces.size(), 1);
+  std::vector<std::vector<int>> vertex_faces(n);
+  for (int t = 0; t < static_cast<int>(faces.size()); ++t)
+    for (int v : faces[t]) vertex_faces[v].push_back(t);
+  enum : char { kInterior, kOuter, kHole };
+  std::vector<char> kind(n, kInterior);
+  for (const auto& e : fine.constraint_edges)
+    for (int v : e) kind[v] = kHole;
+  for (int v : fine.outer_boundary) kind[v] = kOuter;
+  int alive = 0;
+  for (int v = 0; v < n; ++v) alive += !vertex_faces[v].empty();
+  const int target = static_cast<int>(alive / options.coarsening);
+  constexpr int kMinOuterVertices = 8;
+  int outer_alive = static_cast<int>(fine.outer_boundary.size());
+
+  auto neighbours = [&](int v) {
+    std::vector<int> ring;
+    for (int t : vertex_faces[v])
+      for (int w : faces[t])
+        if (w != v) ring.push_back(w);
+    std::sort(ring.begin(), ring.end());
+    ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+    return ring;
+  };
+  auto shared_faces = [&](int u, int w) {
+    std::vector<int> shared;
+    for (int t : vertex_faces[u])
+      if (std::find(faces[t].begin(), faces[t].end(), w) != faces[t].end()) shared.push_back(t);
+    return shared;
+  };
+  auto can_collapse = [&](int u, int w) {
+    if (kind[u] == kHole) return false;
+    const std::vector<int> shared = shared_faces(u, w);
+    if (shared.empty()) return false;
+    if (kind[u] == kOuter && (kind[w] != kOuter || shared.size() != 1)) return false;
+    if (kind[u] == kInterior && shared.size() != 2) return false;
+    // Link condition: the common neighbours are exactly the shared faces' third corners.
+    const std::vector<int> ru = neighbours(u), rw = neighbours(w);
+    std::vector<int> common;
+    std::set_intersection(ru.begin(), ru.end(), rw.begin(), rw.end(), std::back_inserter(common));
+    if (common.size() != shared.size()) return false;
+    if (kind[u] == kOuter && outer_alive <= kMinOuterVertices) return false;
+    for (int t : vertex_faces[u]) {
+      if (std::find(shared.begin(), shared.end(), t) != shared.end()) continue;
+      Face f = faces[t];
+      for (int& v : f)
+        if (v == u) v = w;
+      if (!is_robustly_oriented({fine.uv[f[0]], fine.uv[f[1]], fine.uv[f[2]]})) return false;
+      if (!((fine.positions[f[1]] - fine.positions[f[0]]).cross(fine.positions[f[2]] - fine.positions[f[0]]).norm() > 0.0))
+        return false;
     }
-    const double area = signed_area(corner);
-    for (int k = 0; k < 3; ++k)  // a sliver too thin for doubles: its centroid
-      level.weights[v][k] =
-          area > 0.0 ? signed_area({fine.uv[v], corner[(k + 1) % 3], corner[(k + 2) % 3]}) / area : 1.0 / 3.0;
+    return true;
+  };
+
+  // Vertices do not move, so an edge keeps its length: the queue holds every edge once in each
+  // direction, plus the edges a collapse creates; whether a collapse is allowed is checked when it
+  // comes up (one that is not then is dropped).
+  struct Candidate {
+    double length;
+    int u, w;
+    bool operator>(const Candidate& o) const { return std::tie(length, u, w) > std::tie(o.length, o.u, o.w); }
+  };
+  std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> queue;
+  auto push = [&](int u, int w) {
+    const double length = (fine.positions[u] - fine.positions[w]).norm();
+    queue.push({length, u, w});
+    queue.push({length, w, u});
+  };
+  for (int v = 0; v < n; ++v)
+    for (int w : neighbours(v))
+      if (v < w) push(v, w);
+  while (alive > target && !queue.empty()) {
+    const Candidate c = queue.top();
+    queue.pop();
+    if (vertex_faces[c.u].empty() || vertex_faces[c.w].empty() || !can_collapse(c.u, c.w)) continue;
+    const std::vector<int> ring = neighbours(c.u), before = neighbours(c.w);
+    for (int t : vertex_faces[c.u]) {
+      Face& f = faces[t];
+      if (std::find(f.begin(), f.end(), c.w) != f.end()) {
+        face_alive[t] = 0;
+        for (int v : f)
+          if (v != c.u) std::erase(vertex_faces[v], t);
+        continue;
+      }
+      for (int& v : f)
+        if (v == c.u) v = c.w;
+      vertex_faces[c.w].push_back(t);
+    }
+    vertex_faces[c.u].clear();
+    --alive;
+    if (kind[c.u] == kOuter) --outer_alive;
+    for (int r : ring)
+      if (r != c.w && !std::binary_search(before.begin(), before.end(), r)) push(c.w, r);
+  }
+
+  std::vector<int> coarse_of(n, -1), kept;
+  for (int v = 0; v < n; ++v)
+    if (!vertex_faces[v].empty()) {
+      coarse_of[v] = static_cast<int>(kept.size());
+      kept.push_back(v);
+    }
+  std::vector<Face> coarse_faces;
+  for (size_t t = 0; t < faces.size(); ++t)
+    if (face_alive[t]) coarse_faces.push_back({coarse_of[faces[t][0]], coarse_of[faces[t][1]], coarse_of[faces[t][2]]});
+  std::optional<CoarseLevel> level = make_level(fine, kept, std::move(coarse_faces));
+  if (level && !fine.filler_only_vertices.empty()) {
+    // The filler-only vertices, in the holes the coarse chart leaves, by a triangulation of the
+    // coarse vertices that covers the holes (their boundaries are all kept).
+    Delaunay triangulation;
+    for (size_t c = 0; c < kept.size(); ++c)
+      triangulation.insert(Delaunay::Point(fine.uv[kept[c]].x(), fine.uv[kept[c]].y()))->info().index =
+          static_cast<int>(c);
+    locate(fine, triangulation, fine.filler_only_vertices, *level);
   }
   return level;
 }
 
-bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, int smoothing_rounds) {
-  for (size_t v = 0; v < coarse.corners.size(); ++v) {
-    if (coarse.corners[v][0] < 0) continue;
+}  // namespace
+
+std::optional<CoarseLevel> make_coarse_level(const UnfoldingDomain& fine,
+                                             const CoarseToFineOptions& options) {
+  if (options.min_triangles <= 0 || fine.num_chart_triangles < options.min_triangles ||
+      !fine.scaffold.enabled)
+    return std::nullopt;
+  if (!is_convex(fine.uv, fine.outer_boundary)) return std::nullopt;
+  return options.level == CoarseLevelKind::EdgeCollapse ? collapse_level(fine, options) : delaunay_level(fine, options);
+}
+
+namespace {
+
+// Mean value coordinates (Floater 2003) of a vertex over its triangles, from the angle each
+// triangle has at the vertex: tan(α/2) / |edge| to both other corners. Positive for any angles
+// in (0, π); with the triangles well oriented in the plane they are taken from and closing
+// around the vertex, they reproduce its position.
+// The largest angle at a vertex for which its mean value weights are used: near π they give
+// almost all weight to the two ends of that angle and put the vertex on the segment between them,
+// collapsing its other triangles to within rounding.
+constexpr double kMaxMeanValueAngle = 0.9 * std::numbers::pi;
+
+double angle_between(const auto& a, const auto& b) {
+  return std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0));
+}
+
+bool has_obtuse_corner(const UVTriangle& uv) {
+  for (int k = 0; k < 3; ++k)
+    if (angle_between(uv[(k + 1) % 3] - uv[k], uv[(k + 2) % 3] - uv[k]) > kMaxMeanValueAngle) return true;
+  return false;
+}
+
+// Appends the weights; false (and appends nothing) if an angle at the vertex exceeds
+// kMaxMeanValueAngle.
+template <class Point, class Corners>
+bool add_mean_value_weights(const Point& centre, const Corners& corners_of_triangle, int num_triangles,
+                            std::vector<std::pair<int, double>>& weights) {
+  const size_t before = weights.size();
+  for (int i = 0; i < num_triangles; ++i) {
+    const auto [a, pa, b, pb] = corners_of_triangle(i);
+    const Point ea = pa - centre, eb = pb - centre;
+    const double ra = ea.norm(), rb = eb.norm();
+    const double angle = angle_between(ea, eb);
+    if (!(angle <= kMaxMeanValueAngle)) {
+      weights.resize(before);
+      return false;
+    }
+    const double half_tan = std::tan(0.5 * angle);
+    weights.emplace_back(a, half_tan / ra);
+    weights.emplace_back(b, half_tan / rb);
+  }
+  return true;
+}
+
+// Solves, for the vertices with unknown[v] >= 0, uv[v] = Σ w·uv[neighbour] / Σ w with the weights
+// `row_weights(v)` gives; the other vertices stay. False if the solve fails.
+bool solve_convex_combinations(std::vector<Vec2>& uv, const std::vector<int>& unknown, int num_unknowns,
+                               const std::function<void(int, std::vector<std::pair<int, double>>&)>& row_weights) {
+  if (num_unknowns == 0) return true;
+  std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(num_unknowns, 2);
+  std::vector<std::pair<int, double>> weights;
+  for (int v = 0; v < static_cast<int>(uv.size()); ++v) {
+    if (unknown[v] < 0) continue;
+    weights.clear();
+    row_weights(v, weights);
+    double total = 0.0;
+    for (const auto& [w, weight] : weights) total += weight;
+    if (!(total > 0.0) || !std::isfinite(total)) return false;
+    triplets.emplace_back(unknown[v], unknown[v], 1.0);
+    for (const auto& [w, weight] : weights) {
+      if (unknown[w] >= 0)
+        triplets.emplace_back(unknown[v], unknown[w], -weight / total);
+      else
+        rhs.row(unknown[v]) += (weight / total) * uv[w].transpose();
+    }
+  }
+  Eigen::SparseMatrix<double> matrix(num_unknowns, num_unknowns);
+  matrix.setFromTriplets(triplets.begin(), triplets.end());  // sums the duplicates
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
+  solver.compute(matrix);
+  if (solver.info() != Eigen::Success) return false;
+  const Eigen::MatrixX2d solution = solver.solve(rhs);
+  if (solver.info() != Eigen::Success || !solution.allFinite()) return false;
+  for (int v = 0; v < static_cast<int>(uv.size()); ++v)
+    if (unknown[v] >= 0) uv[v] = solution.row(unknown[v]).transpose();
+  return true;
+}
+
+UVTriangle uv_triangle(const UnfoldingDomain& domain, int t) {
+  const Face& f = domain.triangles[t];
+  return {domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]};
+}
+
+// The point at t of the centripetal Catmull-Rom segment from p[1] to p[2] (Barry and Goldman's
+// evaluation): a curve through the sampled boundary vertices that bends with the polygon they
+// form and, unlike other parametrizations of Catmull-Rom, neither cusps nor crosses itself within
+// a segment.
+Vec2 centripetal_catmull_rom(const std::array<Vec2, 4>& p, double s) {
+  std::array<double, 4> knot{0.0, 0.0, 0.0, 0.0};
+  for (int k = 1; k < 4; ++k) knot[k] = knot[k - 1] + std::sqrt((p[k] - p[k - 1]).norm());
+  if (!(knot[1] > knot[0] && knot[2] > knot[1] && knot[3] > knot[2])) return (1.0 - s) * p[1] + s * p[2];
+  const double t = knot[1] + s * (knot[2] - knot[1]);
+  auto lerp = [&](const Vec2& a, const Vec2& b, double ta, double tb) {
+    return ((tb - t) * a + (t - ta) * b) / (tb - ta);
+  };
+  const Vec2 a1 = lerp(p[0], p[1], knot[0], knot[1]), a2 = lerp(p[1], p[2], knot[1], knot[2]),
+             a3 = lerp(p[2], p[3], knot[2], knot[3]);
+  const Vec2 b1 = lerp(a1, a2, knot[0], knot[2]), b2 = lerp(a2, a3, knot[1], knot[3]);
+  return lerp(b1, b2, knot[1], knot[2]);
+}
+
+// The outer boundary's vertices that are not fixed, between the fixed ones, on the centripetal
+// Catmull-Rom curve through them, spaced by 3D arc length: not on the straight coarse edges,
+// whose collinear points would make scaffold triangles of zero width (each a contact that stops
+// every step), and not by their barycentric coordinates, which in the thin coarse triangles along
+// Floater's circle extrapolate them far out. False if no boundary vertex is fixed.
+bool spread_along_boundary(UnfoldingDomain& fine, std::vector<char>& fixed) {
+  const std::vector<int>& loop = fine.outer_boundary;
+  const int m = static_cast<int>(loop.size());
+  std::vector<int> samples;  // positions in the loop
+  for (int i = 0; i < m; ++i)
+    if (fixed[loop[i]]) samples.push_back(i);
+  const int count = static_cast<int>(samples.size());
+  if (count == 0) return false;
+  for (int q = 0; q < count; ++q) {
+    const int i = samples[q], j = q + 1 < count ? samples[q + 1] : samples[0] + m;
+    std::array<Vec2, 4> p;
+    for (int k = 0; k < 4; ++k) p[k] = fine.uv[loop[samples[(q + k - 1 + count) % count]]];
+    std::vector<double> arc{0.0};
+    for (int k = i; k < j; ++k)
+      arc.push_back(arc.back() + (fine.positions[loop[(k + 1) % m]] - fine.positions[loop[k % m]]).norm());
+    for (int k = i + 1; k < j; ++k) {
+      const double s = arc.back() > 0.0 ? arc[k - i] / arc.back() : 0.5;
+      fine.uv[loop[k % m]] = count >= 3 ? centripetal_catmull_rom(p, s) : (1.0 - s) * p[1] + s * p[2];
+      fixed[loop[k % m]] = 1;
+    }
+  }
+  return true;
+}
+
+// Gives every chart triangle with two boundary edges (an ear: its tip is in no other chart
+// triangle) its 3D shape over its third edge. On a stretch of the boundary curve that bends
+// inwards the tip would lie inside that edge, the ear flipped, and the scaffold, built from the
+// boundary polygon, would fill the notch with a triangle on the ear's own three corners, which
+// no convex-combination map can open again.
+void shape_ears(UnfoldingDomain& fine) {
+  std::vector<int> chart_triangles(fine.num_chart_vertices, 0);
+  for (int t = 0; t < fine.num_chart_triangles; ++t)
+    for (int v : fine.triangles[t]) ++chart_triangles[v];
+  for (int t = 0; t < fine.num_chart_triangles; ++t) {
+    const Face& f = fine.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const int tip = f[k], a = f[(k + 2) % 3], c = f[(k + 1) % 3];  // (a, tip, c) counter-clockwise
+      if (chart_triangles[tip] != 1 || !fine.movable[tip]) continue;
+      const Vec3 along = fine.positions[c] - fine.positions[a], out = fine.positions[tip] - fine.positions[a];
+      const double length = along.norm();
+      const Vec2 d = fine.uv[c] - fine.uv[a];
+      if (!(length > 0.0) || !(d.norm() > 0.0)) continue;
+      const double u = out.dot(along) / (length * length), h = out.cross(along).norm() / (length * length);
+      fine.uv[tip] = fine.uv[a] + u * d + h * Vec2(d.y(), -d.x());
+    }
+  }
+}
+
+// The sampled vertices at the coarse optimum, the outer boundary's other vertices spread between
+// the sampled ones by 3D arc length, the holes' boundaries and the filler-only vertices where
+// their coarse triangle puts them, and every other vertex the convex combination of its
+// neighbours with mean value weights of its 3D one-ring: the fine map follows the coarse level's
+// optimum at the sampled vertices and keeps the surface's shape between them.
+bool interpolate_between_samples(const CoarseLevel& coarse, UnfoldingDomain& fine) {
+  const int n = fine.num_chart_vertices;
+  std::vector<char> fixed(n, 0);
+  for (size_t c = 0; c < coarse.fine_vertex.size(); ++c) {
+    fine.uv[coarse.fine_vertex[c]] = coarse.domain.uv[c];
+    fixed[coarse.fine_vertex[c]] = 1;
+  }
+  if (!spread_along_boundary(fine, fixed)) return false;
+  shape_ears(fine);
+  auto barycentric = [&](int v) {
+    if (fixed[v] || coarse.corners[v][0] < 0) return;
     Vec2 p = Vec2::Zero();
     for (int k = 0; k < 3; ++k) p += coarse.weights[v][k] * coarse.domain.uv[coarse.corners[v][k]];
     fine.uv[v] = p;
-  }
-  auto well_oriented = [&](int t) {
-    const Face& f = fine.triangles[t];
-    return is_well_oriented({fine.uv[f[0]], fine.uv[f[1]], fine.uv[f[2]]});
+    fixed[v] = 1;
   };
-  // Boundary vertices move to the mean of their boundary neighbours only, so that smoothing
-  // does not pull the boundary into the chart; the others to the mean of all their neighbours,
-  // which then join the vertices smoothed in the next round.
-  std::vector<std::vector<int>> boundary_neighbours(fine.num_chart_vertices);
-  for (const auto& e : fine.constraint_edges) {
-    boundary_neighbours[e[0]].push_back(e[1]);
-    boundary_neighbours[e[1]].push_back(e[0]);
-  }
-  std::vector<char> smooth(fine.num_chart_vertices, 0);
-  bool flipped = false;
-  for (int t = 0; t < fine.num_chart_triangles; ++t)
-    if (!well_oriented(t)) {
-      flipped = true;
-      for (int v : fine.triangles[t]) smooth[v] = 1;
+  for (const auto& e : fine.constraint_edges)
+    for (int v : e) barycentric(v);
+  for (int v : fine.filler_only_vertices) barycentric(v);
+
+  std::vector<int> unknown(fine.uv.size(), -1);
+  int num_unknowns = 0;
+  for (int v = 0; v < n; ++v)
+    if (!fixed[v] && fine.movable[v]) unknown[v] = num_unknowns++;
+  return solve_convex_combinations(fine.uv, unknown, num_unknowns, [&](int v, auto& weights) {
+    const auto row = fine.vertex_triangles.row(v);
+    std::vector<int> chart_triangles;
+    for (int t : row)
+      if (fine.is_chart_triangle(t)) chart_triangles.push_back(t);
+    auto corners = [&](int i) {
+      const Face& f = fine.triangles[chart_triangles[i]];
+      const int k = f[0] == v ? 0 : (f[1] == v ? 1 : 2);
+      return std::array<int, 2>{f[(k + 1) % 3], f[(k + 2) % 3]};
+    };
+    const int count = static_cast<int>(chart_triangles.size());
+    if (add_mean_value_weights(
+            fine.positions[v],
+            [&](int i) {
+              const auto [a, b] = corners(i);
+              return std::tuple{a, fine.positions[a], b, fine.positions[b]};
+            },
+            count, weights))
+      return;
+    for (int i = 0; i < count; ++i) {  // Tutte's, where a 3D angle is nearly flat (a sliver)
+      const auto [a, b] = corners(i);
+      weights.emplace_back(a, 1.0);
+      weights.emplace_back(b, 1.0);
     }
-  for (int round = 0; round < smoothing_rounds && flipped; ++round) {
-    std::vector<char> next = smooth;
-    for (int v = 0; v < fine.num_chart_vertices; ++v) {  // in place, in index order: deterministic
-      if (!smooth[v] || !fine.movable[v]) continue;
-      Vec2 sum = Vec2::Zero();
-      int count = 0;
-      if (!boundary_neighbours[v].empty()) {
-        for (int w : boundary_neighbours[v]) sum += fine.uv[w];
-        count = static_cast<int>(boundary_neighbours[v].size());
-      } else {
-        for (int t : fine.vertex_triangles.row(v)) {
-          if (!fine.is_chart_triangle(t)) continue;
-          for (int w : fine.triangles[t])
-            if (w != v) {
-              sum += fine.uv[w];
-              ++count;
-              next[w] = 1;
-            }
-        }
-      }
-      if (count > 0) fine.uv[v] = sum / count;
+  });
+}
+
+}  // namespace
+
+bool repair_flips(UnfoldingDomain& domain, int rings) {
+  const int n = static_cast<int>(domain.uv.size());
+  std::vector<char> broken(n, 0);
+  bool any = false;
+  for (int t = 0; t < static_cast<int>(domain.triangles.size()); ++t)
+    if (!is_robustly_oriented(uv_triangle(domain, t)) || has_obtuse_corner(uv_triangle(domain, t))) {
+      any = true;
+      for (int v : domain.triangles[t]) broken[v] = 1;
     }
-    smooth = std::move(next);
-    flipped = false;
-    for (int t = 0; t < fine.num_chart_triangles && !flipped; ++t) flipped = !well_oriented(t);
+  if (!any) return true;
+  // Tutte's theorem needs a triangulated disk; a scaffold built over a flipped chart triangle at
+  // the boundary can share an edge with two chart triangles.
+  {
+    std::vector<std::pair<int, int>> edges;
+    for (const Face& f : domain.triangles)
+      for (int k = 0; k < 3; ++k) edges.emplace_back(std::minmax(f[k], f[(k + 1) % 3]));
+    std::sort(edges.begin(), edges.end());
+    for (size_t i = 0; i + 2 < edges.size(); ++i)
+      if (edges[i] == edges[i + 2]) return false;
   }
-  return !flipped;
+  for (int r = 0; r < rings; ++r) {
+    std::vector<char> grown = broken;
+    for (int v = 0; v < n; ++v)
+      if (broken[v])
+        for (int t : domain.vertex_triangles.row(v))
+          for (int w : domain.triangles[t]) grown[w] = 1;
+    broken = std::move(grown);
+  }
+  std::vector<int> unknown(n, -1);
+  int num_unknowns = 0;
+  for (int v = 0; v < n; ++v)
+    if (domain.movable[v] && domain.vertex_triangles.row_size(v) > 0) unknown[v] = num_unknowns++;
+  const bool solved = solve_convex_combinations(domain.uv, unknown, num_unknowns, [&](int v, auto& weights) {
+    const auto row = domain.vertex_triangles.row(v);
+    auto corners = [&](int i) {
+      const Face& f = domain.triangles[row[i]];
+      const int k = f[0] == v ? 0 : (f[1] == v ? 1 : 2);
+      return std::array<int, 2>{f[(k + 1) % 3], f[(k + 2) % 3]};
+    };
+    const int count = static_cast<int>(row.size());
+    if (!broken[v] && add_mean_value_weights(
+                          domain.uv[v],
+                          [&](int i) {
+                            const auto [a, b] = corners(i);
+                            return std::tuple{a, domain.uv[a], b, domain.uv[b]};
+                          },
+                          count, weights))
+      return;  // its own position back
+    bool inside_chart = v < domain.num_chart_vertices;
+    for (int t : row) inside_chart = inside_chart && domain.is_chart_triangle(t);
+    if (inside_chart && add_mean_value_weights(
+                            domain.positions[v],
+                            [&](int i) {
+                              const auto [a, b] = corners(i);
+                              return std::tuple{a, domain.positions[a], b, domain.positions[b]};
+                            },
+                            count, weights))
+      return;  // the surface's shape
+    for (int i = 0; i < count; ++i) {  // Tutte's
+      const auto [a, b] = corners(i);
+      weights.emplace_back(a, 1.0);
+      weights.emplace_back(b, 1.0);
+    }
+  });
+  return solved && domain_is_embedded(domain);
+}
+
+bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, int repair_rings) {
+  if (!interpolate_between_samples(coarse, fine)) return false;
+  try {
+    retriangulate_scaffold(fine);  // throws if the boundary crosses itself
+  } catch (const SolverError&) {
+    return false;
+  }
+  if (!repair_flips(fine, repair_rings)) return false;
+  retriangulate_scaffold(fine);
+  return true;
 }
 
 }  // namespace fa

@@ -9,16 +9,22 @@
 // the bench chart). On a coarse level those iterations are cheap; from the carried-over map the
 // full chart needs only a few.
 //
-// The coarse level is built in the plane of the initial map, which must have a convex outer
-// boundary (Floater's circle; otherwise there is no coarse level): vertices sampled evenly on the
-// 3D surface (every vertex at least a radius from the ones taken before it, the outer boundary's
-// vertices first), their Delaunay triangulation in the initial map's plane, and those triangles
-// lifted to the sampled vertices' 3D positions. The restriction of the initial map is then a
-// flip-free map of the coarse level, as the triangulation is one of that very plane. Every fine
-// vertex keeps its barycentric coordinates in the coarse triangle it lies in (or, just outside
-// the coarse boundary, the nearest one's), which carry the coarse optimum over to it. The
-// segmentation's filler faces are coarsened with the rest: on the coarse level they carry stretch
-// like the chart's own faces, which changes only where the fine optimization starts.
+// The coarse level's map starts as the restriction of the initial map, which must have a convex
+// outer boundary (Floater's circle; otherwise there is no coarse level), and is flip-free by
+// construction. Two ways to build it (CoarseLevelKind):
+// - edge collapse (default): half-edge collapses of the chart's own triangles, shortest 3D edge
+//   first, each allowed only where it keeps a disk (link condition), flips no triangle of the
+//   initial map and collapses none in 3D; the outer boundary's vertices collapse only along it, the
+//   holes' boundaries stay. Coarse triangles are then pieces of the surface. The filler-only
+//   vertices (inside the holes the coarse chart leaves) are located in a Delaunay triangulation of
+//   the coarse vertices in the initial map's plane.
+// - Delaunay: vertices sampled evenly on the 3D surface (every vertex at least a radius from the
+//   ones taken before it, the outer boundary's vertices first), triangulated by Delaunay in the
+//   initial map's plane and lifted to 3D. Near Floater's circle, where the initial map is
+//   compressed, such triangles join vertices far apart on the surface and cut across it; the
+//   segmentation's filler faces are coarsened with the rest and carry stretch on that level.
+// Either way every coarse vertex is a fine vertex, and prolong() builds the fine map from the
+// coarse optimum at those vertices (see there).
 
 #include <array>
 #include <optional>
@@ -27,6 +33,14 @@
 #include "solvers/unfolding_domain.hpp"
 
 namespace fa {
+
+enum class CoarseLevelKind {
+  //! Half-edge collapses of the chart's own triangles (shortest 3D edge first, never flipping the
+  //! initial map): coarse triangles follow the surface.
+  EdgeCollapse,
+  //! Evenly sampled vertices, triangulated by Delaunay in the initial map's plane.
+  Delaunay,
+};
 
 struct CoarseToFineOptions {
   //! Charts with at least this many triangles are first unfolded on a coarse level (default
@@ -40,26 +54,51 @@ struct CoarseToFineOptions {
   //! triangles that straddle coarse edges, which would otherwise take the global iterations
   //! many steps that each halve it.
   int local_sweeps = 4;
+  //! Where the carried-over map flips triangles, their corners and this many rings of vertices
+  //! around them are placed anew (repair_flips; default 2).
+  int repair_rings = 2;
+  //! How the coarse level is built (option `coarse_level`: edge-collapse (default) | delaunay).
+  CoarseLevelKind level = CoarseLevelKind::EdgeCollapse;
 };
 
 struct CoarseLevel {
   UnfoldingDomain domain;  //!< the coarse problem, starting from the restriction of the initial map
-  //! Per vertex of the fine chart: three coarse vertices and their weights (summing to 1).
+  //! Per vertex of the fine chart: three coarse vertices and their weights (summing to 1), for
+  //! the vertices prolong() places by barycentric coordinates (the holes' boundaries and the
+  //! filler-only vertices; with the Delaunay level every vertex has them); corners −1 elsewhere.
   std::vector<std::array<int, 3>> corners;
   std::vector<std::array<double, 3>> weights;
+  //! Per coarse vertex: the fine vertex it is.
+  std::vector<int> fine_vertex;
 };
 
 //! The coarse level of `fine` at its current UVs, or nothing when the chart is below
 //! options.min_triangles, its outer boundary is not convex in the current map, or the coarse
-//! level would not be much smaller.
+//! level would not be much smaller. Deterministic (no threads).
 std::optional<CoarseLevel> make_coarse_level(const UnfoldingDomain& fine, const CoarseToFineOptions& options);
 
-//! Moves the fine chart's vertices to where the coarse level's current map puts them. A fine
-//! triangle that straddles coarse edges can come out flipped where the coarse map bends sharply
-//! (near strongly compressed parts of the initial map); the vertices of flipped triangles, and
-//! then their neighbours, are moved to the mean of their neighbours, up to `smoothing_rounds`
-//! times. Returns whether every chart triangle is then well oriented (the scaffold is not
-//! rebuilt).
-bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, int smoothing_rounds = 10);
+//! Moves the fine chart's vertices to a map that follows the coarse level's current one: the
+//! sampled vertices where the coarse level has them, the outer boundary's other vertices spread
+//! between them by 3D arc length (so the boundary is the coarse level's polygon, which is simple),
+//! the holes' boundaries and the filler-only vertices by their barycentric coordinates, and every
+//! other vertex as the convex combination of its neighbours with mean value weights of its 3D
+//! one-ring. Barycentric coordinates alone would keep, inside each coarse triangle, the initial
+//! map's distortion, which near Floater's circle spans orders of magnitude; between samples a few
+//! edges apart the surface's own shape is close to what the optimum needs. Where fine triangles
+//! still come out flipped, repair_flips mends them. Returns whether the result is flip-free (its
+//! scaffold rebuilt); otherwise the fine map is left anywhere.
+bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, int repair_rings);
+
+//! Makes a domain whose scaffold is built (its chart's boundary simple) but some of whose
+//! triangles are flipped or nearly so flip-free again, changing the map little elsewhere: every
+//! movable vertex becomes the convex combination of its neighbours, with the square fixed —
+//! around a vertex whose triangles are all (robustly) well oriented, with its mean value
+//! coordinates in the current map, which give it back; at the corners of bad triangles and up to
+//! `rings` rings around them, with mean value weights of the 3D one-ring (inside the chart) or
+//! Tutte's uniform weights (on the boundary). All weights are positive and the square is convex,
+//! so by Tutte's and Floater's theorem the solution is an embedding. Returns whether the domain
+//! is then embedded (domain_is_embedded; false also if the solve fails); the scaffold keeps its
+//! connectivity.
+bool repair_flips(UnfoldingDomain& domain, int rings);
 
 }  // namespace fa

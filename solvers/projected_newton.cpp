@@ -42,8 +42,18 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   options.read("coarse_to_fine_min_triangles", coarse_to_fine.min_triangles);
   options.read("coarsening", coarse_to_fine.coarsening);
   options.read("prolongation_local_sweeps", coarse_to_fine.local_sweeps);
+  options.read("prolongation_repair_rings", coarse_to_fine.repair_rings);
+  std::string level = "edge-collapse";
+  options.read("coarse_level", level);
+  if (level == "edge-collapse")
+    coarse_to_fine.level = CoarseLevelKind::EdgeCollapse;
+  else if (level == "delaunay")
+    coarse_to_fine.level = CoarseLevelKind::Delaunay;
+  else
+    throw ConfigError(options.where() + ": coarse_level must be edge-collapse or delaunay");
   if (!(coarse_to_fine.coarsening > 1.0)) throw ConfigError(options.where() + ": coarsening must be > 1");
   if (coarse_to_fine.local_sweeps < 0) throw ConfigError(options.where() + ": prolongation_local_sweeps must be >= 0");
+  if (coarse_to_fine.repair_rings < 0) throw ConfigError(options.where() + ": prolongation_repair_rings must be >= 0");
   if (!(pattern_rebuild_fraction >= 0.0)) throw ConfigError(options.where() + ": pattern_rebuild_fraction must be >= 0");
   if (!(scaffold_weight >= 0.0)) throw ConfigError(options.where() + ": scaffold_weight must be >= 0");
   if (!(extrapolation_armijo > 0.0 && extrapolation_armijo < 1.0))
@@ -360,7 +370,7 @@ void ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, 
   Progress quiet;
   optimize(coarse->domain, metric, seed, quiet);
   const std::vector<Vec2> initial = domain.uv;
-  bool better = prolong(*coarse, domain);
+  bool better = prolong(*coarse, domain, options_.coarse_to_fine.repair_rings);
   if (better) {
     try {
       retriangulate_scaffold(domain);  // throws if the carried-over boundary crosses itself

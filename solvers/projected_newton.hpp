@@ -64,7 +64,8 @@ struct ProjectedNewtonOptions {
   int scaffold_slides = 8;
   //! Large charts start from the optimum of a coarse level (solvers/coarse_to_fine.hpp), which
   //! is optimized the same way. Options `coarse_to_fine_min_triangles` (default 4000; 0 never),
-  //! `coarsening` (default 10) and `prolongation_local_sweeps` (default 4).
+  //! `coarse_level` (edge-collapse (default) | delaunay), `coarsening` (default 10),
+  //! `prolongation_repair_rings` (default 2) and `prolongation_local_sweeps` (default 4).
   CoarseToFineOptions coarse_to_fine;
   void read(OptionReader& options);
 };

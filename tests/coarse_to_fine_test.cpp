@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include "core/errors.hpp"
 #include "core/shapes.hpp"
 #include "core/topology.hpp"
 #include "metrics/register.hpp"
 #include "solvers/floater.hpp"
+#include "solvers/packer.hpp"
 #include "solvers/projected_newton.hpp"
+#include "solvers/unfolding_objective.hpp"
 #include "tests/unfolding_fixtures.hpp"
 
 namespace fa {
@@ -31,22 +34,117 @@ CoarseToFineOptions small_charts_too() {
   return options;
 }
 
-TEST(CoarseToFine, CoarseLevelIsAnEmbeddingAndProlongingItReproducesTheInitialMap) {
+CoarseToFineOptions small_charts_too(CoarseLevelKind kind) {
+  CoarseToFineOptions options = small_charts_too();
+  options.level = kind;
+  return options;
+}
+
+double energy_of(const UnfoldingDomain& domain) { return UnfoldingObjective(domain, *green_lagrange()).total(); }
+
+int flipped_chart_triangles(const UnfoldingDomain& domain) {
+  int flipped = 0;
+  for (int t = 0; t < domain.num_chart_triangles; ++t) {
+    const Face& f = domain.triangles[t];
+    flipped += !is_well_oriented({domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]});
+  }
+  return flipped;
+}
+
+TEST(CoarseToFine, EdgeCollapseLevelKeepsTheChartsOwnVerticesAndHoles) {
   const Chart chart = wavy_patch_with_filled_hole(30);  // 1800 faces, a filled hole
-  UnfoldingDomain fine = floater_domain(chart);
-  const std::vector<Vec2> initial = fine.uv;
-  const std::optional<CoarseLevel> coarse = make_coarse_level(fine, small_charts_too());
+  const UnfoldingDomain fine = floater_domain(chart);
+  ASSERT_FALSE(fine.filler_only_vertices.empty());
+  const std::optional<CoarseLevel> coarse = make_coarse_level(fine, small_charts_too(CoarseLevelKind::EdgeCollapse));
   ASSERT_TRUE(coarse.has_value());
   EXPECT_TRUE(domain_is_embedded(coarse->domain));
-  EXPECT_LT(coarse->domain.num_chart_triangles, fine.num_chart_triangles / 4);
-  EXPECT_GT(coarse->domain.num_chart_triangles, fine.num_chart_triangles / 40);
-  // The coarse level's map is the initial map's restriction, and barycentric coordinates in a
-  // triangle of that plane give every point back.
-  ASSERT_TRUE(prolong(*coarse, fine));
-  for (int v = 0; v < fine.num_chart_vertices; ++v)
-    if (fine.movable[v]) {
-      EXPECT_NEAR((fine.uv[v] - initial[v]).norm(), 0.0, 1e-9) << "vertex " << v;
+  const int fine_vertices = fine.num_chart_vertices - static_cast<int>(fine.filler_only_vertices.size());
+  const int coarse_vertices = static_cast<int>(coarse->fine_vertex.size());
+  EXPECT_LT(coarse_vertices, fine_vertices / 5);
+  EXPECT_GT(coarse_vertices, fine_vertices / 20);
+  std::vector<char> kept(fine.num_chart_vertices, 0);
+  for (int c = 0; c < coarse_vertices; ++c) {
+    const int v = coarse->fine_vertex[c];
+    kept[v] = 1;
+    EXPECT_EQ(coarse->domain.positions[c], fine.positions[v]);
+    EXPECT_EQ(coarse->domain.uv[c], fine.uv[v]);  // the initial map's restriction
+  }
+  std::vector<char> outer(fine.num_chart_vertices, 0);
+  for (int v : fine.outer_boundary) outer[v] = 1;
+  for (const auto& e : fine.constraint_edges)
+    for (int v : e)
+      if (!outer[v]) {
+        EXPECT_TRUE(kept[v]) << "hole boundary vertex " << v << " collapsed";
+      }
+  for (int v : fine.filler_only_vertices) {
+    double sum = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_GE(coarse->corners[v][k], 0);
+      sum += coarse->weights[v][k];
     }
+    EXPECT_NEAR(sum, 1.0, 1e-12);
+  }
+}
+
+TEST(CoarseToFine, ProlongingTheCoarseOptimumIsFlipFreeAndBelowFloatersEnergy) {
+  // The finger's tip is compressed by e^-3 in Floater's map, as segmentation's protrusions are:
+  // barycentric coordinates in the coarse triangles alone carry that distortion over.
+  register_metrics();
+  const Chart finger_chart = finger(40, 60, 3.0);
+  const Chart patch = wavy_patch_with_filled_hole(30);
+  for (const Chart* chart : {&finger_chart, &patch})
+    for (CoarseLevelKind kind : {CoarseLevelKind::EdgeCollapse, CoarseLevelKind::Delaunay}) {
+      SCOPED_TRACE(chart == &patch ? "patch" : "finger");
+      SCOPED_TRACE(kind == CoarseLevelKind::Delaunay ? "delaunay" : "edge collapse");
+      UnfoldingDomain fine = floater_domain(*chart);
+      const double floater_energy = energy_of(fine);
+      std::optional<CoarseLevel> coarse = make_coarse_level(fine, small_charts_too(kind));
+      ASSERT_TRUE(coarse.has_value());
+      Progress quiet;
+      ProjectedNewtonOptimizer(ProjectedNewtonOptions{}).optimize(coarse->domain, *green_lagrange(), 1, quiet);
+      ASSERT_TRUE(prolong(*coarse, fine, CoarseToFineOptions{}.repair_rings));
+      EXPECT_TRUE(domain_is_embedded(fine));
+      // On the patch the carried-over map is close to the optimum already; on the finger, where
+      // the coarse level cannot follow the tip's curvature, it is only below Floater's.
+      EXPECT_LT(energy_of(fine), (chart == &patch ? 0.01 : 0.9) * floater_energy);
+    }
+}
+
+TEST(CoarseToFine, RepairFlipsMendsAFoldAndBarelyMovesTheRest) {
+  // A flat square mapped to itself, one interior vertex pushed across two of its neighbours.
+  const Mesh square = shapes::grid(20, 20, 1.0, 1.0);
+  std::vector<Vec2> identity;
+  for (const Vec3& p : square.positions) identity.push_back(p.head<2>());
+  UnfoldingDomain domain = make_unfolding_domain(chart_of(square), identity, ScaffoldOptions{}, "square");
+  const std::vector<Vec2> before = domain.uv;
+  EXPECT_TRUE(repair_flips(domain, 1));  // nothing to mend: nothing moves
+  EXPECT_EQ(domain.uv, before);
+  int centre = 0;
+  for (int v = 0; v < domain.num_chart_vertices; ++v)
+    if ((domain.positions[v].head<2>() - Vec2(0.5, 0.5)).norm() < 1e-9) centre = v;
+  domain.uv[centre] += Vec2(0.08, 0.06);  // 1.6 and 1.2 grid spacings
+  ASSERT_GT(flipped_chart_triangles(domain), 0);
+  ASSERT_TRUE(repair_flips(domain, 1));
+  EXPECT_TRUE(domain_is_embedded(domain));
+  for (int v = 0; v < domain.num_chart_vertices; ++v) {
+    const double from_centre = (domain.positions[v] - domain.positions[centre]).norm();
+    if (from_centre > 0.3) {
+      EXPECT_LT((domain.uv[v] - before[v]).norm(), 0.01) << "vertex " << v;
+    }
+  }
+}
+
+TEST(CoarseToFine, RepairFlipsRefusesAComplexThatIsNotADisk) {
+  // Convex-combination maps open no fold when an edge has three triangles: such a domain is
+  // left to the caller's fallback.
+  const Mesh square = shapes::grid(4, 4, 1.0, 1.0);
+  std::vector<Vec2> identity;
+  for (const Vec3& p : square.positions) identity.push_back(p.head<2>());
+  UnfoldingDomain domain = make_unfolding_domain(chart_of(square), identity, ScaffoldOptions{}, "square");
+  const Face extra = domain.triangles[0];
+  domain.triangles.push_back({extra[0], extra[2], extra[1]});
+  domain.update_connectivity();
+  EXPECT_FALSE(repair_flips(domain, 1));
 }
 
 TEST(CoarseToFine, NoCoarseLevelBelowTheSizeOrForANonConvexBoundary) {
@@ -84,6 +182,16 @@ TEST(CoarseToFine, ProjectedNewtonFromTheCoarseLevelIsFlipFreeNoWorseAndSooner) 
   EXPECT_DOUBLE_EQ(report.initial_energy, plain_report.initial_energy);  // Floater's map, not the coarse one
   EXPECT_LE(report.final_energy, plain_report.final_energy * (1.0 + 1e-3));
   EXPECT_LT(report.sweeps, plain_report.sweeps);
+}
+
+TEST(CoarseToFine, UnknownCoarseLevelIsAConfigError) {
+  register_solvers();
+  EXPECT_THROW(OptimizerRegistry::instance().create(YAML::Load("{name: projected-newton, coarse_level: octree}"),
+                                                    "optimizer"),
+               ConfigError);
+  EXPECT_THROW(OptimizerRegistry::instance().create(
+                   YAML::Load("{name: projected-newton, prolongation_repair_rings: -1}"), "optimizer"),
+               ConfigError);
 }
 
 TEST(CoarseToFine, SameMapForOneAndTwoThreads) {
