@@ -225,6 +225,26 @@ TEST(ScaffoldBarrier, IsSmallestAtTheRestShapesAndInfiniteForAFlip) {
   EXPECT_EQ(scaffold_barrier(domain, rest, weight), std::numeric_limits<double>::infinity());
 }
 
+TEST(ScaffoldBarrier, RestShapeOfANearlyStraightStretchKeepsItsHeight) {
+  // Three boundary vertices almost on a line (thinness 1e-10, as where a boundary has been
+  // straightened): the height √(|e2|² − along²) cancels to 0 there, and a rest shape of zero
+  // height would make the barrier +inf at every step.
+  UnfoldingDomain domain;
+  domain.uv = {Vec2(0, 0), Vec2(0, -1), Vec2(0.004, 0), Vec2(0.0058, 5.8e-13)};
+  domain.triangles = {{0, 1, 2}, {0, 2, 3}};
+  domain.num_chart_triangles = 1;
+  domain.movable.assign(4, 1);
+  domain.update_connectivity();
+  const std::vector<SurfaceTriangle> rest = scaffold_rest_shapes(domain);
+  ASSERT_EQ(rest.size(), 1u);
+  EXPECT_NEAR(rest[0].area, 0.5 * 0.004 * 5.8e-13, 1e-24);
+  EXPECT_NEAR(rest[0].q2.y() * rest[0].q1.x(), 2.0 * rest[0].area, 1e-24);
+  const double weight = 0.7;
+  EXPECT_NEAR(scaffold_barrier(domain, rest, weight), scaffold_barrier_at_rest(rest, weight), 1e-12);
+  domain.uv[3].y() *= 1.5;  // opening it a little costs a finite amount
+  EXPECT_TRUE(std::isfinite(scaffold_barrier(domain, rest, weight)));
+}
+
 TEST(ProjectedNewton, BadOptionsAreConfigErrors) {
   EXPECT_THROW(make_scaffold("{name: projected-newton, scaffold_weight: -1}", "green-lagrange"), ConfigError);
   EXPECT_THROW(make_scaffold("{name: projected-newton, vertex_step_limits_below: -1}", "green-lagrange"),
