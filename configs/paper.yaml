@@ -43,6 +43,7 @@ parameterizer:
                            # that is not an embedding)
   arap_iterations: 10      # ARAP local/global iterations (initializer: arap)
   scaffold: true           # virtual square boundary + scaffold triangles (section 4.2)
+  trapped_filler_thinness: 0.03  # a free point in a filled hole leaves the scaffold once squeezed this thin
   scale: surface-area      # each chart measured at UV area = 3D area (rho of eq. 16-17) | absolute
   optimizer:
     name: projected-newton # global Newton steps that never flip (the paper's is random-line-search)

@@ -37,7 +37,7 @@ int limit_contact_closing(const UnfoldingDomain& domain, const ContactOptions& o
 //! `search(limit)` is the line search of one piece from the current map, at most `limit` along the
 //! direction; it returns how far it went (0: not at all). A triangle still there after the rebuild
 //! joins parts of the boundary that truly approach each other (limit_contact_closing) and ends the
-//! step, as does a triangle with a free filler vertex, which is no sliver: left within 1e-3 of an
+//! step, as does a triangle with a free filler vertex, which is no sliver: left that close to an
 //! edge, the rebuild would drop it from its hole for good (retriangulate_scaffold). Returns the
 //! number of pieces searched.
 int slide_through_scaffold(UnfoldingDomain& domain, const std::vector<double>& direction, double t,

@@ -27,6 +27,9 @@ std::unique_ptr<Parameterizer> ScaffoldParameterizer::from_options(OptionReader&
   options.read("arap_iterations", parsed.arap.iterations);
   if (parsed.arap.iterations < 0) throw ConfigError(options.where() + ": arap_iterations must be >= 0");
   options.read("scaffold", parsed.scaffold.enabled);
+  options.read("trapped_filler_thinness", parsed.scaffold.trapped_filler_thinness);
+  if (!(parsed.scaffold.trapped_filler_thinness >= 0.0 && parsed.scaffold.trapped_filler_thinness < 0.5))
+    throw ConfigError(options.where() + ": trapped_filler_thinness must be in [0, 0.5)");
   std::string scale = "surface-area";
   options.read("scale", scale);
   if (parsed.initializer != "floater" && parsed.initializer != "lscm" && parsed.initializer != "arap")

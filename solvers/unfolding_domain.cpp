@@ -139,8 +139,8 @@ UnfoldingDomain make_unfolding_domain(const Chart& chart, const std::vector<Vec2
 
 namespace {
 
-// Removes from the scaffold's points every filler-only vertex of a scaffold triangle whose height
-// is below 1e-3 of its longest edge; true if it removed any. Such a vertex is a free point inside
+// Removes from the scaffold's points every filler-only vertex of a scaffold triangle thinner than
+// scaffold.trapped_filler_thinness; true if it removed any. Such a vertex is a free point inside
 // a filled hole, and where the hole closes (a crack whose sides the optimum presses together) the
 // triangles around it collapse, bound every step and stall the optimizer; without it the hole is
 // triangulated from its boundary. Its UV is no longer used (filler faces never reach the atlas).
@@ -149,7 +149,8 @@ bool drop_trapped_filler_vertices(UnfoldingDomain& domain, const std::vector<Fac
   std::vector<char> trapped(domain.uv.size(), 0);
   bool any = false;
   for (const Face& t : scaffold) {
-    if (thinness({domain.uv[t[0]], domain.uv[t[1]], domain.uv[t[2]]}) >= 1e-3) continue;
+    if (thinness({domain.uv[t[0]], domain.uv[t[1]], domain.uv[t[2]]}) >= domain.scaffold.trapped_filler_thinness)
+      continue;
     for (int v : t) trapped[v] = 1;
     any = true;
   }

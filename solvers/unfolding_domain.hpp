@@ -23,6 +23,13 @@ struct ScaffoldOptions {
   //! Vertices on each side of the square besides the corners: boundary vertices / this (default
   //! 8), so that the scaffold triangles are not needlessly thin.
   int boundary_vertices_per_square_vertex = 8;
+  //! A filler-only vertex (a free point inside a hole that segmentation filled) of a scaffold
+  //! triangle thinner than this (height over its longest edge) leaves the scaffold for good when
+  //! it is rebuilt, and its hole is triangulated from its boundary. Where the optimum presses a
+  //! hole's sides together such triangles bound every step until the point goes (default 0.03;
+  //! 1e-3 before session 6: bench/README.md, "What bounds the steps on dragon_100k's largest
+  //! chart").
+  double trapped_filler_thinness = 0.03;
 };
 
 //! The size at which a chart's stretch is measured and optimized.
@@ -78,7 +85,7 @@ UnfoldingDomain make_unfolding_domain(const Chart& chart, const std::vector<Vec2
 
 //! Rebuilds the scaffold for the current UVs (no-op without the scaffold) and refreshes the
 //! connectivity. Called after each sweep so that the scaffold never pins the boundary. A
-//! filler-only vertex of a scaffold triangle thinner than 1e-3 (height over longest edge) leaves
+//! filler-only vertex of a scaffold triangle thinner than scaffold.trapped_filler_thinness leaves
 //! filler_only_vertices for good: the hole it was in is triangulated from its boundary.
 void retriangulate_scaffold(UnfoldingDomain& domain);
 

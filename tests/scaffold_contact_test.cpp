@@ -83,6 +83,46 @@ TEST(ScaffoldContact, OnlyThinTrianglesBetweenBoundaryVerticesAreContacts) {
   }
 }
 
+// The free filler vertex v of a scaffold triangle and where it is, pressed towards the opposite
+// edge's middle until that triangle's thinness is about `thinness`.
+struct PressedFillerVertex {
+  UnfoldingDomain domain;
+  int v = -1;
+};
+
+PressedFillerVertex press_filler_vertex(double thinness_wanted, const ScaffoldOptions& options) {
+  const Chart chart = fixtures::wavy_patch_with_filled_hole(12);
+  PressedFillerVertex pressed{
+      make_unfolding_domain(chart, floater_parameterization(chart.mesh, "chart"), options, "chart"), -1};
+  UnfoldingDomain& domain = pressed.domain;
+  pressed.v = domain.filler_only_vertices.front();
+  const Face t = domain.triangles[domain.vertex_triangles.row(pressed.v)[0]];
+  Vec2 middle = Vec2::Zero();
+  for (int c : t)
+    if (c != pressed.v) middle += 0.5 * domain.uv[c];
+  const Vec2 from = domain.uv[pressed.v];
+  const double start = thinness({domain.uv[t[0]], domain.uv[t[1]], domain.uv[t[2]]});
+  domain.uv[pressed.v] = middle + (thinness_wanted / start) * (from - middle);  // thinness is linear in it
+  return pressed;
+}
+
+// Rebuilt, the scaffold keeps a filler vertex whose triangles are thicker than
+// trapped_filler_thinness and drops one whose triangle is thinner, for good.
+TEST(ScaffoldContact, TheRebuildDropsFillerVerticesThinnerThanTheThreshold) {
+  ScaffoldOptions options;
+  for (const double threshold : {1e-3, 0.03}) {
+    options.trapped_filler_thinness = threshold;
+    for (const double pressed_to : {0.5 * threshold, 2.0 * threshold}) {
+      SCOPED_TRACE(testing::Message() << "threshold " << threshold << ", pressed to " << pressed_to);
+      PressedFillerVertex pressed = press_filler_vertex(pressed_to, options);
+      ASSERT_TRUE(domain_is_embedded(pressed.domain));
+      retriangulate_scaffold(pressed.domain);
+      EXPECT_EQ(std::ranges::count(pressed.domain.filler_only_vertices, pressed.v), pressed_to < threshold ? 0 : 1);
+      EXPECT_TRUE(domain_is_embedded(pressed.domain));
+    }
+  }
+}
+
 // A scaffold triangle with a free filler vertex that a step pressed almost onto the opposite
 // edge: rebuilt there, the scaffold would drop the vertex from its hole for good, so the step does
 // not slide on through the rebuilt scaffold but ends.
