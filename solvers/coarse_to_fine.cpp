@@ -16,6 +16,7 @@
 #include <unordered_map>
 
 #include "core/errors.hpp"
+#include "solvers/floater.hpp"
 
 namespace fa {
 namespace {
@@ -351,39 +352,15 @@ bool add_mean_value_weights(const Point& centre, const Corners& corners_of_trian
   return true;
 }
 
-// Solves, for the vertices with unknown[v] >= 0, uv[v] = Σ w·uv[neighbour] / Σ w with the weights
-// `row_weights(v)` gives; the other vertices stay. False if the solve fails.
-bool solve_convex_combinations(std::vector<Vec2>& uv, const std::vector<int>& unknown, int num_unknowns,
-                               const std::function<void(int, std::vector<std::pair<int, double>>&)>& row_weights) {
-  if (num_unknowns == 0) return true;
-  std::vector<Eigen::Triplet<double>> triplets;
-  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(num_unknowns, 2);
-  std::vector<std::pair<int, double>> weights;
-  for (int v = 0; v < static_cast<int>(uv.size()); ++v) {
-    if (unknown[v] < 0) continue;
-    weights.clear();
+// solve_convex_combinations with weights that need not sum to 1: each row divided by its sum.
+bool solve_weighted_combinations(std::vector<Vec2>& uv, const std::vector<int>& unknown, int num_unknowns,
+                                 const std::function<void(int, std::vector<std::pair<int, double>>&)>& row_weights) {
+  return solve_convex_combinations(uv, unknown, num_unknowns, [&](int v, std::vector<std::pair<int, double>>& weights) {
     row_weights(v, weights);
     double total = 0.0;
     for (const auto& [w, weight] : weights) total += weight;
-    if (!(total > 0.0) || !std::isfinite(total)) return false;
-    triplets.emplace_back(unknown[v], unknown[v], 1.0);
-    for (const auto& [w, weight] : weights) {
-      if (unknown[w] >= 0)
-        triplets.emplace_back(unknown[v], unknown[w], -weight / total);
-      else
-        rhs.row(unknown[v]) += (weight / total) * uv[w].transpose();
-    }
-  }
-  Eigen::SparseMatrix<double> matrix(num_unknowns, num_unknowns);
-  matrix.setFromTriplets(triplets.begin(), triplets.end());  // sums the duplicates
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
-  solver.compute(matrix);
-  if (solver.info() != Eigen::Success) return false;
-  const Eigen::MatrixX2d solution = solver.solve(rhs);
-  if (solver.info() != Eigen::Success || !solution.allFinite()) return false;
-  for (int v = 0; v < static_cast<int>(uv.size()); ++v)
-    if (unknown[v] >= 0) uv[v] = solution.row(unknown[v]).transpose();
-  return true;
+    for (auto& [w, weight] : weights) weight /= total;
+  });
 }
 
 UVTriangle uv_triangle(const UnfoldingDomain& domain, int t) {
@@ -491,7 +468,7 @@ bool interpolate_between_samples(const CoarseLevel& coarse, UnfoldingDomain& fin
   int num_unknowns = 0;
   for (int v = 0; v < n; ++v)
     if (!fixed[v] && fine.movable[v]) unknown[v] = num_unknowns++;
-  return solve_convex_combinations(fine.uv, unknown, num_unknowns, [&](int v, auto& weights) {
+  return solve_weighted_combinations(fine.uv, unknown, num_unknowns, [&](int v, auto& weights) {
     const auto row = fine.vertex_triangles.row(v);
     std::vector<int> chart_triangles;
     for (int t : row)
@@ -552,7 +529,7 @@ bool repair_flips(UnfoldingDomain& domain, int rings) {
   int num_unknowns = 0;
   for (int v = 0; v < n; ++v)
     if (domain.movable[v] && domain.vertex_triangles.row_size(v) > 0) unknown[v] = num_unknowns++;
-  const bool solved = solve_convex_combinations(domain.uv, unknown, num_unknowns, [&](int v, auto& weights) {
+  const bool solved = solve_weighted_combinations(domain.uv, unknown, num_unknowns, [&](int v, auto& weights) {
     const auto row = domain.vertex_triangles.row(v);
     auto corners = [&](int i) {
       const Face& f = domain.triangles[row[i]];

@@ -114,37 +114,46 @@ std::vector<Vec2> floater_parameterization(const Mesh& mesh, const std::string& 
   for (int v = 0; v < num_vertices; ++v)
     if (!on_boundary[v] && topology.vertex_faces.row_size(v) > 0) unknown[v] = num_unknowns++;
 
+  const bool solved = solve_convex_combinations(uv, unknown, num_unknowns, [&](int v, auto& weights) {
+    const std::vector<int> ring = ordered_one_ring(mesh, topology, v, chart_name);
+    const std::optional<std::vector<double>> shaped = shape_preserving_weights(mesh, v, ring, chart_name);
+    for (size_t k = 0; k < ring.size(); ++k) weights.emplace_back(ring[k], shaped ? (*shaped)[k] : 1.0 / ring.size());
+  });
+  if (!solved) throw SolverError("chart '" + chart_name + "': Floater's linear system could not be solved");
+  return uv;
+}
+
+bool solve_convex_combinations(std::vector<Vec2>& uv, const std::vector<int>& unknown, int num_unknowns,
+                               const std::function<void(int, std::vector<std::pair<int, double>>&)>& row_weights) {
+  if (num_unknowns == 0) return true;
   std::vector<Eigen::Triplet<double>> triplets;
   Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(num_unknowns, 2);
-  for (int v = 0; v < num_vertices; ++v) {
+  std::vector<std::pair<int, double>> weights;
+  for (int v = 0; v < static_cast<int>(uv.size()); ++v) {
     if (unknown[v] < 0) continue;
-    const std::vector<int> ring = ordered_one_ring(mesh, topology, v, chart_name);
-    std::optional<std::vector<double>> shaped = shape_preserving_weights(mesh, v, ring, chart_name);
-    if (!shaped) shaped.emplace(ring.size(), 1.0 / ring.size());
-    const std::vector<double>& weights = *shaped;
+    weights.clear();
+    row_weights(v, weights);
+    double total = 0.0;
+    for (const auto& [w, weight] : weights) total += weight;
+    if (!(total > 0.0) || !std::isfinite(total)) return false;
     triplets.emplace_back(unknown[v], unknown[v], 1.0);
-    for (size_t k = 0; k < ring.size(); ++k) {
-      const int w = ring[k];
+    for (const auto& [w, weight] : weights) {
       if (unknown[w] >= 0)
-        triplets.emplace_back(unknown[v], unknown[w], -weights[k]);
+        triplets.emplace_back(unknown[v], unknown[w], -weight);
       else
-        rhs.row(unknown[v]) += weights[k] * uv[w].transpose();
+        rhs.row(unknown[v]) += weight * uv[w].transpose();
     }
   }
-  if (num_unknowns > 0) {
-    Eigen::SparseMatrix<double> matrix(num_unknowns, num_unknowns);
-    matrix.setFromTriplets(triplets.begin(), triplets.end());
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
-    solver.compute(matrix);
-    if (solver.info() != Eigen::Success)
-      throw SolverError("chart '" + chart_name + "': Floater's linear system could not be factorized");
-    const Eigen::MatrixX2d solution = solver.solve(rhs);
-    if (solver.info() != Eigen::Success || !solution.allFinite())
-      throw SolverError("chart '" + chart_name + "': Floater's linear solve failed");
-    for (int v = 0; v < num_vertices; ++v)
-      if (unknown[v] >= 0) uv[v] = solution.row(unknown[v]).transpose();
-  }
-  return uv;
+  Eigen::SparseMatrix<double> matrix(num_unknowns, num_unknowns);
+  matrix.setFromTriplets(triplets.begin(), triplets.end());  // sums a neighbour's repeated weights
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
+  solver.compute(matrix);
+  if (solver.info() != Eigen::Success) return false;
+  const Eigen::MatrixX2d solution = solver.solve(rhs);
+  if (solver.info() != Eigen::Success || !solution.allFinite()) return false;
+  for (int v = 0; v < static_cast<int>(uv.size()); ++v)
+    if (unknown[v] >= 0) uv[v] = solution.row(unknown[v]).transpose();
+  return true;
 }
 
 }  // namespace fa

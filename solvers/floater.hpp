@@ -2,8 +2,10 @@
 // Floater's shape-preserving parameterization (M. S. Floater, "Parametrization and smooth
 // approximation of surface triangulations", CAGD 1997): the initial map of every chart.
 
+#include <functional>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/mesh.hpp"
@@ -26,6 +28,14 @@ namespace fa {
 //! \throw TopologyError if the mesh is not a disk, SolverError if a one-ring is degenerate (zero
 //! length edge, no angle) or the solve fails; both name `chart_name`.
 std::vector<Vec2> floater_parameterization(const Mesh& mesh, const std::string& chart_name);
+
+//! The linear system of a map by convex combinations (Floater's, Tutte's, mean value): for every
+//! vertex with unknown[v] >= 0, uv[v] = Σ w·uv[u] over the (neighbour u, weight w) pairs that
+//! `row_weights(v, pairs)` appends, which sum to 1 (a neighbour may come more than once); the other
+//! vertices keep their uv. Solved with Eigen's sparse LU. False, with uv unchanged, if a row's
+//! weights do not sum to a positive finite number or the solve fails.
+bool solve_convex_combinations(std::vector<Vec2>& uv, const std::vector<int>& unknown, int num_unknowns,
+                               const std::function<void(int, std::vector<std::pair<int, double>>&)>& row_weights);
 
 //! The largest angle, at a vertex, of a triangle of its flattened one-ring for which Floater's
 //! shape-preserving weights are used: π − 1e-4. At a fold the scaled angle is π to rounding
