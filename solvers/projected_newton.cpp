@@ -2,18 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <limits>
 #include <optional>
 
-#include <Eigen/CholmodSupport>
-#include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
-#include <omp.h>
+#include <Eigen/Core>
 #include <tbb/parallel_for.h>
 
 #include "core/errors.hpp"
 #include "metrics/symmetric_dirichlet.hpp"
+#include "solvers/newton_system.hpp"
 #include "solvers/parallel_newton.hpp"
 #include "solvers/projected_hessian.hpp"
 #include "solvers/scaffold_barrier.hpp"
@@ -122,208 +119,6 @@ void limit_vertex_steps(const UnfoldingDomain& domain, double fraction, std::vec
     if (!limited) return;
   }
 }
-
-namespace {
-
-using SparseMatrix = Eigen::SparseMatrix<double>;
-
-// CHOLMOD's supernodal factorization (SuiteSparse 5) opens an OpenMP region of a compile-time 4
-// threads for each large supernode. Beside the charts' own threads on a machine of few cores they
-// mostly wait on each other (on kitten_106k a fifth of the process's CPU time went to futex
-// calls and spinning), so they are kept on the calling thread: the limit is a per-thread ICV
-// (max-active-levels), which leaves OpenMP elsewhere in the process alone.
-class SerialOpenMpScope {
- public:
-  SerialOpenMpScope() : previous_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
-  ~SerialOpenMpScope() { omp_set_max_active_levels(previous_); }
-  SerialOpenMpScope(const SerialOpenMpScope&) = delete;
-  SerialOpenMpScope& operator=(const SerialOpenMpScope&) = delete;
-
- private:
-  int previous_;
-};
-
-// The Newton system: its sparsity pattern, where each triangle's 6×6 block lands in the value
-// array, and the symbolic factorization (fill-reducing ordering, elimination tree). The chart's
-// triangles never change; the scaffold is rebuilt after every iteration. The pattern keeps every
-// vertex pair a scaffold triangle has joined when it was last rebuilt (explicit zeros where none
-// does now). It is rebuilt, with the current scaffold's pairs added, only when more than a few
-// scaffold triangles join vertices it does not couple; such a triangle otherwise contributes the
-// 2×2 diagonal blocks of its Hessian alone — still positive semi-definite, and still stiffening
-// each of its vertices against squeezing it. So the symbolic analysis is redone a few times while
-// the boundary travels and then kept.
-class NewtonSystem {
- public:
-  //! Points the scaffold triangles at their slots, rebuilding the pattern when the variables
-  //! changed or more than `rebuild_fraction` of the scaffold triangles are not in it.
-  void prepare(const UnfoldingDomain& domain, const std::vector<int>& variable, int unknowns,
-               double rebuild_fraction) {
-    if (variable != variable_) {
-      variable_ = variable;
-      chart_pairs_ = coupled_pairs(domain, 0, domain.num_chart_triangles);
-      pairs_.clear();
-      rebuild(domain, unknowns);
-    }
-    slots_.resize(36 * domain.triangles.size());
-    std::vector<int> missing;
-    for (int t = domain.num_chart_triangles; t < static_cast<int>(domain.triangles.size()); ++t)
-      if (!locate(domain.triangles[t], &slots_[36 * static_cast<size_t>(t)], false)) missing.push_back(t);
-    const double scaffold = static_cast<double>(domain.triangles.size() - domain.num_chart_triangles);
-    if (missing.size() > rebuild_fraction * scaffold) {
-      rebuild(domain, unknowns);
-      missing.clear();
-      for (int t = domain.num_chart_triangles; t < static_cast<int>(domain.triangles.size()); ++t)
-        locate(domain.triangles[t], &slots_[36 * static_cast<size_t>(t)], false);
-    }
-    for (int t : missing) locate(domain.triangles[t], &slots_[36 * static_cast<size_t>(t)], true);
-  }
-
-  //! Sums the blocks (chart triangles, then scaffold, in order) into the matrix.
-  void assemble(const std::vector<Matrix6>& blocks) {
-    double* values = matrix_.valuePtr();
-    std::fill(values, values + matrix_.nonZeros(), 0.0);
-    for (size_t t = 0; t < blocks.size(); ++t) {
-      const int* slot = &slots_[36 * t];
-      for (int k = 0; k < 36; ++k)
-        if (slot[k] >= 0) values[slot[k]] += blocks[t](k / 6, k % 6);
-    }
-  }
-
-  double& diagonal(int unknown) { return matrix_.valuePtr()[diagonal_[unknown]]; }
-
-  //! Solves H x = rhs; false if the factorization fails. Large systems go to CHOLMOD's
-  //! supernodal Cholesky (dense kernels), small ones to Eigen's simplicial LDLᵀ (less overhead).
-  bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, int supernodal_min_unknowns) {
-    const bool supernodal = matrix_.rows() >= supernodal_min_unknowns;
-    supernodal_factored_ = supernodal;
-    const SerialOpenMpScope serial;
-    if (!analyzed_) {
-      if (supernodal)
-        supernodal_.analyzePattern(matrix_);
-      else
-        simplicial_.analyzePattern(matrix_);
-      analyzed_ = true;
-    }
-    if (supernodal) return factor_and_solve(supernodal_, rhs, x);
-    return factor_and_solve(simplicial_, rhs, x);
-  }
-
-  //! Solves with the factorization of the last solve() (which must have succeeded).
-  bool solve_again(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
-    if (supernodal_factored_) {
-      x = supernodal_.solve(rhs);
-      return supernodal_.info() == Eigen::Success;
-    }
-    x = simplicial_.solve(rhs);
-    return simplicial_.info() == Eigen::Success;
-  }
-
- private:
-  template <class Solver>
-  bool factor_and_solve(Solver& solver, const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
-    solver.factorize(matrix_);
-    if (solver.info() != Eigen::Success) return false;
-    x = solver.solve(rhs);
-    return solver.info() == Eigen::Success;
-  }
-
-  // The pattern is kept per variable b as the sorted list of the variables a ≥ b it couples
-  // with (b itself first); column 2b of the matrix holds rows 2a, 2a+1 for each of them, column
-  // 2b + 1 the same but for row 2b, so an entry's slot follows from a's place in b's list.
-  int slot_of(int row, int col) const {
-    const int a = row / 2, b = col / 2;
-    const int* begin = coupled_.data() + coupled_offsets_[b];
-    const int* end = coupled_.data() + coupled_offsets_[b + 1];
-    const int* found = std::lower_bound(begin, end, a);
-    if (found == end || *found != a) return -1;
-    const int k = static_cast<int>(found - begin);
-    return matrix_.outerIndexPtr()[col] + 2 * k + row % 2 - col % 2;
-  }
-
-  // The 36 slots of a triangle's block (−1 where a vertex is fixed and, as the matrix stores the
-  // lower triangle, above the diagonal; with `diagonal_only`, off the vertices' own 2×2 blocks);
-  // false if an entry is not in the pattern.
-  bool locate(const Face& f, int* slot, bool diagonal_only) const {
-    bool found = true;
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j) {
-        const int row = variable_[f[i / 2]], col = variable_[f[j / 2]];
-        const int r = 2 * row + i % 2, c = 2 * col + j % 2;
-        const bool wanted = row >= 0 && col >= 0 && r >= c && (!diagonal_only || i / 2 == j / 2);
-        slot[6 * i + j] = wanted ? slot_of(r, c) : -1;
-        if (wanted && slot[6 * i + j] < 0) found = false;
-      }
-    return found;
-  }
-
-  // The variable pairs (b, a), b < a, that triangles [first, last) of the domain join, sorted.
-  std::vector<std::pair<int, int>> coupled_pairs(const UnfoldingDomain& domain, size_t first, size_t last) const {
-    std::vector<std::pair<int, int>> pairs;
-    for (size_t t = first; t < last; ++t)
-      for (int a : domain.triangles[t])
-        for (int b : domain.triangles[t])
-          if (variable_[a] >= 0 && variable_[b] >= 0 && variable_[a] > variable_[b])
-            pairs.emplace_back(variable_[b], variable_[a]);
-    std::sort(pairs.begin(), pairs.end());
-    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-    return pairs;
-  }
-
-  void rebuild(const UnfoldingDomain& domain, int unknowns) {
-    std::vector<std::pair<int, int>> scaffold = coupled_pairs(domain, domain.num_chart_triangles, domain.triangles.size());
-    std::vector<std::pair<int, int>> merged;
-    merged.reserve(pairs_.size() + scaffold.size());
-    std::set_union(pairs_.begin(), pairs_.end(), scaffold.begin(), scaffold.end(), std::back_inserter(merged));
-    pairs_.swap(merged);
-    std::vector<std::pair<int, int>> all;
-    all.reserve(chart_pairs_.size() + pairs_.size());
-    std::set_union(chart_pairs_.begin(), chart_pairs_.end(), pairs_.begin(), pairs_.end(), std::back_inserter(all));
-
-    const int variables = unknowns / 2;
-    coupled_offsets_.assign(variables + 1, 0);
-    coupled_.clear();
-    coupled_.reserve(variables + all.size());
-    size_t next = 0;
-    for (int b = 0; b < variables; ++b) {
-      coupled_.push_back(b);
-      for (; next < all.size() && all[next].first == b; ++next) coupled_.push_back(all[next].second);
-      coupled_offsets_[b + 1] = static_cast<int>(coupled_.size());
-    }
-    matrix_ = SparseMatrix(unknowns, unknowns);
-    matrix_.resizeNonZeros(4 * static_cast<Eigen::Index>(coupled_.size()) - variables);
-    int* outer = matrix_.outerIndexPtr();
-    int* inner = matrix_.innerIndexPtr();
-    int filled = 0;
-    for (int b = 0; b < variables; ++b)
-      for (int j = 0; j < 2; ++j) {
-        outer[2 * b + j] = filled;
-        for (int k = coupled_offsets_[b]; k < coupled_offsets_[b + 1]; ++k)
-          for (int i = 0; i < 2; ++i)
-            if (2 * coupled_[k] + i >= 2 * b + j) inner[filled++] = 2 * coupled_[k] + i;
-      }
-    outer[unknowns] = filled;
-    std::fill(matrix_.valuePtr(), matrix_.valuePtr() + filled, 0.0);
-    slots_.assign(36 * domain.triangles.size(), -1);
-    for (int t = 0; t < domain.num_chart_triangles; ++t) locate(domain.triangles[t], &slots_[36 * t], false);
-    diagonal_.resize(unknowns);
-    for (int i = 0; i < unknowns; ++i) diagonal_[i] = outer[i];
-    analyzed_ = false;
-  }
-
-  std::vector<int> variable_;                // uv vertex → variable (−1: fixed)
-  std::vector<std::pair<int, int>> chart_pairs_;  // variable pairs (b, a), b < a, the chart's triangles join
-  std::vector<std::pair<int, int>> pairs_;        // those the scaffold has joined since the variables changed
-  std::vector<int> coupled_offsets_, coupled_;    // per variable b, the variables a ≥ b the pattern couples
-  SparseMatrix matrix_;                      // lower triangle
-  std::vector<int> slots_;                   // 36 per triangle of the domain
-  std::vector<int> diagonal_;                // per unknown: its diagonal entry's slot
-  bool analyzed_ = false;
-  bool supernodal_factored_ = false;
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> simplicial_;
-  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> supernodal_;
-};
-
-}  // namespace
 
 void ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric,
                                                        std::uint64_t seed, double& energy) const {

@@ -1,0 +1,194 @@
+#include "solvers/newton_system.hpp"
+
+#include <omp.h>
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <iterator>
+
+namespace fa {
+
+namespace {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+// CHOLMOD's supernodal factorization (SuiteSparse 5) opens an OpenMP region of a compile-time 4
+// threads for each large supernode. Beside the charts' own threads on a machine of few cores they
+// mostly wait on each other (on kitten_106k a fifth of the process's CPU time went to futex
+// calls and spinning), so they are kept on the calling thread: the limit is a per-thread ICV
+// (max-active-levels), which leaves OpenMP elsewhere in the process alone.
+class SerialOpenMpScope {
+ public:
+  SerialOpenMpScope() : previous_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
+  ~SerialOpenMpScope() { omp_set_max_active_levels(previous_); }
+  SerialOpenMpScope(const SerialOpenMpScope&) = delete;
+  SerialOpenMpScope& operator=(const SerialOpenMpScope&) = delete;
+
+ private:
+  int previous_;
+};
+
+template <class Solver>
+bool factor_and_solve(Solver& solver, const SparseMatrix& matrix, const Eigen::VectorXd& rhs,
+                      Eigen::VectorXd& x) {
+  solver.factorize(matrix);
+  if (solver.info() != Eigen::Success) return false;
+  x = solver.solve(rhs);
+  return solver.info() == Eigen::Success;
+}
+
+}  // namespace
+
+struct NewtonSystem::Factorizations {
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> simplicial;
+  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> supernodal;
+};
+
+NewtonSystem::NewtonSystem() : factorizations_(std::make_unique<Factorizations>()) {}
+
+NewtonSystem::~NewtonSystem() = default;
+
+void NewtonSystem::prepare(const UnfoldingDomain& domain, const std::vector<int>& variable, int unknowns,
+                           double rebuild_fraction) {
+  if (variable != variable_) {
+    variable_ = variable;
+    chart_pairs_ = coupled_pairs(domain, 0, domain.num_chart_triangles);
+    pairs_.clear();
+    rebuild(domain, unknowns);
+  }
+  slots_.resize(36 * domain.triangles.size());
+  std::vector<int> missing;
+  for (int t = domain.num_chart_triangles; t < static_cast<int>(domain.triangles.size()); ++t)
+    if (!locate(domain.triangles[t], &slots_[36 * static_cast<size_t>(t)], false)) missing.push_back(t);
+  const double scaffold = static_cast<double>(domain.triangles.size() - domain.num_chart_triangles);
+  if (missing.size() > rebuild_fraction * scaffold) {
+    rebuild(domain, unknowns);
+    missing.clear();
+    for (int t = domain.num_chart_triangles; t < static_cast<int>(domain.triangles.size()); ++t)
+      locate(domain.triangles[t], &slots_[36 * static_cast<size_t>(t)], false);
+  }
+  for (int t : missing) locate(domain.triangles[t], &slots_[36 * static_cast<size_t>(t)], true);
+}
+
+void NewtonSystem::assemble(const std::vector<Matrix6>& blocks) {
+  double* values = matrix_.valuePtr();
+  std::fill(values, values + matrix_.nonZeros(), 0.0);
+  for (size_t t = 0; t < blocks.size(); ++t) {
+    const int* slot = &slots_[36 * t];
+    for (int k = 0; k < 36; ++k)
+      if (slot[k] >= 0) values[slot[k]] += blocks[t](k / 6, k % 6);
+  }
+}
+
+bool NewtonSystem::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, int supernodal_min_unknowns) {
+  const bool supernodal = matrix_.rows() >= supernodal_min_unknowns;
+  supernodal_factored_ = supernodal;
+  const SerialOpenMpScope serial;
+  if (!analyzed_) {
+    if (supernodal)
+      factorizations_->supernodal.analyzePattern(matrix_);
+    else
+      factorizations_->simplicial.analyzePattern(matrix_);
+    analyzed_ = true;
+  }
+  if (supernodal) return factor_and_solve(factorizations_->supernodal, matrix_, rhs, x);
+  return factor_and_solve(factorizations_->simplicial, matrix_, rhs, x);
+}
+
+bool NewtonSystem::solve_again(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
+  if (supernodal_factored_) {
+    x = factorizations_->supernodal.solve(rhs);
+    return factorizations_->supernodal.info() == Eigen::Success;
+  }
+  x = factorizations_->simplicial.solve(rhs);
+  return factorizations_->simplicial.info() == Eigen::Success;
+}
+
+// The pattern is kept per variable b as the sorted list of the variables a ≥ b it couples
+// with (b itself first); column 2b of the matrix holds rows 2a, 2a+1 for each of them, column
+// 2b + 1 the same but for row 2b, so an entry's slot follows from a's place in b's list.
+int NewtonSystem::slot_of(int row, int col) const {
+  const int a = row / 2, b = col / 2;
+  const int* begin = coupled_.data() + coupled_offsets_[b];
+  const int* end = coupled_.data() + coupled_offsets_[b + 1];
+  const int* found = std::lower_bound(begin, end, a);
+  if (found == end || *found != a) return -1;
+  const int k = static_cast<int>(found - begin);
+  return matrix_.outerIndexPtr()[col] + 2 * k + row % 2 - col % 2;
+}
+
+// The 36 slots of a triangle's block (−1 where a vertex is fixed and, as the matrix stores the
+// lower triangle, above the diagonal; with `diagonal_only`, off the vertices' own 2×2 blocks);
+// false if an entry is not in the pattern.
+bool NewtonSystem::locate(const Face& f, int* slot, bool diagonal_only) const {
+  bool found = true;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      const int row = variable_[f[i / 2]], col = variable_[f[j / 2]];
+      const int r = 2 * row + i % 2, c = 2 * col + j % 2;
+      const bool wanted = row >= 0 && col >= 0 && r >= c && (!diagonal_only || i / 2 == j / 2);
+      slot[6 * i + j] = wanted ? slot_of(r, c) : -1;
+      if (wanted && slot[6 * i + j] < 0) found = false;
+    }
+  return found;
+}
+
+// The variable pairs (b, a), b < a, that triangles [first, last) of the domain join, sorted.
+std::vector<std::pair<int, int>> NewtonSystem::coupled_pairs(const UnfoldingDomain& domain, size_t first,
+                                                             size_t last) const {
+  std::vector<std::pair<int, int>> pairs;
+  for (size_t t = first; t < last; ++t)
+    for (int a : domain.triangles[t])
+      for (int b : domain.triangles[t])
+        if (variable_[a] >= 0 && variable_[b] >= 0 && variable_[a] > variable_[b])
+          pairs.emplace_back(variable_[b], variable_[a]);
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+void NewtonSystem::rebuild(const UnfoldingDomain& domain, int unknowns) {
+  std::vector<std::pair<int, int>> scaffold =
+      coupled_pairs(domain, domain.num_chart_triangles, domain.triangles.size());
+  std::vector<std::pair<int, int>> merged;
+  merged.reserve(pairs_.size() + scaffold.size());
+  std::set_union(pairs_.begin(), pairs_.end(), scaffold.begin(), scaffold.end(), std::back_inserter(merged));
+  pairs_.swap(merged);
+  std::vector<std::pair<int, int>> all;
+  all.reserve(chart_pairs_.size() + pairs_.size());
+  std::set_union(chart_pairs_.begin(), chart_pairs_.end(), pairs_.begin(), pairs_.end(),
+                 std::back_inserter(all));
+
+  const int variables = unknowns / 2;
+  coupled_offsets_.assign(variables + 1, 0);
+  coupled_.clear();
+  coupled_.reserve(variables + all.size());
+  size_t next = 0;
+  for (int b = 0; b < variables; ++b) {
+    coupled_.push_back(b);
+    for (; next < all.size() && all[next].first == b; ++next) coupled_.push_back(all[next].second);
+    coupled_offsets_[b + 1] = static_cast<int>(coupled_.size());
+  }
+  matrix_ = SparseMatrix(unknowns, unknowns);
+  matrix_.resizeNonZeros(4 * static_cast<Eigen::Index>(coupled_.size()) - variables);
+  int* outer = matrix_.outerIndexPtr();
+  int* inner = matrix_.innerIndexPtr();
+  int filled = 0;
+  for (int b = 0; b < variables; ++b)
+    for (int j = 0; j < 2; ++j) {
+      outer[2 * b + j] = filled;
+      for (int k = coupled_offsets_[b]; k < coupled_offsets_[b + 1]; ++k)
+        for (int i = 0; i < 2; ++i)
+          if (2 * coupled_[k] + i >= 2 * b + j) inner[filled++] = 2 * coupled_[k] + i;
+    }
+  outer[unknowns] = filled;
+  std::fill(matrix_.valuePtr(), matrix_.valuePtr() + filled, 0.0);
+  slots_.assign(36 * domain.triangles.size(), -1);
+  for (int t = 0; t < domain.num_chart_triangles; ++t) locate(domain.triangles[t], &slots_[36 * t], false);
+  diagonal_.resize(unknowns);
+  for (int i = 0; i < unknowns; ++i) diagonal_[i] = outer[i];
+  analyzed_ = false;
+}
+
+}  // namespace fa

@@ -1,0 +1,75 @@
+#pragma once
+// The sparse Newton system of projected Newton (solvers/projected_newton.hpp) over a chart and its
+// scaffold: its sparsity pattern, where each triangle's 6×6 block lands in the value array, and
+// the symbolic factorization (fill-reducing ordering, elimination tree).
+//
+// The chart's triangles never change; the scaffold is rebuilt after every iteration. The pattern
+// keeps every vertex pair a scaffold triangle has joined when it was last rebuilt (explicit zeros
+// where none does now). It is rebuilt, with the current scaffold's pairs added, only when more
+// than a few scaffold triangles join vertices it does not couple; such a triangle otherwise
+// contributes the 2×2 diagonal blocks of its Hessian alone — still positive semi-definite, and
+// still stiffening each of its vertices against squeezing it. So the symbolic analysis is redone
+// a few times while the boundary travels and then kept.
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "solvers/projected_hessian.hpp"
+#include "solvers/unfolding_domain.hpp"
+
+namespace fa {
+
+class NewtonSystem {
+ public:
+  NewtonSystem();
+  ~NewtonSystem();
+  NewtonSystem(const NewtonSystem&) = delete;
+  NewtonSystem& operator=(const NewtonSystem&) = delete;
+
+  //! Points the scaffold triangles at their slots, rebuilding the pattern when the variables
+  //! (`variable`: uv vertex → variable, −1 where fixed; 2 unknowns per variable) changed or more
+  //! than `rebuild_fraction` of the scaffold triangles are not in it.
+  void prepare(const UnfoldingDomain& domain, const std::vector<int>& variable, int unknowns,
+               double rebuild_fraction);
+
+  //! Sums the blocks (one per triangle of the domain: chart triangles, then scaffold, in order)
+  //! into the matrix.
+  void assemble(const std::vector<Matrix6>& blocks);
+
+  //! The matrix's diagonal entry of an unknown.
+  double& diagonal(int unknown) { return matrix_.valuePtr()[diagonal_[unknown]]; }
+
+  //! Solves H x = rhs; false if the factorization fails. Systems of at least
+  //! `supernodal_min_unknowns` unknowns go to CHOLMOD's supernodal Cholesky (dense kernels),
+  //! smaller ones to Eigen's simplicial LDLᵀ (less overhead).
+  bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, int supernodal_min_unknowns);
+
+  //! Solves with the factorization of the last solve() (which must have succeeded).
+  bool solve_again(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
+
+ private:
+  using SparseMatrix = Eigen::SparseMatrix<double>;
+  struct Factorizations;
+
+  int slot_of(int row, int col) const;
+  bool locate(const Face& f, int* slot, bool diagonal_only) const;
+  std::vector<std::pair<int, int>> coupled_pairs(const UnfoldingDomain& domain, size_t first,
+                                                 size_t last) const;
+  void rebuild(const UnfoldingDomain& domain, int unknowns);
+
+  std::vector<int> variable_;                     // uv vertex → variable (−1: fixed)
+  std::vector<std::pair<int, int>> chart_pairs_;  // variable pairs (b, a), b < a, the chart's triangles join
+  std::vector<std::pair<int, int>> pairs_;        // those the scaffold has joined since the variables changed
+  std::vector<int> coupled_offsets_, coupled_;    // per variable b, the variables a ≥ b the pattern couples
+  SparseMatrix matrix_;                           // lower triangle
+  std::vector<int> slots_;                        // 36 per triangle of the domain
+  std::vector<int> diagonal_;                     // per unknown: its diagonal entry's slot
+  bool analyzed_ = false;
+  bool supernodal_factored_ = false;
+  std::unique_ptr<Factorizations> factorizations_;
+};
+
+}  // namespace fa
