@@ -2,9 +2,11 @@
 
 #include <omp.h>
 
-#include <Eigen/CholmodSupport>
+#include <cholmod.h>
+
 #include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 
 namespace fa {
@@ -29,23 +31,118 @@ class SerialOpenMpScope {
   int previous_;
 };
 
-template <class Solver>
-bool factor_and_solve(Solver& solver, const SparseMatrix& matrix, const Eigen::VectorXd& rhs,
-                      Eigen::VectorXd& x) {
-  solver.factorize(matrix);
-  if (solver.info() != Eigen::Success) return false;
-  x = solver.solve(rhs);
-  return solver.info() == Eigen::Success;
-}
+// CHOLMOD's supernodal LLᵀ of a matrix stored as its lower triangle. The fill-reducing ordering
+// of the last analysis that computed one is kept for later patterns of the same size (see the
+// header).
+class SupernodalCholesky {
+ public:
+  explicit SupernodalCholesky(const NewtonSolveOptions& options) : fill_growth_(options.reorder_fill_growth) {
+    cholmod_start(&common_);
+    common_.print = 0;  // failures are reported to the caller, not printed
+    common_.supernodal = CHOLMOD_SUPERNODAL;
+    for (size_t& size : common_.nrelax)
+      size = static_cast<size_t>(std::lround(static_cast<double>(size) * options.supernode_relaxation));
+    if (options.ordering != FillOrdering::Automatic) {
+      common_.nmethods = 1;
+      common_.method[0].ordering = options.ordering == FillOrdering::Amd     ? CHOLMOD_AMD
+                                   : options.ordering == FillOrdering::Metis ? CHOLMOD_METIS
+                                                                             : CHOLMOD_NESDIS;
+    }
+  }
+  ~SupernodalCholesky() {
+    if (factor_) cholmod_free_factor(&factor_, &common_);
+    cholmod_finish(&common_);
+  }
+  SupernodalCholesky(const SupernodalCholesky&) = delete;
+  SupernodalCholesky& operator=(const SupernodalCholesky&) = delete;
+
+  void forget_ordering() { ordering_.clear(); }
+
+  //! The symbolic analysis of the matrix's pattern; false if it fails. `ordered`: whether it
+  //! computed a fresh ordering.
+  bool analyze(SparseMatrix& matrix, bool& ordered) {
+    cholmod_sparse a = view(matrix);
+    free_factor();
+    ordered = false;
+    if (!ordering_.empty()) {
+      const int methods = common_.nmethods, method = common_.method[0].ordering;
+      common_.nmethods = 1;
+      common_.method[0].ordering = CHOLMOD_GIVEN;
+      factor_ = cholmod_analyze_p(&a, ordering_.data(), nullptr, 0, &common_);
+      common_.nmethods = methods;
+      common_.method[0].ordering = method;
+      if (factor_ && common_.lnz <= fill_growth_ * ordered_fill_) return true;
+      free_factor();
+    }
+    factor_ = cholmod_analyze(&a, &common_);
+    if (!factor_) return false;
+    ordered = true;
+    ordered_fill_ = common_.lnz;
+    const int* perm = static_cast<const int*>(factor_->Perm);
+    ordering_.assign(perm, perm + factor_->n);
+    return true;
+  }
+
+  //! The numeric factorization of the analyzed matrix; false unless it is positive definite.
+  bool factorize(SparseMatrix& matrix) {
+    cholmod_sparse a = view(matrix);
+    return cholmod_factorize(&a, factor_, &common_) && common_.status == CHOLMOD_OK &&
+           factor_->minor == factor_->n;
+  }
+
+  bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
+    Eigen::VectorXd copy = rhs;
+    cholmod_dense b{};
+    b.nrow = b.nzmax = b.d = static_cast<size_t>(copy.size());
+    b.ncol = 1;
+    b.x = copy.data();
+    b.xtype = CHOLMOD_REAL;
+    b.dtype = CHOLMOD_DOUBLE;
+    cholmod_dense* solution = cholmod_solve(CHOLMOD_A, factor_, &b, &common_);
+    if (!solution) return false;
+    x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(solution->x), copy.size());
+    cholmod_free_dense(&solution, &common_);
+    return true;
+  }
+
+ private:
+  static cholmod_sparse view(SparseMatrix& matrix) {
+    cholmod_sparse a{};
+    a.nrow = static_cast<size_t>(matrix.rows());
+    a.ncol = static_cast<size_t>(matrix.cols());
+    a.nzmax = static_cast<size_t>(matrix.nonZeros());
+    a.p = matrix.outerIndexPtr();
+    a.i = matrix.innerIndexPtr();
+    a.x = matrix.valuePtr();
+    a.stype = -1;  // symmetric, lower triangle stored
+    a.itype = CHOLMOD_INT;
+    a.xtype = CHOLMOD_REAL;
+    a.dtype = CHOLMOD_DOUBLE;
+    a.sorted = 1;
+    a.packed = 1;
+    return a;
+  }
+  void free_factor() {
+    if (factor_) cholmod_free_factor(&factor_, &common_);
+  }
+
+  cholmod_common common_;
+  cholmod_factor* factor_ = nullptr;
+  std::vector<int> ordering_;  // of the last analysis that ordered; empty: none kept
+  double ordered_fill_ = 0.0;  // nnz(L) with it then
+  double fill_growth_;
+};
 
 }  // namespace
 
 struct NewtonSystem::Factorizations {
+  explicit Factorizations(const NewtonSolveOptions& options) : supernodal(options) {}
   Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> simplicial;
-  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> supernodal;
+  SupernodalCholesky supernodal;
 };
 
-NewtonSystem::NewtonSystem() : factorizations_(std::make_unique<Factorizations>()) {}
+NewtonSystem::NewtonSystem(NewtonSolveOptions options)
+    : options_(options), factorizations_(std::make_unique<Factorizations>(options)) {}
 
 NewtonSystem::~NewtonSystem() = default;
 
@@ -53,6 +150,7 @@ void NewtonSystem::prepare(const UnfoldingDomain& domain, const std::vector<int>
                            double rebuild_fraction) {
   if (variable != variable_) {
     variable_ = variable;
+    factorizations_->supernodal.forget_ordering();
     chart_pairs_ = coupled_pairs(domain, 0, domain.num_chart_triangles);
     pairs_.clear();
     rebuild(domain, unknowns);
@@ -81,26 +179,28 @@ void NewtonSystem::assemble(const std::vector<Matrix6>& blocks) {
   }
 }
 
-bool NewtonSystem::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, int supernodal_min_unknowns) {
-  const bool supernodal = matrix_.rows() >= supernodal_min_unknowns;
+bool NewtonSystem::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
+  const bool supernodal = matrix_.rows() >= options_.supernodal_min_unknowns;
   supernodal_factored_ = supernodal;
   const SerialOpenMpScope serial;
   if (!analyzed_) {
-    if (supernodal)
-      factorizations_->supernodal.analyzePattern(matrix_);
-    else
+    ++analyses_;
+    if (supernodal) {
+      bool ordered = false;
+      if (!factorizations_->supernodal.analyze(matrix_, ordered)) return false;
+      orderings_ += ordered;
+    } else {
       factorizations_->simplicial.analyzePattern(matrix_);
+    }
     analyzed_ = true;
   }
-  if (supernodal) return factor_and_solve(factorizations_->supernodal, matrix_, rhs, x);
-  return factor_and_solve(factorizations_->simplicial, matrix_, rhs, x);
+  if (supernodal) return factorizations_->supernodal.factorize(matrix_) && solve_again(rhs, x);
+  factorizations_->simplicial.factorize(matrix_);
+  return factorizations_->simplicial.info() == Eigen::Success && solve_again(rhs, x);
 }
 
 bool NewtonSystem::solve_again(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
-  if (supernodal_factored_) {
-    x = factorizations_->supernodal.solve(rhs);
-    return factorizations_->supernodal.info() == Eigen::Success;
-  }
+  if (supernodal_factored_) return factorizations_->supernodal.solve(rhs, x);
   x = factorizations_->simplicial.solve(rhs);
   return factorizations_->simplicial.info() == Eigen::Success;
 }

@@ -10,6 +10,14 @@
 // contributes the 2×2 diagonal blocks of its Hessian alone — still positive semi-definite, and
 // still stiffening each of its vertices against squeezing it. So the symbolic analysis is redone
 // a few times while the boundary travels and then kept.
+//
+// Large systems are factored by CHOLMOD's supernodal Cholesky. Its fill-reducing ordering
+// (nested dissection by default, the costliest part of the symbolic analysis) is kept when the
+// pattern is rebuilt for the same variables: the new pattern differs from the old one only by the
+// few pairs the scaffold has newly joined, so the old ordering fills it nearly as little, and the
+// symbolic analysis with a given ordering costs a tenth of one that orders. The matrix is ordered
+// afresh when the kept ordering's factor grows beyond `reorder_fill_growth` times the fill of the
+// last fresh ordering.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -22,9 +30,28 @@
 
 namespace fa {
 
+//! Fill-reducing orderings of CHOLMOD's analysis; `automatic` is CHOLMOD's own choice (AMD, and
+//! METIS as well when AMD's factor needs many flops per entry).
+enum class FillOrdering { Automatic, Amd, Metis, NestedDissection };
+
+struct NewtonSolveOptions {
+  //! Systems with at least this many unknowns go to CHOLMOD's supernodal Cholesky (dense kernels),
+  //! smaller ones to Eigen's simplicial LDLᵀ (less overhead).
+  int supernodal_min_unknowns = 20000;
+  //! The supernodal factorization's ordering.
+  FillOrdering ordering = FillOrdering::NestedDissection;
+  //! Multiplies CHOLMOD's supernode amalgamation sizes (`nrelax`; its defaults 4, 16, 48 at 1):
+  //! larger supernodes add explicit zeros to the factor but fewer, larger dense kernels, each of
+  //! which costs CHOLMOD an OpenMP region even on one thread.
+  double supernode_relaxation = 2.0;
+  //! A kept ordering serves a rebuilt pattern while its factor has at most this many times the
+  //! entries of the last fresh ordering's (1: order every new pattern afresh).
+  double reorder_fill_growth = 1.2;
+};
+
 class NewtonSystem {
  public:
-  NewtonSystem();
+  explicit NewtonSystem(NewtonSolveOptions options = {});
   ~NewtonSystem();
   NewtonSystem(const NewtonSystem&) = delete;
   NewtonSystem& operator=(const NewtonSystem&) = delete;
@@ -42,13 +69,15 @@ class NewtonSystem {
   //! The matrix's diagonal entry of an unknown.
   double& diagonal(int unknown) { return matrix_.valuePtr()[diagonal_[unknown]]; }
 
-  //! Solves H x = rhs; false if the factorization fails. Systems of at least
-  //! `supernodal_min_unknowns` unknowns go to CHOLMOD's supernodal Cholesky (dense kernels),
-  //! smaller ones to Eigen's simplicial LDLᵀ (less overhead).
-  bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x, int supernodal_min_unknowns);
+  //! Solves H x = rhs; false if the factorization fails.
+  bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
 
   //! Solves with the factorization of the last solve() (which must have succeeded).
   bool solve_again(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
+
+  //! Symbolic analyses so far, and how many of them computed a fresh ordering.
+  int analyses() const { return analyses_; }
+  int orderings() const { return orderings_; }
 
  private:
   using SparseMatrix = Eigen::SparseMatrix<double>;
@@ -60,6 +89,8 @@ class NewtonSystem {
                                                  size_t last) const;
   void rebuild(const UnfoldingDomain& domain, int unknowns);
 
+  NewtonSolveOptions options_;
+
   std::vector<int> variable_;                     // uv vertex → variable (−1: fixed)
   std::vector<std::pair<int, int>> chart_pairs_;  // variable pairs (b, a), b < a, the chart's triangles join
   std::vector<std::pair<int, int>> pairs_;        // those the scaffold has joined since the variables changed
@@ -69,6 +100,7 @@ class NewtonSystem {
   std::vector<int> diagonal_;                     // per unknown: its diagonal entry's slot
   bool analyzed_ = false;
   bool supernodal_factored_ = false;
+  int analyses_ = 0, orderings_ = 0;
   std::unique_ptr<Factorizations> factorizations_;
 };
 

@@ -23,7 +23,25 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   line_search.read(options);
   options.read("scaffold_weight", scaffold_weight);
   options.read("extrapolation_armijo", extrapolation_armijo);
-  options.read("supernodal_min_unknowns", supernodal_min_unknowns);
+  options.read("supernodal_min_unknowns", newton_solve.supernodal_min_unknowns);
+  std::string ordering = "nested-dissection";
+  options.read("supernodal_ordering", ordering);
+  if (ordering == "nested-dissection")
+    newton_solve.ordering = FillOrdering::NestedDissection;
+  else if (ordering == "metis")
+    newton_solve.ordering = FillOrdering::Metis;
+  else if (ordering == "amd")
+    newton_solve.ordering = FillOrdering::Amd;
+  else if (ordering == "automatic")
+    newton_solve.ordering = FillOrdering::Automatic;
+  else
+    throw ConfigError(options.where() + ": supernodal_ordering must be nested-dissection, metis, amd or automatic");
+  options.read("supernode_relaxation", newton_solve.supernode_relaxation);
+  options.read("reorder_fill_growth", newton_solve.reorder_fill_growth);
+  if (!(newton_solve.supernode_relaxation >= 1.0 && newton_solve.supernode_relaxation <= 4.0))
+    throw ConfigError(options.where() + ": supernode_relaxation must be in [1, 4]");
+  if (!(newton_solve.reorder_fill_growth >= 1.0))
+    throw ConfigError(options.where() + ": reorder_fill_growth must be >= 1");
   options.read("pattern_rebuild_fraction", pattern_rebuild_fraction);
   options.read("vertex_step_limits_below", vertex_step_limits_below);
   options.read("scaffold_slides", scaffold_slides);
@@ -153,7 +171,7 @@ void ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, 
 OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, const StretchMetric& metric,
                                                       std::uint64_t seed, Progress& progress) const {
   const SymmetricDirichletMetric barrier;
-  NewtonSystem system;
+  NewtonSystem system(options_.newton_solve);
   std::vector<Matrix6> blocks;
   std::vector<double> gradient, direction, area_gradient;
   std::vector<Vec2> start;
@@ -205,7 +223,7 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
         rhs[2 * variable[v]] = -gradient[2 * v];
         rhs[2 * variable[v] + 1] = -gradient[2 * v + 1];
       }
-    const bool solved = system.solve(rhs, step, options_.supernodal_min_unknowns);
+    const bool solved = system.solve(rhs, step);
     if (solved && objective.uses_global_scale()) {
       // The Newton step of the problem "minimize at the fixed UV area": the step minus the
       // multiple of H⁻¹∇A that makes ∇A·step = 0 (one more solve with the same factors). The

@@ -23,6 +23,7 @@
 // thread count.
 
 #include "solvers/coarse_to_fine.hpp"
+#include "solvers/newton_system.hpp"
 #include "solvers/optimizer.hpp"
 #include "solvers/scaffold_contact.hpp"
 
@@ -42,9 +43,13 @@ struct ProjectedNewtonOptions {
   //! A full step that lowers the energy by more than this fraction of the linear prediction is
   //! tried at twice the length, again and again while the energy keeps falling (default 0.5).
   double extrapolation_armijo = 0.5;
-  //! Systems with at least this many unknowns (2 per movable vertex) are factored by CHOLMOD's
-  //! supernodal Cholesky, smaller ones by Eigen's simplicial LDLᵀ (default 20000).
-  int supernodal_min_unknowns = 20000;
+  //! How the Newton systems are factored (solvers/newton_system.hpp): systems with at least
+  //! `supernodal_min_unknowns` unknowns (2 per movable vertex; default 20000) by CHOLMOD's
+  //! supernodal Cholesky, smaller ones by Eigen's simplicial LDLᵀ. Options of the supernodal one:
+  //! `supernodal_ordering` (nested-dissection (default) | metis | amd | automatic),
+  //! `supernode_relaxation` (default 2) and `reorder_fill_growth` (default 1.2; 1 orders every
+  //! new pattern afresh).
+  NewtonSolveOptions newton_solve;
   //! The sparsity pattern (and its symbolic factorization) is rebuilt when more than this fraction
   //! of the scaffold triangles join vertices it does not couple (default 0.02); the others then
   //! add only the diagonal blocks of their Hessians.

@@ -252,6 +252,12 @@ TEST(ProjectedNewton, BadOptionsAreConfigErrors) {
   EXPECT_THROW(make_scaffold("{name: projected-newton, kernel_fraction: 1.5}", "green-lagrange"), ConfigError);
   EXPECT_THROW(make_scaffold("{name: projected-newton, extrapolation_armijo: 0}", "green-lagrange"), ConfigError);
   EXPECT_THROW(make_scaffold("{name: projected-newton, scaffold_stiffness: 1}", "green-lagrange"), ConfigError);
+  EXPECT_THROW(make_scaffold("{name: projected-newton, supernodal_ordering: colamd}", "green-lagrange"), ConfigError);
+  EXPECT_THROW(make_scaffold("{name: projected-newton, supernode_relaxation: 0.5}", "green-lagrange"), ConfigError);
+  EXPECT_THROW(make_scaffold("{name: projected-newton, supernode_relaxation: 5}", "green-lagrange"), ConfigError);
+  EXPECT_THROW(make_scaffold("{name: projected-newton, reorder_fill_growth: 0.9}", "green-lagrange"), ConfigError);
+  EXPECT_NO_THROW(make_scaffold("{name: projected-newton, supernodal_ordering: amd, supernode_relaxation: 1, "
+                                "reorder_fill_growth: 1}", "green-lagrange"));
 }
 
 // An optimizer that fails in a chosen way, for the parameterizer's fallback.
