@@ -41,8 +41,9 @@ struct NewtonSolveOptions {
   //! The supernodal factorization's ordering.
   FillOrdering ordering = FillOrdering::NestedDissection;
   //! Multiplies CHOLMOD's supernode amalgamation sizes (`nrelax`; its defaults 4, 16, 48 at 1):
-  //! larger supernodes add explicit zeros to the factor but fewer, larger dense kernels, each of
-  //! which costs CHOLMOD an OpenMP region even on one thread.
+  //! larger supernodes add explicit zeros to the factor but make fewer, larger dense kernels, each
+  //! of which costs CHOLMOD an OpenMP region (and a futex call) even on one thread. In [1, 4]: on
+  //! kitten_106k's largest chart 2 factors fastest, 3 already slower than 1.
   double supernode_relaxation = 2.0;
   //! A kept ordering serves a rebuilt pattern while its factor has at most this many times the
   //! entries of the last fresh ordering's (1: order every new pattern afresh).
