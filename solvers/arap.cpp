@@ -44,8 +44,9 @@ Matrix2 closest_rotation(const Matrix2& j) {
 }  // namespace
 
 std::vector<Vec2> arap_parameterization(const Mesh& mesh, std::vector<Vec2> uv, const ArapOptions& options,
-                                        const std::string& chart_name) {
-  if (uv.size() != static_cast<size_t>(mesh.num_vertices()))
+                                        const std::string& chart_name, std::span<const char> pinned_vertices) {
+  if (uv.size() != static_cast<size_t>(mesh.num_vertices()) ||
+      !(pinned_vertices.empty() || pinned_vertices.size() == uv.size()))
     throw SolverError("chart '" + chart_name + "': ARAP's starting map has the wrong number of vertices");
   if (options.iterations <= 0) return uv;
 
@@ -53,14 +54,15 @@ std::vector<Vec2> arap_parameterization(const Mesh& mesh, std::vector<Vec2> uv, 
   std::vector<TriangleGradients> gradients(num_faces);
   for (int f = 0; f < num_faces; ++f) gradients[f] = triangle_gradients(mesh, mesh.faces[f]);
 
-  // Unknowns: every vertex of a face but one, pinned, which fixes the translation (the rotations
-  // fix the rest). The system Σ_t A_t g_k·g_l is the cotangent Laplacian, definite once pinned.
+  // Unknowns: every vertex of a face but the pinned ones (by default one, which fixes the
+  // translation; the rotations fix the rest). The system Σ_t A_t g_k·g_l is the cotangent
+  // Laplacian, definite once a vertex is pinned.
   std::vector<int> unknown(num_vertices, -1);
   int pinned = -1, count = 0;
   for (const Face& f : mesh.faces)
     for (int v : f)
       if (unknown[v] < 0 && v != pinned) {
-        if (pinned < 0)
+        if (!pinned_vertices.empty() ? pinned_vertices[v] != 0 : pinned < 0)
           pinned = v;
         else
           unknown[v] = count++;
@@ -99,9 +101,9 @@ std::vector<Vec2> arap_parameterization(const Mesh& mesh, std::vector<Vec2> uv, 
       const TriangleGradients& g = gradients[f];
       if (g.area == 0.0) continue;
       const Face& face = mesh.faces[f];
-      Matrix2 pinned_part = Matrix2::Zero();  // the pinned corner's share of J, moved to the right side
+      Matrix2 pinned_part = Matrix2::Zero();  // the pinned corners' share of J, moved to the right side
       for (int k = 0; k < 3; ++k)
-        if (face[k] == pinned) pinned_part = uv[pinned] * g.g[k].transpose();
+        if (unknown[face[k]] < 0) pinned_part += uv[face[k]] * g.g[k].transpose();
       for (int k = 0; k < 3; ++k)
         if (unknown[face[k]] >= 0)
           rhs.row(unknown[face[k]]) += (g.area * (rotation[f] - pinned_part) * g.g[k]).transpose();

@@ -9,6 +9,7 @@
 // redistributed. ARAP's energy Σ A_t ‖J_t − R_t‖² already asks for the areas and the angles of
 // the surface, so its minimizer is near Green-Lagrange's.
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,10 @@ struct ArapOptions {
 //! where the start is strongly compressed, and its free boundary can cross itself; callers check
 //! the result (check_embedding).
 //! \throw SolverError naming `chart_name` if the system cannot be solved.
+//! With `pinned` (#V, nonzero: the vertex keeps its UV; empty: the first vertex of the first face
+//! is pinned), the global step solves for the other vertices only: a fixed boundary that ARAP
+//! cannot make cross itself.
 std::vector<Vec2> arap_parameterization(const Mesh& mesh, std::vector<Vec2> uv, const ArapOptions& options,
-                                        const std::string& chart_name);
+                                        const std::string& chart_name, std::span<const char> pinned = {});
 
 }  // namespace fa

@@ -16,6 +16,7 @@
 #include <unordered_map>
 
 #include "core/errors.hpp"
+#include "solvers/arap.hpp"
 #include "solvers/floater.hpp"
 
 namespace fa {
@@ -562,6 +563,35 @@ bool repair_flips(UnfoldingDomain& domain, int rings) {
     }
   });
   return solved && domain_is_embedded(domain);
+}
+
+bool relax_inside_by_arap(UnfoldingDomain& domain, const UnfoldingObjective& objective, int iterations,
+                          int repair_rings) {
+  if (iterations <= 0) return false;
+  const double before = objective.total();
+  if (!std::isfinite(before)) return false;
+  Mesh chart;
+  chart.positions = domain.positions;
+  chart.faces.assign(domain.triangles.begin(), domain.triangles.begin() + domain.num_chart_triangles);
+  std::vector<char> held(domain.num_chart_vertices, 0);
+  for (int v : domain.outer_boundary) held[v] = 1;
+  for (const auto& e : domain.constraint_edges)
+    for (int v : e)
+      if (v < domain.num_chart_vertices) held[v] = 1;
+  for (int v = 0; v < domain.num_chart_vertices; ++v)
+    if (!domain.movable[v]) held[v] = 1;
+  const std::vector<Vec2> original = domain.uv;
+  std::vector<Vec2> relaxed(original.begin(), original.begin() + domain.num_chart_vertices);
+  bool lower = false;
+  try {
+    relaxed = arap_parameterization(chart, std::move(relaxed), ArapOptions{iterations}, domain.chart_name, held);
+    std::copy(relaxed.begin(), relaxed.end(), domain.uv.begin());
+    lower = repair_flips(domain, repair_rings) && objective.total() < before;
+  } catch (const SolverError&) {
+  }
+  if (!lower) domain.uv = original;
+  retriangulate_scaffold(domain);
+  return lower;
 }
 
 bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, int repair_rings) {

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "solvers/unfolding_domain.hpp"
+#include "solvers/unfolding_objective.hpp"
 
 namespace fa {
 
@@ -54,6 +55,10 @@ struct CoarseToFineOptions {
   //! triangles that straddle coarse edges, which would otherwise take the global iterations
   //! many steps that each halve it.
   int local_sweeps = 4;
+  //! Local/global iterations of ARAP (solvers/arap.hpp) over the chart's inside, its boundaries
+  //! held, from the carried-over map, before the local sweeps (relax_inside_by_arap; default 10,
+  //! option `prolongation_arap_iterations`; 0 never).
+  int arap_iterations = 10;
   //! Where the carried-over map flips triangles, their corners and this many rings of vertices
   //! around them are placed anew (repair_flips; default 2).
   int repair_rings = 2;
@@ -88,6 +93,19 @@ std::optional<CoarseLevel> make_coarse_level(const UnfoldingDomain& fine, const 
 //! still come out flipped, repair_flips mends them. Returns whether the result is flip-free (its
 //! scaffold rebuilt); otherwise the fine map is left anywhere.
 bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, int repair_rings);
+
+//! Moves the chart's inner vertices to the map that `iterations` ARAP iterations reach from the
+//! current one with every boundary vertex (outer boundary and holes) held where it is, mends
+//! what that flips (repair_flips with `repair_rings`, which may move boundary vertices near the
+//! flips) and keeps the result when the objective is lower; otherwise leaves the map as it was.
+//! Why: the carried-over map follows the coarse optimum at the coarse vertices but between them
+//! only the 3D one-rings' shape, an error spread over the whole chart (kitten_106k's charts start
+//! 10–30 times above their fine optimum) that Newton steps, cut short by triangles about to flip,
+//! remove over tens of iterations; one factorization of the chart's Laplacian removes part of it
+//! at once. Held, the boundary cannot cross itself (with a free boundary ARAP's does on kitten's
+//! charts). Returns whether the map changed; the domain stays embedded either way.
+bool relax_inside_by_arap(UnfoldingDomain& domain, const UnfoldingObjective& objective, int iterations,
+                          int repair_rings);
 
 //! Makes a domain whose scaffold is built (its chart's boundary simple) but some of whose
 //! triangles are flipped or nearly so flip-free again, changing the map little elsewhere: every

@@ -28,13 +28,14 @@ nlohmann::json OptimizationReport::to_json() const {
 
 OptimizationReport run_sweeps(UnfoldingDomain& domain, const StretchMetric& metric, const SweepOptions& options,
                               const std::function<void(int, const UnfoldingObjective&)>& sweep, const std::string& stage,
-                              Progress& progress, double initial_energy) {
+                              Progress& progress, double initial_energy, const CutStepRule& cut_steps) {
   const UnfoldingObjective objective(domain, metric);
   OptimizationReport report;
   report.initial_energy = report.final_energy = std::isnan(initial_energy) ? objective.total() : initial_energy;
   if (!std::isfinite(report.initial_energy))
     throw SolverError("chart '" + domain.chart_name + "': the map to optimize has a flipped triangle");
   const double floor = 1e-14 * domain.surface_area;
+  int retried = 0;  // sweeps in a row that went on only because their step was cut short
   for (int s = 0; s < options.max_sweeps; ++s) {
     sweep(s, objective);
     retriangulate_scaffold(domain);
@@ -45,7 +46,15 @@ OptimizationReport run_sweeps(UnfoldingDomain& domain, const StretchMetric& metr
     report.final_energy = energy;
     report.sweeps = s + 1;
     progress.report(stage, static_cast<double>(s + 1) / options.max_sweeps);
-    if (decrease <= options.tolerance * (energy + decrease) || decrease <= floor) break;
+    if (decrease <= floor) break;
+    if (decrease > options.tolerance * (energy + decrease)) {
+      retried = 0;
+      continue;
+    }
+    if (!cut_steps.model_decrease_left || retried >= cut_steps.retries ||
+        !(cut_steps.model_decrease_left() > options.tolerance * energy))
+      break;
+    ++retried;
   }
   return report;
 }

@@ -57,12 +57,23 @@ class Optimizer {
 
 using OptimizerRegistry = Registry<Optimizer>;
 
+//! What lets run_sweeps go on after a sweep that lowered the objective by less than the tolerance:
+//! `model_decrease_left()`, the decrease the sweep's own model still promised beyond the step it
+//! took (0 when its step was not cut short), above tolerance × the objective, at most `retries`
+//! times in a row. Empty: the realized decrease alone decides.
+struct CutStepRule {
+  std::function<double()> model_decrease_left;
+  int retries = 0;
+};
+
 //! The loop the optimizers share: `sweep(index, objective)` moves vertices once over the domain,
 //! then the scaffold is rebuilt and the objective compared with the previous sweep's.
 //! `initial_energy`, when the caller knows it, is the objective at the start (NaN: computed).
+//! A sweep that does not lower the objective by more than 1e-14 × the chart's area always ends it.
 OptimizationReport run_sweeps(UnfoldingDomain& domain, const StretchMetric& metric, const SweepOptions& options,
                               const std::function<void(int, const UnfoldingObjective&)>& sweep, const std::string& stage,
-                              Progress& progress, double initial_energy = std::numeric_limits<double>::quiet_NaN());
+                              Progress& progress, double initial_energy = std::numeric_limits<double>::quiet_NaN(),
+                              const CutStepRule& cut_steps = {});
 
 //! The largest t ≥ 0 for which moving v from its UV by t·d keeps every triangle around v
 //! positively oriented (+inf when none bounds it), and the same for negative t as a negative

@@ -40,6 +40,9 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   options.read("coarsening", coarse_to_fine.coarsening);
   options.read("prolongation_local_sweeps", coarse_to_fine.local_sweeps);
   options.read("prolongation_repair_rings", coarse_to_fine.repair_rings);
+  options.read("prolongation_arap_iterations", coarse_to_fine.arap_iterations);
+  options.read("cut_step_retries", cut_step_retries);
+  if (cut_step_retries < 0) throw ConfigError(options.where() + ": cut_step_retries must be >= 0");
   std::string level = "edge-collapse";
   options.read("coarse_level", level);
   if (level == "edge-collapse")
@@ -50,6 +53,8 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
     throw ConfigError(options.where() + ": coarse_level must be edge-collapse or delaunay");
   if (!(coarse_to_fine.coarsening > 1.0)) throw ConfigError(options.where() + ": coarsening must be > 1");
   if (coarse_to_fine.local_sweeps < 0) throw ConfigError(options.where() + ": prolongation_local_sweeps must be >= 0");
+  if (coarse_to_fine.arap_iterations < 0)
+    throw ConfigError(options.where() + ": prolongation_arap_iterations must be >= 0");
   if (coarse_to_fine.repair_rings < 0) throw ConfigError(options.where() + ": prolongation_repair_rings must be >= 0");
   if (!(pattern_rebuild_fraction >= 0.0)) throw ConfigError(options.where() + ": pattern_rebuild_fraction must be >= 0");
   if (!(scaffold_weight >= 0.0)) throw ConfigError(options.where() + ": scaffold_weight must be >= 0");
@@ -132,6 +137,8 @@ void ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, 
     try {
       retriangulate_scaffold(domain);  // throws if the carried-over boundary crosses itself
       const UnfoldingObjective objective(domain, metric);
+      relax_inside_by_arap(domain, objective, options_.coarse_to_fine.arap_iterations,
+                           options_.coarse_to_fine.repair_rings);
       ParallelNewtonOptions local;
       for (int s = 0; s < options_.coarse_to_fine.local_sweeps; ++s) {
         parallel_newton_sweep(domain, objective, local);
@@ -157,7 +164,9 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
   std::vector<Matrix6> blocks;
   std::vector<double> gradient, direction, area_gradient;
   std::vector<Vec2> start;
+  double model_decrease_left = 0.0;  // of the last iteration's step (see cut_step_retries)
   auto iteration = [&](int, const UnfoldingObjective& objective) {
+    model_decrease_left = 0.0;
     const int num_uv = static_cast<int>(domain.uv.size());
     std::vector<int> variable(num_uv, -1);
     int count = 0;
@@ -304,6 +313,9 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
         value = longer;
       }
     }
+    // The quadratic model along the Newton direction, E + slope·(t − t²/2), still promises
+    // −slope·(1 − t)²/2 beyond a step cut short at t (by a flip bound or backtracking).
+    if (t < 1.0) model_decrease_left = -slope * (1.0 - t) * (1.0 - t) / 2.0;
     slide_through_scaffold(domain, direction, t, flip_limit, options_.scaffold_slides,
                            options_.line_search.kernel_fraction, [&](double limit) {
       // The line search above from the current map, its scaffold rebuilt: the barrier at the
@@ -322,7 +334,8 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
   double energy = initial_energy;
   if (std::isfinite(energy)) start_from_coarse_level(domain, metric, seed, energy);
   OptimizationReport report =
-      run_sweeps(domain, metric, options_.sweeps, iteration, "projected-newton", progress, energy);
+      run_sweeps(domain, metric, options_.sweeps, iteration, "projected-newton", progress, energy,
+                 {[&] { return model_decrease_left; }, options_.cut_step_retries});
   report.initial_energy = initial_energy;
   return report;
 }

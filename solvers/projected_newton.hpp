@@ -62,10 +62,17 @@ struct ProjectedNewtonOptions {
   //! no longer has it, the step goes on along the same direction, up to this many times per
   //! iteration (default 8; 0 never).
   int scaffold_slides = 8;
+  //! When an iteration lowers the energy by less than the tolerance because its step was cut short
+  //! (by a triangle about to flip or by backtracking) while the Newton model still promised more
+  //! than the tolerance beyond it, the iterations go on, up to this many times in a row (default
+  //! 3; 0: stop on the realized decrease alone). Without it a single step cut to 1 % ended
+  //! kitten_106k's largest chart at 9 times its optimum energy.
+  int cut_step_retries = 3;
   //! Large charts start from the optimum of a coarse level (solvers/coarse_to_fine.hpp), which
   //! is optimized the same way. Options `coarse_to_fine_min_triangles` (default 4000; 0 never),
   //! `coarse_level` (edge-collapse (default) | delaunay), `coarsening` (default 10),
-  //! `prolongation_repair_rings` (default 2) and `prolongation_local_sweeps` (default 4).
+  //! `prolongation_repair_rings` (default 2), `prolongation_arap_iterations` (default 10) and
+  //! `prolongation_local_sweeps` (default 4).
   CoarseToFineOptions coarse_to_fine;
   void read(OptionReader& options);
 };

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <map>
 #include <numbers>
+#include <random>
 
 #include "core/errors.hpp"
 #include "core/shapes.hpp"
@@ -214,6 +215,32 @@ TEST(Arap, ConfiguredInYaml) {
   EXPECT_THROW(ParameterizerRegistry::instance().create(node, "parameterizer"), ConfigError);
   node = YAML::Load("{name: scaffold, initializer: harmonic}");
   EXPECT_THROW(ParameterizerRegistry::instance().create(node, "parameterizer"), ConfigError);
+}
+
+TEST(Arap, PinnedVerticesStayAndTheInsideFindsTheIsometry) {
+  // A flat square mapped to itself but for its inner vertices, pushed about; the boundary pinned
+  // where the isometry has it.
+  const Mesh square = shapes::grid(12, 12, 1.0, 1.0);
+  std::vector<Vec2> isometry, start;
+  std::vector<char> pinned(square.num_vertices(), 0);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+  for (int v = 0; v < square.num_vertices(); ++v) {
+    const Vec2 p = square.positions[v].head<2>();
+    isometry.push_back(p);
+    const bool on_boundary = p.x() < 1e-9 || p.y() < 1e-9 || p.x() > 1.0 - 1e-9 || p.y() > 1.0 - 1e-9;
+    pinned[v] = on_boundary;
+    start.push_back(on_boundary ? p : Vec2(p.x() + jitter(random), p.y() + jitter(random)));
+  }
+  const std::vector<Vec2> uv = arap_parameterization(square, start, {.iterations = 50}, "square", pinned);
+  for (int v = 0; v < square.num_vertices(); ++v) {
+    if (pinned[v]) {
+      EXPECT_EQ(uv[v], start[v]);
+    } else {
+      EXPECT_LT((uv[v] - isometry[v]).norm(), 1e-6) << "vertex " << v;
+    }
+  }
+  EXPECT_THROW(arap_parameterization(square, start, {}, "square", std::vector<char>(3, 0)), SolverError);
 }
 
 }  // namespace

@@ -110,6 +110,44 @@ TEST(CoarseToFine, ProlongingTheCoarseOptimumIsFlipFreeAndBelowFloatersEnergy) {
     }
 }
 
+TEST(CoarseToFine, RelaxingTheInsideByArapLowersTheCarriedOverEnergyOrLeavesTheMap) {
+  const std::unique_ptr<StretchMetric> metric = green_lagrange();
+  const Chart finger_chart = finger(40, 60, 3.0);
+  const Chart patch = wavy_patch_with_filled_hole(30);
+  for (const Chart* chart : {&finger_chart, &patch}) {
+    SCOPED_TRACE(chart == &patch ? "patch" : "finger");
+    UnfoldingDomain fine = floater_domain(*chart);
+    std::optional<CoarseLevel> coarse = make_coarse_level(fine, small_charts_too());
+    ASSERT_TRUE(coarse.has_value());
+    Progress quiet;
+    ProjectedNewtonOptimizer(ProjectedNewtonOptions{}).optimize(coarse->domain, *metric, 1, quiet);
+    ASSERT_TRUE(prolong(*coarse, fine, CoarseToFineOptions{}.repair_rings));
+    const UnfoldingObjective objective(fine, *metric);
+    const double carried_over = objective.total();
+    const std::vector<Vec2> before = fine.uv;
+    EXPECT_FALSE(relax_inside_by_arap(fine, objective, 0, 2));
+    EXPECT_EQ(fine.uv, before);
+    const bool relaxed = relax_inside_by_arap(fine, objective, 10, 2);
+    EXPECT_TRUE(domain_is_embedded(fine));
+    if (!relaxed) {
+      EXPECT_EQ(fine.uv, before);
+      continue;
+    }
+    EXPECT_LT(objective.total(), carried_over);
+  }
+  // The finger's carried-over map is strained all along (the coarse level cannot follow the tip's
+  // curvature): the relaxation removes most of it.
+  UnfoldingDomain fine = floater_domain(finger_chart);
+  std::optional<CoarseLevel> coarse = make_coarse_level(fine, small_charts_too());
+  Progress quiet;
+  ProjectedNewtonOptimizer(ProjectedNewtonOptions{}).optimize(coarse->domain, *metric, 1, quiet);
+  ASSERT_TRUE(prolong(*coarse, fine, CoarseToFineOptions{}.repair_rings));
+  const UnfoldingObjective objective(fine, *metric);
+  const double carried_over = objective.total();
+  ASSERT_TRUE(relax_inside_by_arap(fine, objective, 10, 2));
+  EXPECT_LT(objective.total(), 0.2 * carried_over);
+}
+
 TEST(CoarseToFine, RepairFlipsMendsAFoldAndBarelyMovesTheRest) {
   // A flat square mapped to itself, one interior vertex pushed across two of its neighbours.
   const Mesh square = shapes::grid(20, 20, 1.0, 1.0);

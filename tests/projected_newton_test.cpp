@@ -252,6 +252,67 @@ TEST(ProjectedNewton, BadOptionsAreConfigErrors) {
   EXPECT_THROW(make_scaffold("{name: projected-newton, kernel_fraction: 1.5}", "green-lagrange"), ConfigError);
   EXPECT_THROW(make_scaffold("{name: projected-newton, extrapolation_armijo: 0}", "green-lagrange"), ConfigError);
   EXPECT_THROW(make_scaffold("{name: projected-newton, scaffold_stiffness: 1}", "green-lagrange"), ConfigError);
+  EXPECT_THROW(make_scaffold("{name: projected-newton, cut_step_retries: -1}", "green-lagrange"), ConfigError);
+  EXPECT_THROW(make_scaffold("{name: projected-newton, prolongation_arap_iterations: -2}", "green-lagrange"),
+               ConfigError);
+}
+
+// A square stretched to twice its width, whose optimum (an isometry) is known; each sweep moves the
+// map a chosen fraction of the way back, and claims the model's decrease a cut-short step leaves.
+struct StretchedSquare {
+  UnfoldingDomain domain;
+  std::vector<Vec2> isometry;
+  StretchedSquare() {
+    const Mesh square = shapes::grid(8, 8, 1.0, 1.0);
+    std::vector<Vec2> stretched;
+    for (const Vec3& p : square.positions) {
+      isometry.push_back(p.head<2>());
+      stretched.emplace_back(2.0 * p.x(), p.y());
+    }
+    domain = make_unfolding_domain(chart_of(square), stretched, ScaffoldOptions{.enabled = false}, "square");
+  }
+  // Sweep k moves the chart vertices fractions[k] of the way to the isometry (the last fraction
+  // for the sweeps after).
+  std::function<void(int, const UnfoldingObjective&)> sweep(std::vector<double> fractions) {
+    return [this, fractions](int k, const UnfoldingObjective&) {
+      const double f = fractions[std::min<size_t>(k, fractions.size() - 1)];
+      for (int v = 0; v < domain.num_chart_vertices; ++v) domain.uv[v] += f * (isometry[v] - domain.uv[v]);
+    };
+  }
+};
+
+TEST(RunSweeps, AStepCutShortWhileTheModelPromisesMoreDoesNotEndTheRun) {
+  const std::unique_ptr<StretchMetric> metric = metric_named("green-lagrange");
+  Progress quiet;
+  const SweepOptions options{100, 1e-3};
+  // The first sweep's step is cut to 1e-6 of the way: the realized decrease alone ends the run
+  // there, far from the optimum.
+  StretchedSquare plain;
+  const double start = UnfoldingObjective(plain.domain, *metric).total();
+  const OptimizationReport stopped = run_sweeps(plain.domain, *metric, options, plain.sweep({1e-6, 0.5}), "test", quiet);
+  EXPECT_EQ(stopped.sweeps, 1);
+  EXPECT_GT(stopped.final_energy, 0.99 * start);
+  // With the model's promise (half the energy left) the run goes on to the optimum.
+  StretchedSquare cut;
+  const UnfoldingObjective objective(cut.domain, *metric);
+  const CutStepRule promise{[&] { return 0.5 * objective.total(); }, 3};
+  const OptimizationReport finished =
+      run_sweeps(cut.domain, *metric, options, cut.sweep({1e-6, 0.5}), "test", quiet, NAN, promise);
+  EXPECT_GT(finished.sweeps, 5);
+  EXPECT_LT(finished.final_energy, 1e-4 * start);
+  // A promise that never comes true ends the run after `retries` more sweeps.
+  StretchedSquare stuck;
+  const UnfoldingObjective stuck_objective(stuck.domain, *metric);
+  const CutStepRule empty_promise{[&] { return 0.5 * stuck_objective.total(); }, 3};
+  const OptimizationReport gave_up =
+      run_sweeps(stuck.domain, *metric, options, stuck.sweep({1e-6}), "test", quiet, NAN, empty_promise);
+  EXPECT_EQ(gave_up.sweeps, 1 + empty_promise.retries);
+  // A promise below the tolerance changes nothing.
+  StretchedSquare small;
+  const CutStepRule small_promise{[&] { return 1e-4 * objective.total(); }, 3};
+  EXPECT_EQ(run_sweeps(small.domain, *metric, options, small.sweep({1e-6, 0.5}), "test", quiet, NAN, small_promise)
+                .sweeps,
+            1);
 }
 
 // An optimizer that fails in a chosen way, for the parameterizer's fallback.
