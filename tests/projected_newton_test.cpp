@@ -252,6 +252,12 @@ TEST(ProjectedNewton, BadOptionsAreConfigErrors) {
   EXPECT_THROW(make_scaffold("{name: projected-newton, kernel_fraction: 1.5}", "green-lagrange"), ConfigError);
   EXPECT_THROW(make_scaffold("{name: projected-newton, extrapolation_armijo: 0}", "green-lagrange"), ConfigError);
   EXPECT_THROW(make_scaffold("{name: projected-newton, scaffold_stiffness: 1}", "green-lagrange"), ConfigError);
+  EXPECT_THROW(make_scaffold("{name: projected-newton, supernodal_ordering: colamd}", "green-lagrange"), ConfigError);
+  EXPECT_THROW(make_scaffold("{name: projected-newton, supernode_relaxation: 0.5}", "green-lagrange"), ConfigError);
+  EXPECT_THROW(make_scaffold("{name: projected-newton, supernode_relaxation: 5}", "green-lagrange"), ConfigError);
+  EXPECT_THROW(make_scaffold("{name: projected-newton, reorder_fill_growth: 0.9}", "green-lagrange"), ConfigError);
+  EXPECT_NO_THROW(make_scaffold("{name: projected-newton, supernodal_ordering: amd, supernode_relaxation: 1, "
+                                "reorder_fill_growth: 1}", "green-lagrange"));
   EXPECT_THROW(make_scaffold("{name: projected-newton, cut_step_retries: -1}", "green-lagrange"), ConfigError);
   EXPECT_THROW(make_scaffold("{name: projected-newton, prolongation_arap_iterations: -2}", "green-lagrange"),
                ConfigError);
@@ -309,7 +315,8 @@ TEST(RunSweeps, AStepCutShortWhileTheModelPromisesMoreDoesNotEndTheRun) {
   EXPECT_EQ(gave_up.sweeps, 1 + empty_promise.retries);
   // A promise below the tolerance changes nothing.
   StretchedSquare small;
-  const CutStepRule small_promise{[&] { return 1e-4 * objective.total(); }, 3};
+  const UnfoldingObjective small_objective(small.domain, *metric);
+  const CutStepRule small_promise{[&] { return 1e-4 * small_objective.total(); }, 3};
   EXPECT_EQ(run_sweeps(small.domain, *metric, options, small.sweep({1e-6, 0.5}), "test", quiet, NAN, small_promise)
                 .sweeps,
             1);
