@@ -56,7 +56,25 @@ class SupernodalCholesky {
   SupernodalCholesky(const SupernodalCholesky&) = delete;
   SupernodalCholesky& operator=(const SupernodalCholesky&) = delete;
 
-  void forget_ordering() { ordering_.clear(); }
+  //! Carries the kept ordering over to new variables: `renumbered` maps each old unknown to its
+  //! new one (−1 where its vertex is no longer a variable); unknowns new to the system go last.
+  void renumber_ordering(const std::vector<int>& renumbered, int unknowns) {
+    if (ordering_.size() != renumbered.size()) {
+      ordering_.clear();
+      return;
+    }
+    std::vector<int> ordering;
+    ordering.reserve(unknowns);
+    std::vector<char> placed(unknowns, 0);
+    for (int old : ordering_)
+      if (const int now = renumbered[old]; now >= 0) {
+        ordering.push_back(now);
+        placed[now] = 1;
+      }
+    for (int u = 0; u < unknowns; ++u)
+      if (!placed[u]) ordering.push_back(u);
+    ordering_.swap(ordering);
+  }
 
   //! The symbolic analysis of the matrix's pattern; false if it fails. `ordered`: whether it
   //! computed a fresh ordering.
@@ -64,7 +82,7 @@ class SupernodalCholesky {
     cholmod_sparse a = view(matrix);
     free_factor();
     ordered = false;
-    if (!ordering_.empty()) {
+    if (!ordering_.empty() && fill_growth_ > 1.0) {
       const int methods = common_.nmethods, method = common_.method[0].ordering;
       common_.nmethods = 1;
       common_.method[0].ordering = CHOLMOD_GIVEN;
@@ -149,8 +167,14 @@ NewtonSystem::~NewtonSystem() = default;
 void NewtonSystem::prepare(const UnfoldingDomain& domain, const std::vector<int>& variable, int unknowns,
                            double rebuild_fraction) {
   if (variable != variable_) {
+    // Filler vertices leave the scaffold a few at a time: the others keep their place in the
+    // kept ordering.
+    std::vector<int> renumbered(matrix_.rows(), -1);
+    for (size_t v = 0; v < std::min(variable.size(), variable_.size()); ++v)
+      if (variable_[v] >= 0 && variable[v] >= 0)
+        for (int i = 0; i < 2; ++i) renumbered[2 * variable_[v] + i] = 2 * variable[v] + i;
+    factorizations_->supernodal.renumber_ordering(renumbered, unknowns);
     variable_ = variable;
-    factorizations_->supernodal.forget_ordering();
     chart_pairs_ = coupled_pairs(domain, 0, domain.num_chart_triangles);
     pairs_.clear();
     rebuild(domain, unknowns);

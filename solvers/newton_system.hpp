@@ -15,9 +15,10 @@
 // (nested dissection by default, the costliest part of the symbolic analysis) is kept when the
 // pattern is rebuilt for the same variables: the new pattern differs from the old one only by the
 // few pairs the scaffold has newly joined, so the old ordering fills it nearly as little, and the
-// symbolic analysis with a given ordering costs a tenth of one that orders. The matrix is ordered
-// afresh when the kept ordering's factor grows beyond `reorder_fill_growth` times the fill of the
-// last fresh ordering.
+// symbolic analysis with a given ordering costs a tenth of one that orders. When the variables
+// change (a filler vertex leaves the scaffold), the kept ordering is carried over to them. The
+// matrix is ordered afresh when the kept ordering's factor grows beyond `reorder_fill_growth`
+// times the fill of the last fresh ordering.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -76,7 +77,8 @@ class NewtonSystem {
   //! Solves with the factorization of the last solve() (which must have succeeded).
   bool solve_again(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
 
-  //! Symbolic analyses so far, and how many of them computed a fresh ordering.
+  //! Symbolic analyses so far, and how many of them computed a fresh ordering (the others were
+  //! given the kept one).
   int analyses() const { return analyses_; }
   int orderings() const { return orderings_; }
 

@@ -40,6 +40,16 @@ struct NewtonProblem {
     retriangulate_scaffold(domain);
   }
 
+  // Fixes a vertex: the variables change (as when a filler vertex leaves the scaffold).
+  void fix(int vertex) {
+    domain.movable[vertex] = 0;
+    variable.assign(domain.uv.size(), -1);
+    unknowns = 0;
+    for (size_t v = 0; v < domain.uv.size(); ++v)
+      if (domain.movable[v] && domain.vertex_triangles.row_size(static_cast<int>(v)) > 0) variable[v] = unknowns++;
+    unknowns *= 2;
+  }
+
   std::vector<Matrix6> blocks(double sign = 1.0) const {
     const GreenLagrangeMetric metric;
     const SymmetricDirichletMetric barrier;

@@ -22,8 +22,9 @@ TEST(NewtonSystem, AKeptOrderingSolvesARebuiltPatternAsAFreshOrderingAndTheSimpl
   NewtonSolveOptions simplicial_options;
   simplicial_options.supernodal_min_unknowns = 1 << 30;
   NewtonSystem simplicial(simplicial_options);
-  for (int round = 0; round < 3; ++round) {
-    if (round > 0) problem.move(round);
+  for (int round = 0; round < 4; ++round) {
+    if (round == 1 || round == 2) problem.move(round);
+    if (round == 3) problem.fix(problem.domain.num_chart_vertices / 2);
     bool solved_kept = false, solved_fresh = false, solved_simplicial = false;
     const Eigen::VectorXd a = problem.solve(kept, solved_kept);
     const Eigen::VectorXd b = problem.solve(fresh, solved_fresh);
@@ -32,9 +33,9 @@ TEST(NewtonSystem, AKeptOrderingSolvesARebuiltPatternAsAFreshOrderingAndTheSimpl
     EXPECT_LT((a - c).norm(), 1e-7 * c.norm()) << round;
     EXPECT_LT((b - c).norm(), 1e-7 * c.norm()) << round;
   }
-  // The scaffold moved with the boundary: the pattern was rebuilt (rebuild fraction 0), and only
-  // the first analysis of the kept system ordered.
-  EXPECT_GT(kept.analyses(), 1);
+  // The scaffold moved with the boundary: the pattern was rebuilt (rebuild fraction 0), then the
+  // variables changed; only the first analysis of the kept system ordered.
+  EXPECT_GT(kept.analyses(), 2);
   EXPECT_EQ(kept.orderings(), 1);
   EXPECT_EQ(fresh.orderings(), fresh.analyses());
   EXPECT_EQ(simplicial.orderings(), 0);
