@@ -17,10 +17,9 @@ SurfaceTriangle flatten_triangle(const Vec3& p0, const Vec3& p1, const Vec3& p2)
   const Vec3 normal = e1.cross(e2);
   t.area = 0.5 * normal.norm();
   if (length > 0.0) {
-    const Vec3 x = e1 / length;
+    // The height from the cross product, as the area: √(|e2|² − along²) cancels to 0 on a sliver.
     t.q1 = Vec2(length, 0.0);
-    const double along = e2.dot(x);
-    t.q2 = Vec2(along, std::sqrt(std::max(0.0, e2.squaredNorm() - along * along)));
+    t.q2 = Vec2(e1.dot(e2) / length, normal.norm() / length);
   } else {
     t.q2 = Vec2(0.0, e2.norm());
   }

@@ -11,15 +11,11 @@ std::vector<SurfaceTriangle> scaffold_rest_shapes(const UnfoldingDomain& domain)
   std::vector<SurfaceTriangle> rest(domain.triangles.size() - domain.num_chart_triangles);
   for (size_t s = 0; s < rest.size(); ++s) {
     const Face& f = domain.triangles[domain.num_chart_triangles + s];
-    // In the plane's own frame, the height from the cross product: flatten_triangle's height,
-    // √(|e2|² − along²), cancels to exactly 0 on a sliver thinner than ~1e-8 (a nearly straight
-    // stretch of boundary), and a rest shape of zero height makes the barrier +inf at every
-    // step, which stalls the optimizer for good.
-    const Vec2 e1 = domain.uv[f[1]] - domain.uv[f[0]], e2 = domain.uv[f[2]] - domain.uv[f[0]];
-    const double length = e1.norm(), cross = e1.x() * e2.y() - e1.y() * e2.x();
-    rest[s].area = 0.5 * std::abs(cross);
-    rest[s].q1 = Vec2(length, 0.0);
-    rest[s].q2 = length > 0.0 ? Vec2(e1.dot(e2) / length, std::abs(cross) / length) : Vec2(0.0, e2.norm());
+    // flatten_triangle of the triangle in its own plane: its height from the cross product, so
+    // that a sliver (a nearly straight stretch of boundary) keeps a rest shape of nonzero height
+    // (a zero one makes the barrier +inf at every step, which stalls the optimizer for good).
+    auto lift = [&](int v) { return Vec3(domain.uv[v].x(), domain.uv[v].y(), 0.0); };
+    rest[s] = flatten_triangle(lift(f[0]), lift(f[1]), lift(f[2]));
   }
   return rest;
 }

@@ -54,6 +54,22 @@ TEST(StretchMetric, FlattenedTriangleKeepsLengthsAndArea) {
   EXPECT_NEAR(signed_area({Vec2::Zero(), t.q1, t.q2}), t.area, 1e-12);
 }
 
+TEST(StretchMetric, FlattenedSliverKeepsItsArea) {
+  // A sliver 1e-10 high over an edge of length ~2, tilted in 3D: the height from
+  // √(|e2|² − along²) cancels to 0 there (or to a multiple of 1e-8), the flattened triangle must
+  // keep the area of the 3D one to its own precision.
+  const Vec3 p0(0.3, -1.0, 2.0), direction = Vec3(1.0, 0.5, -0.7).normalized();
+  const Vec3 up = direction.cross(Vec3(0.0, 0.0, 1.0)).normalized();
+  for (double height : {1e-6, 1e-9, 1e-10, 1e-12}) {
+    const Vec3 p1 = p0 + 2.0 * direction, p2 = p0 + 1.3 * direction + height * up;
+    const SurfaceTriangle t = flatten_triangle(p0, p1, p2);
+    const double area = 0.5 * (p1 - p0).cross(p2 - p0).norm();
+    EXPECT_GT(t.q2.y(), 0.0) << height;
+    EXPECT_NEAR(signed_area({Vec2::Zero(), t.q1, t.q2}) / area, 1.0, 1e-6) << height;
+    EXPECT_NEAR(t.area / area, 1.0, 1e-12) << height;
+  }
+}
+
 TEST(StretchMetric, ThinnessIsHeightOverTheLongestEdge) {
   // Longest edge from corner 2 to corner 0 (length 4); the apex at height 0.5 above it.
   const UVTriangle thin{Vec2(4.0, 0.0), Vec2(1.0, 0.5), Vec2(0.0, 0.0)};
