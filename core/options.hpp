@@ -3,7 +3,9 @@
 // OptionReader, and a key nobody read is an error that lists the valid ones. This keeps typos in
 // experiment files from silently running the defaults.
 
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -27,6 +29,24 @@ class OptionReader {
     } catch (const YAML::Exception&) {
       throw ConfigError(where_ + ": key '" + key + "' has a value of the wrong type");
     }
+  }
+
+  //! Reads `key`, a name from `choices` (name → value), into `value` when present; any other name
+  //! is a ConfigError that lists the valid ones.
+  template <class T>
+  void read_choice(const std::string& key, T& value, std::initializer_list<std::pair<const char*, T>> choices) {
+    std::string name;
+    read(key, name);
+    if (!node_.IsMap() || !node_[key]) return;
+    std::string valid;
+    for (const auto& [choice, choice_value] : choices) {
+      if (name == choice) {
+        value = choice_value;
+        return;
+      }
+      valid += (valid.empty() ? "" : ", ") + std::string(choice);
+    }
+    throw ConfigError(where_ + ": " + key + " must be one of " + valid + "; got '" + name + "'");
   }
 
   //! A nested section (possibly undefined) that is read by someone else, e.g. a sub-plug-in.

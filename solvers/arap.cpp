@@ -45,28 +45,29 @@ Matrix2 closest_rotation(const Matrix2& j) {
 
 std::vector<Vec2> arap_parameterization(const Mesh& mesh, std::vector<Vec2> uv, const ArapOptions& options,
                                         const std::string& chart_name, std::span<const char> pinned_vertices) {
-  if (uv.size() != static_cast<size_t>(mesh.num_vertices()) ||
-      !(pinned_vertices.empty() || pinned_vertices.size() == uv.size()))
+  if (uv.size() != static_cast<size_t>(mesh.num_vertices()))
     throw SolverError("chart '" + chart_name + "': ARAP's starting map has the wrong number of vertices");
+  if (!pinned_vertices.empty() && pinned_vertices.size() != uv.size())
+    throw SolverError("chart '" + chart_name + "': ARAP's pinned-vertex list has the wrong number of vertices");
   if (options.iterations <= 0) return uv;
 
   const int num_faces = mesh.num_faces(), num_vertices = mesh.num_vertices();
   std::vector<TriangleGradients> gradients(num_faces);
   for (int f = 0; f < num_faces; ++f) gradients[f] = triangle_gradients(mesh, mesh.faces[f]);
 
-  // Unknowns: every vertex of a face but the pinned ones (by default one, which fixes the
-  // translation; the rotations fix the rest). The system Σ_t A_t g_k·g_l is the cotangent
-  // Laplacian, definite once a vertex is pinned.
+  // Unknowns: every vertex of a face that is not held: the pinned ones or, without any, the first
+  // vertex of the first face, which fixes the translation (the rotations fix the rest). The system
+  // Σ_t A_t g_k·g_l is the cotangent Laplacian, definite once a vertex is held.
+  std::vector<char> held(pinned_vertices.begin(), pinned_vertices.end());
+  if (held.empty()) {
+    held.assign(num_vertices, 0);
+    if (num_faces > 0) held[mesh.faces[0][0]] = 1;
+  }
   std::vector<int> unknown(num_vertices, -1);
-  int pinned = -1, count = 0;
+  int count = 0;
   for (const Face& f : mesh.faces)
     for (int v : f)
-      if (unknown[v] < 0 && v != pinned) {
-        if (!pinned_vertices.empty() ? pinned_vertices[v] != 0 : pinned < 0)
-          pinned = v;
-        else
-          unknown[v] = count++;
-      }
+      if (!held[v] && unknown[v] < 0) unknown[v] = count++;
   if (count == 0) return uv;
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(9 * num_faces);

@@ -409,31 +409,16 @@ GridPackerOptions read_grid_packer_options(OptionReader& reader) {
   reader.read("orders", options.orders);
   if (options.orders < 1 || options.orders > 3)
     throw ConfigError(reader.where() + ": orders must be 1, 2 or 3, got " + std::to_string(options.orders));
-  std::string rotation = "free", chart_scale = "uniform";
-  reader.read("rotation", rotation);
-  reader.read("chart_scale", chart_scale);
+  reader.read_choice("rotation", options.rotation,
+                     {{"free", ChartRotation::Free}, {"quarter", ChartRotation::Quarter}, {"none", ChartRotation::None}});
+  reader.read_choice("chart_scale", options.chart_scale,
+                     {{"uniform", ChartScale::Uniform}, {"keep", ChartScale::Keep}});
   if (options.resolution < 8 || options.resolution > 16384)
     throw ConfigError(reader.where() + ": resolution must be in [8, 16384], got " +
                       std::to_string(options.resolution));
   if (options.gutter < 0 || options.gutter * 4 > options.resolution)
     throw ConfigError(reader.where() + ": gutter must be in [0, resolution / 4], got " +
                       std::to_string(options.gutter));
-  if (rotation == "free") {
-    options.rotation = ChartRotation::Free;
-  } else if (rotation == "quarter") {
-    options.rotation = ChartRotation::Quarter;
-  } else if (rotation == "none") {
-    options.rotation = ChartRotation::None;
-  } else {
-    throw ConfigError(reader.where() + ": rotation must be free, quarter or none, got '" + rotation + "'");
-  }
-  if (chart_scale == "uniform") {
-    options.chart_scale = ChartScale::Uniform;
-  } else if (chart_scale == "keep") {
-    options.chart_scale = ChartScale::Keep;
-  } else {
-    throw ConfigError(reader.where() + ": chart_scale must be uniform or keep, got '" + chart_scale + "'");
-  }
   return options;
 }
 

@@ -19,7 +19,9 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 // threads for each large supernode. Beside the charts' own threads on a machine of few cores they
 // mostly wait on each other (on kitten_106k a fifth of the process's CPU time went to futex
 // calls and spinning), so they are kept on the calling thread: the limit is a per-thread ICV
-// (max-active-levels), which leaves OpenMP elsewhere in the process alone.
+// (max-active-levels), which leaves OpenMP elsewhere in the process alone. Each region still
+// costs libgomp a futex call on one thread (bench/README, "The cost of one Newton solve"); larger
+// supernodes (supernode_relaxation) make fewer of them.
 class SerialOpenMpScope {
  public:
   SerialOpenMpScope() : previous_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
@@ -32,8 +34,8 @@ class SerialOpenMpScope {
 };
 
 // CHOLMOD's supernodal LLᵀ of a matrix stored as its lower triangle. The fill-reducing ordering
-// of the last analysis that computed one is kept for later patterns of the same size (see the
-// header).
+// of the last analysis that computed one is kept for later patterns, and carried over when the
+// variables change (see the header).
 class SupernodalCholesky {
  public:
   explicit SupernodalCholesky(const NewtonSolveOptions& options) : fill_growth_(options.reorder_fill_growth) {
@@ -50,7 +52,7 @@ class SupernodalCholesky {
     }
   }
   ~SupernodalCholesky() {
-    if (factor_) cholmod_free_factor(&factor_, &common_);
+    free_factor();
     cholmod_finish(&common_);
   }
   SupernodalCholesky(const SupernodalCholesky&) = delete;

@@ -24,18 +24,11 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   options.read("scaffold_weight", scaffold_weight);
   options.read("extrapolation_armijo", extrapolation_armijo);
   options.read("supernodal_min_unknowns", newton_solve.supernodal_min_unknowns);
-  std::string ordering = "nested-dissection";
-  options.read("supernodal_ordering", ordering);
-  if (ordering == "nested-dissection")
-    newton_solve.ordering = FillOrdering::NestedDissection;
-  else if (ordering == "metis")
-    newton_solve.ordering = FillOrdering::Metis;
-  else if (ordering == "amd")
-    newton_solve.ordering = FillOrdering::Amd;
-  else if (ordering == "automatic")
-    newton_solve.ordering = FillOrdering::Automatic;
-  else
-    throw ConfigError(options.where() + ": supernodal_ordering must be nested-dissection, metis, amd or automatic");
+  options.read_choice("supernodal_ordering", newton_solve.ordering,
+                      {{"nested-dissection", FillOrdering::NestedDissection},
+                       {"metis", FillOrdering::Metis},
+                       {"amd", FillOrdering::Amd},
+                       {"automatic", FillOrdering::Automatic}});
   options.read("supernode_relaxation", newton_solve.supernode_relaxation);
   options.read("reorder_fill_growth", newton_solve.reorder_fill_growth);
   if (!(newton_solve.supernode_relaxation >= 1.0 && newton_solve.supernode_relaxation <= 4.0))
@@ -61,14 +54,8 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   options.read("prolongation_arap_iterations", coarse_to_fine.arap_iterations);
   options.read("cut_step_retries", cut_step_retries);
   if (cut_step_retries < 0) throw ConfigError(options.where() + ": cut_step_retries must be >= 0");
-  std::string level = "edge-collapse";
-  options.read("coarse_level", level);
-  if (level == "edge-collapse")
-    coarse_to_fine.level = CoarseLevelKind::EdgeCollapse;
-  else if (level == "delaunay")
-    coarse_to_fine.level = CoarseLevelKind::Delaunay;
-  else
-    throw ConfigError(options.where() + ": coarse_level must be edge-collapse or delaunay");
+  options.read_choice("coarse_level", coarse_to_fine.level,
+                      {{"edge-collapse", CoarseLevelKind::EdgeCollapse}, {"delaunay", CoarseLevelKind::Delaunay}});
   if (!(coarse_to_fine.coarsening > 1.0)) throw ConfigError(options.where() + ": coarsening must be > 1");
   if (coarse_to_fine.local_sweeps < 0) throw ConfigError(options.where() + ": prolongation_local_sweeps must be >= 0");
   if (coarse_to_fine.arap_iterations < 0)

@@ -30,14 +30,11 @@ std::unique_ptr<Parameterizer> ScaffoldParameterizer::from_options(OptionReader&
   options.read("trapped_filler_thinness", parsed.scaffold.trapped_filler_thinness);
   if (!(parsed.scaffold.trapped_filler_thinness >= 0.0 && parsed.scaffold.trapped_filler_thinness < 0.5))
     throw ConfigError(options.where() + ": trapped_filler_thinness must be in [0, 0.5)");
-  std::string scale = "surface-area";
-  options.read("scale", scale);
+  options.read_choice("scale", parsed.scale,
+                      {{"surface-area", UnfoldingScale::SurfaceArea}, {"absolute", UnfoldingScale::Absolute}});
   if (parsed.initializer != "floater" && parsed.initializer != "lscm" && parsed.initializer != "arap")
     throw ConfigError(options.where() + ": initializer must be 'floater', 'lscm' or 'arap', not '" +
                       parsed.initializer + "'");
-  if (scale != "surface-area" && scale != "absolute")
-    throw ConfigError(options.where() + ": scale must be 'surface-area' or 'absolute', not '" + scale + "'");
-  parsed.scale = scale == "absolute" ? UnfoldingScale::Absolute : UnfoldingScale::SurfaceArea;
   auto metric = StretchMetricRegistry::instance().create(YAML::Node(parsed.metric), "stretch metric");
   if (parsed.scale == UnfoldingScale::Absolute && metric->needs_global_scale())
     throw ConfigError(options.where() + ": metric '" + parsed.metric + "' has no minimum at the absolute scale; use scale: surface-area");

@@ -61,5 +61,27 @@ TEST(Options, UnknownKeysAndNamesListTheValidOnes) {
   EXPECT_THROW(registry.create(YAML::Load("{name: box, size: big}"), "widget"), ConfigError);
 }
 
+TEST(Options, AChoiceIsReadAsItsValueAndAnyOtherNameListsTheValidOnes) {
+  enum class Shape { Round, Square };
+  auto read = [](const char* yaml) {
+    OptionReader options(YAML::Load(yaml), "widget");
+    Shape shape = Shape::Round;
+    options.read_choice("shape", shape, {{"round", Shape::Round}, {"square", Shape::Square}});
+    options.finish();
+    return shape;
+  };
+  EXPECT_EQ(read("{shape: square}"), Shape::Square);
+  EXPECT_EQ(read("{shape: round}"), Shape::Round);
+  EXPECT_EQ(read("{}"), Shape::Round);  // absent: the default stays
+  try {
+    read("{shape: oval}");
+    FAIL() << "unknown choice accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("widget: shape must be one of round, square; got 'oval'"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(read("{shape: [1, 2]}"), ConfigError);
+}
+
 }  // namespace
 }  // namespace fa
