@@ -1,6 +1,6 @@
 #include "solvers/newton_system.hpp"
 
-#include <omp.h>
+#include "solvers/serial_openmp.hpp"
 
 #include <cholmod.h>
 
@@ -14,24 +14,6 @@ namespace fa {
 namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
-
-// CHOLMOD's supernodal factorization (SuiteSparse 5) opens an OpenMP region of a compile-time 4
-// threads for each large supernode. Beside the charts' own threads on a machine of few cores they
-// mostly wait on each other (on kitten_106k a fifth of the process's CPU time went to futex
-// calls and spinning), so they are kept on the calling thread: the limit is a per-thread ICV
-// (max-active-levels), which leaves OpenMP elsewhere in the process alone. Each region still
-// costs libgomp a futex call on one thread (bench/README, "The cost of one Newton solve"); larger
-// supernodes (supernode_relaxation) make fewer of them.
-class SerialOpenMpScope {
- public:
-  SerialOpenMpScope() : previous_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
-  ~SerialOpenMpScope() { omp_set_max_active_levels(previous_); }
-  SerialOpenMpScope(const SerialOpenMpScope&) = delete;
-  SerialOpenMpScope& operator=(const SerialOpenMpScope&) = delete;
-
- private:
-  int previous_;
-};
 
 // CHOLMOD's supernodal LLᵀ of a matrix stored as its lower triangle. The fill-reducing ordering
 // of the last analysis that computed one is kept for later patterns, and carried over when the
