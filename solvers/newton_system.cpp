@@ -8,12 +8,15 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <mutex>
 
 namespace fa {
 
 namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
+
+std::mutex ordering_mutex;
 
 // CHOLMOD's supernodal LLᵀ of a matrix stored as its lower triangle. The fill-reducing ordering
 // of the last analysis that computed one is kept for later patterns, and carried over when the
@@ -76,7 +79,13 @@ class SupernodalCholesky {
       if (factor_ && common_.lnz <= fill_growth_ * ordered_fill_) return true;
       free_factor();
     }
-    factor_ = cholmod_analyze(&a, &common_);
+    {
+      // METIS (CHOLMOD's nested dissection and METIS orderings) seeds and draws from the C
+      // library's one random sequence: two orderings on two threads at once interleave their
+      // draws, and the ordering, so the factor's rounding, would depend on timing.
+      const std::lock_guard<std::mutex> lock(ordering_mutex);
+      factor_ = cholmod_analyze(&a, &common_);
+    }
     if (!factor_) return false;
     ordered = true;
     ordered_fill_ = common_.lnz;

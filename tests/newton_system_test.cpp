@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "tests/newton_fixtures.hpp"
 
 namespace fa {
@@ -69,6 +71,36 @@ TEST(NewtonSystem, AnIndefiniteMatrixFailsTheSupernodalFactorizationInsteadOfGiv
   // The same system recovers once the matrix is definite again.
   problem.solve(system, solved, 1.0);
   EXPECT_TRUE(solved);
+}
+
+TEST(NewtonSystem, OrderingsOnTwoThreadsAtOnceGiveTheStepOfAnOrderingAlone) {
+  // METIS, which orders for CHOLMOD's nested dissection, draws from the C library's one random
+  // sequence: two orderings at once must not interleave their draws, or the ordering, and with
+  // it the step's rounding, would depend on timing.
+  const NewtonProblem problem(60);
+  for (FillOrdering ordering : {FillOrdering::NestedDissection, FillOrdering::Metis}) {
+    NewtonSolveOptions options = supernodal(1.0);
+    options.ordering = ordering;
+    NewtonSystem alone(options);
+    bool solved = false;
+    const Eigen::VectorXd expected = problem.solve(alone, solved);
+    ASSERT_TRUE(solved);
+    for (int round = 0; round < 6; ++round) {
+      Eigen::VectorXd steps[2];
+      bool solved_on[2] = {false, false};
+      std::thread threads[2];
+      for (int k = 0; k < 2; ++k)
+        threads[k] = std::thread([&, k] {
+          NewtonSystem system(options);
+          steps[k] = problem.solve(system, solved_on[k]);
+        });
+      for (std::thread& thread : threads) thread.join();
+      for (int k = 0; k < 2; ++k) {
+        ASSERT_TRUE(solved_on[k]);
+        EXPECT_EQ(steps[k], expected) << static_cast<int>(ordering) << " round " << round << " thread " << k;
+      }
+    }
+  }
 }
 
 }  // namespace
