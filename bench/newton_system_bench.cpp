@@ -6,6 +6,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <map>
+
 #include "tests/newton_fixtures.hpp"
 
 namespace fa {
@@ -54,6 +56,35 @@ void BM_NewtonFactorization(benchmark::State& state) {
   state.counters["unknowns"] = problem().unknowns;
 }
 BENCHMARK(BM_NewtonFactorization)->ArgName("configuration")->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+
+// The simplicial/supernodal threshold (NewtonSolveOptions::supernodal_min_unknowns): numeric
+// factorization and one solve of an analyzed pattern, by each solver, on patches of 40² to 130²
+// vertices (about 3k to 34k unknowns).
+void BM_NewtonFactorizationBySize(benchmark::State& state) {
+  static std::map<int, fixtures::NewtonProblem> problems;
+  const int n = static_cast<int>(state.range(0));
+  const fixtures::NewtonProblem& sized = problems.try_emplace(n, n).first->second;
+  NewtonSolveOptions options;
+  options.supernodal_min_unknowns = state.range(1) ? 0 : 1 << 30;
+  NewtonSystem system(options);
+  bool solved = false;
+  sized.solve(system, solved);  // the analysis
+  const Eigen::VectorXd rhs = sized.rhs();
+  Eigen::VectorXd x;
+  for (auto _ : state) {
+    state.PauseTiming();
+    sized.assemble(system);
+    state.ResumeTiming();
+    solved = system.solve(rhs, x) && solved;
+  }
+  if (!solved) state.SkipWithError("a factorization failed");
+  state.SetLabel(state.range(1) ? "supernodal" : "simplicial");
+  state.counters["unknowns"] = sized.unknowns;
+}
+BENCHMARK(BM_NewtonFactorizationBySize)
+    ->ArgNames({"side", "supernodal"})
+    ->ArgsProduct({{40, 60, 80, 100, 130}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace fa
