@@ -224,29 +224,31 @@ bool NewtonSystem::solve_again(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
 
 // The pattern is kept per variable b as the sorted list of the variables a ≥ b it couples
 // with (b itself first); column 2b of the matrix holds rows 2a, 2a+1 for each of them, column
-// 2b + 1 the same but for row 2b, so an entry's slot follows from a's place in b's list.
-int NewtonSystem::slot_of(int row, int col) const {
-  const int a = row / 2, b = col / 2;
+// 2b + 1 the same but for row 2b, so the slots of a's 2×2 block in b's columns follow from a's
+// place in b's list (−1 if it is not there).
+int NewtonSystem::place_in_list(int a, int b) const {
   const int* begin = coupled_.data() + coupled_offsets_[b];
   const int* end = coupled_.data() + coupled_offsets_[b + 1];
   const int* found = std::lower_bound(begin, end, a);
-  if (found == end || *found != a) return -1;
-  const int k = static_cast<int>(found - begin);
-  return matrix_.outerIndexPtr()[col] + 2 * k + row % 2 - col % 2;
+  return found == end || *found != a ? -1 : static_cast<int>(found - begin);
 }
 
 // The 36 slots of a triangle's block (−1 where a vertex is fixed and, as the matrix stores the
 // lower triangle, above the diagonal; with `diagonal_only`, off the vertices' own 2×2 blocks);
-// false if an entry is not in the pattern.
+// false if an entry is not in the pattern. One search per pair of corners.
 bool NewtonSystem::locate(const Face& f, int* slot, bool diagonal_only) const {
+  const int* outer = matrix_.outerIndexPtr();
   bool found = true;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) {
-      const int row = variable_[f[i / 2]], col = variable_[f[j / 2]];
-      const int r = 2 * row + i % 2, c = 2 * col + j % 2;
-      const bool wanted = row >= 0 && col >= 0 && r >= c && (!diagonal_only || i / 2 == j / 2);
-      slot[6 * i + j] = wanted ? slot_of(r, c) : -1;
-      if (wanted && slot[6 * i + j] < 0) found = false;
+  for (int p = 0; p < 3; ++p)
+    for (int q = 0; q < 3; ++q) {
+      const int a = variable_[f[p]], b = variable_[f[q]];
+      const bool wanted = a >= 0 && b >= 0 && a >= b && (!diagonal_only || p == q);
+      const int k = wanted ? place_in_list(a, b) : -1;
+      if (wanted && k < 0) found = false;
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j)
+          slot[6 * (2 * p + i) + 2 * q + j] =
+              k >= 0 && 2 * a + i >= 2 * b + j ? outer[2 * b + j] + 2 * k + i - j : -1;
     }
   return found;
 }

@@ -86,7 +86,7 @@ class NewtonSystem {
   using SparseMatrix = Eigen::SparseMatrix<double>;
   struct Factorizations;
 
-  int slot_of(int row, int col) const;
+  int place_in_list(int a, int b) const;
   bool locate(const Face& f, int* slot, bool diagonal_only) const;
   std::vector<std::pair<int, int>> coupled_pairs(const UnfoldingDomain& domain, size_t first,
                                                  size_t last) const;
