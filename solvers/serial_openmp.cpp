@@ -30,13 +30,15 @@ bool SerialOpenMpScope::active() { return scope_active; }
 // body on the calling thread: with no team, omp_get_num_threads() is 1 and omp_get_thread_num()
 // 0, and worksharing constructs in the body run as orphaned ones, over their whole range, which
 // is the result of a region that max-active-levels 0 makes inactive, without its team set-up and
-// barrier. Everywhere else the call goes on to the runtime's own GOMP_parallel unchanged.
+// barrier. Everywhere else the call goes on to the runtime's own GOMP_parallel unchanged (and,
+// should no runtime be loaded after all, the body runs as a team of one, which every OpenMP
+// region must allow).
 extern "C" void GOMP_parallel(void (*body)(void*), void* data, unsigned num_threads, unsigned flags) {
-  if (fa::SerialOpenMpScope::active()) {
+  using Parallel = void (*)(void (*)(void*), void*, unsigned, unsigned);
+  static const auto runtime = reinterpret_cast<Parallel>(dlsym(RTLD_NEXT, "GOMP_parallel"));
+  if (fa::SerialOpenMpScope::active() || !runtime) {
     body(data);
     return;
   }
-  using Parallel = void (*)(void (*)(void*), void*, unsigned, unsigned);
-  static const auto runtime = reinterpret_cast<Parallel>(dlsym(RTLD_NEXT, "GOMP_parallel"));
   runtime(body, data, num_threads, flags);
 }
