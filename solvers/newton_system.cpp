@@ -18,7 +18,7 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 
 std::mutex ordering_mutex;
 
-// CHOLMOD's supernodal LLᵀ of a matrix stored as its lower triangle. The fill-reducing ordering
+// CHOLMOD's supernodal LLᵀ of a matrix stored as its upper triangle. The fill-reducing ordering
 // of the last analysis that computed one is kept for later patterns, and carried over when the
 // variables change (see the header).
 class SupernodalCholesky {
@@ -125,7 +125,9 @@ class SupernodalCholesky {
     a.p = matrix.outerIndexPtr();
     a.i = matrix.innerIndexPtr();
     a.x = matrix.valuePtr();
-    a.stype = -1;  // symmetric, lower triangle stored
+    // Symmetric, upper triangle stored: CHOLMOD permutes it into the lower triangle it factors
+    // with one transpose (a stored lower triangle takes two).
+    a.stype = 1;
     a.itype = CHOLMOD_INT;
     a.xtype = CHOLMOD_REAL;
     a.dtype = CHOLMOD_DOUBLE;
@@ -148,7 +150,7 @@ class SupernodalCholesky {
 
 struct NewtonSystem::Factorizations {
   explicit Factorizations(const NewtonSolveOptions& options) : supernodal(options) {}
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> simplicial;
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Upper> simplicial;
   SupernodalCholesky supernodal;
 };
 
@@ -222,38 +224,41 @@ bool NewtonSystem::solve_again(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
   return factorizations_->simplicial.info() == Eigen::Success;
 }
 
-// The pattern is kept per variable b as the sorted list of the variables a ≥ b it couples
-// with (b itself first); column 2b of the matrix holds rows 2a, 2a+1 for each of them, column
-// 2b + 1 the same but for row 2b, so the slots of a's 2×2 block in b's columns follow from a's
-// place in b's list (−1 if it is not there).
-int NewtonSystem::place_in_list(int a, int b) const {
-  const int* begin = coupled_.data() + coupled_offsets_[b];
-  const int* end = coupled_.data() + coupled_offsets_[b + 1];
-  const int* found = std::lower_bound(begin, end, a);
-  return found == end || *found != a ? -1 : static_cast<int>(found - begin);
+// The pattern is kept per variable a as the sorted list of the variables b ≤ a it couples with
+// (a itself last); column 2a of the matrix holds rows 2b, 2b+1 for each of them but row 2a+1,
+// column 2a + 1 all of them, so the slots of b's 2×2 block in a's columns follow from b's place
+// in a's list (−1 if it is not there).
+int NewtonSystem::place_in_list(int b, int a) const {
+  const int* begin = coupled_.data() + coupled_offsets_[a];
+  const int* end = coupled_.data() + coupled_offsets_[a + 1];
+  const int* found = std::lower_bound(begin, end, b);
+  return found == end || *found != b ? -1 : static_cast<int>(found - begin);
 }
 
 // The 36 slots of a triangle's block (−1 where a vertex is fixed and, as the matrix stores the
-// lower triangle, above the diagonal; with `diagonal_only`, off the vertices' own 2×2 blocks);
-// false if an entry is not in the pattern. One search per pair of corners.
+// upper triangle, for the entries of the block's part below the global diagonal, whose mirror
+// images are taken instead — the same numbers the lower triangle would sum; with
+// `diagonal_only`, off the vertices' own 2×2 blocks); false if an entry is not in the pattern.
+// One search per pair of corners.
 bool NewtonSystem::locate(const Face& f, int* slot, bool diagonal_only) const {
   const int* outer = matrix_.outerIndexPtr();
   bool found = true;
   for (int p = 0; p < 3; ++p)
     for (int q = 0; q < 3; ++q) {
+      // Entry (2a + i, 2b + j) of the global lower triangle is stored at (2b + j, 2a + i).
       const int a = variable_[f[p]], b = variable_[f[q]];
       const bool wanted = a >= 0 && b >= 0 && a >= b && (!diagonal_only || p == q);
-      const int k = wanted ? place_in_list(a, b) : -1;
+      const int k = wanted ? place_in_list(b, a) : -1;
       if (wanted && k < 0) found = false;
       for (int i = 0; i < 2; ++i)
         for (int j = 0; j < 2; ++j)
           slot[6 * (2 * p + i) + 2 * q + j] =
-              k >= 0 && 2 * a + i >= 2 * b + j ? outer[2 * b + j] + 2 * k + i - j : -1;
+              k >= 0 && 2 * a + i >= 2 * b + j ? outer[2 * a + i] + 2 * k + j : -1;
     }
   return found;
 }
 
-// The variable pairs (b, a), b < a, that triangles [first, last) of the domain join, sorted.
+// The variable pairs (a, b), a > b, that triangles [first, last) of the domain join, sorted.
 std::vector<std::pair<int, int>> NewtonSystem::coupled_pairs(const UnfoldingDomain& domain, size_t first,
                                                              size_t last) const {
   std::vector<std::pair<int, int>> pairs;
@@ -261,7 +266,7 @@ std::vector<std::pair<int, int>> NewtonSystem::coupled_pairs(const UnfoldingDoma
     for (int a : domain.triangles[t])
       for (int b : domain.triangles[t])
         if (variable_[a] >= 0 && variable_[b] >= 0 && variable_[a] > variable_[b])
-          pairs.emplace_back(variable_[b], variable_[a]);
+          pairs.emplace_back(variable_[a], variable_[b]);
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   return pairs;
@@ -284,29 +289,29 @@ void NewtonSystem::rebuild(const UnfoldingDomain& domain, int unknowns) {
   coupled_.clear();
   coupled_.reserve(variables + all.size());
   size_t next = 0;
-  for (int b = 0; b < variables; ++b) {
-    coupled_.push_back(b);
-    for (; next < all.size() && all[next].first == b; ++next) coupled_.push_back(all[next].second);
-    coupled_offsets_[b + 1] = static_cast<int>(coupled_.size());
+  for (int a = 0; a < variables; ++a) {
+    for (; next < all.size() && all[next].first == a; ++next) coupled_.push_back(all[next].second);
+    coupled_.push_back(a);
+    coupled_offsets_[a + 1] = static_cast<int>(coupled_.size());
   }
   matrix_ = SparseMatrix(unknowns, unknowns);
   matrix_.resizeNonZeros(4 * static_cast<Eigen::Index>(coupled_.size()) - variables);
   int* outer = matrix_.outerIndexPtr();
   int* inner = matrix_.innerIndexPtr();
   int filled = 0;
-  for (int b = 0; b < variables; ++b)
-    for (int j = 0; j < 2; ++j) {
-      outer[2 * b + j] = filled;
-      for (int k = coupled_offsets_[b]; k < coupled_offsets_[b + 1]; ++k)
-        for (int i = 0; i < 2; ++i)
-          if (2 * coupled_[k] + i >= 2 * b + j) inner[filled++] = 2 * coupled_[k] + i;
+  for (int a = 0; a < variables; ++a)
+    for (int i = 0; i < 2; ++i) {
+      outer[2 * a + i] = filled;
+      for (int k = coupled_offsets_[a]; k < coupled_offsets_[a + 1]; ++k)
+        for (int j = 0; j < 2; ++j)
+          if (2 * coupled_[k] + j <= 2 * a + i) inner[filled++] = 2 * coupled_[k] + j;
     }
   outer[unknowns] = filled;
   std::fill(matrix_.valuePtr(), matrix_.valuePtr() + filled, 0.0);
   slots_.assign(36 * domain.triangles.size(), -1);
   for (int t = 0; t < domain.num_chart_triangles; ++t) locate(domain.triangles[t], &slots_[36 * t], false);
   diagonal_.resize(unknowns);
-  for (int i = 0; i < unknowns; ++i) diagonal_[i] = outer[i];
+  for (int i = 0; i < unknowns; ++i) diagonal_[i] = outer[i + 1] - 1;
   analyzed_ = false;
 }
 

@@ -86,7 +86,7 @@ class NewtonSystem {
   using SparseMatrix = Eigen::SparseMatrix<double>;
   struct Factorizations;
 
-  int place_in_list(int a, int b) const;
+  int place_in_list(int b, int a) const;
   bool locate(const Face& f, int* slot, bool diagonal_only) const;
   std::vector<std::pair<int, int>> coupled_pairs(const UnfoldingDomain& domain, size_t first,
                                                  size_t last) const;
@@ -95,10 +95,10 @@ class NewtonSystem {
   NewtonSolveOptions options_;
 
   std::vector<int> variable_;                     // uv vertex → variable (−1: fixed)
-  std::vector<std::pair<int, int>> chart_pairs_;  // variable pairs (b, a), b < a, the chart's triangles join
+  std::vector<std::pair<int, int>> chart_pairs_;  // variable pairs (a, b), a > b, the chart's triangles join
   std::vector<std::pair<int, int>> pairs_;        // those the scaffold has joined since the variables changed
-  std::vector<int> coupled_offsets_, coupled_;    // per variable b, the variables a ≥ b the pattern couples
-  SparseMatrix matrix_;                           // lower triangle
+  std::vector<int> coupled_offsets_, coupled_;    // per variable a, the variables b ≤ a the pattern couples
+  SparseMatrix matrix_;                           // upper triangle
   std::vector<int> slots_;                        // 36 per triangle of the domain
   std::vector<int> diagonal_;                     // per unknown: its diagonal entry's slot
   bool analyzed_ = false;
