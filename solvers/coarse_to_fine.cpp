@@ -8,6 +8,7 @@
 #include <cmath>
 #include <queue>
 #include <functional>
+#include <limits>
 #include <numbers>
 #include <tuple>
 
@@ -174,6 +175,57 @@ std::optional<CoarseLevel> delaunay_level(const UnfoldingDomain& fine, const Coa
   return level;
 }
 
+// Every movable vertex of `fine` that is not a coarse one, in the coarse triangle that contains it
+// in the initial map (the coarse level's current one, its vertices not moved by the collapses), by
+// a uniform grid over the triangles' bounding boxes; where several contain it (on an edge, within
+// rounding), the one it is deepest in.
+void locate_in_coarse_triangles(const UnfoldingDomain& fine, CoarseLevel& level) {
+  const std::vector<Vec2>& coarse_uv = level.domain.uv;
+  const int num_triangles = level.domain.num_chart_triangles;
+  Vec2 lo = coarse_uv[0], hi = coarse_uv[0];
+  for (const Vec2& p : coarse_uv) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const int side = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(num_triangles))));
+  const Vec2 cell_size = (hi - lo) / side;
+  auto cell = [&](const Vec2& p) {
+    const auto coordinate = [&](int k) {
+      return std::clamp(static_cast<int>((p[k] - lo[k]) / cell_size[k]), 0, side - 1);
+    };
+    return std::array<int, 2>{coordinate(0), coordinate(1)};
+  };
+  std::vector<std::vector<int>> grid(side * side);
+  for (int t = 0; t < num_triangles; ++t) {
+    const Face& f = level.domain.triangles[t];
+    const auto first = cell(coarse_uv[f[0]].cwiseMin(coarse_uv[f[1]]).cwiseMin(coarse_uv[f[2]]));
+    const auto last = cell(coarse_uv[f[0]].cwiseMax(coarse_uv[f[1]]).cwiseMax(coarse_uv[f[2]]));
+    for (int i = first[0]; i <= last[0]; ++i)
+      for (int j = first[1]; j <= last[1]; ++j) grid[i * side + j].push_back(t);
+  }
+  std::vector<char> coarse(fine.num_chart_vertices, 0);
+  for (int v : level.fine_vertex) coarse[v] = 1;
+  for (int v = 0; v < fine.num_chart_vertices; ++v) {
+    if (coarse[v] || !fine.movable[v]) continue;
+    const Vec2 p = fine.uv[v];
+    const auto [i, j] = cell(p);
+    double deepest = -1e-9;  // the smallest barycentric coordinate of the best triangle so far
+    for (int t : grid[i * side + j]) {
+      const Face& f = level.domain.triangles[t];
+      const UVTriangle corner = {coarse_uv[f[0]], coarse_uv[f[1]], coarse_uv[f[2]]};
+      const double area = signed_area(corner);
+      if (!(area > 0.0)) continue;
+      std::array<double, 3> weights;
+      for (int k = 0; k < 3; ++k) weights[k] = signed_area({p, corner[(k + 1) % 3], corner[(k + 2) % 3]}) / area;
+      const double depth = std::min({weights[0], weights[1], weights[2]});
+      if (!(depth > deepest)) continue;
+      deepest = depth;
+      level.corners[v] = {f[0], f[1], f[2]};
+      level.weights[v] = weights;
+    }
+  }
+}
+
 // Half-edge collapses of the chart's own triangles, shortest 3D edge first, each moving a vertex
 // onto a neighbour only where that keeps the triangulation a disk (the link condition), flips no
 // triangle of the current map and collapses none in 3D; the outer boundary's vertices move only
@@ -287,6 +339,7 @@ std::optional<CoarseLevel> collapse_level(const UnfoldingDomain& fine, const Coa
   for (size_t t = 0; t < faces.size(); ++t)
     if (face_alive[t]) coarse_faces.push_back({coarse_of[faces[t][0]], coarse_of[faces[t][1]], coarse_of[faces[t][2]]});
   std::optional<CoarseLevel> level = make_level(fine, kept, std::move(coarse_faces));
+  if (level) locate_in_coarse_triangles(fine, *level);
   if (level && !fine.filler_only_vertices.empty()) {
     // The filler-only vertices, in the holes the coarse chart leaves, by a triangulation of the
     // coarse vertices that covers the holes (their boundaries are all kept).
@@ -442,10 +495,10 @@ void shape_ears(UnfoldingDomain& fine) {
 
 // The sampled vertices at the coarse optimum, the outer boundary's other vertices spread between
 // the sampled ones by 3D arc length, the holes' boundaries and the filler-only vertices where
-// their coarse triangle puts them, and every other vertex the convex combination of its
-// neighbours with mean value weights of its 3D one-ring: the fine map follows the coarse level's
-// optimum at the sampled vertices and keeps the surface's shape between them.
-bool interpolate_between_samples(const CoarseLevel& coarse, UnfoldingDomain& fine) {
+// their coarse triangle puts them, with `kind` Affine every other vertex that has a coarse
+// triangle too, and the rest the convex combination of its neighbours with mean value weights of
+// its 3D one-ring.
+bool interpolate_between_samples(const CoarseLevel& coarse, ProlongationKind kind, UnfoldingDomain& fine) {
   const int n = fine.num_chart_vertices;
   std::vector<char> fixed(n, 0);
   for (size_t c = 0; c < coarse.fine_vertex.size(); ++c) {
@@ -464,11 +517,15 @@ bool interpolate_between_samples(const CoarseLevel& coarse, UnfoldingDomain& fin
   for (const auto& e : fine.constraint_edges)
     for (int v : e) barycentric(v);
   for (int v : fine.filler_only_vertices) barycentric(v);
+  if (kind == ProlongationKind::Affine)
+    for (int v = 0; v < n; ++v) barycentric(v);
 
   std::vector<int> unknown(fine.uv.size(), -1);
   int num_unknowns = 0;
   for (int v = 0; v < n; ++v)
-    if (!fixed[v] && fine.movable[v]) unknown[v] = num_unknowns++;
+    // Not a vertex in no triangle, which has no weights and made the solve fail (a filler-only
+    // vertex the scaffold has dropped; armadillo_86k's charts 11 and 12 started from Floater).
+    if (!fixed[v] && fine.movable[v] && fine.vertex_triangles.row_size(v) > 0) unknown[v] = num_unknowns++;
   return solve_weighted_combinations(fine.uv, unknown, num_unknowns, [&](int v, auto& weights) {
     const auto row = fine.vertex_triangles.row(v);
     std::vector<int> chart_triangles;
@@ -594,14 +651,167 @@ bool relax_inside_by_arap(UnfoldingDomain& domain, const UnfoldingObjective& obj
   return lower;
 }
 
-bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, int repair_rings) {
-  if (!interpolate_between_samples(coarse, fine)) return false;
+namespace {
+
+// The kernel of v's link: the convex polygon where v makes each of its triangles positively
+// oriented, clipped from the link's bounding box (Sutherland-Hodgman); empty when there is none.
+std::vector<Vec2> link_kernel(const UnfoldingDomain& domain, int v) {
+  const auto row = domain.vertex_triangles.row(v);
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (int t : row)
+    for (int w : domain.triangles[t])
+      if (w != v) {
+        lo = lo.cwiseMin(domain.uv[w]);
+        hi = hi.cwiseMax(domain.uv[w]);
+      }
+  std::vector<Vec2> polygon{lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}}, clipped;
+  for (int t : row) {
+    const Face& f = domain.triangles[t];
+    const int k = f[0] == v ? 0 : (f[1] == v ? 1 : 2);
+    const Vec2 a = domain.uv[f[(k + 1) % 3]], edge = domain.uv[f[(k + 2) % 3]] - a;
+    auto left_of_edge = [&](const Vec2& p) { return edge.x() * (p - a).y() - edge.y() * (p - a).x(); };
+    clipped.clear();
+    for (size_t i = 0; i < polygon.size(); ++i) {
+      const Vec2 &p = polygon[i], &q = polygon[(i + 1) % polygon.size()];
+      const double sp = left_of_edge(p), sq = left_of_edge(q);
+      if (sp > 0.0) clipped.push_back(p);
+      if ((sp > 0.0) != (sq > 0.0)) clipped.push_back(p + (sp / (sp - sq)) * (q - p));
+    }
+    polygon.swap(clipped);
+    if (polygon.size() < 3) return {};
+  }
+  return polygon;
+}
+
+bool triangles_around_are_robust(const UnfoldingDomain& domain, int v) {
+  for (int t : domain.vertex_triangles.row(v))
+    if (!is_robustly_oriented(uv_triangle(domain, t))) return false;
+  return true;
+}
+
+// Σ 3D area · density of the chart triangles around v with the layout scaled by `scale`; +inf if
+// a triangle around v is not robustly oriented.
+double energy_around(const UnfoldingDomain& domain, const StretchMetric& metric, double scale, int v) {
+  double energy = 0.0;
+  for (int t : domain.vertex_triangles.row(v)) {
+    const UVTriangle uv = uv_triangle(domain, t);
+    if (!is_robustly_oriented(uv)) return std::numeric_limits<double>::infinity();
+    if (domain.is_chart_triangle(t) && domain.surface[t].area > 0.0)
+      energy += domain.surface[t].area * metric.energy(domain.surface[t], {scale * uv[0], scale * uv[1], scale * uv[2]});
+  }
+  return energy;
+}
+
+// Where the mean value weights of v's 3D one-ring put it among its neighbours' current positions;
+// `otherwise` for a vertex with scaffold triangles or a nearly flat 3D angle.
+Vec2 mean_value_position(const UnfoldingDomain& domain, int v, const Vec2& otherwise) {
+  const auto row = domain.vertex_triangles.row(v);
+  if (v >= domain.num_chart_vertices) return otherwise;
+  for (int t : row)
+    if (!domain.is_chart_triangle(t)) return otherwise;
+  std::vector<std::pair<int, double>> weights;
+  const bool usable = add_mean_value_weights(
+      domain.positions[v],
+      [&](int i) {
+        const Face& f = domain.triangles[row[i]];
+        const int k = f[0] == v ? 0 : (f[1] == v ? 1 : 2);
+        const int a = f[(k + 1) % 3], b = f[(k + 2) % 3];
+        return std::tuple{a, domain.positions[a], b, domain.positions[b]};
+      },
+      static_cast<int>(row.size()), weights);
+  if (!usable) return otherwise;
+  Vec2 sum = Vec2::Zero();
+  double total = 0.0;
+  for (const auto& [w, weight] : weights) {
+    sum += weight * domain.uv[w];
+    total += weight;
+  }
+  return sum / total;
+}
+
+// Rounds of untangle() in prolong: on kitten_106k's charts the flips of the affine prolongation
+// are mended within a few; each round costs only the vertices near the flips.
+constexpr int kUntangleRounds = 50;
+
+}  // namespace
+
+bool untangle(UnfoldingDomain& domain, const StretchMetric& metric, int rounds) {
+  const int n = static_cast<int>(domain.uv.size());
+  double uv_area = 0.0;
+  for (int t = 0; t < domain.num_chart_triangles; ++t) uv_area += signed_area(uv_triangle(domain, t));
+  const double scale = uv_area > 0.0 ? std::sqrt(domain.surface_area / uv_area) : 1.0;
+  std::vector<char> active(n, 0);
+  for (int round = 0; round < rounds; ++round) {
+    bool any = false;
+    for (int t = 0; t < static_cast<int>(domain.triangles.size()); ++t)
+      if (!is_robustly_oriented(uv_triangle(domain, t))) {
+        any = true;
+        for (int v : domain.triangles[t]) active[v] = 1;
+      }
+    if (!any) return domain_is_embedded(domain);
+    std::vector<char> joining(n, 0);
+    auto bring_in_neighbours = [&](int v) {
+      for (int t : domain.vertex_triangles.row(v))
+        for (int w : domain.triangles[t]) joining[w] = 1;
+    };
+    for (int v = 0; v < n; ++v) {
+      if (!active[v] || !domain.movable[v]) continue;
+      const bool sound = triangles_around_are_robust(domain, v);
+      const std::vector<Vec2> kernel = link_kernel(domain, v);
+      if (kernel.empty()) {
+        bring_in_neighbours(v);
+        continue;
+      }
+      Vec2 centre = Vec2::Zero();
+      for (const Vec2& p : kernel) centre += p;
+      centre /= static_cast<double>(kernel.size());
+      const Vec2 target = mean_value_position(domain, v, centre), old = domain.uv[v];
+      std::vector<Vec2> candidates;  // from the target towards the kernel's centre
+      for (double s = 1.0; s > 1e-3; s *= 0.5) candidates.push_back(centre + s * (target - centre));
+      if (sound) {
+        // The first candidate that keeps its triangles sound, which opens its neighbours' kernels;
+        // otherwise where it was.
+        domain.uv[v] = old;
+        for (const Vec2& p : candidates) {
+          domain.uv[v] = p;
+          if (triangles_around_are_robust(domain, v)) break;
+          domain.uv[v] = old;
+        }
+        continue;
+      }
+      candidates.push_back(centre);
+      // The candidate of least energy: the first robust one from the target can leave a triangle
+      // compressed a million-fold, which the local sweeps and Newton's flip-bounded steps then take
+      // many steps to open.
+      double least = std::numeric_limits<double>::infinity();
+      Vec2 best = old;
+      for (const Vec2& p : candidates) {
+        domain.uv[v] = p;
+        const double energy = energy_around(domain, metric, scale, v);
+        if (energy < least) {
+          least = energy;
+          best = p;
+        }
+      }
+      domain.uv[v] = best;
+      if (!(least < std::numeric_limits<double>::infinity())) bring_in_neighbours(v);
+    }
+    for (int v = 0; v < n; ++v) active[v] = active[v] || joining[v];
+  }
+  return false;
+}
+
+bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, const StretchMetric& metric,
+             const CoarseToFineOptions& options) {
+  if (!interpolate_between_samples(coarse, options.prolongation, fine)) return false;
   try {
     retriangulate_scaffold(fine);  // throws if the boundary crosses itself
   } catch (const SolverError&) {
     return false;
   }
-  if (!repair_flips(fine, repair_rings)) return false;
+  const bool mended = options.prolongation == ProlongationKind::Affine ? untangle(fine, metric, kUntangleRounds)
+                                                                       : repair_flips(fine, options.repair_rings);
+  if (!mended) return false;
   retriangulate_scaffold(fine);
   return true;
 }

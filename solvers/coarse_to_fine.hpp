@@ -35,6 +35,25 @@
 
 namespace fa {
 
+//! How prolong() places the fine vertices that are not coarse ones.
+enum class ProlongationKind {
+  //! By the coarse optimum's piecewise-affine map: at the barycentric coordinates the vertex has
+  //! in its coarse triangle in the initial map (the map the coarse level started from, composed
+  //! with the coarse optimum); flips mended by untangle(), the mean-value prolongation where it
+  //! cannot. The start keeps the coarse optimum's quality (kitten_106k: within 1.3–2 times the
+  //! fine optimum after the local sweeps on three of four charts, against 10–30 times) and the
+  //! fine iterations fall (kitten_106k 150 → 93, armadillo_86k 400 → 292), but the fine
+  //! optimization then also stays in the coarse optimum's basin: on some charts it ends 3–6 %
+  //! higher whatever the tolerance (armadillo_86k GL +1.6 %; bench/README.md, session 8).
+  Affine,
+  //! As the convex combination of their neighbours with mean value weights of the 3D one-ring,
+  //! between the coarse vertices held (default): point constraints of a harmonic-like map, which
+  //! strain the rings around each coarse vertex (kitten_106k's charts start 10–30 times above the
+  //! fine optimum even after the ARAP relaxation and the local sweeps); flips mended by
+  //! repair_flips.
+  MeanValue,
+};
+
 enum class CoarseLevelKind {
   //! Half-edge collapses of the chart's own triangles (shortest 3D edge first, never flipping the
   //! initial map): coarse triangles follow the surface.
@@ -57,20 +76,28 @@ struct CoarseToFineOptions {
   int local_sweeps = 4;
   //! Local/global iterations of ARAP (solvers/arap.hpp) over the chart's inside, its boundaries
   //! held, from the carried-over map, before the local sweeps (relax_inside_by_arap; default 10,
-  //! option `prolongation_arap_iterations`; 0 never).
+  //! option `prolongation_arap_iterations`; 0 never). Only after the mean-value prolongation (also
+  //! the affine one's fallback): it removes part of that map's strain, but after the affine one it
+  //! replaces the coarse optimum's interior by ARAP's whenever that lowers the energy at all
+  //! (kitten_106k chart 3: 12 → 27 fine iterations, GL 0.3797 → 0.3820).
   int arap_iterations = 10;
   //! Where the carried-over map flips triangles, their corners and this many rings of vertices
   //! around them are placed anew (repair_flips; default 2).
   int repair_rings = 2;
+  //! How the fine vertices are placed (option `prolongation`: mean-value (default) | affine).
+  ProlongationKind prolongation = ProlongationKind::MeanValue;
   //! How the coarse level is built (option `coarse_level`: edge-collapse (default) | delaunay).
   CoarseLevelKind level = CoarseLevelKind::EdgeCollapse;
 };
 
 struct CoarseLevel {
   UnfoldingDomain domain;  //!< the coarse problem, starting from the restriction of the initial map
-  //! Per vertex of the fine chart: three coarse vertices and their weights (summing to 1), for
-  //! the vertices prolong() places by barycentric coordinates (the holes' boundaries and the
-  //! filler-only vertices; with the Delaunay level every vertex has them); corners −1 elsewhere.
+  //! Per vertex of the fine chart that is not a coarse one: the coarse triangle it lies in in the
+  //! initial map (three coarse vertices) and its barycentric coordinates there (summing to 1).
+  //! Filler-only vertices (and with the Delaunay level every vertex) are located in a Delaunay
+  //! triangulation of the coarse vertices, which covers the holes; with the edge-collapse level the
+  //! others in the coarse triangles themselves, corners −1 for those outside all of them (between
+  //! a coarse boundary edge and the outer boundary).
   std::vector<std::array<int, 3>> corners;
   std::vector<std::array<double, 3>> weights;
   //! Per coarse vertex: the fine vertex it is.
@@ -85,14 +112,26 @@ std::optional<CoarseLevel> make_coarse_level(const UnfoldingDomain& fine, const 
 //! Moves the fine chart's vertices to a map that follows the coarse level's current one: the
 //! sampled vertices where the coarse level has them, the outer boundary's other vertices spread
 //! between them by 3D arc length (so the boundary is the coarse level's polygon, which is simple),
-//! the holes' boundaries and the filler-only vertices by their barycentric coordinates, and every
-//! other vertex as the convex combination of its neighbours with mean value weights of its 3D
-//! one-ring. Barycentric coordinates alone would keep, inside each coarse triangle, the initial
-//! map's distortion, which near Floater's circle spans orders of magnitude; between samples a few
-//! edges apart the surface's own shape is close to what the optimum needs. Where fine triangles
-//! still come out flipped, repair_flips mends them. Returns whether the result is flip-free (its
-//! scaffold rebuilt); otherwise the fine map is left anywhere.
-bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, int repair_rings);
+//! the holes' boundaries and the filler-only vertices by their barycentric coordinates, the
+//! others as options.prolongation says (ProlongationKind; with Affine, those outside every coarse
+//! triangle as with MeanValue). Where fine triangles come out flipped, after the affine placement
+//! untangle() mends them, which moves only vertices near them (when it cannot, prolong fails and
+//! the caller tries MeanValue); after the mean-value one, repair_flips with options.repair_rings.
+//! Returns whether the result is flip-free (its scaffold rebuilt); otherwise the fine map is left
+//! anywhere.
+bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, const StretchMetric& metric,
+             const CoarseToFineOptions& options);
+
+//! Moves the corners of the domain's triangles that are not is_robustly_oriented, one vertex at a
+//! time and for at most `rounds` rounds, into the kernel of their link (the convex region where
+//! all their triangles are positively oriented): to the point of least `metric` energy around
+//! them (the layout measured at the chart's 3D area) among points from where their 3D one-ring's
+//! mean value weights put them towards the kernel's centre. A vertex whose kernel is empty has its
+//! neighbours join, which move towards their own mean value position as far as their triangles
+//! stay robust, so that the kernels open. Nothing else moves: unlike repair_flips, the map away
+//! from the flips (the coarse optimum's) is kept exactly. Returns whether every triangle is then
+//! robustly oriented and the domain embedded; otherwise the map is left part-way.
+bool untangle(UnfoldingDomain& domain, const StretchMetric& metric, int rounds);
 
 //! Moves the chart's inner vertices to the map that `iterations` ARAP iterations reach from the
 //! current one with every boundary vertex (outer boundary and holes) held where it is, mends

@@ -54,6 +54,8 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   options.read("prolongation_arap_iterations", coarse_to_fine.arap_iterations);
   options.read("cut_step_retries", cut_step_retries);
   if (cut_step_retries < 0) throw ConfigError(options.where() + ": cut_step_retries must be >= 0");
+  options.read_choice("prolongation", coarse_to_fine.prolongation,
+                      {{"affine", ProlongationKind::Affine}, {"mean-value", ProlongationKind::MeanValue}});
   options.read_choice("coarse_level", coarse_to_fine.level,
                       {{"edge-collapse", CoarseLevelKind::EdgeCollapse}, {"delaunay", CoarseLevelKind::Delaunay}});
   if (!(coarse_to_fine.coarsening > 1.0)) throw ConfigError(options.where() + ": coarsening must be > 1");
@@ -137,13 +139,20 @@ void ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, 
   Progress quiet;
   optimize(coarse->domain, metric, seed, quiet);
   const std::vector<Vec2> initial = domain.uv;
-  bool better = prolong(*coarse, domain, options_.coarse_to_fine.repair_rings);
+  CoarseToFineOptions prolongation = options_.coarse_to_fine;
+  bool better = prolong(*coarse, domain, metric, prolongation);
+  if (!better && prolongation.prolongation == ProlongationKind::Affine) {
+    prolongation.prolongation = ProlongationKind::MeanValue;  // where untangle() could not mend the flips
+    domain.uv = initial;
+    retriangulate_scaffold(domain);
+    better = prolong(*coarse, domain, metric, prolongation);
+  }
   if (better) {
     try {
       retriangulate_scaffold(domain);  // throws if the carried-over boundary crosses itself
       const UnfoldingObjective objective(domain, metric);
-      relax_inside_by_arap(domain, objective, options_.coarse_to_fine.arap_iterations,
-                           options_.coarse_to_fine.repair_rings);
+      if (prolongation.prolongation == ProlongationKind::MeanValue)
+        relax_inside_by_arap(domain, objective, prolongation.arap_iterations, prolongation.repair_rings);
       ParallelNewtonOptions local;
       for (int s = 0; s < options_.coarse_to_fine.local_sweeps; ++s) {
         parallel_newton_sweep(domain, objective, local);

@@ -76,7 +76,8 @@ struct ProjectedNewtonOptions {
   //! Large charts start from the optimum of a coarse level (solvers/coarse_to_fine.hpp), which
   //! is optimized the same way. Options `coarse_to_fine_min_triangles` (default 4000; 0 never),
   //! `coarse_level` (edge-collapse (default) | delaunay), `coarsening` (default 10),
-  //! `prolongation_repair_rings` (default 2), `prolongation_arap_iterations` (default 10) and
+  //! `prolongation` (mean-value (default) | affine), `prolongation_repair_rings` (default 2),
+  //! `prolongation_arap_iterations` (default 10; after the mean-value prolongation only) and
   //! `prolongation_local_sweeps` (default 4).
   CoarseToFineOptions coarse_to_fine;
   void read(OptionReader& options);

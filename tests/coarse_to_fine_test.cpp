@@ -40,6 +40,12 @@ CoarseToFineOptions small_charts_too(CoarseLevelKind kind) {
   return options;
 }
 
+CoarseToFineOptions affine_prolongation() {
+  CoarseToFineOptions options = small_charts_too();
+  options.prolongation = ProlongationKind::Affine;
+  return options;
+}
+
 double energy_of(const UnfoldingDomain& domain) { return UnfoldingObjective(domain, *green_lagrange()).total(); }
 
 int flipped_chart_triangles(const UnfoldingDomain& domain) {
@@ -93,21 +99,111 @@ TEST(CoarseToFine, ProlongingTheCoarseOptimumIsFlipFreeAndBelowFloatersEnergy) {
   const Chart finger_chart = finger(40, 60, 3.0);
   const Chart patch = wavy_patch_with_filled_hole(30);
   for (const Chart* chart : {&finger_chart, &patch})
-    for (CoarseLevelKind kind : {CoarseLevelKind::EdgeCollapse, CoarseLevelKind::Delaunay}) {
-      SCOPED_TRACE(chart == &patch ? "patch" : "finger");
-      SCOPED_TRACE(kind == CoarseLevelKind::Delaunay ? "delaunay" : "edge collapse");
-      UnfoldingDomain fine = floater_domain(*chart);
-      const double floater_energy = energy_of(fine);
-      std::optional<CoarseLevel> coarse = make_coarse_level(fine, small_charts_too(kind));
-      ASSERT_TRUE(coarse.has_value());
-      Progress quiet;
-      ProjectedNewtonOptimizer(ProjectedNewtonOptions{}).optimize(coarse->domain, *green_lagrange(), 1, quiet);
-      ASSERT_TRUE(prolong(*coarse, fine, CoarseToFineOptions{}.repair_rings));
-      EXPECT_TRUE(domain_is_embedded(fine));
-      // On the patch the carried-over map is close to the optimum already; on the finger, where
-      // the coarse level cannot follow the tip's curvature, it is only below Floater's.
-      EXPECT_LT(energy_of(fine), (chart == &patch ? 0.01 : 0.9) * floater_energy);
+    for (CoarseLevelKind kind : {CoarseLevelKind::EdgeCollapse, CoarseLevelKind::Delaunay})
+      for (ProlongationKind prolongation : {ProlongationKind::Affine, ProlongationKind::MeanValue}) {
+        SCOPED_TRACE(chart == &patch ? "patch" : "finger");
+        SCOPED_TRACE(kind == CoarseLevelKind::Delaunay ? "delaunay" : "edge collapse");
+        SCOPED_TRACE(prolongation == ProlongationKind::Affine ? "affine" : "mean value");
+        UnfoldingDomain fine = floater_domain(*chart);
+        const double floater_energy = energy_of(fine);
+        CoarseToFineOptions options = small_charts_too(kind);
+        options.prolongation = prolongation;
+        std::optional<CoarseLevel> coarse = make_coarse_level(fine, options);
+        ASSERT_TRUE(coarse.has_value());
+        Progress quiet;
+        ProjectedNewtonOptimizer(ProjectedNewtonOptions{}).optimize(coarse->domain, *green_lagrange(), 1, quiet);
+        ASSERT_TRUE(prolong(*coarse, fine, *green_lagrange(), options));
+        EXPECT_TRUE(domain_is_embedded(fine));
+        // On the patch the carried-over map is close to the optimum already; on the finger, where
+        // the coarse level cannot follow the tip's curvature, it is only below Floater's.
+        EXPECT_LT(energy_of(fine), (chart == &patch ? 0.01 : 0.9) * floater_energy);
+      }
+}
+
+TEST(CoarseToFine, TheAffineProlongationKeepsTheCoarseOptimum) {
+  // Every fine vertex of the edge-collapse level lies in a coarse triangle of the initial map, but
+  // for the outer boundary's and those between it and the coarse boundary edges; carried over by
+  // the coarse optimum's piecewise-affine map, the fine map keeps the coarse vertices where the
+  // optimum put them (untangle() moves only corners of flipped triangles and their neighbours)
+  // and starts near the coarse optimum's energy, far below the mean-value prolongation's.
+  const std::unique_ptr<StretchMetric> metric = green_lagrange();
+  const Chart finger_chart = finger(40, 60, 3.0);
+  const Chart patch = wavy_patch_with_filled_hole(30);
+  for (const Chart* chart : {&finger_chart, &patch}) {
+    SCOPED_TRACE(chart == &patch ? "patch" : "finger");
+    UnfoldingDomain fine = floater_domain(*chart);
+    std::optional<CoarseLevel> coarse = make_coarse_level(fine, small_charts_too());
+    ASSERT_TRUE(coarse.has_value());
+    std::vector<char> coarse_vertex(fine.num_chart_vertices, 0), outer(fine.num_chart_vertices, 0);
+    for (int v : coarse->fine_vertex) coarse_vertex[v] = 1;
+    for (int v : fine.outer_boundary) outer[v] = 1;
+    int located = 0, inner = 0;
+    for (int v = 0; v < fine.num_chart_vertices; ++v) {
+      if (coarse_vertex[v] || outer[v] || !fine.movable[v]) continue;
+      ++inner;
+      if (coarse->corners[v][0] < 0) continue;
+      ++located;
+      Vec2 p = Vec2::Zero();
+      double sum = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_GE(coarse->weights[v][k], -1e-9);
+        sum += coarse->weights[v][k];
+        p += coarse->weights[v][k] * coarse->domain.uv[coarse->corners[v][k]];
+      }
+      EXPECT_NEAR(sum, 1.0, 1e-12);
+      EXPECT_LT((p - fine.uv[v]).norm(), 1e-9 * (1.0 + fine.uv[v].norm()));  // reproduces the initial map
     }
+    EXPECT_GT(located, 0.9 * inner);
+
+    Progress quiet;
+    ProjectedNewtonOptimizer(ProjectedNewtonOptions{}).optimize(coarse->domain, *metric, 1, quiet);
+    const double coarse_energy = UnfoldingObjective(coarse->domain, *metric).total();
+    UnfoldingDomain mean_value = fine;
+    ASSERT_TRUE(prolong(*coarse, fine, *metric, affine_prolongation()));
+    ASSERT_TRUE(prolong(*coarse, mean_value, *metric, CoarseToFineOptions{}));
+    EXPECT_TRUE(domain_is_embedded(fine));
+    EXPECT_EQ(flipped_chart_triangles(fine), 0);
+    int kept = 0;
+    for (size_t c = 0; c < coarse->fine_vertex.size(); ++c) kept += fine.uv[coarse->fine_vertex[c]] == coarse->domain.uv[c];
+    EXPECT_GT(kept, 0.95 * static_cast<double>(coarse->fine_vertex.size()));
+    // Measured: the finger 17 times its coarse optimum (136, the tip strained) and 0.09 times the
+    // mean-value start; the patch, whose coarse optimum is nearly unstrained (0.067), 740 and 0.53
+    // times: there only the comparison with the mean-value start says much.
+    if (chart == &finger_chart) {
+      EXPECT_LT(energy_of(fine), 25.0 * coarse_energy);
+      EXPECT_LT(energy_of(fine), 0.2 * energy_of(mean_value));
+    } else {
+      EXPECT_LT(energy_of(fine), 0.75 * energy_of(mean_value));
+    }
+  }
+}
+
+TEST(CoarseToFine, UntangleMendsAFoldAndMovesOnlyVerticesNearIt) {
+  // The fold of RepairFlipsMendsAFoldAndBarelyMovesTheRest: what untangle() does not need to move
+  // stays exactly where it was.
+  const Mesh square = shapes::grid(20, 20, 1.0, 1.0);
+  std::vector<Vec2> identity;
+  for (const Vec3& p : square.positions) identity.push_back(p.head<2>());
+  UnfoldingDomain domain = make_unfolding_domain(chart_of(square), identity, ScaffoldOptions{}, "square");
+  const std::vector<Vec2> before = domain.uv;
+  EXPECT_TRUE(untangle(domain, *green_lagrange(), 10));  // nothing to mend: nothing moves
+  EXPECT_EQ(domain.uv, before);
+  int centre = 0;
+  for (int v = 0; v < domain.num_chart_vertices; ++v)
+    if ((domain.positions[v].head<2>() - Vec2(0.5, 0.5)).norm() < 1e-9) centre = v;
+  domain.uv[centre] += Vec2(0.08, 0.06);  // 1.6 and 1.2 grid spacings
+  ASSERT_GT(flipped_chart_triangles(domain), 0);
+  UnfoldingDomain stopped = domain;
+  EXPECT_FALSE(untangle(stopped, *green_lagrange(), 0));
+  ASSERT_TRUE(untangle(domain, *green_lagrange(), 50));
+  EXPECT_TRUE(domain_is_embedded(domain));
+  int moved = 0;
+  for (int v = 0; v < static_cast<int>(domain.uv.size()); ++v) {
+    if (domain.uv[v] == before[v] || v == centre) continue;
+    ++moved;
+    EXPECT_LT((domain.positions[v] - domain.positions[centre]).norm(), 0.2) << "vertex " << v;
+  }
+  EXPECT_LT(moved, 40);
 }
 
 TEST(CoarseToFine, RelaxingTheInsideByArapLowersTheCarriedOverEnergyOrLeavesTheMap) {
@@ -121,7 +217,7 @@ TEST(CoarseToFine, RelaxingTheInsideByArapLowersTheCarriedOverEnergyOrLeavesTheM
     ASSERT_TRUE(coarse.has_value());
     Progress quiet;
     ProjectedNewtonOptimizer(ProjectedNewtonOptions{}).optimize(coarse->domain, *metric, 1, quiet);
-    ASSERT_TRUE(prolong(*coarse, fine, CoarseToFineOptions{}.repair_rings));
+    ASSERT_TRUE(prolong(*coarse, fine, *metric, CoarseToFineOptions{}));
     const UnfoldingObjective objective(fine, *metric);
     const double carried_over = objective.total();
     const std::vector<Vec2> before = fine.uv;
@@ -141,7 +237,7 @@ TEST(CoarseToFine, RelaxingTheInsideByArapLowersTheCarriedOverEnergyOrLeavesTheM
   std::optional<CoarseLevel> coarse = make_coarse_level(fine, small_charts_too());
   Progress quiet;
   ProjectedNewtonOptimizer(ProjectedNewtonOptions{}).optimize(coarse->domain, *metric, 1, quiet);
-  ASSERT_TRUE(prolong(*coarse, fine, CoarseToFineOptions{}.repair_rings));
+  ASSERT_TRUE(prolong(*coarse, fine, *metric, CoarseToFineOptions{}));
   const UnfoldingObjective objective(fine, *metric);
   const double carried_over = objective.total();
   ASSERT_TRUE(relax_inside_by_arap(fine, objective, 10, 2));
@@ -204,9 +300,11 @@ TEST(CoarseToFine, NoCoarseLevelBelowTheSizeOrForANonConvexBoundary) {
   EXPECT_FALSE(make_coarse_level(domain, small_charts_too()).has_value());
 }
 
-OptimizationReport optimize(UnfoldingDomain& domain, int min_triangles) {
+OptimizationReport optimize(UnfoldingDomain& domain, int min_triangles,
+                            ProlongationKind prolongation = ProlongationKind::MeanValue) {
   ProjectedNewtonOptions options;
   options.coarse_to_fine.min_triangles = min_triangles;
+  options.coarse_to_fine.prolongation = prolongation;
   Progress quiet;
   return ProjectedNewtonOptimizer(options).optimize(domain, *green_lagrange(), 1, quiet);
 }
@@ -215,11 +313,15 @@ TEST(CoarseToFine, ProjectedNewtonFromTheCoarseLevelIsFlipFreeNoWorseAndSooner) 
   const Chart chart = wavy_patch_with_filled_hole(30);
   UnfoldingDomain plain = floater_domain(chart), coarse_to_fine = plain;
   const OptimizationReport plain_report = optimize(plain, 0);
-  const OptimizationReport report = optimize(coarse_to_fine, 1000);
-  EXPECT_TRUE(domain_is_embedded(coarse_to_fine));
-  EXPECT_DOUBLE_EQ(report.initial_energy, plain_report.initial_energy);  // Floater's map, not the coarse one
-  EXPECT_LE(report.final_energy, plain_report.final_energy * (1.0 + 1e-3));
-  EXPECT_LT(report.sweeps, plain_report.sweeps);
+  for (ProlongationKind prolongation : {ProlongationKind::MeanValue, ProlongationKind::Affine}) {
+    SCOPED_TRACE(prolongation == ProlongationKind::Affine ? "affine" : "mean value");
+    UnfoldingDomain domain = coarse_to_fine;
+    const OptimizationReport report = optimize(domain, 1000, prolongation);
+    EXPECT_TRUE(domain_is_embedded(domain));
+    EXPECT_DOUBLE_EQ(report.initial_energy, plain_report.initial_energy);  // Floater's map, not the coarse one
+    EXPECT_LE(report.final_energy, plain_report.final_energy * (1.0 + 1e-3));
+    EXPECT_LT(report.sweeps, plain_report.sweeps);
+  }
 }
 
 TEST(CoarseToFine, UnknownCoarseLevelIsAConfigError) {
@@ -230,6 +332,11 @@ TEST(CoarseToFine, UnknownCoarseLevelIsAConfigError) {
   EXPECT_THROW(OptimizerRegistry::instance().create(
                    YAML::Load("{name: projected-newton, prolongation_repair_rings: -1}"), "optimizer"),
                ConfigError);
+  EXPECT_THROW(OptimizerRegistry::instance().create(
+                   YAML::Load("{name: projected-newton, prolongation: barycentric}"), "optimizer"),
+               ConfigError);
+  EXPECT_NO_THROW(OptimizerRegistry::instance().create(
+      YAML::Load("{name: projected-newton, prolongation: mean-value}"), "optimizer"));
 }
 
 TEST(CoarseToFine, SameMapForOneAndTwoThreads) {
