@@ -57,6 +57,32 @@ int flipped_chart_triangles(const UnfoldingDomain& domain) {
   return flipped;
 }
 
+// Floater's domain of a chart and its edge-collapse coarse level, unfolded to the coarse optimum.
+struct TwoLevels {
+  UnfoldingDomain fine;
+  std::optional<CoarseLevel> coarse;
+  std::vector<Vec2> coarse_start;  //!< the coarse level's map before it was unfolded
+};
+
+TwoLevels two_levels(const Chart& chart, const StretchMetric& metric) {
+  TwoLevels levels{floater_domain(chart), std::nullopt, {}};
+  levels.coarse = make_coarse_level(levels.fine, small_charts_too());
+  if (!levels.coarse) return levels;
+  levels.coarse_start = levels.coarse->domain.uv;
+  Progress quiet;
+  ProjectedNewtonOptimizer(ProjectedNewtonOptions{}).optimize(levels.coarse->domain, metric, 1, quiet);
+  return levels;
+}
+
+// The finger (its tip compressed by e^-3 in Floater's map, as segmentation's protrusions are) and
+// the patch with a filled hole, by name.
+std::vector<std::pair<std::string, TwoLevels>> finger_and_patch(const StretchMetric& metric) {
+  std::vector<std::pair<std::string, TwoLevels>> levels;
+  levels.emplace_back("finger", two_levels(finger(40, 60, 3.0), metric));
+  levels.emplace_back("patch", two_levels(wavy_patch_with_filled_hole(30), metric));
+  return levels;
+}
+
 TEST(CoarseToFine, EdgeCollapseLevelKeepsTheChartsOwnVerticesAndHoles) {
   const Chart chart = wavy_patch_with_filled_hole(30);  // 1800 faces, a filled hole
   const UnfoldingDomain fine = floater_domain(chart);
@@ -127,12 +153,10 @@ TEST(CoarseToFine, TheAffineProlongationKeepsTheCoarseOptimum) {
   // optimum put them (untangle() moves only corners of flipped triangles and their neighbours)
   // and starts near the coarse optimum's energy, far below the mean-value prolongation's.
   const std::unique_ptr<StretchMetric> metric = green_lagrange();
-  const Chart finger_chart = finger(40, 60, 3.0);
-  const Chart patch = wavy_patch_with_filled_hole(30);
-  for (const Chart* chart : {&finger_chart, &patch}) {
-    SCOPED_TRACE(chart == &patch ? "patch" : "finger");
-    UnfoldingDomain fine = floater_domain(*chart);
-    std::optional<CoarseLevel> coarse = make_coarse_level(fine, small_charts_too());
+  for (auto& [name, levels] : finger_and_patch(*metric)) {
+    SCOPED_TRACE(name);
+    UnfoldingDomain& fine = levels.fine;
+    const std::optional<CoarseLevel>& coarse = levels.coarse;
     ASSERT_TRUE(coarse.has_value());
     std::vector<char> coarse_vertex(fine.num_chart_vertices, 0), outer(fine.num_chart_vertices, 0);
     for (int v : coarse->fine_vertex) coarse_vertex[v] = 1;
@@ -148,15 +172,13 @@ TEST(CoarseToFine, TheAffineProlongationKeepsTheCoarseOptimum) {
       for (int k = 0; k < 3; ++k) {
         EXPECT_GE(coarse->weights[v][k], -1e-9);
         sum += coarse->weights[v][k];
-        p += coarse->weights[v][k] * coarse->domain.uv[coarse->corners[v][k]];
+        p += coarse->weights[v][k] * levels.coarse_start[coarse->corners[v][k]];
       }
       EXPECT_NEAR(sum, 1.0, 1e-12);
       EXPECT_LT((p - fine.uv[v]).norm(), 1e-9 * (1.0 + fine.uv[v].norm()));  // reproduces the initial map
     }
     EXPECT_GT(located, 0.9 * inner);
 
-    Progress quiet;
-    ProjectedNewtonOptimizer(ProjectedNewtonOptions{}).optimize(coarse->domain, *metric, 1, quiet);
     const double coarse_energy = UnfoldingObjective(coarse->domain, *metric).total();
     UnfoldingDomain mean_value = fine;
     ASSERT_TRUE(prolong(*coarse, fine, *metric, affine_prolongation()));
@@ -169,7 +191,7 @@ TEST(CoarseToFine, TheAffineProlongationKeepsTheCoarseOptimum) {
     // Measured: the finger 17 times its coarse optimum (136, the tip strained) and 0.09 times the
     // mean-value start; the patch, whose coarse optimum is nearly unstrained (0.067), 740 and 0.53
     // times: there only the comparison with the mean-value start says much.
-    if (chart == &finger_chart) {
+    if (name == "finger") {
       EXPECT_LT(energy_of(fine), 25.0 * coarse_energy);
       EXPECT_LT(energy_of(fine), 0.2 * energy_of(mean_value));
     } else {
@@ -178,19 +200,29 @@ TEST(CoarseToFine, TheAffineProlongationKeepsTheCoarseOptimum) {
   }
 }
 
-TEST(CoarseToFine, UntangleMendsAFoldAndMovesOnlyVerticesNearIt) {
-  // The fold of RepairFlipsMendsAFoldAndBarelyMovesTheRest: what untangle() does not need to move
-  // stays exactly where it was.
+// A flat unit square of 20 × 20 cells mapped to itself.
+UnfoldingDomain unit_square_to_itself() {
   const Mesh square = shapes::grid(20, 20, 1.0, 1.0);
   std::vector<Vec2> identity;
   for (const Vec3& p : square.positions) identity.push_back(p.head<2>());
-  UnfoldingDomain domain = make_unfolding_domain(chart_of(square), identity, ScaffoldOptions{}, "square");
+  return make_unfolding_domain(chart_of(square), identity, ScaffoldOptions{}, "square");
+}
+
+int centre_of_square(const UnfoldingDomain& domain) {
+  for (int v = 0; v < domain.num_chart_vertices; ++v)
+    if ((domain.positions[v].head<2>() - Vec2(0.5, 0.5)).norm() < 1e-9) return v;
+  return -1;
+}
+
+TEST(CoarseToFine, UntangleMendsAFoldAndMovesOnlyVerticesNearIt) {
+  // The fold of RepairFlipsMendsAFoldAndBarelyMovesTheRest: what untangle() does not need to move
+  // stays exactly where it was.
+  UnfoldingDomain domain = unit_square_to_itself();
   const std::vector<Vec2> before = domain.uv;
   EXPECT_TRUE(untangle(domain, *green_lagrange(), 10));  // nothing to mend: nothing moves
   EXPECT_EQ(domain.uv, before);
-  int centre = 0;
-  for (int v = 0; v < domain.num_chart_vertices; ++v)
-    if ((domain.positions[v].head<2>() - Vec2(0.5, 0.5)).norm() < 1e-9) centre = v;
+  const int centre = centre_of_square(domain);
+  ASSERT_GE(centre, 0);
   domain.uv[centre] += Vec2(0.08, 0.06);  // 1.6 and 1.2 grid spacings
   ASSERT_GT(flipped_chart_triangles(domain), 0);
   UnfoldingDomain stopped = domain;
@@ -208,16 +240,11 @@ TEST(CoarseToFine, UntangleMendsAFoldAndMovesOnlyVerticesNearIt) {
 
 TEST(CoarseToFine, RelaxingTheInsideByArapLowersTheCarriedOverEnergyOrLeavesTheMap) {
   const std::unique_ptr<StretchMetric> metric = green_lagrange();
-  const Chart finger_chart = finger(40, 60, 3.0);
-  const Chart patch = wavy_patch_with_filled_hole(30);
-  for (const Chart* chart : {&finger_chart, &patch}) {
-    SCOPED_TRACE(chart == &patch ? "patch" : "finger");
-    UnfoldingDomain fine = floater_domain(*chart);
-    std::optional<CoarseLevel> coarse = make_coarse_level(fine, small_charts_too());
-    ASSERT_TRUE(coarse.has_value());
-    Progress quiet;
-    ProjectedNewtonOptimizer(ProjectedNewtonOptions{}).optimize(coarse->domain, *metric, 1, quiet);
-    ASSERT_TRUE(prolong(*coarse, fine, *metric, CoarseToFineOptions{}));
+  for (auto& [name, levels] : finger_and_patch(*metric)) {
+    SCOPED_TRACE(name);
+    UnfoldingDomain& fine = levels.fine;
+    ASSERT_TRUE(levels.coarse.has_value());
+    ASSERT_TRUE(prolong(*levels.coarse, fine, *metric, CoarseToFineOptions{}));
     const UnfoldingObjective objective(fine, *metric);
     const double carried_over = objective.total();
     const std::vector<Vec2> before = fine.uv;
@@ -233,11 +260,10 @@ TEST(CoarseToFine, RelaxingTheInsideByArapLowersTheCarriedOverEnergyOrLeavesTheM
   }
   // The finger's carried-over map is strained all along (the coarse level cannot follow the tip's
   // curvature): the relaxation removes most of it.
-  UnfoldingDomain fine = floater_domain(finger_chart);
-  std::optional<CoarseLevel> coarse = make_coarse_level(fine, small_charts_too());
-  Progress quiet;
-  ProjectedNewtonOptimizer(ProjectedNewtonOptions{}).optimize(coarse->domain, *metric, 1, quiet);
-  ASSERT_TRUE(prolong(*coarse, fine, *metric, CoarseToFineOptions{}));
+  TwoLevels levels = std::move(finger_and_patch(*metric)[0].second);
+  UnfoldingDomain& fine = levels.fine;
+  ASSERT_TRUE(levels.coarse.has_value());
+  ASSERT_TRUE(prolong(*levels.coarse, fine, *metric, CoarseToFineOptions{}));
   const UnfoldingObjective objective(fine, *metric);
   const double carried_over = objective.total();
   ASSERT_TRUE(relax_inside_by_arap(fine, objective, 10, 2));
@@ -246,16 +272,12 @@ TEST(CoarseToFine, RelaxingTheInsideByArapLowersTheCarriedOverEnergyOrLeavesTheM
 
 TEST(CoarseToFine, RepairFlipsMendsAFoldAndBarelyMovesTheRest) {
   // A flat square mapped to itself, one interior vertex pushed across two of its neighbours.
-  const Mesh square = shapes::grid(20, 20, 1.0, 1.0);
-  std::vector<Vec2> identity;
-  for (const Vec3& p : square.positions) identity.push_back(p.head<2>());
-  UnfoldingDomain domain = make_unfolding_domain(chart_of(square), identity, ScaffoldOptions{}, "square");
+  UnfoldingDomain domain = unit_square_to_itself();
   const std::vector<Vec2> before = domain.uv;
   EXPECT_TRUE(repair_flips(domain, 1));  // nothing to mend: nothing moves
   EXPECT_EQ(domain.uv, before);
-  int centre = 0;
-  for (int v = 0; v < domain.num_chart_vertices; ++v)
-    if ((domain.positions[v].head<2>() - Vec2(0.5, 0.5)).norm() < 1e-9) centre = v;
+  const int centre = centre_of_square(domain);
+  ASSERT_GE(centre, 0);
   domain.uv[centre] += Vec2(0.08, 0.06);  // 1.6 and 1.2 grid spacings
   ASSERT_GT(flipped_chart_triangles(domain), 0);
   ASSERT_TRUE(repair_flips(domain, 1));
