@@ -1,6 +1,6 @@
 #include "solvers/newton_system.hpp"
 
-#include <omp.h>
+#include "solvers/serial_openmp.hpp"
 
 #include <cholmod.h>
 
@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <mutex>
 
 namespace fa {
 
@@ -15,23 +16,7 @@ namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-// CHOLMOD's supernodal factorization (SuiteSparse 5) opens an OpenMP region of a compile-time 4
-// threads for each large supernode. Beside the charts' own threads on a machine of few cores they
-// mostly wait on each other (on kitten_106k a fifth of the process's CPU time went to futex
-// calls and spinning), so they are kept on the calling thread: the limit is a per-thread ICV
-// (max-active-levels), which leaves OpenMP elsewhere in the process alone. Each region still
-// costs libgomp a futex call on one thread (bench/README, "The cost of one Newton solve"); larger
-// supernodes (supernode_relaxation) make fewer of them.
-class SerialOpenMpScope {
- public:
-  SerialOpenMpScope() : previous_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
-  ~SerialOpenMpScope() { omp_set_max_active_levels(previous_); }
-  SerialOpenMpScope(const SerialOpenMpScope&) = delete;
-  SerialOpenMpScope& operator=(const SerialOpenMpScope&) = delete;
-
- private:
-  int previous_;
-};
+std::mutex ordering_mutex;
 
 // CHOLMOD's supernodal LLᵀ of a matrix stored as its lower triangle. The fill-reducing ordering
 // of the last analysis that computed one is kept for later patterns, and carried over when the
@@ -94,7 +79,13 @@ class SupernodalCholesky {
       if (factor_ && common_.lnz <= fill_growth_ * ordered_fill_) return true;
       free_factor();
     }
-    factor_ = cholmod_analyze(&a, &common_);
+    {
+      // METIS (CHOLMOD's nested dissection and METIS orderings) seeds and draws from the C
+      // library's one random sequence: two orderings on two threads at once interleave their
+      // draws, and the ordering, so the factor's rounding, would depend on timing.
+      const std::lock_guard<std::mutex> lock(ordering_mutex);
+      factor_ = cholmod_analyze(&a, &common_);
+    }
     if (!factor_) return false;
     ordered = true;
     ordered_fill_ = common_.lnz;
@@ -233,29 +224,31 @@ bool NewtonSystem::solve_again(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
 
 // The pattern is kept per variable b as the sorted list of the variables a ≥ b it couples
 // with (b itself first); column 2b of the matrix holds rows 2a, 2a+1 for each of them, column
-// 2b + 1 the same but for row 2b, so an entry's slot follows from a's place in b's list.
-int NewtonSystem::slot_of(int row, int col) const {
-  const int a = row / 2, b = col / 2;
+// 2b + 1 the same but for row 2b, so the slots of a's 2×2 block in b's columns follow from a's
+// place in b's list (−1 if it is not there).
+int NewtonSystem::place_in_list(int a, int b) const {
   const int* begin = coupled_.data() + coupled_offsets_[b];
   const int* end = coupled_.data() + coupled_offsets_[b + 1];
   const int* found = std::lower_bound(begin, end, a);
-  if (found == end || *found != a) return -1;
-  const int k = static_cast<int>(found - begin);
-  return matrix_.outerIndexPtr()[col] + 2 * k + row % 2 - col % 2;
+  return found == end || *found != a ? -1 : static_cast<int>(found - begin);
 }
 
 // The 36 slots of a triangle's block (−1 where a vertex is fixed and, as the matrix stores the
 // lower triangle, above the diagonal; with `diagonal_only`, off the vertices' own 2×2 blocks);
-// false if an entry is not in the pattern.
+// false if an entry is not in the pattern. One search per pair of corners.
 bool NewtonSystem::locate(const Face& f, int* slot, bool diagonal_only) const {
+  const int* outer = matrix_.outerIndexPtr();
   bool found = true;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) {
-      const int row = variable_[f[i / 2]], col = variable_[f[j / 2]];
-      const int r = 2 * row + i % 2, c = 2 * col + j % 2;
-      const bool wanted = row >= 0 && col >= 0 && r >= c && (!diagonal_only || i / 2 == j / 2);
-      slot[6 * i + j] = wanted ? slot_of(r, c) : -1;
-      if (wanted && slot[6 * i + j] < 0) found = false;
+  for (int p = 0; p < 3; ++p)
+    for (int q = 0; q < 3; ++q) {
+      const int a = variable_[f[p]], b = variable_[f[q]];
+      const bool wanted = a >= 0 && b >= 0 && a >= b && (!diagonal_only || p == q);
+      const int k = wanted ? place_in_list(a, b) : -1;
+      if (wanted && k < 0) found = false;
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j)
+          slot[6 * (2 * p + i) + 2 * q + j] =
+              k >= 0 && 2 * a + i >= 2 * b + j ? outer[2 * b + j] + 2 * k + i - j : -1;
     }
   return found;
 }
