@@ -14,6 +14,9 @@ using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 using Face = std::array<int, 3>;  //!< vertex indices, counter-clockwise seen from outside
 
+//! The corner (0, 1 or 2) of `f` at vertex v, which must be one of its corners.
+inline int corner_of(const Face& f, int v) { return f[0] == v ? 0 : (f[1] == v ? 1 : 2); }
+
 struct Mesh {
   std::vector<Vec3> positions;  //!< #V vertex positions
   std::vector<Face> faces;      //!< #F triangles

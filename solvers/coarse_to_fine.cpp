@@ -384,15 +384,22 @@ bool has_obtuse_corner(const UVTriangle& uv) {
   return false;
 }
 
-// Appends the weights; false (and appends nothing) if an angle at the vertex exceeds
-// kMaxMeanValueAngle.
-template <class Point, class Corners>
-bool add_mean_value_weights(const Point& centre, const Corners& corners_of_triangle, int num_triangles,
-                            std::vector<std::pair<int, double>>& weights) {
+// v's two other corners in f, counter-clockwise: the edge of v's link that f holds.
+std::array<int, 2> link_edge(const Face& f, int v) {
+  const int k = corner_of(f, v);
+  return {f[(k + 1) % 3], f[(k + 2) % 3]};
+}
+
+// Appends the mean value weights of v among the link edges of `triangles` (triangles of v),
+// measured at `points` (the 3D positions or the UVs); false (and appends nothing) if an angle at
+// the vertex exceeds kMaxMeanValueAngle.
+template <class Triangles, class Point>
+bool add_mean_value_weights(const UnfoldingDomain& domain, int v, const Triangles& triangles,
+                            const std::vector<Point>& points, std::vector<std::pair<int, double>>& weights) {
   const size_t before = weights.size();
-  for (int i = 0; i < num_triangles; ++i) {
-    const auto [a, pa, b, pb] = corners_of_triangle(i);
-    const Point ea = pa - centre, eb = pb - centre;
+  for (int t : triangles) {
+    const auto [a, b] = link_edge(domain.triangles[t], v);
+    const Point ea = points[a] - points[v], eb = points[b] - points[v];
     const double ra = ea.norm(), rb = eb.norm();
     const double angle = angle_between(ea, eb);
     if (!(angle <= kMaxMeanValueAngle)) {
@@ -527,26 +534,12 @@ bool interpolate_between_samples(const CoarseLevel& coarse, ProlongationKind kin
     // vertex the scaffold has dropped; armadillo_86k's charts 11 and 12 started from Floater).
     if (!fixed[v] && fine.movable[v] && fine.vertex_triangles.row_size(v) > 0) unknown[v] = num_unknowns++;
   return solve_weighted_combinations(fine.uv, unknown, num_unknowns, [&](int v, auto& weights) {
-    const auto row = fine.vertex_triangles.row(v);
     std::vector<int> chart_triangles;
-    for (int t : row)
+    for (int t : fine.vertex_triangles.row(v))
       if (fine.is_chart_triangle(t)) chart_triangles.push_back(t);
-    auto corners = [&](int i) {
-      const Face& f = fine.triangles[chart_triangles[i]];
-      const int k = f[0] == v ? 0 : (f[1] == v ? 1 : 2);
-      return std::array<int, 2>{f[(k + 1) % 3], f[(k + 2) % 3]};
-    };
-    const int count = static_cast<int>(chart_triangles.size());
-    if (add_mean_value_weights(
-            fine.positions[v],
-            [&](int i) {
-              const auto [a, b] = corners(i);
-              return std::tuple{a, fine.positions[a], b, fine.positions[b]};
-            },
-            count, weights))
-      return;
-    for (int i = 0; i < count; ++i) {  // Tutte's, where a 3D angle is nearly flat (a sliver)
-      const auto [a, b] = corners(i);
+    if (add_mean_value_weights(fine, v, chart_triangles, fine.positions, weights)) return;
+    for (int t : chart_triangles) {  // Tutte's, where a 3D angle is nearly flat (a sliver)
+      const auto [a, b] = link_edge(fine.triangles[t], v);
       weights.emplace_back(a, 1.0);
       weights.emplace_back(b, 1.0);
     }
@@ -589,32 +582,12 @@ bool repair_flips(UnfoldingDomain& domain, int rings) {
     if (domain.movable[v] && domain.vertex_triangles.row_size(v) > 0) unknown[v] = num_unknowns++;
   const bool solved = solve_weighted_combinations(domain.uv, unknown, num_unknowns, [&](int v, auto& weights) {
     const auto row = domain.vertex_triangles.row(v);
-    auto corners = [&](int i) {
-      const Face& f = domain.triangles[row[i]];
-      const int k = f[0] == v ? 0 : (f[1] == v ? 1 : 2);
-      return std::array<int, 2>{f[(k + 1) % 3], f[(k + 2) % 3]};
-    };
-    const int count = static_cast<int>(row.size());
-    if (!broken[v] && add_mean_value_weights(
-                          domain.uv[v],
-                          [&](int i) {
-                            const auto [a, b] = corners(i);
-                            return std::tuple{a, domain.uv[a], b, domain.uv[b]};
-                          },
-                          count, weights))
-      return;  // its own position back
+    if (!broken[v] && add_mean_value_weights(domain, v, row, domain.uv, weights)) return;  // its own position back
     bool inside_chart = v < domain.num_chart_vertices;
     for (int t : row) inside_chart = inside_chart && domain.is_chart_triangle(t);
-    if (inside_chart && add_mean_value_weights(
-                            domain.positions[v],
-                            [&](int i) {
-                              const auto [a, b] = corners(i);
-                              return std::tuple{a, domain.positions[a], b, domain.positions[b]};
-                            },
-                            count, weights))
-      return;  // the surface's shape
-    for (int i = 0; i < count; ++i) {  // Tutte's
-      const auto [a, b] = corners(i);
+    if (inside_chart && add_mean_value_weights(domain, v, row, domain.positions, weights)) return;  // the surface's shape
+    for (int t : row) {  // Tutte's
+      const auto [a, b] = link_edge(domain.triangles[t], v);
       weights.emplace_back(a, 1.0);
       weights.emplace_back(b, 1.0);
     }
@@ -666,9 +639,8 @@ std::vector<Vec2> link_kernel(const UnfoldingDomain& domain, int v) {
       }
   std::vector<Vec2> polygon{lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}}, clipped;
   for (int t : row) {
-    const Face& f = domain.triangles[t];
-    const int k = f[0] == v ? 0 : (f[1] == v ? 1 : 2);
-    const Vec2 a = domain.uv[f[(k + 1) % 3]], edge = domain.uv[f[(k + 2) % 3]] - a;
+    const auto [first, second] = link_edge(domain.triangles[t], v);
+    const Vec2 a = domain.uv[first], edge = domain.uv[second] - a;
     auto left_of_edge = [&](const Vec2& p) { return edge.x() * (p - a).y() - edge.y() * (p - a).x(); };
     clipped.clear();
     for (size_t i = 0; i < polygon.size(); ++i) {
@@ -710,16 +682,7 @@ Vec2 mean_value_position(const UnfoldingDomain& domain, int v, const Vec2& other
   for (int t : row)
     if (!domain.is_chart_triangle(t)) return otherwise;
   std::vector<std::pair<int, double>> weights;
-  const bool usable = add_mean_value_weights(
-      domain.positions[v],
-      [&](int i) {
-        const Face& f = domain.triangles[row[i]];
-        const int k = f[0] == v ? 0 : (f[1] == v ? 1 : 2);
-        const int a = f[(k + 1) % 3], b = f[(k + 2) % 3];
-        return std::tuple{a, domain.positions[a], b, domain.positions[b]};
-      },
-      static_cast<int>(row.size()), weights);
-  if (!usable) return otherwise;
+  if (!add_mean_value_weights(domain, v, row, domain.positions, weights)) return otherwise;
   Vec2 sum = Vec2::Zero();
   double total = 0.0;
   for (const auto& [w, weight] : weights) {
@@ -771,7 +734,6 @@ bool untangle(UnfoldingDomain& domain, const StretchMetric& metric, int rounds) 
       if (sound) {
         // The first candidate that keeps its triangles sound, which opens its neighbours' kernels;
         // otherwise where it was.
-        domain.uv[v] = old;
         for (const Vec2& p : candidates) {
           domain.uv[v] = p;
           if (triangles_around_are_robust(domain, v)) break;

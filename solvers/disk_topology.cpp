@@ -18,7 +18,7 @@ std::vector<int> ordered_one_ring(const Mesh& mesh, const Topology& topology, in
   const auto faces = topology.vertex_faces.row(v);
   for (int f : faces) {
     const Face& t = mesh.faces[f];
-    const int k = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+    const int k = corner_of(t, v);
     next[t[(k + 1) % 3]] = t[(k + 2) % 3];
   }
   std::vector<int> ring;

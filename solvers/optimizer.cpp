@@ -64,7 +64,7 @@ std::pair<double, double> kernel_interval(const UnfoldingDomain& domain, int v, 
   const Vec2 p = domain.uv[v];
   for (int t : domain.vertex_triangles.row(v)) {
     const Face& f = domain.triangles[t];
-    const int k = f[0] == v ? 0 : (f[1] == v ? 1 : 2);
+    const int k = corner_of(f, v);
     const Vec2 b = domain.uv[f[(k + 1) % 3]] - p, c = domain.uv[f[(k + 2) % 3]] - p;
     // Twice the signed area with v at p + t·d is f0 + slope·t.
     const double f0 = b.x() * c.y() - b.y() * c.x();

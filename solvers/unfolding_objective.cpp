@@ -18,8 +18,6 @@ Vec2 area_gradient(const UVTriangle& uv, int k) {
   return 0.5 * Vec2(w.y(), -w.x());
 }
 
-int corner_of(const Face& t, int v) { return t[0] == v ? 0 : (t[1] == v ? 1 : 2); }
-
 UVTriangle scaled(UVTriangle uv, double factor) {
   for (Vec2& p : uv) p *= factor;
   return uv;
