@@ -238,6 +238,26 @@ TEST(CoarseToFine, UntangleMendsAFoldAndMovesOnlyVerticesNearIt) {
   EXPECT_LT(moved, 40);
 }
 
+TEST(CoarseToFine, AFillerVertexThatLeftTheScaffoldDoesNotStopTheMeanValueProlongation) {
+  // A filler-only vertex squeezed thin leaves the scaffold for good (retriangulate_scaffold): it
+  // stays movable but lies in no triangle, so it has no weights of its own (armadillo_86k's charts
+  // 11 and 12 once fell back to Floater's map for it).
+  const std::unique_ptr<StretchMetric> metric = green_lagrange();
+  UnfoldingDomain fine = floater_domain(wavy_patch_with_filled_hole(30));
+  ASSERT_FALSE(fine.filler_only_vertices.empty());
+  const int dropped = fine.filler_only_vertices.front();
+  fine.filler_only_vertices.erase(fine.filler_only_vertices.begin());
+  retriangulate_scaffold(fine);
+  ASSERT_EQ(fine.vertex_triangles.row_size(dropped), 0);
+  ASSERT_TRUE(fine.movable[dropped]);
+  std::optional<CoarseLevel> coarse = make_coarse_level(fine, small_charts_too());
+  ASSERT_TRUE(coarse.has_value());
+  Progress quiet;
+  ProjectedNewtonOptimizer(ProjectedNewtonOptions{}).optimize(coarse->domain, *metric, 1, quiet);
+  ASSERT_TRUE(prolong(*coarse, fine, *metric, small_charts_too()));
+  EXPECT_TRUE(domain_is_embedded(fine));
+}
+
 TEST(CoarseToFine, RelaxingTheInsideByArapLowersTheCarriedOverEnergyOrLeavesTheMap) {
   const std::unique_ptr<StretchMetric> metric = green_lagrange();
   for (auto& [name, levels] : finger_and_patch(*metric)) {
