@@ -1,8 +1,8 @@
 #pragma once
-// Reading mesh files (OBJ, OFF, PLY ascii/binary, STL ascii/binary) through OpenMesh's parsers.
-// OpenMesh's own mesh types would silently change the topology of non-manifold input (they give a
-// face that does not fit fresh vertex copies), so the parsers hand their raw vertices and polygons
-// to a collector instead; checking and repairing happens on the index arrays (validation.hpp).
+// Reading mesh files (OBJ, OFF ascii/binary, PLY ascii/binary, STL ascii/binary) into the raw
+// vertices and polygons they hold, in double precision (mesh_readers.hpp: the readers are the
+// project's own, so that text coordinates are read to the nearest double and no face record is
+// lost unseen); checking and repairing happens on the index arrays (validation.hpp).
 
 #include <span>
 #include <string>
@@ -22,15 +22,13 @@ struct PolygonSoup {
   //! file order). Differs from the polygon index only after skipped records.
   std::vector<int> polygon_record;
   //! Face records the parser could not use (a float where an index belongs, fewer than three
-  //! distinct vertices): they are not in `polygons`, and the report lists them.
+  //! vertex references): they are not in `polygons`, and the report lists them.
   struct SkippedRecord {
     int record = -1;  //!< face record number, as in polygon_record
-    int line = -1;    //!< 1-based line in the file
+    int line = -1;    //!< 1-based line in the file (-1 in binary files)
     std::string reason;
   };
   std::vector<SkippedRecord> skipped_records;
-  //! What the parser complained about while reading (OpenMesh's error stream), one entry a line.
-  std::vector<std::string> parser_messages;
 };
 
 //! The lower-case extension of `path` without the dot ("obj"), or "" when it has none.

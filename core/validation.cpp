@@ -253,9 +253,10 @@ bool touches_boundary(const std::map<int, int>& edge_face_counts) {
 // and two boundary vertices are merged only along a boundary edge. Dropping the edge's zero-area
 // faces instead would leave a slit of zero width, which hole filling can only close with
 // zero-area triangles. Corners are renumbered to the lowest vertex of their class (positions are
-// equal, so no geometry changes); the faces on a collapsed edge get a repeated vertex. Returns
-// the number of edges collapsed.
-int collapse_zero_length_edges(const std::vector<Vec3>& positions, std::vector<Face>& faces) {
+// equal, so no geometry changes), those of the faces already dropped too; the faces on a collapsed
+// edge get a repeated vertex. Returns the number of edges collapsed.
+int collapse_zero_length_edges(const std::vector<Vec3>& positions, std::vector<Face>& faces,
+                               std::vector<DroppedFace>& dropped) {
   std::vector<std::array<int, 2>> candidates;
   for (const Face& t : faces)
     for (int k = 0; k < 3; ++k) {
@@ -297,48 +298,16 @@ int collapse_zero_length_edges(const std::vector<Vec3>& positions, std::vector<F
     classes.faces.erase(other);
     ++collapsed;
   }
-  if (collapsed > 0)
+  if (collapsed > 0) {
     for (Face& t : faces)
       for (int& v : t) v = classes.sets.find(v);
+    for (DroppedFace& d : dropped)
+      for (int& v : d.vertices) v = classes.sets.find(v);
+  }
   return collapsed;
 }
 
-std::string list_preview(const std::vector<int>& items) {
-  std::ostringstream out;
-  for (size_t i = 0; i < items.size() && i < 8; ++i) out << (i ? ", " : "") << items[i];
-  if (items.size() > 8) out << ", ...";
-  return out.str();
-}
-
 }  // namespace
-
-bool RepairReport::repaired() const {
-  return !skipped_records.empty() || !repeated_index_faces.empty() || !zero_area_faces.empty() ||
-         !duplicate_faces.empty() || collapsed_edges > 0 || non_manifold_edges > 0 || non_manifold_vertices > 0 || faces_cut_loose > 0 ||
-         vertex_copies_added > 0 || flipped_faces > 0 || non_orientable_components > 0;
-}
-
-nlohmann::json RepairReport::to_json() const {
-  nlohmann::json skipped = nlohmann::json::array();
-  for (const auto& s : skipped_records) skipped.push_back({{"face", s.record}, {"line", s.line}, {"reason", s.reason}});
-  return {{"input_vertices", input_vertices},
-          {"input_faces", input_faces},
-          {"skipped_face_records", skipped},
-          {"triangulated_polygons", triangulated_polygons},
-          {"dropped_repeated_index_faces", repeated_index_faces},
-          {"dropped_zero_area_faces", zero_area_faces},
-          {"collapsed_zero_length_edges", collapsed_edges},
-          {"dropped_duplicate_faces", duplicate_faces},
-          {"non_manifold_edges", non_manifold_edges},
-          {"non_manifold_vertices", non_manifold_vertices},
-          {"faces_cut_loose", faces_cut_loose},
-          {"vertex_copies_added", vertex_copies_added},
-          {"flipped_faces", flipped_faces},
-          {"non_orientable_components", non_orientable_components},
-          {"orientation_cut_edges", orientation_cut_edges},
-          {"unreferenced_vertices", unreferenced_vertices},
-          {"warnings", warnings}};
-}
 
 ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptions& options) {
   const std::string& file = soup.path;
@@ -377,31 +346,48 @@ ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptio
                        " but the file has " + std::to_string(nv) + " vertices (0.." + std::to_string(nv - 1) + ")");
   }
 
-  // Triangulate; drop triangles with a repeated index.
+  // Triangulate; set aside triangles with a repeated index. Every triangle gets a number in file
+  // order (`order`, `dropped_order`), so that the dropped ones can be put back where they were.
   std::vector<Face> faces;
-  std::vector<int> face_source;
+  std::vector<int> face_source, order;
+  std::vector<DroppedFace> dropped;
+  std::vector<int> dropped_order;
+  int triangle = 0;
+  auto drop = [&](DroppedFace::Reason reason, int record, const Face& corners, int number) {
+    DroppedFace& d = dropped.emplace_back();
+    d.reason = reason;
+    d.record = record;
+    d.vertices = corners;
+    dropped_order.push_back(number);
+  };
   for (size_t p = 0; p < soup.polygons.size(); ++p) {
     const int record = soup.polygon_record[p];
+    const std::vector<int>& raw = soup.polygons[p];
     std::vector<int> polygon;
-    for (int v : soup.polygons[p])
+    for (int v : raw)
       if (polygon.empty() || polygon.back() != v) polygon.push_back(v);
     while (polygon.size() > 1 && polygon.front() == polygon.back()) polygon.pop_back();
     if (polygon.size() < 3) {
+      // Fewer than three distinct corners: one triangle of its first corners, as written.
+      const int n = static_cast<int>(raw.size());
       report.repeated_index_faces.push_back(record);
+      drop(DroppedFace::Reason::repeated_index, record, Face{raw[0], raw[1 % n], raw[2 % n]}, triangle++);
       continue;
     }
     if (polygon.size() > 3) ++report.triangulated_polygons;
     for (const Face& t : triangulate_polygon(soup.positions, polygon)) {
       if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
         report.repeated_index_faces.push_back(record);
+        drop(DroppedFace::Reason::repeated_index, record, t, triangle++);
         continue;
       }
       faces.push_back(t);
       face_source.push_back(record);
+      order.push_back(triangle++);
     }
   }
 
-  report.collapsed_edges = collapse_zero_length_edges(soup.positions, faces);
+  report.collapsed_edges = collapse_zero_length_edges(soup.positions, faces, dropped);
 
   // Zero-area (collapsed edges' faces included) and duplicate faces.
   {
@@ -413,26 +399,35 @@ ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptio
       keys[f] = faces[f];
       std::sort(keys[f].begin(), keys[f].end());
     }
-    std::vector<int> order(faces.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return keys[a] < keys[b]; });
-    std::vector<char> keep(faces.size(), 1);
-    for (size_t i = 1; i < order.size(); ++i)
-      if (keys[order[i]] == keys[order[i - 1]]) keep[order[i]] = 0;
+    std::vector<int> by_key(faces.size());
+    std::iota(by_key.begin(), by_key.end(), 0);
+    std::stable_sort(by_key.begin(), by_key.end(), [&](int a, int b) { return keys[a] < keys[b]; });
+    std::vector<int> first_of_key(faces.size());  // the earliest face with the same vertex set
+    for (size_t i = 0; i < by_key.size(); ++i)
+      first_of_key[by_key[i]] = i > 0 && keys[by_key[i]] == keys[by_key[i - 1]] ? first_of_key[by_key[i - 1]] : by_key[i];
     std::vector<Face> kept_faces;
-    std::vector<int> kept_source;
+    std::vector<int> kept_source, kept_order;
+    std::vector<int> kept_index(faces.size(), kNone);
+    std::vector<std::pair<size_t, int>> twin_of;  // dropped duplicate -> face it repeats (pre-compaction)
     for (size_t f = 0; f < faces.size(); ++f) {
-      if (!keep[f]) {
+      if (first_of_key[f] != static_cast<int>(f)) {
         report.duplicate_faces.push_back(face_source[f]);
+        twin_of.emplace_back(dropped.size(), first_of_key[f]);
+        drop(DroppedFace::Reason::duplicate, face_source[f], faces[f], order[f]);
       } else if (face_area(probe, static_cast<int>(f)) <= min_area) {
         report.zero_area_faces.push_back(face_source[f]);
+        drop(DroppedFace::Reason::zero_area, face_source[f], faces[f], order[f]);
       } else {
+        kept_index[f] = static_cast<int>(kept_faces.size());
         kept_faces.push_back(faces[f]);
         kept_source.push_back(face_source[f]);
+        kept_order.push_back(order[f]);
       }
     }
+    for (const auto& [d, twin] : twin_of) dropped[d].twin = kept_index[twin];
     faces = std::move(kept_faces);
     face_source = std::move(kept_source);
+    order = std::move(kept_order);
   }
   if (faces.empty())
     throw InputError(file + ": no faces left after dropping " + std::to_string(report.zero_area_faces.size()) +
@@ -479,35 +474,24 @@ ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptio
     for (int k = 0; k < 3; ++k) result.mesh.faces[f][k] = new_index[corner_vertex[3 * f + k]];
   result.face_source = std::move(face_source);
 
+  // The dropped triangles in file order, each placed after the kept faces that precede it.
+  {
+    std::vector<int> by_order(dropped.size());
+    std::iota(by_order.begin(), by_order.end(), 0);
+    std::sort(by_order.begin(), by_order.end(), [&](int a, int b) { return dropped_order[a] < dropped_order[b]; });
+    result.dropped_faces.reserve(dropped.size());
+    for (int d : by_order) {
+      DroppedFace face = dropped[d];
+      face.kept_faces_before =
+          static_cast<int>(std::lower_bound(order.begin(), order.end(), dropped_order[d]) - order.begin());
+      for (int k = 0; k < 3; ++k) face.positions[k] = soup.positions[face.vertices[k]];
+      result.dropped_faces.push_back(face);
+    }
+  }
+
   // Messages, and --strict.
-  auto& w = report.warnings;
-  if (!report.skipped_records.empty())
-    w.push_back(std::to_string(report.skipped_records.size()) + " malformed face record(s) skipped (line " +
-                std::to_string(report.skipped_records[0].line) + ": " + report.skipped_records[0].reason + ")");
-  if (!report.repeated_index_faces.empty())
-    w.push_back(std::to_string(report.repeated_index_faces.size()) + " face(s) with a repeated vertex dropped (faces " +
-                list_preview(report.repeated_index_faces) + ")");
-  if (!report.zero_area_faces.empty())
-    w.push_back(std::to_string(report.zero_area_faces.size()) + " zero-area face(s) dropped (faces " +
-                list_preview(report.zero_area_faces) + ")");
-  if (report.collapsed_edges > 0)
-    w.push_back(std::to_string(report.collapsed_edges) +
-                " zero-length edge(s) collapsed (their coincident ends welded), so that their zero-area faces "
-                "leave no slit");
-  if (!report.duplicate_faces.empty())
-    w.push_back(std::to_string(report.duplicate_faces.size()) + " duplicate face(s) dropped (faces " +
-                list_preview(report.duplicate_faces) + ")");
-  if (report.non_manifold_edges > 0 || report.non_manifold_vertices > 0)
-    w.push_back(std::to_string(report.non_manifold_edges) + " non-manifold edge(s) and " +
-                std::to_string(report.non_manifold_vertices) + " non-manifold vertex(es) split (" +
-                std::to_string(report.vertex_copies_added) + " vertex copies, " + std::to_string(report.faces_cut_loose) +
-                " face(s) cut loose)");
-  if (report.flipped_faces > 0)
-    w.push_back(std::to_string(report.flipped_faces) + " face(s) flipped to make the orientation consistent");
-  if (report.non_orientable_components > 0)
-    w.push_back(std::to_string(report.non_orientable_components) +
-                " non-orientable component(s) (e.g. a Moebius strip) cut open along " +
-                std::to_string(report.orientation_cut_edges) + " edge(s)");
+  report.write_warnings();
+  const auto& w = report.warnings;
   if (options.strict && report.repaired()) {
     std::string all;
     for (const std::string& line : w) all += (all.empty() ? "" : "; ") + line;

@@ -158,8 +158,8 @@ TEST_F(MeshIo, TriangulatesNonConvexPolygonsKeepingTheirArea) {
 
 TEST_F(MeshIo, RepairsAreCountedListedAndForbiddenWhenStrict) {
   // Two tetrahedra sharing vertex 1 (a non-manifold vertex), a flipped face (record 3), a
-  // duplicate face (record 8), a face with a repeated index (record 9, skipped by the reader) and
-  // a zero-area face (record 10).
+  // duplicate face (record 8), a face with a repeated index (record 9) and a zero-area face
+  // (record 10); the last three are left out of the surface and kept aside for the output.
   const std::string obj = std::string(
                               "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
                               "v -1 0 0\nv 0 -1 0\nv 0 0 -1\nv 5 5 5\n"
@@ -172,8 +172,8 @@ TEST_F(MeshIo, RepairsAreCountedListedAndForbiddenWhenStrict) {
   const RepairReport& r = loaded.report;
   EXPECT_TRUE(r.repaired());
   EXPECT_EQ(r.input_faces, 11);
-  ASSERT_EQ(r.skipped_records.size(), 1u);
-  EXPECT_EQ(r.skipped_records[0].record, 9);
+  EXPECT_TRUE(r.skipped_records.empty());
+  EXPECT_EQ(r.repeated_index_faces, std::vector<int>{9});
   EXPECT_EQ(r.duplicate_faces, std::vector<int>{8});
   EXPECT_EQ(r.zero_area_faces, std::vector<int>{10});
   EXPECT_EQ(r.non_manifold_vertices, 1);
@@ -191,6 +191,12 @@ TEST_F(MeshIo, RepairsAreCountedListedAndForbiddenWhenStrict) {
   std::vector<int> sources = loaded.face_source;
   std::sort(sources.begin(), sources.end());
   EXPECT_EQ(sources, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7}));
+  ASSERT_EQ(loaded.dropped_faces.size(), 3u);
+  EXPECT_EQ(loaded.dropped_faces[0].record, 8);
+  EXPECT_EQ(loaded.dropped_faces[0].twin, 1);
+  EXPECT_EQ(loaded.dropped_faces[1].vertices, (Face{1, 1, 2}));
+  EXPECT_EQ(loaded.dropped_faces[2].positions[2], Vec3(12, 0, 0));
+  for (const DroppedFace& d : loaded.dropped_faces) EXPECT_EQ(d.kept_faces_before, 8);
   const std::string strict = load_error(path, true);
   EXPECT_NE(strict.find("--strict"), std::string::npos) << strict;
   EXPECT_NE(strict.find("duplicate"), std::string::npos) << strict;

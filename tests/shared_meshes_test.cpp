@@ -82,13 +82,15 @@ TEST(SharedMeshes, MatchTheManifest) {
     const int duplicates = note_count(row.notes, "duplicated faces");
     EXPECT_EQ(static_cast<int>(report.duplicate_faces.size()), std::max(duplicates, 0));
     EXPECT_EQ(static_cast<int>(report.zero_area_faces.size()), std::max(note_count(row.notes, "zero-area faces"), 0));
-    EXPECT_EQ(static_cast<int>(report.skipped_records.size()),
+    // A face record with fewer than three references is skipped, one with three or more but a
+    // repeated one is a repeated-index face; the manifest counts both as repeated.
+    EXPECT_EQ(static_cast<int>(report.skipped_records.size() + report.repeated_index_faces.size()),
               std::max(note_count(row.notes, "malformed face lines"), 0) +
                   std::max(note_count(row.notes, "faces with repeated index"), 0));
     const int non_manifold_edges = note_count(row.notes, "non-manifold edges");
     // meshstats counts the edges of faces with a repeated index too, and of both copies of a
     // duplicated face, which validation has dropped before it looks at edges.
-    if (duplicates <= 0 && report.skipped_records.empty()) {
+    if (duplicates <= 0 && report.skipped_records.empty() && report.repeated_index_faces.empty()) {
       EXPECT_EQ(report.non_manifold_edges, std::max(non_manifold_edges, 0));
     }
     if (row.notes.find("inconsistently oriented") != std::string::npos) {
@@ -97,7 +99,7 @@ TEST(SharedMeshes, MatchTheManifest) {
     if (row.notes.find("non-orientable") != std::string::npos) {
       EXPECT_EQ(report.non_orientable_components, 1);
     }
-    if (report.zero_area_faces.empty() && report.skipped_records.empty()) {
+    if (report.zero_area_faces.empty() && report.skipped_records.empty() && report.repeated_index_faces.empty()) {
       EXPECT_EQ(report.unreferenced_vertices, std::max(note_count(row.notes, "unreferenced vertices"), 0));
     }
     // meshstats does not count the malformed face lines it skips.
@@ -118,7 +120,7 @@ TEST(SharedMeshes, MatchTheManifest) {
 
     // Flipping faces keeps the topology; dropping or splitting changes what the manifest lists.
     if (report.vertex_copies_added > 0 || report.non_orientable_components > 0 || !report.duplicate_faces.empty() ||
-        !report.zero_area_faces.empty() || !report.skipped_records.empty()) {
+        !report.zero_area_faces.empty() || !report.skipped_records.empty() || !report.repeated_index_faces.empty()) {
       ++repaired;
       EXPECT_FALSE(report.warnings.empty());
       continue;

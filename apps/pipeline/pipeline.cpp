@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +15,7 @@
 
 #include "apps/pipeline/builtin.hpp"
 #include "apps/pipeline/image_quality.hpp"
+#include "apps/pipeline/restore_faces.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
 #include "core/topology.hpp"
@@ -265,6 +267,10 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
     report["image_error"] = measure_image_quality(atlas, quality.image, options.seed, progress);
     stages["image_error"] = seconds_since(start);
   }
+  // Measured without them, the faces validation set aside go back in: every input face in the
+  // output, in input order.
+  restore_dropped_faces(input, atlas);
+  report["input"]["restored_faces"] = input.dropped_faces.size();
   stages["total"] = seconds_since(run_start);
 
   report["charts"] = num_charts;
@@ -285,9 +291,28 @@ void write_obj(const Atlas& atlas, const std::string& path) {
   std::fprintf(file, "# featureatlas %s: %d vertices, %d faces, %d charts\n", FEATUREATLAS_VERSION,
                atlas.mesh.num_vertices(), atlas.mesh.num_faces(),
                atlas.report.contains("charts") ? atlas.report["charts"].get<int>() : 0);
-  // %.17g round-trips doubles exactly: positions stay as read.
-  for (const Vec3& p : atlas.mesh.positions) std::fprintf(file, "v %.17g %.17g %.17g\n", p.x(), p.y(), p.z());
-  for (const Vec2& t : atlas.uv) std::fprintf(file, "vt %.17g %.17g\n", t.x(), t.y());
+  // The shortest text that reads back as the same double: an OBJ's "0.151632" stays "0.151632",
+  // a float32 of a binary file is written exactly.
+  std::string line;
+  auto put = [&](double value) {
+    char text[32];
+    const auto [end, ignored] = std::to_chars(text, text + sizeof(text), value);
+    line.push_back(' ');
+    line.append(text, end);
+  };
+  for (const Vec3& p : atlas.mesh.positions) {
+    line = "v";
+    for (int k = 0; k < 3; ++k) put(p[k]);
+    line.push_back('\n');
+    std::fputs(line.c_str(), file);
+  }
+  for (const Vec2& t : atlas.uv) {
+    line = "vt";
+    put(t.x());
+    put(t.y());
+    line.push_back('\n');
+    std::fputs(line.c_str(), file);
+  }
   for (int f = 0; f < atlas.mesh.num_faces(); ++f) {
     const Face& v = atlas.mesh.faces[f];
     const Face& t = atlas.uv_faces[f];

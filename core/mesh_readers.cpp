@@ -1,0 +1,59 @@
+#include "core/mesh_readers.hpp"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+
+#include "core/errors.hpp"
+
+namespace fa::io {
+
+std::vector<std::string_view> split_lines(std::string_view text) {
+  std::vector<std::string_view> lines;
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(start, end - start);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    lines.push_back(line);
+    start = end + 1;
+  }
+  return lines;
+}
+
+std::vector<std::string_view> split_tokens(std::string_view line) {
+  std::vector<std::string_view> tokens;
+  size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    size_t j = i;
+    while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
+    if (j > i) tokens.push_back(line.substr(i, j - i));
+    i = j;
+  }
+  return tokens;
+}
+
+bool parse_integer(std::string_view token, long long& value) {
+  if (token.size() > 1 && token[0] == '+') token.remove_prefix(1);
+  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+  return error == std::errc() && end == token.data() + token.size();
+}
+
+double parse_coordinate(std::string_view token, size_t line, const std::string& path) {
+  // from_chars gives the double nearest to the decimal text, so a number written back with the
+  // shortest text that round-trips (to_chars) is the text that was read.
+  std::string_view digits = token;
+  if (digits.size() > 1 && digits[0] == '+') digits.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  const std::string where = path + ": line " + std::to_string(line) + ": ";
+  if (end != digits.data() + digits.size() || (error != std::errc() && error != std::errc::result_out_of_range))
+    throw InputError(where + "vertex coordinate '" + std::string(token) + "' is not a number");
+  if (error == std::errc::result_out_of_range || !std::isfinite(value))
+    throw InputError(where + "vertex has a NaN or infinite coordinate ('" + std::string(token) + "')");
+  return value;
+}
+
+}  // namespace fa::io

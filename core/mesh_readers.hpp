@@ -1,0 +1,33 @@
+#pragma once
+// The format readers behind read_polygon_soup (mesh_io.hpp), and the text scanning they share.
+// They are the project's own rather than a library's so that nothing passes through float:
+// coordinates written as text are read to the nearest double (std::from_chars), binary ones are
+// widened exactly, and every face record reaches the soup or the list of skipped records (a
+// generic reader drops faces silently, which would break the face → input face map).
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/mesh_io.hpp"
+
+namespace fa::io {
+
+//! Lines of `text` without their '\n' (and '\r'); the last line may be empty.
+std::vector<std::string_view> split_lines(std::string_view text);
+//! The whitespace-separated words of `line`.
+std::vector<std::string_view> split_tokens(std::string_view line);
+//! True when the whole token is a decimal integer (a leading '+' allowed); sets `value`.
+bool parse_integer(std::string_view token, long long& value);
+//! A coordinate: the whole token a decimal number, to the nearest double.
+//! \throw InputError naming `path` and `line` when it is not a number or not finite.
+double parse_coordinate(std::string_view token, size_t line, const std::string& path);
+
+//! Each reader fills soup.positions, polygons, polygon_record and skipped_records from the
+//! file's bytes. \throw InputError naming soup.path for what cannot be read at all.
+void read_obj(std::string_view bytes, PolygonSoup& soup);
+void read_off(std::string_view bytes, PolygonSoup& soup);
+void read_ply(std::string_view bytes, PolygonSoup& soup);
+void read_stl(std::string_view bytes, PolygonSoup& soup);
+
+}  // namespace fa::io

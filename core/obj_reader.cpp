@@ -1,0 +1,68 @@
+// Wavefront OBJ: `v` lines (x y z, anything after ignored) and `f` lines (vertex references
+// `i`, `i/t`, `i//n`, `i/t/n`; negative ones count back from the last vertex read). Other
+// statements (vt, vn, groups, materials, lines, points) do not matter for the atlas.
+
+#include <algorithm>
+
+#include "core/errors.hpp"
+#include "core/mesh_readers.hpp"
+
+namespace fa::io {
+
+void read_obj(std::string_view raw, PolygonSoup& soup) {
+  // A backslash at the end of a line continues it on the next.
+  std::string joined;
+  joined.reserve(raw.size());
+  std::vector<int> line_of_joined{1};  // 1-based source line of each joined line
+  int source_line = 1;
+  for (size_t i = 0; i < raw.size(); ++i) {
+    if (raw[i] == '\\' && i + 1 < raw.size() &&
+        (raw[i + 1] == '\n' || (raw[i + 1] == '\r' && i + 2 < raw.size() && raw[i + 2] == '\n'))) {
+      i += raw[i + 1] == '\r' ? 2 : 1;
+      ++source_line;
+      joined.push_back(' ');
+      continue;
+    }
+    joined.push_back(raw[i]);
+    if (raw[i] == '\n') line_of_joined.push_back(++source_line);
+  }
+  const std::vector<std::string_view> lines = split_lines(joined);
+  int record = 0;
+  for (size_t l = 0; l < lines.size(); ++l) {
+    const std::vector<std::string_view> tokens = split_tokens(lines[l]);
+    if (tokens.empty()) continue;
+    const int line = line_of_joined[std::min(l, line_of_joined.size() - 1)];
+    if (tokens[0] == "v") {
+      if (tokens.size() < 4)
+        throw InputError(soup.path + ": line " + std::to_string(line) + ": a vertex needs three coordinates");
+      soup.positions.emplace_back(parse_coordinate(tokens[1], line, soup.path), parse_coordinate(tokens[2], line, soup.path),
+                                  parse_coordinate(tokens[3], line, soup.path));
+    } else if (tokens[0] == "f") {
+      std::vector<int> polygon;
+      std::string problem;
+      const long long vertices = static_cast<long long>(soup.positions.size());
+      for (size_t t = 1; t < tokens.size() && problem.empty(); ++t) {
+        const std::string_view index = tokens[t].substr(0, tokens[t].find('/'));
+        long long value = 0;
+        if (!parse_integer(index, value) || value == 0) {
+          problem = "vertex reference '" + std::string(tokens[t]) + "' is not a valid index";
+          break;
+        }
+        // Out of range stays out of range (validation reports it); only int overflow is capped.
+        const long long zero_based = value < 0 ? vertices + value : value - 1;
+        polygon.push_back(static_cast<int>(std::clamp<long long>(zero_based, -1, 1LL << 30)));
+      }
+      if (problem.empty() && polygon.size() < 3)
+        problem = "a face needs three vertex references (" + std::to_string(polygon.size()) + " given)";
+      if (problem.empty()) {
+        soup.polygons.push_back(std::move(polygon));
+        soup.polygon_record.push_back(record);
+      } else {
+        soup.skipped_records.push_back({record, line, problem});
+      }
+      ++record;
+    }
+  }
+}
+
+}  // namespace fa::io
