@@ -1,4 +1,4 @@
-// Speed of loading and validating meshes (read through OpenMesh's parsers, triangulate, repair),
+// Speed of loading and validating meshes (read by the project's readers, triangulate, repair),
 // and of the baseline pipeline on the bundled bunny: disk-cut, floater, shelf.
 
 #include <benchmark/benchmark.h>

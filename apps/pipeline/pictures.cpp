@@ -7,6 +7,7 @@
 
 #include "core/errors.hpp"
 #include "core/triangle_raster.hpp"
+#include "core/validation.hpp"
 #include "metrics/checker_signal.hpp"
 #include "metrics/texture_bake.hpp"
 #include "metrics/view_render.hpp"
@@ -72,7 +73,12 @@ Vec3 chart_colour(int chart) {
 template <class Colour>
 Image atlas_image(const Atlas& atlas, int size, Colour&& colour) {
   Image image(size, size, 24);
+  // Zero-area faces put back after validation (restore_faces.hpp) may sit over a neighbour's UV
+  // triangle; they have no surface to show, so they must not paint over it.
+  const double diagonal = bounding_box(atlas.mesh).diagonal();
+  const double min_area = ValidationOptions{}.zero_area_tolerance * diagonal * diagonal;
   for (int f = 0; f < atlas.mesh.num_faces(); ++f) {
+    if (face_area(atlas.mesh, f) <= min_area) continue;
     Vec2 t[3];
     for (int k = 0; k < 3; ++k) t[k] = atlas.uv[atlas.uv_faces[f][k]] * size;
     rasterize_pixel_centres(t[0], t[1], t[2], size, size,
