@@ -37,4 +37,17 @@ class SolverError : public Error {
   using Error::Error;
 };
 
+//! The caller asked the run to stop (its progress callback returned false). Stages let it pass:
+//! none catches it to fall back on something else, as they do with a SolverError.
+class CancelledError : public Error {
+ public:
+  using Error::Error;
+};
+
+//! A run went past a limit it was given (--time-limit, --memory-limit); the CLI exits with 3.
+class ResourceLimitError : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace fa

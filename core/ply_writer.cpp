@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 
 namespace fa {
@@ -68,10 +69,7 @@ void write_ply(const std::string& path, const Mesh& mesh, const std::vector<PlyV
     for (const Face& face : mesh.faces) body << "3 " << face[0] << ' ' << face[1] << ' ' << face[2] << '\n';
     out += body.str();
   }
-  std::ofstream file(path, std::ios::binary);
-  if (!file) throw InputError(path + ": cannot open the file for writing");
-  file.write(out.data(), static_cast<std::streamsize>(out.size()));
-  if (!file) throw InputError(path + ": writing failed");
+  write_file_atomically(path, out);
 }
 
 std::vector<Rgb> repeating_band_colors(const std::vector<double>& values, int bands) {

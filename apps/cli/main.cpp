@@ -50,6 +50,9 @@ int main(int argc, char** argv) {
                                                            global_options().threads);
     for (const Command& command : parsed)
       if (command.app->parsed()) command.run();
+  } catch (const fa::ResourceLimitError& e) {
+    std::cerr << "featureatlas: error: " << e.what() << "\n";
+    return 3;
   } catch (const fa::Error& e) {
     std::cerr << "featureatlas: error: " << e.what() << "\n";
     return 2;

@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "apps/cli/command.hpp"
 #include "core/agd.hpp"
+#include "core/atomic_file.hpp"
 #include "core/close_boundaries.hpp"
 #include "core/errors.hpp"
 #include "core/reeb_graph.hpp"
@@ -46,8 +48,7 @@ class PointsAndEdges {
     if (closed && points.size() > 2) edges_.push_back({previous, first});
   }
   void write(const std::filesystem::path& path) const {
-    std::ofstream out(path);
-    if (!out) throw InputError("reeb: cannot write " + path.string());
+    std::ostringstream out;
     out << "ply\nformat ascii 1.0\nelement vertex " << points_.size()
         << "\nproperty double x\nproperty double y\nproperty double z\n"
            "property uchar red\nproperty uchar green\nproperty uchar blue\nelement edge "
@@ -56,7 +57,7 @@ class PointsAndEdges {
     for (const auto& [p, c] : points_)
       out << p.x() << ' ' << p.y() << ' ' << p.z() << ' ' << c[0] << ' ' << c[1] << ' ' << c[2] << '\n';
     for (const auto& [a, b] : edges_) out << a << ' ' << b << '\n';
-    if (!out) throw InputError("reeb: writing " + path.string() + " failed");
+    write_file_atomically(path.string(), out.str());
   }
 
  private:
@@ -179,9 +180,7 @@ void run(const ReebCommandOptions& options) {
     cuts_ply.write(directory / "cuts.ply");
   }
   report["timing"] = timing;
-  std::ofstream json(directory / "reeb.json");
-  json << report.dump(1) << '\n';
-  if (!json) throw InputError("reeb: writing " + (directory / "reeb.json").string() + " failed");
+  write_file_atomically((directory / "reeb.json").string(), report.dump(1) + "\n");
   if (!global_options().quiet)
     std::cerr << "reeb: " << graph.nodes.size() << " critical points, " << graph.arcs.size() << " arcs"
               << (options.cuts ? ", " + std::to_string(report["cuts"].size()) + " cuts" : std::string()) << " → "

@@ -10,6 +10,7 @@
 #include "apps/cli/command.hpp"
 #include "apps/pipeline/default_config.hpp"
 #include "apps/pipeline/segmentation_pictures.hpp"
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
 #include "core/topology.hpp"
@@ -91,11 +92,7 @@ void run_segment(const SegmentArguments& arguments) {
   const std::vector<int>& labels = arguments.regions ? region_label : chart_label;
   write_labelled_ply(input.mesh, labels, arguments.output);
   if (!arguments.picture.empty()) write_labelled_views_png(input.mesh, labels, arguments.picture);
-  if (!arguments.report_file.empty()) {
-    std::ofstream out(arguments.report_file);
-    out << report.dump(2) << "\n";
-    if (!out) throw InputError(arguments.report_file + ": cannot write the report");
-  }
+  if (!arguments.report_file.empty()) write_file_atomically(arguments.report_file, report.dump(2) + "\n");
   if (!global_options().quiet)
     std::cerr << "featureatlas: " << arguments.output << ": " << charts << " charts, " << regions
               << " feature regions, " << components.count << " components\n";

@@ -12,9 +12,11 @@
 #include <string>
 
 #include "apps/cli/command.hpp"
+#include "apps/cli/run_guard.hpp"
 #include "apps/pipeline/default_config.hpp"
 #include "apps/pipeline/pictures.hpp"
 #include "apps/pipeline/pipeline.hpp"
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
 
@@ -30,6 +32,7 @@ struct UnwrapArguments {
   std::string report_file;
   std::string pictures_dir;
   bool strict = false;
+  RunLimits limits;
 };
 
 // Shows progress on stderr: a bar redrawn in place on a terminal, otherwise one line per stage
@@ -105,30 +108,31 @@ void run_unwrap(const UnwrapArguments& arguments) {
   const bool quiet = global_options().quiet;
   std::optional<ProgressPrinter> printer;
   if (!quiet) printer.emplace(::isatty(STDERR_FILENO) != 0);
-  Progress progress;
-  if (printer) progress = Progress([&](std::string_view stage, double fraction) { (*printer)(stage, fraction); });
+  // Signals and limits stop the run at its next progress report (run_guard.hpp).
+  RunGuard guard(arguments.limits, arguments.input);
+  Progress progress([&](std::string_view stage, double fraction) {
+    guard.check(stage);
+    if (printer) (*printer)(stage, fraction);
+  });
 
   Atlas atlas;
   try {
     atlas = unwrap_file(arguments.input, options, progress);
   } catch (const ConfigError& e) {
     throw ConfigError(config_name + ": " + e.what());
+  } catch (const CancelledError&) {
+    printer.reset();
+    guard.stopped();
   }
   printer.reset();
+  if (guard.stopping()) guard.stopped();
   if (!quiet)
     for (const auto& warning : atlas.report["repairs"]["warnings"])
       std::cerr << "featureatlas: warning: " << arguments.input << ": " << warning.get<std::string>() << "\n";
 
   write_obj(atlas, arguments.output);
   if (!arguments.pictures_dir.empty()) write_pictures(atlas, arguments.pictures_dir);
-  if (!arguments.report_file.empty()) {
-    const std::filesystem::path parent = std::filesystem::path(arguments.report_file).parent_path();
-    std::error_code ignored;  // a failure shows when the file cannot be opened
-    if (!parent.empty()) std::filesystem::create_directories(parent, ignored);
-    std::ofstream report(arguments.report_file);
-    report << atlas.report.dump(2) << "\n";
-    if (!report) throw InputError(arguments.report_file + ": cannot write the report");
-  }
+  if (!arguments.report_file.empty()) write_file_atomically(arguments.report_file, atlas.report.dump(2) + "\n");
   if (!quiet)
     std::cerr << "featureatlas: " << arguments.output << ": " << atlas.report["charts"].get<int>() << " charts, "
               << atlas.mesh.num_faces() << " faces, " << atlas.report["stage_seconds"]["total"].get<double>() << " s\n";
@@ -147,6 +151,12 @@ const CommandRegistrar registrar([](CLI::App& program) {
   app->add_option("--seed", arguments.seed, "seed of every random choice (default: the configuration's seed)");
   app->add_option("--report", arguments.report_file, "write the JSON report to this file");
   app->add_flag("--strict", arguments.strict, "treat repairable mesh defects as errors");
+  app->add_option("--time-limit", arguments.limits.time_limit_seconds,
+                  "stop with exit code 3 after this many seconds of wall time (default 0: no limit)")
+      ->check(CLI::NonNegativeNumber);
+  app->add_option("--memory-limit", arguments.limits.memory_limit_mb,
+                  "stop with exit code 3 when the process's resident memory passes this many MB (default 0: no limit)")
+      ->check(CLI::NonNegativeNumber);
   app->add_option("--pictures", arguments.pictures_dir,
                   "write PNG pictures of the atlas (normal map, checker texture, charts, textured model) here");
   command.app = app;

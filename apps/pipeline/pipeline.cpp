@@ -16,6 +16,7 @@
 #include "apps/pipeline/builtin.hpp"
 #include "apps/pipeline/image_quality.hpp"
 #include "apps/pipeline/restore_faces.hpp"
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
 #include "core/topology.hpp"
@@ -283,11 +284,8 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
 }
 
 void write_obj(const Atlas& atlas, const std::string& path) {
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  std::error_code error;
-  if (!parent.empty()) std::filesystem::create_directories(parent, error);
-  std::FILE* file = std::fopen(path.c_str(), "w");
-  if (!file) throw InputError(path + ": cannot open for writing");
+  AtomicOutputFile output(path);  // whole or not at all
+  std::FILE* file = output.file();
   std::fprintf(file, "# featureatlas %s: %d vertices, %d faces, %d charts\n", FEATUREATLAS_VERSION,
                atlas.mesh.num_vertices(), atlas.mesh.num_faces(),
                atlas.report.contains("charts") ? atlas.report["charts"].get<int>() : 0);
@@ -318,8 +316,7 @@ void write_obj(const Atlas& atlas, const std::string& path) {
     const Face& t = atlas.uv_faces[f];
     std::fprintf(file, "f %d/%d %d/%d %d/%d\n", v[0] + 1, t[0] + 1, v[1] + 1, t[1] + 1, v[2] + 1, t[2] + 1);
   }
-  const bool failed = std::ferror(file) != 0;
-  if (std::fclose(file) != 0 || failed) throw InputError(path + ": write error");
+  output.commit();
 }
 
 }  // namespace fa

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <limits>
 #include <map>
+#include <sstream>
 
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "metrics/view_render.hpp"
 
@@ -65,10 +67,10 @@ void write_labelled_ply(const Mesh& mesh, const std::vector<int>& face_label, co
       if (inserted) vertices.push_back(key);
       faces[f][k] = it->second;
     }
-  std::ofstream out(path);
-  if (!out) throw InputError("cannot write the mesh '" + path + "'");
+  std::ostringstream out;
+  out.precision(std::numeric_limits<double>::max_digits10);  // positions as read
   out << "ply\nformat ascii 1.0\nelement vertex " << vertices.size()
-      << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
+      << "\nproperty double x\nproperty double y\nproperty double z\nproperty uchar red\nproperty uchar green\n"
          "property uchar blue\nelement face "
       << faces.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
   for (const auto& [v, label] : vertices) {
@@ -77,7 +79,7 @@ void write_labelled_ply(const Mesh& mesh, const std::vector<int>& face_label, co
         << std::lround(colour.x()) << " " << std::lround(colour.y()) << " " << std::lround(colour.z()) << "\n";
   }
   for (const Face& f : faces) out << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
-  if (!out) throw InputError("cannot write the mesh '" + path + "'");
+  write_file_atomically(path, out.str());
 }
 
 }  // namespace fa
