@@ -33,9 +33,9 @@ set(FEATUREATLAS_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 get_filename_component(FEATUREATLAS_SHARED_MESHES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/meshes"
                        ABSOLUTE)
 
-# One static library per stage folder; every .cpp in the folder belongs to it.
+# One static library per stage folder; every .cpp in the folder and its subfolders belongs to it.
 function(featureatlas_stage_library folder)
-  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
   add_library(featureatlas_${folder} STATIC ${sources})
   add_library(featureatlas::${folder} ALIAS featureatlas_${folder})
   target_include_directories(featureatlas_${folder} PUBLIC "${PROJECT_SOURCE_DIR}")

@@ -1,4 +1,4 @@
-// Cost of one Newton solve of projected Newton (solvers/newton_system) on a chart of about 34k
+// Cost of one Newton solve of projected Newton (solvers/optimize/newton_system) on a chart of about 34k
 // unknowns (a curved 130² patch with a filled hole, Floater's map and the scaffold, like
 // kitten_106k's largest chart), per ordering and supernode relaxation: the numeric factorization
 // and one solve of an analyzed pattern. (The grid's regular pattern orders well by any method:

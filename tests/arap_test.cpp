@@ -1,8 +1,8 @@
-// The ARAP starting map (solvers/arap.hpp) and the scaffold parameterizer's initializers: ARAP
+// The ARAP starting map (solvers/unfold/arap.hpp) and the scaffold parameterizer's initializers: ARAP
 // recovers isometries, lowers stretch against LSCM and Floater's circle, is the same for any thread
 // count, and `arap` and `lscm` fall back on Floater's map where theirs flips or overlaps itself.
 
-#include "solvers/arap.hpp"
+#include "solvers/unfold/arap.hpp"
 
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
@@ -18,12 +18,12 @@
 #include "core/validation.hpp"
 #include "metrics/atlas_stats.hpp"
 #include "segmenters/segmenter.hpp"
-#include "solvers/embedding_check.hpp"
-#include "solvers/floater.hpp"
-#include "solvers/lscm.hpp"
-#include "solvers/packer.hpp"
-#include "solvers/scaffold_parameterizer.hpp"
-#include "solvers/unfolding_domain.hpp"
+#include "solvers/unfold/embedding_check.hpp"
+#include "solvers/unfold/floater.hpp"
+#include "solvers/unfold/lscm.hpp"
+#include "solvers/pack/packer.hpp"
+#include "solvers/unfold/scaffold_parameterizer.hpp"
+#include "solvers/unfold/unfolding_domain.hpp"
 #include "tests/unfolding_fixtures.hpp"
 
 namespace fa {

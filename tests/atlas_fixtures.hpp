@@ -11,7 +11,7 @@
 #include "core/mesh.hpp"
 #include "core/shapes.hpp"
 #include "core/topology.hpp"
-#include "solvers/grid_packer.hpp"
+#include "solvers/pack/grid_packer.hpp"
 
 namespace fa::fixtures {
 

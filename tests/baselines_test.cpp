@@ -7,8 +7,8 @@
 #include "core/shapes_genus.hpp"
 #include "core/topology.hpp"
 #include "segmenters/disk_cut.hpp"
-#include "solvers/floater.hpp"
-#include "solvers/shelf_packer.hpp"
+#include "solvers/unfold/floater.hpp"
+#include "solvers/pack/shelf_packer.hpp"
 
 namespace fa {
 namespace {

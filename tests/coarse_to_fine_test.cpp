@@ -1,4 +1,4 @@
-#include "solvers/coarse_to_fine.hpp"
+#include "solvers/optimize/coarse_to_fine.hpp"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -7,10 +7,10 @@
 #include "core/shapes.hpp"
 #include "core/topology.hpp"
 #include "metrics/register.hpp"
-#include "solvers/floater.hpp"
-#include "solvers/packer.hpp"
-#include "solvers/projected_newton.hpp"
-#include "solvers/unfolding_objective.hpp"
+#include "solvers/unfold/floater.hpp"
+#include "solvers/pack/packer.hpp"
+#include "solvers/optimize/projected_newton.hpp"
+#include "solvers/unfold/unfolding_objective.hpp"
 #include "tests/unfolding_fixtures.hpp"
 
 namespace fa {

@@ -6,10 +6,10 @@
 #include "core/errors.hpp"
 #include "core/shapes.hpp"
 #include "core/topology.hpp"
-#include "solvers/embedding_check.hpp"
-#include "solvers/floater.hpp"
-#include "solvers/packer.hpp"
-#include "solvers/parameterizer.hpp"
+#include "solvers/unfold/embedding_check.hpp"
+#include "solvers/unfold/floater.hpp"
+#include "solvers/pack/packer.hpp"
+#include "solvers/unfold/parameterizer.hpp"
 
 namespace fa {
 namespace {

@@ -1,4 +1,4 @@
-#include "solvers/grid_packer.hpp"
+#include "solvers/pack/grid_packer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include "core/errors.hpp"
 #include "core/shapes.hpp"
 #include "core/triangle_raster.hpp"
-#include "solvers/shelf_packer.hpp"
+#include "solvers/pack/shelf_packer.hpp"
 #include "tests/packing_fixtures.hpp"
 
 namespace fa {

@@ -1,14 +1,14 @@
 #pragma once
-// Projected Newton's system on a real chart (tests and benchmarks of solvers/newton_system).
+// Projected Newton's system on a real chart (tests and benchmarks of solvers/optimize/newton_system).
 
 #include <cmath>
 #include <random>
 
 #include "metrics/green_lagrange.hpp"
 #include "metrics/symmetric_dirichlet.hpp"
-#include "solvers/floater.hpp"
-#include "solvers/newton_system.hpp"
-#include "solvers/scaffold_barrier.hpp"
+#include "solvers/unfold/floater.hpp"
+#include "solvers/optimize/newton_system.hpp"
+#include "solvers/unfold/scaffold_barrier.hpp"
 #include "tests/unfolding_fixtures.hpp"
 
 namespace fa::fixtures {

@@ -1,4 +1,4 @@
-#include "solvers/newton_system.hpp"
+#include "solvers/optimize/newton_system.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 
 #include "core/errors.hpp"
 #include "core/shapes.hpp"
-#include "solvers/grid_packer.hpp"
+#include "solvers/pack/grid_packer.hpp"
 #include "tests/atlas_fixtures.hpp"
 
 #pragma GCC diagnostic push

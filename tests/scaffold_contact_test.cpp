@@ -1,4 +1,4 @@
-#include "solvers/scaffold_contact.hpp"
+#include "solvers/unfold/scaffold_contact.hpp"
 
 #include <gtest/gtest.h>
 #include <tbb/parallel_for.h>
@@ -7,12 +7,12 @@
 #include "core/errors.hpp"
 #include "metrics/atlas_stats.hpp"
 #include "segmenters/segmenter.hpp"
-#include "solvers/embedding_check.hpp"
-#include "solvers/floater.hpp"
-#include "solvers/optimizer.hpp"
-#include "solvers/packer.hpp"
-#include "solvers/parameterizer.hpp"
-#include "solvers/projected_newton.hpp"
+#include "solvers/unfold/embedding_check.hpp"
+#include "solvers/unfold/floater.hpp"
+#include "solvers/optimize/optimizer.hpp"
+#include "solvers/pack/packer.hpp"
+#include "solvers/unfold/parameterizer.hpp"
+#include "solvers/optimize/projected_newton.hpp"
 #include "tests/unfolding_fixtures.hpp"
 
 namespace fa {

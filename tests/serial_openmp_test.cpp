@@ -1,4 +1,4 @@
-#include "solvers/serial_openmp.hpp"
+#include "solvers/optimize/serial_openmp.hpp"
 
 #include <dlfcn.h>
 #include <gtest/gtest.h>

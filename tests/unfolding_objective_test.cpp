@@ -4,8 +4,8 @@
 #include <random>
 
 #include "metrics/register.hpp"
-#include "solvers/floater.hpp"
-#include "solvers/unfolding_objective.hpp"
+#include "solvers/unfold/floater.hpp"
+#include "solvers/unfold/unfolding_objective.hpp"
 #include "tests/unfolding_fixtures.hpp"
 
 namespace fa {

@@ -12,10 +12,10 @@
 #include "core/validation.hpp"
 #include "metrics/atlas_stats.hpp"
 #include "segmenters/segmenter.hpp"
-#include "solvers/embedding_check.hpp"
-#include "solvers/floater.hpp"
-#include "solvers/packer.hpp"
-#include "solvers/scaffold_parameterizer.hpp"
+#include "solvers/unfold/embedding_check.hpp"
+#include "solvers/unfold/floater.hpp"
+#include "solvers/pack/packer.hpp"
+#include "solvers/unfold/scaffold_parameterizer.hpp"
 #include "tests/unfolding_fixtures.hpp"
 
 namespace fa {

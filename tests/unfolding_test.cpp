@@ -10,11 +10,11 @@
 #include "core/topology.hpp"
 #include "metrics/atlas_stats.hpp"
 #include "metrics/register.hpp"
-#include "solvers/embedding_check.hpp"
-#include "solvers/floater.hpp"
-#include "solvers/lscm.hpp"
-#include "solvers/packer.hpp"
-#include "solvers/scaffold_parameterizer.hpp"
+#include "solvers/unfold/embedding_check.hpp"
+#include "solvers/unfold/floater.hpp"
+#include "solvers/unfold/lscm.hpp"
+#include "solvers/pack/packer.hpp"
+#include "solvers/unfold/scaffold_parameterizer.hpp"
 #include "tests/unfolding_fixtures.hpp"
 
 namespace fa {

@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/mesh_io.hpp"
-#include "solvers/embedding_check.hpp"
+#include "solvers/unfold/embedding_check.hpp"
 
 namespace fa {
 namespace {

@@ -4,8 +4,8 @@
 
 #include "apps/cli/command.hpp"
 #include "segmenters/segmenter.hpp"
-#include "solvers/packer.hpp"
-#include "solvers/parameterizer.hpp"
+#include "solvers/pack/packer.hpp"
+#include "solvers/unfold/parameterizer.hpp"
 
 namespace fa::cli {
 namespace {

@@ -2,7 +2,7 @@
 
 #include "metrics/register.hpp"
 #include "segmenters/segmenter.hpp"
-#include "solvers/packer.hpp"
+#include "solvers/pack/packer.hpp"
 
 namespace fa {
 

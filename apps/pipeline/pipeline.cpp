@@ -20,8 +20,8 @@
 #include "core/validation.hpp"
 #include "metrics/atlas_stats.hpp"
 #include "segmenters/segmenter.hpp"
-#include "solvers/packer.hpp"
-#include "solvers/parameterizer.hpp"
+#include "solvers/pack/packer.hpp"
+#include "solvers/unfold/parameterizer.hpp"
 
 namespace fa {
 namespace {

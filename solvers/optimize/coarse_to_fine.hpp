@@ -1,0 +1,161 @@
+#pragma once
+// Coarse-to-fine unfolding (the paper's future work, §7): a large chart is first unfolded on a
+// coarse triangulation of its own surface, and the result, carried over to every vertex, is
+// where the optimization of the full chart starts.
+//
+// Why: from Floater's map, whose triangles near the boundary are strongly compressed, a Newton
+// method on Green-Lagrange spends most of its iterations bounded by the first chart triangle that
+// would flip, and their number grows with the resolution (30 at 10k faces, over 100 at 100k on
+// the bench chart). On a coarse level those iterations are cheap; from the carried-over map the
+// full chart needs only a few.
+//
+// The coarse level's map starts as the restriction of the initial map, which must have a convex
+// outer boundary (Floater's circle; otherwise there is no coarse level), and is flip-free by
+// construction. Two ways to build it (CoarseLevelKind):
+// - edge collapse (default): half-edge collapses of the chart's own triangles, shortest 3D edge
+//   first, each allowed only where it keeps a disk (link condition), flips no triangle of the
+//   initial map and collapses none in 3D; the outer boundary's vertices collapse only along it, the
+//   holes' boundaries stay. Coarse triangles are then pieces of the surface. The filler-only
+//   vertices (inside the holes the coarse chart leaves) are located in a Delaunay triangulation of
+//   the coarse vertices in the initial map's plane.
+// - Delaunay: vertices sampled evenly on the 3D surface (every vertex at least a radius from the
+//   ones taken before it, the outer boundary's vertices first), triangulated by Delaunay in the
+//   initial map's plane and lifted to 3D. Near Floater's circle, where the initial map is
+//   compressed, such triangles join vertices far apart on the surface and cut across it; the
+//   segmentation's filler faces are coarsened with the rest and carry stretch on that level.
+// Either way every coarse vertex is a fine vertex, and prolong() builds the fine map from the
+// coarse optimum at those vertices (see there).
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "solvers/unfold/unfolding_domain.hpp"
+#include "solvers/unfold/unfolding_objective.hpp"
+
+namespace fa {
+
+//! How prolong() places the fine vertices that are not coarse ones.
+enum class ProlongationKind {
+  //! By the coarse optimum's piecewise-affine map: at the barycentric coordinates the vertex has
+  //! in its coarse triangle in the initial map (the map the coarse level started from, composed
+  //! with the coarse optimum); flips mended by untangle(), the mean-value prolongation where it
+  //! cannot. The start keeps the coarse optimum's quality (kitten_106k: within 1.3–2 times the
+  //! fine optimum after the local sweeps on three of four charts, against 10–30 times) and the
+  //! fine iterations fall (kitten_106k 150 → 93, armadillo_86k 400 → 292), but the fine
+  //! optimization then also stays in the coarse optimum's basin: on some charts it ends 3–6 %
+  //! higher whatever the tolerance (armadillo_86k GL +1.6 %; bench/README.md, session 8).
+  Affine,
+  //! As the convex combination of their neighbours with mean value weights of the 3D one-ring,
+  //! between the coarse vertices held (default): point constraints of a harmonic-like map, which
+  //! strain the rings around each coarse vertex (kitten_106k's charts start 10–30 times above the
+  //! fine optimum even after the ARAP relaxation and the local sweeps); flips mended by
+  //! repair_flips.
+  MeanValue,
+};
+
+enum class CoarseLevelKind {
+  //! Half-edge collapses of the chart's own triangles (shortest 3D edge first, never flipping the
+  //! initial map): coarse triangles follow the surface.
+  EdgeCollapse,
+  //! Evenly sampled vertices, triangulated by Delaunay in the initial map's plane.
+  Delaunay,
+};
+
+struct CoarseToFineOptions {
+  //! Charts with at least this many triangles are first unfolded on a coarse level (default
+  //! 4000; 0 never). Below it a chart's iterations cost a few milliseconds each.
+  int min_triangles = 4000;
+  //! About this many vertices of the chart per vertex of the coarse level (default 10).
+  double coarsening = 10.0;
+  //! Sweeps of vertex-local Newton moves (solvers/optimize/parallel_newton.hpp) on the full chart right
+  //! after the coarse map is carried over (default 4): they cost a few global iterations' time
+  //! in all and remove most of what the coarse level cannot represent, the strain of fine
+  //! triangles that straddle coarse edges, which would otherwise take the global iterations
+  //! many steps that each halve it.
+  int local_sweeps = 4;
+  //! Local/global iterations of ARAP (solvers/unfold/arap.hpp) over the chart's inside, its boundaries
+  //! held, from the carried-over map, before the local sweeps (relax_inside_by_arap; default 10,
+  //! option `prolongation_arap_iterations`; 0 never). Only after the mean-value prolongation (also
+  //! the affine one's fallback): it removes part of that map's strain, but after the affine one it
+  //! replaces the coarse optimum's interior by ARAP's whenever that lowers the energy at all
+  //! (kitten_106k chart 3: 12 → 27 fine iterations, GL 0.3797 → 0.3820).
+  int arap_iterations = 10;
+  //! Where the carried-over map flips triangles, their corners and this many rings of vertices
+  //! around them are placed anew (repair_flips; default 2).
+  int repair_rings = 2;
+  //! How the fine vertices are placed (option `prolongation`: mean-value (default) | affine).
+  ProlongationKind prolongation = ProlongationKind::MeanValue;
+  //! How the coarse level is built (option `coarse_level`: edge-collapse (default) | delaunay).
+  CoarseLevelKind level = CoarseLevelKind::EdgeCollapse;
+};
+
+struct CoarseLevel {
+  UnfoldingDomain domain;  //!< the coarse problem, starting from the restriction of the initial map
+  //! Per vertex of the fine chart that is not a coarse one: the coarse triangle it lies in in the
+  //! initial map (three coarse vertices) and its barycentric coordinates there (summing to 1).
+  //! Filler-only vertices (and with the Delaunay level every vertex) are located in a Delaunay
+  //! triangulation of the coarse vertices, which covers the holes; with the edge-collapse level the
+  //! others in the coarse triangles themselves, corners −1 for those outside all of them (between
+  //! a coarse boundary edge and the outer boundary).
+  std::vector<std::array<int, 3>> corners;
+  std::vector<std::array<double, 3>> weights;
+  //! Per coarse vertex: the fine vertex it is.
+  std::vector<int> fine_vertex;
+};
+
+//! The coarse level of `fine` at its current UVs, or nothing when the chart is below
+//! options.min_triangles, its outer boundary is not convex in the current map, or the coarse
+//! level would not be much smaller. Deterministic (no threads).
+std::optional<CoarseLevel> make_coarse_level(const UnfoldingDomain& fine, const CoarseToFineOptions& options);
+
+//! Moves the fine chart's vertices to a map that follows the coarse level's current one: the
+//! sampled vertices where the coarse level has them, the outer boundary's other vertices spread
+//! between them by 3D arc length (so the boundary is the coarse level's polygon, which is simple),
+//! the holes' boundaries and the filler-only vertices by their barycentric coordinates, the
+//! others as options.prolongation says (ProlongationKind; with Affine, those outside every coarse
+//! triangle as with MeanValue). Where fine triangles come out flipped, after the affine placement
+//! untangle() mends them, which moves only vertices near them (when it cannot, prolong fails and
+//! the caller tries MeanValue); after the mean-value one, repair_flips with options.repair_rings.
+//! Returns whether the result is flip-free (its scaffold rebuilt); otherwise the fine map is left
+//! anywhere.
+bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, const StretchMetric& metric,
+             const CoarseToFineOptions& options);
+
+//! Moves the corners of the domain's triangles that are not is_robustly_oriented, one vertex at a
+//! time and for at most `rounds` rounds, into the kernel of their link (the convex region where
+//! all their triangles are positively oriented): to the point of least `metric` energy around
+//! them (the layout measured at the chart's 3D area) among points from where their 3D one-ring's
+//! mean value weights put them towards the kernel's centre. A vertex whose kernel is empty has its
+//! neighbours join, which move towards their own mean value position as far as their triangles
+//! stay robust, so that the kernels open. Nothing else moves: unlike repair_flips, the map away
+//! from the flips (the coarse optimum's) is kept exactly. Returns whether every triangle is then
+//! robustly oriented and the domain embedded; otherwise the map is left part-way.
+bool untangle(UnfoldingDomain& domain, const StretchMetric& metric, int rounds);
+
+//! Moves the chart's inner vertices to the map that `iterations` ARAP iterations reach from the
+//! current one with every boundary vertex (outer boundary and holes) held where it is, mends
+//! what that flips (repair_flips with `repair_rings`, which may move boundary vertices near the
+//! flips) and keeps the result when the objective is lower; otherwise leaves the map as it was.
+//! Why: the carried-over map follows the coarse optimum at the coarse vertices but between them
+//! only the 3D one-rings' shape, an error spread over the whole chart (kitten_106k's charts start
+//! 10–30 times above their fine optimum) that Newton steps, cut short by triangles about to flip,
+//! remove over tens of iterations; one factorization of the chart's Laplacian removes part of it
+//! at once. Held, the boundary cannot cross itself (with a free boundary ARAP's does on kitten's
+//! charts). Returns whether the map changed; the domain stays embedded either way.
+bool relax_inside_by_arap(UnfoldingDomain& domain, const UnfoldingObjective& objective, int iterations,
+                          int repair_rings);
+
+//! Makes a domain whose scaffold is built (its chart's boundary simple) but some of whose
+//! triangles are flipped or nearly so flip-free again, changing the map little elsewhere: every
+//! movable vertex becomes the convex combination of its neighbours, with the square fixed —
+//! around a vertex whose triangles are all (robustly) well oriented, with its mean value
+//! coordinates in the current map, which give it back; at the corners of bad triangles and up to
+//! `rings` rings around them, with mean value weights of the 3D one-ring (inside the chart) or
+//! Tutte's uniform weights (on the boundary). All weights are positive and the square is convex,
+//! so by Tutte's and Floater's theorem the solution is an embedding. Returns whether the domain
+//! is then embedded (domain_is_embedded; false also if the solve fails); the scaffold keeps its
+//! connectivity.
+bool repair_flips(UnfoldingDomain& domain, int rings);
+
+}  // namespace fa

@@ -1,0 +1,357 @@
+#include "solvers/optimize/projected_newton.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include <Eigen/Core>
+#include <tbb/parallel_for.h>
+
+#include "core/errors.hpp"
+#include "metrics/symmetric_dirichlet.hpp"
+#include "solvers/optimize/newton_system.hpp"
+#include "solvers/optimize/parallel_newton.hpp"
+#include "solvers/optimize/projected_hessian.hpp"
+#include "solvers/unfold/scaffold_barrier.hpp"
+#include "solvers/unfold/scaffold_contact.hpp"
+
+namespace fa {
+
+void ProjectedNewtonOptions::read(OptionReader& options) {
+  sweeps.read(options);
+  line_search.read(options);
+  options.read("scaffold_weight", scaffold_weight);
+  options.read("extrapolation_armijo", extrapolation_armijo);
+  options.read("supernodal_min_unknowns", newton_solve.supernodal_min_unknowns);
+  options.read_choice("supernodal_ordering", newton_solve.ordering,
+                      {{"nested-dissection", FillOrdering::NestedDissection},
+                       {"metis", FillOrdering::Metis},
+                       {"amd", FillOrdering::Amd},
+                       {"automatic", FillOrdering::Automatic}});
+  options.read("supernode_relaxation", newton_solve.supernode_relaxation);
+  options.read("reorder_fill_growth", newton_solve.reorder_fill_growth);
+  if (!(newton_solve.supernode_relaxation >= 1.0 && newton_solve.supernode_relaxation <= 4.0))
+    throw ConfigError(options.where() + ": supernode_relaxation must be in [1, 4]");
+  if (!(newton_solve.reorder_fill_growth >= 1.0))
+    throw ConfigError(options.where() + ": reorder_fill_growth must be >= 1");
+  options.read("pattern_rebuild_fraction", pattern_rebuild_fraction);
+  options.read("vertex_step_limits_below", vertex_step_limits_below);
+  options.read("scaffold_slides", scaffold_slides);
+  options.read("contact_thinness", contact.max_thinness);
+  options.read("contact_closing", contact.max_closing);
+  if (scaffold_slides < 0) throw ConfigError(options.where() + ": scaffold_slides must be >= 0");
+  if (!(contact.max_thinness >= 0.0 && contact.max_thinness < 1.0))
+    throw ConfigError(options.where() + ": contact_thinness must be in [0, 1)");
+  if (!(contact.max_closing > 0.0 && contact.max_closing < 1.0))
+    throw ConfigError(options.where() + ": contact_closing must be in (0, 1)");
+  if (!(vertex_step_limits_below >= 0.0))
+    throw ConfigError(options.where() + ": vertex_step_limits_below must be >= 0");
+  options.read("coarse_to_fine_min_triangles", coarse_to_fine.min_triangles);
+  options.read("coarsening", coarse_to_fine.coarsening);
+  options.read("prolongation_local_sweeps", coarse_to_fine.local_sweeps);
+  options.read("prolongation_repair_rings", coarse_to_fine.repair_rings);
+  options.read("prolongation_arap_iterations", coarse_to_fine.arap_iterations);
+  options.read("cut_step_retries", cut_step_retries);
+  if (cut_step_retries < 0) throw ConfigError(options.where() + ": cut_step_retries must be >= 0");
+  options.read_choice("prolongation", coarse_to_fine.prolongation,
+                      {{"affine", ProlongationKind::Affine}, {"mean-value", ProlongationKind::MeanValue}});
+  options.read_choice("coarse_level", coarse_to_fine.level,
+                      {{"edge-collapse", CoarseLevelKind::EdgeCollapse}, {"delaunay", CoarseLevelKind::Delaunay}});
+  if (!(coarse_to_fine.coarsening > 1.0)) throw ConfigError(options.where() + ": coarsening must be > 1");
+  if (coarse_to_fine.local_sweeps < 0) throw ConfigError(options.where() + ": prolongation_local_sweeps must be >= 0");
+  if (coarse_to_fine.arap_iterations < 0)
+    throw ConfigError(options.where() + ": prolongation_arap_iterations must be >= 0");
+  if (coarse_to_fine.repair_rings < 0) throw ConfigError(options.where() + ": prolongation_repair_rings must be >= 0");
+  if (!(pattern_rebuild_fraction >= 0.0)) throw ConfigError(options.where() + ": pattern_rebuild_fraction must be >= 0");
+  if (!(scaffold_weight >= 0.0)) throw ConfigError(options.where() + ": scaffold_weight must be >= 0");
+  if (!(extrapolation_armijo > 0.0 && extrapolation_armijo < 1.0))
+    throw ConfigError(options.where() + ": extrapolation_armijo must be in (0, 1)");
+}
+
+namespace {
+
+// The largest t ≥ 0 that keeps triangle f positively oriented when its corners move by
+// t·direction (+inf if it never flips).
+double triangle_flip_free_step(const UnfoldingDomain& domain, const Face& f, const std::vector<double>& direction) {
+  const Vec2 a = domain.uv[f[0]], b = domain.uv[f[1]], c = domain.uv[f[2]];
+  const Vec2 da(direction[2 * f[0]], direction[2 * f[0] + 1]), db(direction[2 * f[1]], direction[2 * f[1] + 1]),
+      dc(direction[2 * f[2]], direction[2 * f[2] + 1]);
+  const Vec2 e1 = b - a, e2 = c - a, d1 = db - da, d2 = dc - da;
+  auto cross = [](const Vec2& x, const Vec2& y) { return x.x() * y.y() - x.y() * y.x(); };
+  // Twice the area along the step: c0 + c1 t + c2 t²; the first positive root bounds t.
+  const double c0 = cross(e1, e2), c1 = cross(e1, d2) + cross(d1, e2), c2 = cross(d1, d2);
+  double root = std::numeric_limits<double>::infinity();
+  if (std::abs(c2) <= 1e-14 * (std::abs(c1) + std::abs(c0))) {
+    if (c1 < 0.0) root = -c0 / c1;
+  } else {
+    const double discriminant = c1 * c1 - 4.0 * c0 * c2;
+    if (discriminant >= 0.0) {
+      const double s = std::sqrt(discriminant);
+      // Numerically stable roots.
+      const double q = -0.5 * (c1 + (c1 >= 0.0 ? s : -s));
+      for (double r : {q / c2, q != 0.0 ? c0 / q : std::numeric_limits<double>::infinity()})
+        if (r > 0.0) root = std::min(root, r);
+    }
+  }
+  return root;
+}
+
+}  // namespace
+
+double flip_free_step(const UnfoldingDomain& domain, const std::vector<double>& direction, int* bounding) {
+  double step = std::numeric_limits<double>::infinity();
+  if (bounding) *bounding = -1;
+  for (int t = 0; t < static_cast<int>(domain.triangles.size()); ++t) {
+    const double bound = triangle_flip_free_step(domain, domain.triangles[t], direction);
+    if (bound < step) {
+      step = bound;
+      if (bounding) *bounding = t;
+    }
+  }
+  return step;
+}
+
+void limit_vertex_steps(const UnfoldingDomain& domain, double fraction, std::vector<double>& direction) {
+  const int num_triangles = static_cast<int>(domain.triangles.size());
+  std::vector<double> bound(num_triangles);
+  for (int round = 0; round < 4; ++round) {
+    tbb::parallel_for(0, num_triangles,
+                      [&](int t) { bound[t] = triangle_flip_free_step(domain, domain.triangles[t], direction); });
+    bool limited = false;
+    for (int v = 0; v < static_cast<int>(domain.uv.size()); ++v) {
+      double factor = 1.0;
+      for (int t : domain.vertex_triangles.row(v)) factor = std::min(factor, fraction * bound[t]);
+      if (factor < 1.0) {
+        direction[2 * v] *= factor;
+        direction[2 * v + 1] *= factor;
+        limited = true;
+      }
+    }
+    if (!limited) return;
+  }
+}
+
+void ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric,
+                                                       std::uint64_t seed, double& energy) const {
+  std::optional<CoarseLevel> coarse = make_coarse_level(domain, options_.coarse_to_fine);
+  if (!coarse) return;
+  Progress quiet;
+  optimize(coarse->domain, metric, seed, quiet);
+  const std::vector<Vec2> initial = domain.uv;
+  CoarseToFineOptions prolongation = options_.coarse_to_fine;
+  bool better = prolong(*coarse, domain, metric, prolongation);
+  if (!better && prolongation.prolongation == ProlongationKind::Affine) {
+    prolongation.prolongation = ProlongationKind::MeanValue;  // where untangle() could not mend the flips
+    domain.uv = initial;
+    retriangulate_scaffold(domain);
+    better = prolong(*coarse, domain, metric, prolongation);
+  }
+  if (better) {
+    try {
+      retriangulate_scaffold(domain);  // throws if the carried-over boundary crosses itself
+      const UnfoldingObjective objective(domain, metric);
+      if (prolongation.prolongation == ProlongationKind::MeanValue)
+        relax_inside_by_arap(domain, objective, prolongation.arap_iterations, prolongation.repair_rings);
+      ParallelNewtonOptions local;
+      for (int s = 0; s < options_.coarse_to_fine.local_sweeps; ++s) {
+        parallel_newton_sweep(domain, objective, local);
+        retriangulate_scaffold(domain);
+      }
+      const double coarse_energy = objective.total();  // +inf if any triangle is flipped
+      better = coarse_energy < energy;
+      if (better) energy = coarse_energy;
+    } catch (const SolverError&) {
+      better = false;
+    }
+  }
+  if (!better) {
+    domain.uv = initial;
+    retriangulate_scaffold(domain);
+  }
+}
+
+OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, const StretchMetric& metric,
+                                                      std::uint64_t seed, Progress& progress) const {
+  const SymmetricDirichletMetric barrier;
+  NewtonSystem system(options_.newton_solve);
+  std::vector<Matrix6> blocks;
+  std::vector<double> gradient, direction, area_gradient;
+  std::vector<Vec2> start;
+  double model_decrease_left = 0.0;  // of the last iteration's step (see cut_step_retries)
+  auto iteration = [&](int, const UnfoldingObjective& objective) {
+    model_decrease_left = 0.0;
+    const int num_uv = static_cast<int>(domain.uv.size());
+    std::vector<int> variable(num_uv, -1);
+    int count = 0;
+    for (int v = 0; v < num_uv; ++v)
+      if (domain.movable[v] && domain.vertex_triangles.row_size(v) > 0) variable[v] = count++;
+    if (count == 0) return;
+    // Measured at the chart's 3D area, the objective does not change when the whole layout is
+    // scaled: put the layout at that size (λ = 1), where the objective's Hessian is the sum of the
+    // triangles' Hessians but for λ's dependence on the boundary, which the step accounts for by
+    // keeping the UV area fixed to first order (below).
+    if (objective.uses_global_scale()) {
+      start = domain.uv;
+      if (!(objective.scale_to_surface_area(domain.uv) > 0.0)) return;
+    }
+    const double chart_energy = objective.gradient(gradient);
+    if (!std::isfinite(chart_energy)) {
+      // Rounding the scaled coordinates flipped a nearly degenerate triangle: keep the layout.
+      if (objective.uses_global_scale()) domain.uv = start;
+      return;
+    }
+    std::vector<SurfaceTriangle> rest = scaffold_rest_shapes(domain);
+    const double weight = scaffold_barrier_weight(options_.scaffold_weight, chart_energy, domain);
+
+    const int num_triangles = static_cast<int>(domain.triangles.size());
+    blocks.resize(num_triangles);
+    tbb::parallel_for(0, num_triangles, [&](int t) {
+      const Face& f = domain.triangles[t];
+      const UVTriangle uv = {domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]};
+      if (domain.is_chart_triangle(t))
+        blocks[t] = projected_triangle_hessian(metric, domain.surface[t], uv);
+      else
+        blocks[t] = weight * projected_triangle_hessian(barrier, rest[t - domain.num_chart_triangles], uv);
+    });
+
+    system.prepare(domain, variable, 2 * count, options_.pattern_rebuild_fraction);
+    system.assemble(blocks);
+    double mean_diagonal = 0.0;
+    for (int i = 0; i < 2 * count; ++i) mean_diagonal += system.diagonal(i);
+    mean_diagonal = mean_diagonal > 0.0 ? mean_diagonal / (2 * count) : 1.0;
+    // A tiny ridge keeps the system definite where the energy is flat.
+    for (int i = 0; i < 2 * count; ++i) system.diagonal(i) += 1e-9 * mean_diagonal;
+    Eigen::VectorXd rhs(2 * count), step;
+    for (int v = 0; v < num_uv; ++v)
+      if (variable[v] >= 0) {
+        rhs[2 * variable[v]] = -gradient[2 * v];
+        rhs[2 * variable[v] + 1] = -gradient[2 * v + 1];
+      }
+    const bool solved = system.solve(rhs, step);
+    if (solved && objective.uses_global_scale()) {
+      // The Newton step of the problem "minimize at the fixed UV area": the step minus the
+      // multiple of H⁻¹∇A that makes ∇A·step = 0 (one more solve with the same factors). The
+      // plain step would grow the compressed regions as if the others did not shrink.
+      objective.uv_area_gradient(area_gradient);
+      Eigen::VectorXd area_rhs(2 * count), area_step;
+      for (int v = 0; v < num_uv; ++v)
+        if (variable[v] >= 0) {
+          area_rhs[2 * variable[v]] = area_gradient[2 * v];
+          area_rhs[2 * variable[v] + 1] = area_gradient[2 * v + 1];
+        }
+      if (system.solve_again(area_rhs, area_step) && area_step.allFinite()) {
+        const double curvature = area_rhs.dot(area_step);
+        if (curvature > 0.0) step -= (area_rhs.dot(step) / curvature) * area_step;
+      }
+    }
+    if (!solved || !step.allFinite() || step.dot(rhs) <= 0.0) step = rhs / mean_diagonal;
+    direction.assign(2 * num_uv, 0.0);
+    for (int v = 0; v < num_uv; ++v)
+      if (variable[v] >= 0) {
+        direction[2 * v] = step[2 * variable[v]];
+        direction[2 * v + 1] = step[2 * variable[v] + 1];
+      }
+    // Chart energy + barrier where the scaffold's rest shapes were taken.
+    auto with_barrier_at_rest = [&](double chart) { return chart + scaffold_barrier_at_rest(rest, weight); };
+    auto slope_along = [&](const std::vector<double>& d) {
+      double sum = 0.0;
+      for (int v = 0; v < num_uv; ++v) sum += gradient[2 * v] * d[2 * v] + gradient[2 * v + 1] * d[2 * v + 1];
+      return sum;
+    };
+    const double energy = with_barrier_at_rest(chart_energy);
+    double slope = -step.dot(rhs);
+    if (options_.contact.max_thinness > 0.0) {
+      // Parts of the boundary in contact may slide along each other but close only a fraction of
+      // their gap: the Newton step knows nothing of the scaffold between them.
+      std::vector<double> sliding = direction;
+      if (limit_contact_closing(domain, options_.contact, sliding) > 0) {
+        const double sliding_slope = slope_along(sliding);
+        if (sliding_slope < 0.0) {
+          direction.swap(sliding);
+          slope = sliding_slope;
+        }
+      }
+    }
+    double flip_limit = options_.line_search.kernel_fraction * flip_free_step(domain, direction);
+    if (flip_limit < options_.vertex_step_limits_below) {
+      // A few triangles about to flip bound the whole step to a small fraction: let them stop
+      // their own corners only, when that is still a descent direction that goes farther.
+      std::vector<double> limited = direction;
+      limit_vertex_steps(domain, options_.line_search.kernel_fraction, limited);
+      const double limited_slope = slope_along(limited);
+      const double limited_flip = options_.line_search.kernel_fraction * flip_free_step(domain, limited);
+      if (limited_slope < 0.0 && limited_flip > flip_limit) {
+        direction.swap(limited);
+        slope = limited_slope;
+        flip_limit = limited_flip;
+      }
+    }
+    start = domain.uv;
+    auto place = [&](double t) {
+      for (int v = 0; v < num_uv; ++v)
+        if (variable[v] >= 0) domain.uv[v] = start[v] + t * Vec2(direction[2 * v], direction[2 * v + 1]);
+    };
+    // The combined energy at start + t·direction, +inf where the chart energy does not fall.
+    double reference = chart_energy;  // the chart energy where the piece of the step starts
+    auto trial = [&](double t) {
+      place(t);
+      const double chart_trial = objective.total();
+      if (!(chart_trial < reference)) return std::numeric_limits<double>::infinity();
+      return chart_trial + scaffold_barrier(domain, rest, weight);
+    };
+    // Backtracking from t until Armijo holds against `from` and `along`; the step taken, or 0 with
+    // the map back at start.
+    auto backtrack = [&](double t, double from, double along, double& value) {
+      value = trial(t);
+      for (int k = 0; k < options_.line_search.backtracking_steps && !(value <= from + 1e-4 * t * along); ++k)
+        value = trial(t *= 0.5);
+      if (value <= from + 1e-4 * t * along) return t;
+      domain.uv = start;
+      return 0.0;
+    };
+    double value = 0.0;
+    double t = backtrack(std::min(1.0, flip_limit), energy, slope, value);
+    if (t == 0.0) return;
+    // A full Newton step that still lowers the energy steeply (Armijo with a large fraction) is
+    // often far too short: power-law energies such as Green-Lagrange on a strongly compressed
+    // triangle (E ~ σ⁻⁴) gain only 1.2× in scale per Newton step. Keep doubling while that pays.
+    if (t == 1.0 && value <= energy + options_.extrapolation_armijo * slope) {
+      while (2.0 * t <= flip_limit) {
+        const double longer = trial(2.0 * t);
+        if (!(longer < value)) {
+          place(t);  // back to the best step
+          break;
+        }
+        t *= 2.0;
+        value = longer;
+      }
+    }
+    // The quadratic model along the Newton direction, E + slope·(t − t²/2), still promises
+    // −slope·(1 − t)²/2 beyond a step cut short at t (by a flip bound or backtracking).
+    if (t < 1.0) model_decrease_left = -slope * (1.0 - t) * (1.0 - t) / 2.0;
+    slide_through_scaffold(domain, direction, t, flip_limit, options_.scaffold_slides,
+                           options_.line_search.kernel_fraction, [&](double limit) {
+      // The line search above from the current map, its scaffold rebuilt: the barrier at the
+      // new scaffold's shapes, Armijo with the slope there.
+      start = domain.uv;
+      rest = scaffold_rest_shapes(domain);
+      reference = objective.gradient(gradient);
+      const double piece_slope = slope_along(direction);
+      if (!(piece_slope < 0.0)) return 0.0;
+      double piece_value = 0.0;
+      return backtrack(limit, with_barrier_at_rest(reference), piece_slope, piece_value);
+    });
+  };
+  const UnfoldingObjective objective(domain, metric);
+  const double initial_energy = objective.total();
+  double energy = initial_energy;
+  if (std::isfinite(energy)) start_from_coarse_level(domain, metric, seed, energy);
+  OptimizationReport report =
+      run_sweeps(domain, metric, options_.sweeps, iteration, "projected-newton", progress, energy,
+                 {[&] { return model_decrease_left; }, options_.cut_step_retries});
+  report.initial_energy = initial_energy;
+  return report;
+}
+
+}  // namespace fa
