@@ -12,7 +12,7 @@
 #include "apps/pipeline/default_config.hpp"
 #include "apps/pipeline/pipeline.hpp"
 #include "core/options.hpp"
-#include "solvers/grid_packer.hpp"
+#include "solvers/pack/grid_packer.hpp"
 #include "tests/packing_fixtures.hpp"
 
 namespace fa {

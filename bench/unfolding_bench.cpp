@@ -8,9 +8,9 @@
 
 #include "metrics/atlas_stats.hpp"
 #include "metrics/register.hpp"
-#include "solvers/floater.hpp"
-#include "solvers/packer.hpp"
-#include "solvers/scaffold_parameterizer.hpp"
+#include "solvers/unfold/floater.hpp"
+#include "solvers/pack/packer.hpp"
+#include "solvers/unfold/scaffold_parameterizer.hpp"
 #include "tests/unfolding_fixtures.hpp"
 
 namespace fa {

@@ -14,7 +14,7 @@
 //   `needs_global_scale()`: they are only meaningful with the global factor ρ of eq. 16-17.
 // - `scale_terms(J)` gives the density as a function of a uniform scale of the UV layout, so that
 //   an optimizer can measure a chart after scaling it to its 3D area (ρ of eq. 16 per chart; see
-//   solvers/unfolding_objective.hpp) and still evaluate a one-vertex move from its one-ring.
+//   solvers/unfold/unfolding_objective.hpp) and still evaluate a one-vertex move from its one-ring.
 
 #include <array>
 #include <optional>
