@@ -148,6 +148,7 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
                                       {"basis_loops_from_tree_cotree", tree_cotree_loops},
                                       {"cycles_shortened_at_meeting_point", shortened}};
     diagnostics["seconds_genus_reduction"] = seconds_since(stage);
+    diagnostics["seconds_reeb_graph"] = genus_report.reeb_graph_seconds;  // part of genus reduction
   }
   auto stage = std::chrono::steady_clock::now();
   const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(surface.mesh, options.agd.backend);

@@ -1,6 +1,7 @@
 #include "segmenters/genus_reduction.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 #include <queue>
 #include <string>
@@ -428,7 +429,9 @@ TrackedMesh reduce_genus(TrackedMesh mesh, const std::vector<double>& input_valu
 
     const Topology topo = build_topology(mesh.mesh);
     const ComponentLabels labels = connected_components(mesh.mesh);
+    const auto reeb_start = std::chrono::steady_clock::now();
     const ReebGraph graph = build_reeb_graph(mesh.mesh, values, reeb);
+    out.reeb_graph_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - reeb_start).count();
     const HandleCycle handle = handle_cycle(mesh.mesh, topo, labels, graph, component, options.shorten_at_meeting_point);
 
     GenusCut record;

@@ -61,6 +61,7 @@ struct GenusReductionReport {
   std::vector<int> initial_genus;  //!< per component of the input
   std::vector<GenusCut> cuts;      //!< in the order they were made
   std::vector<double> values;      //!< #V of the result: the function carried over (see reduce_genus)
+  double reeb_graph_seconds = 0.0; //!< wall time spent building Reeb graphs (one per cut)
 };
 
 //! Cuts `mesh` until every component has genus 0 and fills every hole. Open input is closed

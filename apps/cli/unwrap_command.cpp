@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -119,7 +120,10 @@ void run_unwrap(const UnwrapArguments& arguments) {
     for (const auto& warning : atlas.report["repairs"]["warnings"])
       std::cerr << "featureatlas: warning: " << arguments.input << ": " << warning.get<std::string>() << "\n";
 
+  const auto write_start = std::chrono::steady_clock::now();
   write_obj(atlas, arguments.output);
+  atlas.report["stage_seconds"]["write"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
   if (!arguments.pictures_dir.empty()) write_pictures(atlas, arguments.pictures_dir);
   if (!arguments.report_file.empty()) {
     const std::filesystem::path parent = std::filesystem::path(arguments.report_file).parent_path();

@@ -101,9 +101,13 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
   // Load and repair.
   Clock::time_point start = Clock::now();
   progress.report("load", 0.0);
-  ValidatedMesh input = load_mesh(path, {.strict = options.strict});
+  const PolygonSoup soup = read_polygon_soup(path);
+  stages["read"] = seconds_since(start);
+  const Clock::time_point validate_start = Clock::now();
+  ValidatedMesh input = validate_and_repair(soup, {.strict = options.strict});
+  stages["validate"] = seconds_since(validate_start);
   progress.report("load", 1.0);
-  stages["load"] = seconds_since(start);
+  stages["load"] = seconds_since(start);  // read + validate
   const ComponentLabels components = connected_components(input.mesh);
   const std::vector<ComponentInfo> component_figures = component_info(input.mesh);
   report["input"] = {{"file", path},
@@ -167,7 +171,9 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
   std::vector<ChartUV> unfolded(num_charts);
   std::vector<std::string> failures(num_charts);
   std::vector<double> chart_seconds(num_charts, 0.0);
-  std::atomic<int> done{0};
+  std::atomic<long long> faces_done{0};
+  long long total_faces = 0;
+  for (const Chart& chart : charts) total_faces += chart.mesh.num_faces();
   // Largest charts first, each to whichever thread is free: a mesh of a few large charts is
   // otherwise bound by the thread whose static share holds two of them.
   std::vector<int> by_size(num_charts);
@@ -188,7 +194,8 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
         failures[c] = e.what();
       }
       chart_seconds[c] = seconds_since(chart_start);
-      progress.report("parameterize", static_cast<double>(++done) / num_charts);
+      // By faces, not charts: one large chart is most of the work on a scan.
+      progress.report("parameterize", static_cast<double>(faces_done += charts[c].mesh.num_faces()) / total_faces);
     }
   };
   tbb::task_group workers;
