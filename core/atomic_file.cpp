@@ -31,8 +31,6 @@ PendingOutputs& pending() {
 AtomicOutputFile::AtomicOutputFile(std::string path, bool binary) : path_(std::move(path)) {
   namespace fs = std::filesystem;
   const fs::path target(path_);
-  std::error_code error;
-  if (target.has_parent_path()) fs::create_directories(target.parent_path(), error);
   static std::atomic<unsigned> counter{0};
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
   // A hidden name of this process and a counter: O_EXCL makes it ours alone; 0666 lets the umask

@@ -12,8 +12,8 @@ namespace fa {
 
 class AtomicOutputFile {
  public:
-  //! Creates the parent folders of `path` and opens a fresh temporary file beside it.
-  //! \throw InputError naming `path` when the folder or the file cannot be made.
+  //! Opens a fresh temporary file beside `path` (whose folder must exist).
+  //! \throw InputError naming `path` when the file cannot be made.
   explicit AtomicOutputFile(std::string path, bool binary = false);
   //! Removes the temporary file unless commit() renamed it.
   ~AtomicOutputFile();

@@ -10,28 +10,32 @@
 namespace fa::io {
 
 void read_obj(std::string_view raw, PolygonSoup& soup) {
-  // A backslash at the end of a line continues it on the next.
+  // A backslash at the end of a line continues it on the next. Most files have none, and they
+  // are read in place (a copy of a large file would double what reading it costs).
+  const bool continued = raw.find("\\\n") != std::string_view::npos || raw.find("\\\r\n") != std::string_view::npos;
   std::string joined;
-  joined.reserve(raw.size());
   std::vector<int> line_of_joined{1};  // 1-based source line of each joined line
-  int source_line = 1;
-  for (size_t i = 0; i < raw.size(); ++i) {
-    if (raw[i] == '\\' && i + 1 < raw.size() &&
-        (raw[i + 1] == '\n' || (raw[i + 1] == '\r' && i + 2 < raw.size() && raw[i + 2] == '\n'))) {
-      i += raw[i + 1] == '\r' ? 2 : 1;
-      ++source_line;
-      joined.push_back(' ');
-      continue;
+  if (continued) {
+    joined.reserve(raw.size());
+    int source_line = 1;
+    for (size_t i = 0; i < raw.size(); ++i) {
+      if (raw[i] == '\\' && i + 1 < raw.size() &&
+          (raw[i + 1] == '\n' || (raw[i + 1] == '\r' && i + 2 < raw.size() && raw[i + 2] == '\n'))) {
+        i += raw[i + 1] == '\r' ? 2 : 1;
+        ++source_line;
+        joined.push_back(' ');
+        continue;
+      }
+      joined.push_back(raw[i]);
+      if (raw[i] == '\n') line_of_joined.push_back(++source_line);
     }
-    joined.push_back(raw[i]);
-    if (raw[i] == '\n') line_of_joined.push_back(++source_line);
   }
-  const std::vector<std::string_view> lines = split_lines(joined);
+  const std::vector<std::string_view> lines = split_lines(continued ? std::string_view(joined) : raw);
   int record = 0;
   for (size_t l = 0; l < lines.size(); ++l) {
     const std::vector<std::string_view> tokens = split_tokens(lines[l]);
     if (tokens.empty()) continue;
-    const int line = line_of_joined[std::min(l, line_of_joined.size() - 1)];
+    const int line = continued ? line_of_joined[std::min(l, line_of_joined.size() - 1)] : static_cast<int>(l + 1);
     if (tokens[0] == "v") {
       if (tokens.size() < 4)
         throw InputError(soup.path + ": line " + std::to_string(line) + ": a vertex needs three coordinates");

@@ -123,6 +123,20 @@ TEST_F(MeshReaders, TheObjWrittenHoldsTheNumbersAsTheyWereWritten) {
                                              "v 0 1 3.0000000000000004", "v 1e+300 -0.000123 7"}));
 }
 
+TEST_F(MeshReaders, ObjContinuationLinesJoinAndLinesKeepTheirNumbers) {
+  const PolygonSoup soup = read_polygon_soup(
+      write("continued.obj", "v 0 0 0\nv 1 0 \\\n0\nv 0 1 0\nf 1 2 \\\r\n3\nf 1 2 x\n"));
+  ASSERT_EQ(soup.positions.size(), 3u);
+  EXPECT_EQ(soup.positions[1], Vec3(1, 0, 0));
+  EXPECT_EQ(soup.polygons, (std::vector<std::vector<int>>{{0, 1, 2}}));
+  ASSERT_EQ(soup.skipped_records.size(), 1u);
+  EXPECT_EQ(soup.skipped_records[0].line, 7);
+  // Without continuations the line numbers are the file's too.
+  const PolygonSoup plain = read_polygon_soup(write("plain.obj", "v 0 0 0\nv 1 0 0\n\nv 0 1 0\nf 1 2 3\nf 1 2\n"));
+  ASSERT_EQ(plain.skipped_records.size(), 1u);
+  EXPECT_EQ(plain.skipped_records[0].line, 6);
+}
+
 // A PLY header for `elements` (each "element ... / property ..." block) in `format`.
 std::string ply_header(const std::string& format, const std::string& elements) {
   return "ply\nformat " + format + " 1.0\ncomment made by the test\n" + elements + "end_header\n";

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
+#include "apps/pipeline/memory_budget.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 
@@ -23,13 +23,7 @@ extern "C" void on_stop_signal(int signal) { received_signal.store(signal); }
 
 struct sigaction previous_int, previous_term;
 
-// Resident set size of this process in MiB (/proc/self/statm: pages).
-double resident_mb() {
-  std::ifstream statm("/proc/self/statm");
-  long long size = 0, resident = 0;
-  statm >> size >> resident;
-  return static_cast<double>(resident) * static_cast<double>(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
-}
+double resident_mb() { return static_cast<double>(resident_memory_bytes()) / (1024.0 * 1024.0); }
 
 std::string format_number(double value) {
   std::ostringstream out;

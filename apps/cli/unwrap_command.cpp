@@ -136,7 +136,12 @@ void run_unwrap(const UnwrapArguments& arguments) {
   atlas.report["stage_seconds"]["write"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
   if (!arguments.pictures_dir.empty()) write_pictures(atlas, arguments.pictures_dir);
-  if (!arguments.report_file.empty()) write_file_atomically(arguments.report_file, atlas.report.dump(2) + "\n");
+  if (!arguments.report_file.empty()) {
+    const std::filesystem::path parent = std::filesystem::path(arguments.report_file).parent_path();
+    std::error_code ignored;  // a failure shows when the file cannot be opened
+    if (!parent.empty()) std::filesystem::create_directories(parent, ignored);
+    write_file_atomically(arguments.report_file, atlas.report.dump(2) + "\n");
+  }
   if (!quiet)
     std::cerr << "featureatlas: " << arguments.output << ": " << atlas.report["charts"].get<int>() << " charts, "
               << atlas.mesh.num_faces() << " faces, " << atlas.report["stage_seconds"]["total"].get<double>() << " s\n";

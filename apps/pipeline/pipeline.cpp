@@ -15,6 +15,7 @@
 
 #include "apps/pipeline/builtin.hpp"
 #include "apps/pipeline/image_quality.hpp"
+#include "apps/pipeline/memory_budget.hpp"
 #include "apps/pipeline/restore_faces.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
@@ -109,6 +110,7 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
   const Clock::time_point validate_start = Clock::now();
   ValidatedMesh input = validate_and_repair(soup, {.strict = options.strict});
   stages["validate"] = seconds_since(validate_start);
+  check_memory_budget(path, input.mesh.num_faces());  // fail now rather than by the OOM killer
   progress.report("load", 1.0);
   stages["load"] = seconds_since(start);  // read + validate
   const ComponentLabels components = connected_components(input.mesh);
@@ -291,6 +293,9 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
 }
 
 void write_obj(const Atlas& atlas, const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code error;  // a failure shows when the file cannot be opened
+  if (!parent.empty()) std::filesystem::create_directories(parent, error);
   AtomicOutputFile output(path);  // whole or not at all
   std::FILE* file = output.file();
   std::fprintf(file, "# featureatlas %s: %d vertices, %d faces, %d charts\n", FEATUREATLAS_VERSION,
