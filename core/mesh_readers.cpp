@@ -1,5 +1,6 @@
 #include "core/mesh_readers.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -54,6 +55,18 @@ double parse_coordinate(std::string_view token, size_t line, const std::string& 
   if (error == std::errc::result_out_of_range || !std::isfinite(value))
     throw InputError(where + "vertex has a NaN or infinite coordinate ('" + std::string(token) + "')");
   return value;
+}
+
+int stored_index(long long index) { return static_cast<int>(std::clamp<long long>(index, -2, 1LL << 30)); }
+
+void add_face_record(PolygonSoup& soup, int& record, int line, std::vector<int> polygon, const std::string& problem) {
+  if (problem.empty()) {
+    soup.polygons.push_back(std::move(polygon));
+    soup.polygon_record.push_back(record);
+  } else {
+    soup.skipped_records.push_back({record, line, problem});
+  }
+  ++record;
 }
 
 }  // namespace fa::io

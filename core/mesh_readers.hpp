@@ -23,6 +23,13 @@ bool parse_integer(std::string_view token, long long& value);
 //! \throw InputError naming `path` and `line` when it is not a number or not finite.
 double parse_coordinate(std::string_view token, size_t line, const std::string& path);
 
+//! A vertex index of the file as the soup stores it: out of range stays out of range (validation
+//! reports it), only what int cannot hold is capped.
+int stored_index(long long index);
+//! One face record: its polygon when `problem` is empty, else a skipped record with the problem
+//! and `line`; either way `record` (the face record number) advances.
+void add_face_record(PolygonSoup& soup, int& record, int line, std::vector<int> polygon, const std::string& problem);
+
 //! Each reader fills soup.positions, polygons, polygon_record and skipped_records from the
 //! file's bytes. \throw InputError naming soup.path for what cannot be read at all.
 void read_obj(std::string_view bytes, PolygonSoup& soup);

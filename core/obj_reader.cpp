@@ -52,19 +52,11 @@ void read_obj(std::string_view raw, PolygonSoup& soup) {
           problem = "vertex reference '" + std::string(tokens[t]) + "' is not a valid index";
           break;
         }
-        // Out of range stays out of range (validation reports it); only int overflow is capped.
-        const long long zero_based = value < 0 ? vertices + value : value - 1;
-        polygon.push_back(static_cast<int>(std::clamp<long long>(zero_based, -1, 1LL << 30)));
+        polygon.push_back(stored_index(value < 0 ? vertices + value : value - 1));
       }
       if (problem.empty() && polygon.size() < 3)
         problem = "a face needs three vertex references (" + std::to_string(polygon.size()) + " given)";
-      if (problem.empty()) {
-        soup.polygons.push_back(std::move(polygon));
-        soup.polygon_record.push_back(record);
-      } else {
-        soup.skipped_records.push_back({record, line, problem});
-      }
-      ++record;
+      add_face_record(soup, record, line, std::move(polygon), problem);
     }
   }
 }

@@ -58,12 +58,9 @@ void read_binary_off(std::string_view bytes, size_t data_start, PolygonSoup& sou
     const std::int32_t colours = in.integer();
     if (colours < 0 || colours > 4) throw InputError(soup.path + ": binary OFF face " + std::to_string(f) + " has a bad colour count");
     for (std::int32_t c = 0; c < colours; ++c) in.word();
-    if (size < 3) {
-      soup.skipped_records.push_back({f, -1, "a face needs three vertices (" + std::to_string(size) + " given)"});
-      continue;
-    }
-    soup.polygons.push_back(std::move(polygon));
-    soup.polygon_record.push_back(f);
+    int record = f;
+    add_face_record(soup, record, -1, std::move(polygon),
+                    size < 3 ? "a face needs three vertices (" + std::to_string(size) + " given)" : "");
   }
 }
 
@@ -126,16 +123,10 @@ void read_off(std::string_view raw, PolygonSoup& soup) {
       for (long long k = 1; k <= size && problem.empty(); ++k) {
         long long index = 0;
         if (!parse_integer(tokens[k], index)) problem = "vertex index '" + std::string(tokens[k]) + "' is not an integer";
-        polygon.push_back(static_cast<int>(std::clamp<long long>(index, -1, 1LL << 30)));
+        polygon.push_back(stored_index(index));
       }
     }
-    if (problem.empty()) {
-      soup.polygons.push_back(std::move(polygon));
-      soup.polygon_record.push_back(record);
-    } else {
-      soup.skipped_records.push_back({record, line, problem});
-    }
-    ++record;
+    add_face_record(soup, record, line, std::move(polygon), problem);
   }
   if (counts.size() < 2) throw InputError(soup.path + ": the OFF header lacks the vertex and face counts");
   if (static_cast<long long>(soup.positions.size()) < counts[0])

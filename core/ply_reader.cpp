@@ -254,7 +254,7 @@ void read_ply(std::string_view raw, PolygonSoup& soup) {
           throw InputError(soup.path + ": PLY " + property.name + " must be a list of an integer type");
         for (long long k = 0; k < static_cast<long long>(count); ++k) {
           const double v = body.value(property.type, element);
-          if (wanted) indices.push_back(static_cast<int>(std::clamp(v, -2.0, static_cast<double>(1 << 30))));
+          if (wanted) indices.push_back(stored_index(static_cast<long long>(v)));
         }
       }
       if (vertices) {
@@ -262,17 +262,11 @@ void read_ply(std::string_view raw, PolygonSoup& soup) {
           throw InputError(soup.path + ": line " + std::to_string(body.line()) + ": bad PLY vertex: " + body.problem());
         soup.positions.push_back(position);
       } else if (faces) {
-        const int line = header.format == Format::ascii ? body.line() : -1;
-        if (!body.problem().empty()) {
-          soup.skipped_records.push_back({record, line, body.problem()});
-        } else if (indices.size() < 3) {
-          soup.skipped_records.push_back(
-              {record, line, "a face needs three vertices (" + std::to_string(indices.size()) + " given)"});
-        } else {
-          soup.polygons.push_back(std::move(indices));
-          soup.polygon_record.push_back(record);
-        }
-        ++record;
+        const std::string problem = !body.problem().empty() ? body.problem()
+                                    : indices.size() < 3
+                                        ? "a face needs three vertices (" + std::to_string(indices.size()) + " given)"
+                                        : "";
+        add_face_record(soup, record, header.format == Format::ascii ? body.line() : -1, std::move(indices), problem);
       } else if (strips) {
         if (!body.problem().empty())
           throw InputError(soup.path + ": line " + std::to_string(body.line()) + ": bad PLY triangle strip: " + body.problem());

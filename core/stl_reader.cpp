@@ -59,14 +59,8 @@ void read_ascii_stl(std::string_view bytes, PolygonSoup& soup) {
                                   parse_coordinate(tokens[3], line, soup.path));
       corners.push_back(static_cast<int>(soup.positions.size()) - 1);
     } else if (tokens[0] == "endfacet") {
-      if (corners.size() >= 3) {
-        soup.polygons.push_back(corners);
-        soup.polygon_record.push_back(record);
-      } else {
-        soup.skipped_records.push_back(
-            {record, facet_line, "a facet needs three vertices (" + std::to_string(corners.size()) + " given)"});
-      }
-      ++record;
+      add_face_record(soup, record, facet_line, corners,
+                      corners.size() < 3 ? "a facet needs three vertices (" + std::to_string(corners.size()) + " given)" : "");
       in_facet = false;
     } else if (tokens[0] != "solid" && tokens[0] != "endsolid" && tokens[0] != "outer" && tokens[0] != "endloop") {
       throw InputError(soup.path + ": line " + std::to_string(line) + ": unknown ASCII STL keyword '" +

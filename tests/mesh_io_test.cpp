@@ -9,25 +9,16 @@
 #include "core/mesh_io.hpp"
 #include "core/topology.hpp"
 #include "core/validation.hpp"
+#include "tests/scratch_dir_fixture.hpp"
 
 namespace fa {
 namespace {
 
 namespace fs = std::filesystem;
 
-class MeshIo : public ::testing::Test {
+class MeshIo : public testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("featureatlas_mesh_io_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& contents) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path, std::ios::binary) << contents;
-    return path;
-  }
+  MeshIo() : ScratchDirTest("mesh_io") {}
 
   // The InputError message of loading `path`, or "" if it loads.
   static std::string load_error(const std::string& path, bool strict = false) {
@@ -38,8 +29,6 @@ class MeshIo : public ::testing::Test {
     }
     return "";
   }
-
-  fs::path dir_;
 };
 
 const char* kTetrahedronObj =

@@ -17,25 +17,16 @@
 #include "core/errors.hpp"
 #include "core/mesh_io.hpp"
 #include "core/validation.hpp"
+#include "tests/scratch_dir_fixture.hpp"
 
 namespace fa {
 namespace {
 
 namespace fs = std::filesystem;
 
-class MeshReaders : public ::testing::Test {
+class MeshReaders : public testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("featureatlas_readers_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& contents) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path, std::ios::binary) << contents;
-    return path;
-  }
-  fs::path dir_;
+  MeshReaders() : ScratchDirTest("readers") {}
 };
 
 // The coordinates of an OBJ's `v` lines or an ASCII OFF's vertex lines, each token through the C
