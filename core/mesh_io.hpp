@@ -29,6 +29,19 @@ struct PolygonSoup {
     std::string reason;
   };
   std::vector<SkippedRecord> skipped_records;
+
+  //! What an OBJ holds beyond the surface, so that its atlas keeps it (empty for other formats):
+  //! the `mtllib` lines' file names in order, the `usemtl` names, per polygon its material (index
+  //! into materials; -1 before any usemtl), the `vn` normals and per polygon the normal of each
+  //! corner (index into normals; -1 where the reference has none).
+  struct ObjAttributes {
+    std::vector<std::string> material_libraries;
+    std::vector<std::string> materials;
+    std::vector<int> polygon_material;
+    std::vector<Vec3> normals;
+    std::vector<std::vector<int>> polygon_normals;
+  };
+  ObjAttributes obj;
 };
 
 //! The lower-case extension of `path` without the dot ("obj"), or "" when it has none.

@@ -1,6 +1,7 @@
 // Wavefront OBJ: `v` lines (x y z, anything after ignored) and `f` lines (vertex references
-// `i`, `i/t`, `i//n`, `i/t/n`; negative ones count back from the last vertex read). Other
-// statements (vt, vn, groups, materials, lines, points) do not matter for the atlas.
+// `i`, `i/t`, `i//n`, `i/t/n`; negative ones count back from the last vertex or normal read);
+// `vn`, `mtllib` and `usemtl` are kept in PolygonSoup::obj for the atlas to carry over. Other
+// statements (vt, groups, smoothing, lines, points) do not matter for the atlas.
 
 #include <algorithm>
 
@@ -32,6 +33,8 @@ void read_obj(std::string_view raw, PolygonSoup& soup) {
   }
   const std::vector<std::string_view> lines = split_lines(continued ? std::string_view(joined) : raw);
   int record = 0;
+  int material = -1;
+  PolygonSoup::ObjAttributes& obj = soup.obj;
   for (size_t l = 0; l < lines.size(); ++l) {
     const std::vector<std::string_view> tokens = split_tokens(lines[l]);
     if (tokens.empty()) continue;
@@ -41,10 +44,27 @@ void read_obj(std::string_view raw, PolygonSoup& soup) {
         throw InputError(soup.path + ": line " + std::to_string(line) + ": a vertex needs three coordinates");
       soup.positions.emplace_back(parse_coordinate(tokens[1], line, soup.path), parse_coordinate(tokens[2], line, soup.path),
                                   parse_coordinate(tokens[3], line, soup.path));
+    } else if (tokens[0] == "vn") {
+      if (tokens.size() < 4)
+        throw InputError(soup.path + ": line " + std::to_string(line) + ": a normal needs three coordinates");
+      obj.normals.emplace_back(parse_coordinate(tokens[1], line, soup.path), parse_coordinate(tokens[2], line, soup.path),
+                               parse_coordinate(tokens[3], line, soup.path));
+    } else if (tokens[0] == "mtllib") {
+      if (tokens.size() > 1) {
+        // The rest of the line: a file name may hold spaces.
+        const std::string_view rest = lines[l].substr(static_cast<size_t>(tokens[1].data() - lines[l].data()));
+        obj.material_libraries.emplace_back(rest.substr(0, rest.find_last_not_of(" \t") + 1));
+      }
+    } else if (tokens[0] == "usemtl") {
+      const std::string name = tokens.size() > 1 ? std::string(tokens[1]) : std::string();
+      const auto known = std::find(obj.materials.begin(), obj.materials.end(), name);
+      material = static_cast<int>(known - obj.materials.begin());
+      if (known == obj.materials.end()) obj.materials.push_back(name);
     } else if (tokens[0] == "f") {
-      std::vector<int> polygon;
+      std::vector<int> polygon, normals;
       std::string problem;
       const long long vertices = static_cast<long long>(soup.positions.size());
+      const long long normal_count = static_cast<long long>(obj.normals.size());
       for (size_t t = 1; t < tokens.size() && problem.empty(); ++t) {
         const std::string_view index = tokens[t].substr(0, tokens[t].find('/'));
         long long value = 0;
@@ -53,9 +73,20 @@ void read_obj(std::string_view raw, PolygonSoup& soup) {
           break;
         }
         polygon.push_back(stored_index(value < 0 ? vertices + value : value - 1));
+        // i//n or i/t/n: a normal that does not exist is left out rather than an error (the
+        // atlas does not need it).
+        const size_t second_slash = tokens[t].find('/', index.size() + 1);
+        long long n = 0;
+        const bool has_normal = second_slash != std::string_view::npos && parse_integer(tokens[t].substr(second_slash + 1), n);
+        const long long normal = n < 0 ? normal_count + n : n - 1;
+        normals.push_back(has_normal && normal >= 0 && normal < normal_count ? static_cast<int>(normal) : -1);
       }
       if (problem.empty() && polygon.size() < 3)
         problem = "a face needs three vertex references (" + std::to_string(polygon.size()) + " given)";
+      if (problem.empty()) {
+        obj.polygon_material.push_back(material);
+        obj.polygon_normals.push_back(std::move(normals));
+      }
       add_face_record(soup, record, line, std::move(polygon), problem);
     }
   }

@@ -62,8 +62,12 @@ ObjAtlas read_atlas(const fs::path& path) {
       atlas.uvs.push_back(t);
     } else if (tag == "f") {
       std::array<int, 6> f{};
-      char slash;
-      for (int k = 0; k < 3; ++k) words >> f[2 * k] >> slash >> f[2 * k + 1];
+      for (int k = 0; k < 3; ++k) {  // v/vt, or v/vt/vn for an input with normals
+        std::string corner;
+        words >> corner;
+        f[2 * k] = std::stoi(corner);
+        f[2 * k + 1] = std::stoi(corner.substr(corner.find('/') + 1));
+      }
       for (int& i : f) --i;
       atlas.faces.push_back(f);
     }

@@ -16,6 +16,7 @@
 #include "apps/pipeline/builtin.hpp"
 #include "apps/pipeline/image_quality.hpp"
 #include "apps/pipeline/memory_budget.hpp"
+#include "apps/pipeline/obj_attributes.hpp"
 #include "apps/pipeline/restore_faces.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
@@ -280,6 +281,7 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
   // Measured without them, the faces validation set aside go back in: every input face in the
   // output, in input order.
   restore_dropped_faces(input, atlas);
+  carry_obj_attributes(soup, atlas);
   report["input"]["restored_faces"] = input.dropped_faces.size();
   stages["total"] = seconds_since(run_start);
 
@@ -301,6 +303,7 @@ void write_obj(const Atlas& atlas, const std::string& path) {
   std::fprintf(file, "# featureatlas %s: %d vertices, %d faces, %d charts\n", FEATUREATLAS_VERSION,
                atlas.mesh.num_vertices(), atlas.mesh.num_faces(),
                atlas.report.contains("charts") ? atlas.report["charts"].get<int>() : 0);
+  for (const std::string& library : atlas.material_libraries) std::fprintf(file, "mtllib %s\n", library.c_str());
   // The shortest text that reads back as the same double: an OBJ's "0.151632" stays "0.151632",
   // a float32 of a binary file is written exactly.
   std::string line;
@@ -323,10 +326,29 @@ void write_obj(const Atlas& atlas, const std::string& path) {
     line.push_back('\n');
     std::fputs(line.c_str(), file);
   }
+  for (const Vec3& n : atlas.normals) {
+    line = "vn";
+    for (int k = 0; k < 3; ++k) put(n[k]);
+    line.push_back('\n');
+    std::fputs(line.c_str(), file);
+  }
+  int material = -1;
   for (int f = 0; f < atlas.mesh.num_faces(); ++f) {
+    if (!atlas.face_material.empty() && atlas.face_material[f] >= 0 && atlas.face_material[f] != material) {
+      material = atlas.face_material[f];
+      std::fprintf(file, "usemtl %s\n", atlas.materials[material].c_str());
+    }
     const Face& v = atlas.mesh.faces[f];
     const Face& t = atlas.uv_faces[f];
-    std::fprintf(file, "f %d/%d %d/%d %d/%d\n", v[0] + 1, t[0] + 1, v[1] + 1, t[1] + 1, v[2] + 1, t[2] + 1);
+    // A face gives normals on all its corners or on none (OBJ's rule).
+    const bool normals = !atlas.normal_faces.empty() && *std::min_element(atlas.normal_faces[f].begin(), atlas.normal_faces[f].end()) >= 0;
+    if (normals) {
+      const Face& n = atlas.normal_faces[f];
+      std::fprintf(file, "f %d/%d/%d %d/%d/%d %d/%d/%d\n", v[0] + 1, t[0] + 1, n[0] + 1, v[1] + 1, t[1] + 1, n[1] + 1,
+                   v[2] + 1, t[2] + 1, n[2] + 1);
+    } else {
+      std::fprintf(file, "f %d/%d %d/%d %d/%d\n", v[0] + 1, t[0] + 1, v[1] + 1, t[1] + 1, v[2] + 1, t[2] + 1);
+    }
   }
   output.commit();
 }

@@ -29,6 +29,12 @@ struct Atlas {
   std::vector<Face> uv_faces;    //!< #F: indices into uv for the three corners of each face
   std::vector<int> face_chart;   //!< #F: the chart each face belongs to
   nlohmann::json report;         //!< input statistics, repairs, stage times, charts, metrics
+  //! Carried over from an OBJ input (obj_attributes.hpp); empty otherwise.
+  std::vector<std::string> material_libraries;  //!< `mtllib` file names
+  std::vector<std::string> materials;           //!< `usemtl` names
+  std::vector<int> face_material;               //!< #F or empty: index into materials, -1 none
+  std::vector<Vec3> normals;                    //!< `vn`
+  std::vector<Face> normal_faces;               //!< #F or empty: normal of each corner, -1 none
 };
 
 //! Checks a full configuration without running it: the root keys, every stage built from its
@@ -40,7 +46,8 @@ void validate_config(const YAML::Node& config);
 //! \throw InputError for a bad file (naming it), ConfigError for a bad configuration.
 Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progress& progress);
 
-//! Writes `v`, `vt` and `f v/vt` lines; every atlas face once, positions unchanged.
+//! Writes `v`, `vt` and `f v/vt` lines (with an OBJ input's `mtllib`, `usemtl` and `vn`, and
+//! `f v/vt/vn` where a corner has a normal); every atlas face once, positions unchanged.
 void write_obj(const Atlas& atlas, const std::string& path);
 
 }  // namespace fa
