@@ -25,16 +25,36 @@ struct EdgeUse {
 // sorted by face then corner.
 template <class Visit>
 void for_each_edge_group(const std::vector<Face>& faces, Visit visit) {
-  std::vector<EdgeUse> uses;
-  uses.reserve(3 * faces.size());
+  // A counting sort by the lower vertex (stable, so each bucket stays in face and corner order),
+  // then a stable sort by the higher one within each bucket, which holds a vertex's few edges
+  // (insertion sort unless there are many): the order of a sort by (lo, hi, face, corner) in
+  // linear time. A comparison sort of the 5M edge uses of a 1.7M-face scan took most of its
+  // validation.
+  int num_vertices = 0;
+  for (const Face& f : faces)
+    for (int v : f) num_vertices = std::max(num_vertices, v + 1);
+  std::vector<int> bucket_start(num_vertices + 1, 0);
+  for (const Face& f : faces)
+    for (int k = 0; k < 3; ++k) ++bucket_start[std::min(f[k], f[(k + 1) % 3]) + 1];
+  for (int v = 0; v < num_vertices; ++v) bucket_start[v + 1] += bucket_start[v];
+  std::vector<EdgeUse> uses(3 * faces.size());
+  std::vector<int> fill(bucket_start.begin(), bucket_start.end() - 1);
   for (int f = 0; f < static_cast<int>(faces.size()); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = faces[f][k], b = faces[f][(k + 1) % 3];
-      uses.push_back({std::min(a, b), std::max(a, b), f, k});
+      uses[fill[std::min(a, b)]++] = {std::min(a, b), std::max(a, b), f, k};
     }
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
-    return std::tie(x.lo, x.hi, x.face, x.corner) < std::tie(y.lo, y.hi, y.face, y.corner);
-  });
+  const auto by_hi = [](const EdgeUse& x, const EdgeUse& y) { return x.hi < y.hi; };
+  for (int v = 0; v < num_vertices; ++v) {
+    EdgeUse* const begin = uses.data() + bucket_start[v];
+    EdgeUse* const end = uses.data() + bucket_start[v + 1];
+    if (end - begin > 32) {
+      std::stable_sort(begin, end, by_hi);  // a vertex of high valence: no quadratic insertion sort
+      continue;
+    }
+    for (EdgeUse* i = begin + 1; i < end; ++i)
+      for (EdgeUse* j = i; j > begin && by_hi(*j, *(j - 1)); --j) std::swap(*(j - 1), *j);
+  }
   for (size_t i = 0; i < uses.size();) {
     size_t j = i;
     while (j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) ++j;
