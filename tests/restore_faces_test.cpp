@@ -160,9 +160,13 @@ TEST(RestoreFaces, EveryFaceOfEverySharedMesh) {
     Atlas after = before;
     restore_dropped_faces(input, after);
     expect_every_input_face(soup, input, before, after);
+    if (!input.dropped_faces.empty())
+      RecordProperty(entry.path().filename().string(), static_cast<int>(input.dropped_faces.size()));
     ++meshes;
     restored += static_cast<int>(input.dropped_faces.size());
   }
+  RecordProperty("meshes", meshes);
+  RecordProperty("restored_faces", restored);
   EXPECT_GE(meshes, 60);
   EXPECT_GE(restored, 10);
 }
