@@ -1,6 +1,7 @@
 #pragma once
 // The error types every stage throws. The CLI turns each into one message and an exit code, so a
 // bad input never ends in a crash: InputError, ConfigError and TopologyError exit with 2.
+// The library's façade (include/featureatlas/featureatlas.hpp) throws the same types.
 
 #include <stdexcept>
 #include <string>
@@ -33,6 +34,13 @@ class TopologyError : public Error {
 
 //! A numerical solve failed (singular system, no convergence).
 class SolverError : public Error {
+ public:
+  using Error::Error;
+};
+
+//! The caller asked the run to stop (its progress callback returned false). Stages let it pass:
+//! none catches it to fall back on something else, as they do with a SolverError.
+class CancelledError : public Error {
  public:
   using Error::Error;
 };

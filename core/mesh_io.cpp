@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <string_view>
 
@@ -420,6 +421,10 @@ PolygonSoup read_polygon_soup(const std::string& path) {
   }
 
   PolygonCollector collector(soup);
+  // OpenMesh's readers are process-wide objects with per-read state (the OBJ reader's path and
+  // materials), and its message streams are global: one file is parsed at a time.
+  static std::mutex parser_mutex;
+  const std::lock_guard<std::mutex> parser_lock(parser_mutex);
   OpenMeshMessageCapture capture;
   OpenMesh::IO::Options options;
   // Referencing the readers makes sure they are registered with the IOManager.

@@ -10,7 +10,9 @@ namespace fa {
 class Progress {
  public:
   //! Receives the stage name and the fraction done in [0, 1]. Must be thread-safe: stages may
-  //! report from worker threads.
+  //! report from worker threads. A sink may throw CancelledError to stop the run: it leaves
+  //! report() and the stage, and every stage reports often enough (per sweep, per source, per
+  //! view) that a run stops within about a second of its first refused report.
   using Sink = std::function<void(std::string_view stage, double fraction)>;
 
   Progress() = default;  //!< reports nowhere

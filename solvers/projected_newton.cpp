@@ -133,11 +133,12 @@ void limit_vertex_steps(const UnfoldingDomain& domain, double fraction, std::vec
 }
 
 void ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric,
-                                                       std::uint64_t seed, double& energy) const {
+                                                       std::uint64_t seed, double& energy, Progress& progress) const {
   std::optional<CoarseLevel> coarse = make_coarse_level(domain, options_.coarse_to_fine);
   if (!coarse) return;
-  Progress quiet;
-  optimize(coarse->domain, metric, seed, quiet);
+  // The caller hears of every coarse sweep (and may cancel there), at the fine stage's start.
+  Progress coarse_progress([&](std::string_view, double) { progress.report("projected-newton", 0.0); });
+  optimize(coarse->domain, metric, seed, coarse_progress);
   const std::vector<Vec2> initial = domain.uv;
   CoarseToFineOptions prolongation = options_.coarse_to_fine;
   bool better = prolong(*coarse, domain, metric, prolongation);
@@ -346,7 +347,7 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
   const UnfoldingObjective objective(domain, metric);
   const double initial_energy = objective.total();
   double energy = initial_energy;
-  if (std::isfinite(energy)) start_from_coarse_level(domain, metric, seed, energy);
+  if (std::isfinite(energy)) start_from_coarse_level(domain, metric, seed, energy, progress);
   OptimizationReport report =
       run_sweeps(domain, metric, options_.sweeps, iteration, "projected-newton", progress, energy,
                  {[&] { return model_decrease_left; }, options_.cut_step_retries});

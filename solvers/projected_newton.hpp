@@ -94,9 +94,9 @@ class ProjectedNewtonOptimizer : public Optimizer {
   //! Replaces the domain's map by the coarse level's optimum carried over to it, when there is a
   //! coarse level and the result is flip-free, its boundary simple and its energy below `energy`
   //! (the objective now; then set to the objective of the new map); otherwise leaves the domain as
-  //! it was.
+  //! it was. The coarse sweeps report to `progress` as fraction 0 of the stage.
   void start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t seed,
-                               double& energy) const;
+                               double& energy, Progress& progress) const;
 
   ProjectedNewtonOptions options_;
 };

@@ -12,11 +12,10 @@
 #include <string>
 
 #include "apps/cli/command.hpp"
-#include "apps/pipeline/default_config.hpp"
+#include "apps/pipeline/configuration.hpp"
 #include "apps/pipeline/pictures.hpp"
 #include "apps/pipeline/pipeline.hpp"
 #include "core/errors.hpp"
-#include "core/options.hpp"
 
 namespace fa::cli {
 namespace {
@@ -72,35 +71,10 @@ class ProgressPrinter {
   int last_percent_ = -1;
 };
 
-YAML::Node load_config(const UnwrapArguments& arguments) {
-  YAML::Node config;
-  if (arguments.config_file.empty()) {
-    try {
-      config = YAML::Load(std::string(kDefaultConfigYaml));
-    } catch (const YAML::Exception& e) {
-      throw ConfigError(std::string(kDefaultConfigName) + ": " + e.what());
-    }
-  } else {
-    config = load_yaml_file(arguments.config_file);
-  }
-  for (const std::string& assignment : arguments.overrides) apply_override(config, assignment);
-  return config;
-}
-
 void run_unwrap(const UnwrapArguments& arguments) {
-  const std::string config_name = arguments.config_file.empty() ? std::string(kDefaultConfigName) : arguments.config_file;
-  UnwrapOptions options;
-  options.strict = arguments.strict;
-  try {
-    options.config = load_config(arguments);
-    if (arguments.seed) {
-      options.seed = *arguments.seed;
-    } else if (options.config["seed"]) {
-      options.seed = options.config["seed"].as<std::uint64_t>();
-    }
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(config_name + ": seed: " + e.what());
-  }
+  const ConfigurationSource source{.file = arguments.config_file, .overrides = arguments.overrides};
+  const std::string config_name = configuration_name(source);
+  const UnwrapOptions options = make_unwrap_options(source, arguments.seed, arguments.strict);
 
   const bool quiet = global_options().quiet;
   std::optional<ProgressPrinter> printer;

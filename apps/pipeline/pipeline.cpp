@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <numeric>
 
@@ -83,11 +84,15 @@ ConfiguredStages configure_stages(const YAML::Node& config) {
   return stages;
 }
 
-}  // namespace
+// The input as the pipeline sees it: where it came from, and how to read and repair it.
+struct InputSource {
+  std::string path;    //!< names the mesh in messages and in the report
+  std::string format;  //!< "obj", ..., or "arrays"
+  std::function<ValidatedMesh(const ValidationOptions&)> load;
+};
 
-void validate_config(const YAML::Node& config) { configure_stages(config); }
-
-Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progress& progress) {
+Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Progress& progress) {
+  const std::string& path = source.path;
   ConfiguredStages configured = configure_stages(options.config);
   const std::unique_ptr<Segmenter> segmenter = std::move(configured.segmenter);
   const std::unique_ptr<Parameterizer> parameterizer = std::move(configured.parameterizer);
@@ -101,13 +106,13 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
   // Load and repair.
   Clock::time_point start = Clock::now();
   progress.report("load", 0.0);
-  ValidatedMesh input = load_mesh(path, {.strict = options.strict});
+  ValidatedMesh input = source.load({.strict = options.strict});
   progress.report("load", 1.0);
   stages["load"] = seconds_since(start);
   const ComponentLabels components = connected_components(input.mesh);
   const std::vector<ComponentInfo> component_figures = component_info(input.mesh);
   report["input"] = {{"file", path},
-                     {"format", file_extension(path)},
+                     {"format", source.format},
                      {"vertices", input.report.input_vertices},
                      {"faces", input.report.input_faces},
                      {"triangles", input.mesh.num_faces()},
@@ -175,15 +180,21 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
   std::stable_sort(by_size.begin(), by_size.end(),
                    [&](int a, int b) { return charts[a].mesh.num_faces() > charts[b].mesh.num_faces(); });
   std::atomic<int> next{0};
+  // A chart's own reports (its optimizer's sweeps) are not shown, but passed on as the stage's
+  // fraction so far: a caller's sink hears from a long chart and may cancel it (CancelledError).
+  Progress chart_progress([&](std::string_view, double) {
+    progress.report("parameterize", static_cast<double>(done.load()) / num_charts);
+  });
   auto worker = [&] {
-    for (int k = next++; k < num_charts; k = next++) {
+    for (int k = next++; k < num_charts && !tbb::is_current_task_group_canceling(); k = next++) {
       const int c = by_size[k];
       const std::string name =
           path + ": component " + std::to_string(chart_component[c]) + ", chart " + std::to_string(c);
-      Progress quiet;
       const Clock::time_point chart_start = Clock::now();
       try {
-        unfolded[c] = parameterizer->parameterize(charts[c], name, chart_seed(options.seed, c), quiet);
+        unfolded[c] = parameterizer->parameterize(charts[c], name, chart_seed(options.seed, c), chart_progress);
+      } catch (const CancelledError&) {
+        throw;
       } catch (const Error& e) {
         failures[c] = e.what();
       }
@@ -220,6 +231,7 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
   Atlas atlas;
   atlas.mesh = input.mesh;
   atlas.input_face = input.face_source;
+  atlas.input_vertex = input.vertex_source;
   const int nf = input.mesh.num_faces();
   atlas.uv_faces.assign(nf, Face{-1, -1, -1});
   atlas.face_chart.assign(nf, -1);
@@ -274,6 +286,24 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
   report["version"] = FEATUREATLAS_VERSION;
   atlas.report = std::move(report);
   return atlas;
+}
+
+}  // namespace
+
+void validate_config(const YAML::Node& config) { configure_stages(config); }
+
+Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progress& progress) {
+  return run_pipeline({path, file_extension(path), [&](const ValidationOptions& validation) {
+                         return load_mesh(path, validation);
+                       }},
+                      options, progress);
+}
+
+Atlas unwrap_soup(const PolygonSoup& soup, const UnwrapOptions& options, Progress& progress) {
+  return run_pipeline({soup.path, soup.format, [&](const ValidationOptions& validation) {
+                         return validate_and_repair(soup, validation);
+                       }},
+                      options, progress);
 }
 
 void write_obj(const Atlas& atlas, const std::string& path) {

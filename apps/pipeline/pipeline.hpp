@@ -1,7 +1,8 @@
 #pragma once
 // The whole job: load and validate a mesh, segment every connected component, parameterize every
 // chart, pack all charts into one atlas, measure it. The CLI's `unwrap`, the tests and the bench
-// harness all call unwrap_file().
+// harness all call unwrap_file(); the library's façade (include/featureatlas/featureatlas.hpp)
+// calls unwrap_soup() with a caller's arrays.
 
 #include <cstdint>
 #include <string>
@@ -11,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/mesh.hpp"
+#include "core/mesh_io.hpp"
 #include "core/progress.hpp"
 
 namespace fa {
@@ -25,6 +27,7 @@ struct UnwrapOptions {
 struct Atlas {
   Mesh mesh;                     //!< positions exactly as read; faces triangulated
   std::vector<int> input_face;   //!< #F: the face of the input file each face comes from
+  std::vector<int> input_vertex;  //!< #V: the vertex of the input file each vertex copies
   std::vector<Vec2> uv;          //!< texture coordinates, all in [0,1]^2
   std::vector<Face> uv_faces;    //!< #F: indices into uv for the three corners of each face
   std::vector<int> face_chart;   //!< #F: the chart each face belongs to
@@ -39,6 +42,11 @@ void validate_config(const YAML::Node& config);
 //! Runs the configured pipeline on the mesh file at `path`.
 //! \throw InputError for a bad file (naming it), ConfigError for a bad configuration.
 Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progress& progress);
+
+//! Runs the configured pipeline on polygons given as arrays (validated and repaired as a file's
+//! are); soup.path names the mesh in messages and in the report, soup.format is reported.
+//! \throw InputError for a bad mesh (naming soup.path), ConfigError for a bad configuration.
+Atlas unwrap_soup(const PolygonSoup& soup, const UnwrapOptions& options, Progress& progress);
 
 //! Writes `v`, `vt` and `f v/vt` lines; every atlas face once, positions unchanged.
 void write_obj(const Atlas& atlas, const std::string& path);
