@@ -16,6 +16,7 @@ endif()
 
 option(FEATUREATLAS_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FEATUREATLAS_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(FEATUREATLAS_BUILD_PYTHON "Build the Python module when pybind11 is found" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
@@ -33,16 +34,26 @@ set(FEATUREATLAS_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 get_filename_component(FEATUREATLAS_SHARED_MESHES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/meshes"
                        ABSOLUTE)
 
+# The libraries' settings shared by every folder. Position-independent code, so that the Python
+# module (a shared object) can link the same static libraries. Installed, the headers live under
+# <prefix>/include/featureatlas and are included as in the tree ("core/mesh.hpp").
+function(featureatlas_library_settings target)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                             $<INSTALL_INTERFACE:include/featureatlas>)
+  target_compile_definitions(${target} PUBLIC
+    FEATUREATLAS_VERSION="${PROJECT_VERSION}"
+    $<BUILD_INTERFACE:FEATUREATLAS_DATA_DIR="${FEATUREATLAS_DATA_DIR}">
+    $<BUILD_INTERFACE:FEATUREATLAS_SHARED_MESHES_DIR="${FEATUREATLAS_SHARED_MESHES_DIR}">)
+endfunction()
+
 # One static library per stage folder; every .cpp in the folder belongs to it.
 function(featureatlas_stage_library folder)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
   add_library(featureatlas_${folder} STATIC ${sources})
   add_library(featureatlas::${folder} ALIAS featureatlas_${folder})
-  target_include_directories(featureatlas_${folder} PUBLIC "${PROJECT_SOURCE_DIR}")
-  target_compile_definitions(featureatlas_${folder} PUBLIC
-    FEATUREATLAS_VERSION="${PROJECT_VERSION}"
-    FEATUREATLAS_DATA_DIR="${FEATUREATLAS_DATA_DIR}"
-    FEATUREATLAS_SHARED_MESHES_DIR="${FEATUREATLAS_SHARED_MESHES_DIR}")
+  set_target_properties(featureatlas_${folder} PROPERTIES EXPORT_NAME ${folder})
+  featureatlas_library_settings(featureatlas_${folder})
 endfunction()
 
 add_subdirectory(core)
@@ -50,6 +61,8 @@ add_subdirectory(metrics)
 add_subdirectory(solvers)
 add_subdirectory(segmenters)
 add_subdirectory(apps)
+add_subdirectory(api)
+include(cmake/install.cmake)
 
 if(FEATUREATLAS_BUILD_TESTS)
   find_package(GTest REQUIRED)
@@ -59,4 +72,7 @@ endif()
 if(FEATUREATLAS_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(FEATUREATLAS_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
