@@ -47,9 +47,9 @@ function(featureatlas_library_settings target)
     $<BUILD_INTERFACE:FEATUREATLAS_SHARED_MESHES_DIR="${FEATUREATLAS_SHARED_MESHES_DIR}">)
 endfunction()
 
-# One static library per stage folder; every .cpp in the folder belongs to it.
+# One static library per stage folder; every .cpp in the folder and its subfolders belongs to it.
 function(featureatlas_stage_library folder)
-  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
   add_library(featureatlas_${folder} STATIC ${sources})
   add_library(featureatlas::${folder} ALIAS featureatlas_${folder})
   set_target_properties(featureatlas_${folder} PROPERTIES EXPORT_NAME ${folder})

@@ -13,9 +13,9 @@
 #include "metrics/atlas_stats.hpp"
 #include "metrics/stretch_metric.hpp"
 #include "segmenters/segmenter.hpp"
-#include "solvers/optimizer.hpp"
-#include "solvers/packer.hpp"
-#include "solvers/parameterizer.hpp"
+#include "solvers/optimize/optimizer.hpp"
+#include "solvers/pack/packer.hpp"
+#include "solvers/unfold/parameterizer.hpp"
 
 namespace fa {
 namespace {

@@ -5,7 +5,7 @@
 // it is a metric to compare against, not one to texture with.
 //
 // A StretchMetric gives the density and its gradient in J; the projected Newton optimizer builds
-// its PSD Hessians from them (solvers/projected_hessian.hpp), so nothing else is needed.
+// its PSD Hessians from them (solvers/optimize/projected_hessian.hpp), so nothing else is needed.
 
 #include "metrics/stretch_metric.hpp"
 

@@ -15,8 +15,8 @@
 // TopologyError, SolverError, and CancelledError when the progress callback returned false.
 //
 // Plug-ins of one's own (a StretchMetric, Segmenter, Optimizer, Packer) are added to the
-// registries of metrics/stretch_metric.hpp, segmenters/segmenter.hpp, solvers/optimizer.hpp and
-// solvers/packer.hpp before the call and named in the configuration (examples/custom_metric).
+// registries of metrics/stretch_metric.hpp, segmenters/segmenter.hpp, solvers/optimize/optimizer.hpp and
+// solvers/pack/packer.hpp before the call and named in the configuration (examples/custom_metric).
 
 #include <cstdint>
 #include <functional>
