@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <memory>
 #include <numeric>
+#include <optional>
 
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
@@ -84,11 +84,11 @@ ConfiguredStages configure_stages(const YAML::Node& config) {
   return stages;
 }
 
-// The input as the pipeline sees it: where it came from, and how to read and repair it.
+// The input: a file to read, or polygons a caller made.
 struct InputSource {
-  std::string path;    //!< names the mesh in messages and in the report
-  std::string format;  //!< "obj", ..., or "arrays"
-  std::function<ValidatedMesh(const ValidationOptions&)> load;
+  std::string path;                   //!< names the mesh in messages and in the report
+  std::string format;                 //!< "obj", ..., or "arrays"
+  const PolygonSoup* soup = nullptr;  //!< the caller's polygons; null: read `path`
 };
 
 Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Progress& progress) {
@@ -106,9 +106,15 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
   // Load and repair.
   Clock::time_point start = Clock::now();
   progress.report("load", 0.0);
-  ValidatedMesh input = source.load({.strict = options.strict});
+  std::optional<PolygonSoup> file;
+  if (!source.soup) file = read_polygon_soup(path);
+  const PolygonSoup& soup = source.soup ? *source.soup : *file;
+  stages["read"] = seconds_since(start);
+  const Clock::time_point validate_start = Clock::now();
+  ValidatedMesh input = validate_and_repair(soup, {.strict = options.strict});
+  stages["validate"] = seconds_since(validate_start);
   progress.report("load", 1.0);
-  stages["load"] = seconds_since(start);
+  stages["load"] = seconds_since(start);  // read + validate
   const ComponentLabels components = connected_components(input.mesh);
   const std::vector<ComponentInfo> component_figures = component_info(input.mesh);
   report["input"] = {{"file", path},
@@ -172,7 +178,9 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
   std::vector<ChartUV> unfolded(num_charts);
   std::vector<std::string> failures(num_charts);
   std::vector<double> chart_seconds(num_charts, 0.0);
-  std::atomic<int> done{0};
+  std::atomic<long long> faces_done{0};
+  long long total_faces = 0;
+  for (const Chart& chart : charts) total_faces += chart.mesh.num_faces();
   // Largest charts first, each to whichever thread is free: a mesh of a few large charts is
   // otherwise bound by the thread whose static share holds two of them.
   std::vector<int> by_size(num_charts);
@@ -183,7 +191,7 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
   // A chart's own reports (its optimizer's sweeps) are not shown, but passed on as the stage's
   // fraction so far: a caller's sink hears from a long chart and may cancel it (CancelledError).
   Progress chart_progress([&](std::string_view, double) {
-    progress.report("parameterize", static_cast<double>(done.load()) / num_charts);
+    progress.report("parameterize", static_cast<double>(faces_done.load()) / total_faces);
   });
   auto worker = [&] {
     for (int k = next++; k < num_charts && !tbb::is_current_task_group_canceling(); k = next++) {
@@ -199,7 +207,8 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
         failures[c] = e.what();
       }
       chart_seconds[c] = seconds_since(chart_start);
-      progress.report("parameterize", static_cast<double>(++done) / num_charts);
+      // By faces, not charts: one large chart is most of the work on a scan.
+      progress.report("parameterize", static_cast<double>(faces_done += charts[c].mesh.num_faces()) / total_faces);
     }
   };
   tbb::task_group workers;
@@ -293,17 +302,11 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
 void validate_config(const YAML::Node& config) { configure_stages(config); }
 
 Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progress& progress) {
-  return run_pipeline({path, file_extension(path), [&](const ValidationOptions& validation) {
-                         return load_mesh(path, validation);
-                       }},
-                      options, progress);
+  return run_pipeline({path, file_extension(path)}, options, progress);
 }
 
 Atlas unwrap_soup(const PolygonSoup& soup, const UnwrapOptions& options, Progress& progress) {
-  return run_pipeline({soup.path, soup.format, [&](const ValidationOptions& validation) {
-                         return validate_and_repair(soup, validation);
-                       }},
-                      options, progress);
+  return run_pipeline({soup.path, soup.format, &soup}, options, progress);
 }
 
 void write_obj(const Atlas& atlas, const std::string& path) {
