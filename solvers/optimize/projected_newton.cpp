@@ -141,6 +141,7 @@ void ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, 
   optimize(coarse->domain, metric, seed, coarse_progress);
   const std::vector<Vec2> initial = domain.uv;
   CoarseToFineOptions prolongation = options_.coarse_to_fine;
+  progress.report("projected-newton", 0.0);
   bool better = prolong(*coarse, domain, metric, prolongation);
   if (!better && prolongation.prolongation == ProlongationKind::Affine) {
     prolongation.prolongation = ProlongationKind::MeanValue;  // where untangle() could not mend the flips
@@ -156,6 +157,7 @@ void ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, 
         relax_inside_by_arap(domain, objective, prolongation.arap_iterations, prolongation.repair_rings);
       ParallelNewtonOptions local;
       for (int s = 0; s < options_.coarse_to_fine.local_sweeps; ++s) {
+        progress.report("projected-newton", 0.0);
         parallel_newton_sweep(domain, objective, local);
         retriangulate_scaffold(domain);
       }

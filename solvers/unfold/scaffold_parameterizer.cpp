@@ -90,11 +90,13 @@ ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::strin
                                             Progress& progress, OptimizationReport& report) const {
   std::string used;
   const std::vector<Vec2> initial = initial_map(chart, chart_name, used);
+  progress.report("initial map", 1.0);  // the caller hears between the long steps (and may cancel)
   ChartUV result;
   result.chart = chart;
   std::string failure;
   try {
     UnfoldingDomain domain = make_unfolding_domain(chart, initial, options_.scaffold, chart_name);
+    progress.report("scaffold", 1.0);
     domain.scale = options_.scale;
     report = optimizer_->optimize(domain, *metric_, seed, progress);
     result.unfolding = report.to_json();
