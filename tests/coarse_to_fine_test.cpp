@@ -118,37 +118,6 @@ TEST(CoarseToFine, EdgeCollapseLevelKeepsTheChartsOwnVerticesAndHoles) {
   }
 }
 
-TEST(CoarseToFine, ALevelWithOpenHolesHasItsOuterBoundaryAndALevelOfItsOwn) {
-  // The edge-collapse level is made of the chart's own triangles, so the filled hole is open
-  // there: two boundary loops. Its outer boundary is still the fine one's, through the kept
-  // vertices, so the hierarchy can go on below it.
-  const Chart chart = wavy_patch_with_filled_hole(80);  // 12800 faces
-  const UnfoldingDomain fine = floater_domain(chart);
-  CoarseToFineOptions options = small_charts_too(CoarseLevelKind::EdgeCollapse);
-  options.coarsening = 4;
-  const std::optional<CoarseLevel> coarse = make_coarse_level(fine, options);
-  ASSERT_TRUE(coarse.has_value());
-  const UnfoldingDomain& level = coarse->domain;
-  ASSERT_GE(level.num_chart_triangles, options.min_triangles);
-  Mesh triangles_of_level;
-  triangles_of_level.positions = level.positions;
-  triangles_of_level.faces.assign(level.triangles.begin(), level.triangles.begin() + level.num_chart_triangles);
-  EXPECT_EQ(boundary_loops(triangles_of_level, build_topology(triangles_of_level)).size(), 2u);
-  ASSERT_GE(level.outer_boundary.size(), 8u);
-  std::vector<int> outer_fine;
-  for (int c : level.outer_boundary) outer_fine.push_back(coarse->fine_vertex[c]);
-  // The kept outer vertices, in the fine loop's order (up to where the loop starts).
-  std::vector<int> kept_in_order;
-  for (int v : fine.outer_boundary)
-    if (std::find(coarse->fine_vertex.begin(), coarse->fine_vertex.end(), v) != coarse->fine_vertex.end())
-      kept_in_order.push_back(v);
-  EXPECT_EQ(outer_fine, kept_in_order);
-  const std::optional<CoarseLevel> coarser = make_coarse_level(level, options);
-  ASSERT_TRUE(coarser.has_value());
-  EXPECT_LT(coarser->domain.num_chart_triangles, level.num_chart_triangles / 2);
-  EXPECT_TRUE(domain_is_embedded(coarser->domain));
-}
-
 TEST(CoarseToFine, ProlongingTheCoarseOptimumIsFlipFreeAndBelowFloatersEnergy) {
   // The finger's tip is compressed by e^-3 in Floater's map, as segmentation's protrusions are:
   // barycentric coordinates in the coarse triangles alone carry that distortion over.

@@ -9,7 +9,6 @@
 #include <queue>
 #include <functional>
 #include <limits>
-#include <map>
 #include <numbers>
 #include <tuple>
 
@@ -88,33 +87,6 @@ namespace {
 
 // The coarse chart on `kept` (fine vertices) with `faces` (indices into kept), starting from the
 // fine map's restriction.
-// The fine chart's outer boundary loop through the vertices the coarse level kept, in coarse
-// indices, when each of its edges is a boundary edge of the coarse triangles; otherwise empty.
-// make_unfolding_domain finds the outer boundary only where the chart is one loop, but a coarse
-// level made of the chart's own triangles leaves its filled holes open, and without an outer
-// boundary the coarse level would have no coarse level of its own: the hierarchy would stop at
-// two levels (kitten_106k ×4: a 7k-vertex level optimized from Floater's map).
-std::vector<int> kept_outer_boundary(const UnfoldingDomain& fine, const std::vector<int>& kept,
-                                     const UnfoldingDomain& coarse) {
-  std::unordered_map<int, int> coarse_of;
-  for (int c = 0; c < static_cast<int>(kept.size()); ++c) coarse_of.emplace(kept[c], c);
-  std::vector<int> loop;
-  for (int v : fine.outer_boundary)
-    if (const auto it = coarse_of.find(v); it != coarse_of.end()) loop.push_back(it->second);
-  if (loop.size() < 3) return {};
-  // A boundary edge (a, b) of the coarse triangles, in their orientation, is the edge of exactly
-  // one triangle, which runs from a to b.
-  std::map<std::pair<int, int>, int> directed;
-  for (int t = 0; t < coarse.num_chart_triangles; ++t)
-    for (int k = 0; k < 3; ++k) ++directed[{coarse.triangles[t][k], coarse.triangles[t][(k + 1) % 3]}];
-  for (size_t i = 0; i < loop.size(); ++i) {
-    const int a = loop[i], b = loop[(i + 1) % loop.size()];
-    const auto forward = directed.find({a, b});
-    if (forward == directed.end() || forward->second != 1 || directed.count({b, a}) != 0) return {};
-  }
-  return loop;
-}
-
 std::optional<CoarseLevel> make_level(const UnfoldingDomain& fine, const std::vector<int>& kept,
                                       std::vector<Face> faces) {
   if (2 * static_cast<int>(faces.size()) > fine.num_chart_triangles) return std::nullopt;
@@ -135,7 +107,6 @@ std::optional<CoarseLevel> make_level(const UnfoldingDomain& fine, const std::ve
     return std::nullopt;
   }
   level.domain.scale = fine.scale;
-  if (level.domain.outer_boundary.empty()) level.domain.outer_boundary = kept_outer_boundary(fine, kept, level.domain);
   level.fine_vertex = kept;
   level.corners.assign(fine.num_chart_vertices, {-1, -1, -1});
   level.weights.assign(fine.num_chart_vertices, {0.0, 0.0, 0.0});
