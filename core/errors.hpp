@@ -1,6 +1,7 @@
 #pragma once
 // The error types every stage throws. The CLI turns each into one message and an exit code, so a
 // bad input never ends in a crash: InputError, ConfigError and TopologyError exit with 2.
+// The library's façade (include/featureatlas/featureatlas.hpp) throws the same types.
 
 #include <stdexcept>
 #include <string>
