@@ -117,9 +117,13 @@ def summarize(runs_path, out_dir):
         meshes = [k for k in order if medians[k]["series"] == series]
         faces = [medians[k]["faces"] for k in meshes]
         for i, c in enumerate(plotted):
-            values = [max(medians[k][c], 1e-3) for k in meshes]
+            # A stage that did not run (0 s: no handle to cut) has no point on a log scale.
+            points = [(f, medians[k][c]) for f, k in zip(faces, meshes) if medians[k][c] > 0]
+            if not points:
+                continue
             colour = "black" if c == "total" else plt.cm.tab20(i / len(plotted))
-            axis.plot(faces, values, marker="o", linewidth=2.5 if c == "total" else 1.2, color=colour, label=c)
+            axis.plot([p[0] for p in points], [p[1] for p in points], marker="o",
+                      linewidth=2.5 if c == "total" else 1.2, color=colour, label=c)
         axis.set_xscale("log")
         axis.set_yscale("log")
         axis.set_xlabel("faces")
