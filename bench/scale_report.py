@@ -50,7 +50,7 @@ def record(name, mesh, run, peak_kb, report_path):
             out[column] = stages.get(source, 0.0)
     # The Reeb graphs are built inside genus reduction: report the rest of it on its own.
     out["genus_reduction"] -= out["reeb_graph"]
-    # Process wall time beyond the pipeline (writing, start-up) is in total only through write.
+    # The pipeline's total ends before the OBJ is written: the run's total includes writing.
     out["total"] += out["write"]
     print(json.dumps(out))
 

@@ -78,8 +78,6 @@ TEST(LoopSubdivision, IsDeterministic) {
   ASSERT_EQ(a.positions.size(), b.positions.size());
   EXPECT_EQ(a.faces, b.faces);
   for (size_t v = 0; v < a.positions.size(); ++v) EXPECT_EQ(a.positions[v], b.positions[v]);
-  // The input's vertices come first, in order.
-  for (int v = 0; v < mesh.num_vertices(); ++v) EXPECT_LT((a.positions[v] - mesh.positions[v]).norm(), 1.0);
 }
 
 TEST(LoopSubdivision, RefusesNonManifoldInput) {

@@ -196,9 +196,11 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
   std::atomic<int> next{0};
   // A chart's own reports (its optimizer's sweeps) are not shown, but passed on as the stage's
   // fraction so far: a caller's sink hears from a long chart and may cancel it (CancelledError).
-  Progress chart_progress([&](std::string_view, double) {
-    progress.report("parameterize", static_cast<double>(faces_done.load()) / total_faces);
-  });
+  // By faces, not charts: one large chart is most of the work on a scan.
+  auto report_faces_done = [&](long long more) {
+    progress.report("parameterize", static_cast<double>(faces_done += more) / total_faces);
+  };
+  Progress chart_progress([&](std::string_view, double) { report_faces_done(0); });
   auto worker = [&] {
     for (int k = next++; k < num_charts && !tbb::is_current_task_group_canceling(); k = next++) {
       const int c = by_size[k];
@@ -213,8 +215,7 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
         failures[c] = e.what();
       }
       chart_seconds[c] = seconds_since(chart_start);
-      // By faces, not charts: one large chart is most of the work on a scan.
-      progress.report("parameterize", static_cast<double>(faces_done += charts[c].mesh.num_faces()) / total_faces);
+      report_faces_done(charts[c].mesh.num_faces());
     }
   };
   tbb::task_group workers;
