@@ -27,6 +27,7 @@ find_package(Ceres REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+include(cmake/sanitize.cmake)
 
 # Where the meshes live: data/ is shipped with the repository, ../shared/meshes only exists on
 # developer machines and in CI. Tests over the shared set skip themselves when it is absent.
@@ -64,9 +65,14 @@ add_subdirectory(apps)
 add_subdirectory(api)
 include(cmake/install.cmake)
 
+if(FEATUREATLAS_BUILD_TESTS OR FEATUREATLAS_FUZZ)
+  enable_testing()
+  # The fuzz targets' bodies (the corpus replay test needs them), and with FEATUREATLAS_FUZZ the
+  # libFuzzer executables and their ctests.
+  add_subdirectory(bench/fuzz)
+endif()
 if(FEATUREATLAS_BUILD_TESTS)
   find_package(GTest REQUIRED)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(FEATUREATLAS_BUILD_BENCH)
@@ -76,3 +82,4 @@ endif()
 if(FEATUREATLAS_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
+

@@ -48,20 +48,26 @@ PolygonSoup read_polygon_soup(const std::string& path) {
   if (!std::ifstream(path, std::ios::binary).good()) throw InputError(path + ": cannot open the file for reading");
   if (fs::file_size(path, error) == 0) throw InputError(path + ": the file is empty");
 
-  PolygonSoup soup;
-  soup.path = path;
-  soup.format = extension;
   std::string bytes;
   {
     std::ifstream file(path, std::ios::binary);
     bytes.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
     if (file.bad()) throw InputError(path + ": read error");
   }
-  if (extension == "obj") io::read_obj(bytes, soup);
-  else if (extension == "off") io::read_off(bytes, soup);
-  else if (extension == "ply") io::read_ply(bytes, soup);
+  return parse_polygon_soup(bytes, extension, path);
+}
+
+PolygonSoup parse_polygon_soup(std::string_view bytes, const std::string& format, const std::string& path) {
+  if (!is_supported_mesh_extension(format))
+    throw InputError(path + ": unknown mesh format '" + format + "' (supported: obj, off, ply, stl)");
+  PolygonSoup soup;
+  soup.path = path;
+  soup.format = format;
+  if (format == "obj") io::read_obj(bytes, soup);
+  else if (format == "off") io::read_off(bytes, soup);
+  else if (format == "ply") io::read_ply(bytes, soup);
   else io::read_stl(bytes, soup);
-  if (extension == "stl") {
+  if (format == "stl") {
     const std::vector<int> new_index = weld_identical_positions(soup.positions);
     for (std::vector<int>& polygon : soup.polygons)
       for (int& v : polygon)

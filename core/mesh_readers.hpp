@@ -38,3 +38,13 @@ void read_ply(std::string_view bytes, PolygonSoup& soup);
 void read_stl(std::string_view bytes, PolygonSoup& soup);
 
 }  // namespace fa::io
+
+namespace fa {
+
+//! What read_polygon_soup does with a file's bytes once read: parses `bytes` as `format` ("obj",
+//! "off", "ply" or "stl"; STL welded), naming `path` in errors. For callers that hold the bytes
+//! already (the fuzzers of bench/fuzz).
+//! \throw InputError naming `path` when the format is unknown or the parser rejects the bytes.
+PolygonSoup parse_polygon_soup(std::string_view bytes, const std::string& format, const std::string& path);
+
+}  // namespace fa

@@ -1,4 +1,19 @@
 include(GoogleTest)
+
+# Suites that take more than a few seconds in a Release build (the shared meshes, whole atlases of
+# the bunny, the workflow tools): every other suite is labelled `quick`, and the sanitized build
+# runs those (scripts/sanitize.sh address; ASan and UBSan make a run 2-5 times slower).
+set(slow_suites degenerate_charts_test feature_segmenter_meshes_test genus_reduction_test reeb_graph_test
+    restore_faces_test scaffold_contact_test shared_meshes_test snakemake_workflow_test stop_cli_test
+    unfolding_shared_test unwrap_cli_test)
+# Suites with multi-threaded tests (label `threads`): results for one and two threads, calls on
+# several threads at once. Those tests have Thread or Concurrent in their names, which is how
+# scripts/sanitize.sh thread picks them out of these suites for ThreadSanitizer.
+set(thread_suites agd_test arap_test coarse_to_fine_test featureatlas_api_test grid_packer_test image_error_test
+    newton_system_test projected_newton_test serial_openmp_test unwrap_cli_test)
+add_custom_target(quick_tests)
+add_custom_target(thread_tests)
+
 # One executable per *_test.cpp file, so a suite can be built and run on its own.
 file(GLOB test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 foreach(source ${test_sources})
@@ -8,10 +23,23 @@ foreach(source ${test_sources})
   target_compile_definitions(${name} PRIVATE FEATUREATLAS_CLI="$<TARGET_FILE:featureatlas>"
                              FEATUREATLAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${name} featureatlas)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(name IN_LIST slow_suites)
+    set(labels slow)
+  else()
+    set(labels quick)
+    add_dependencies(quick_tests ${name})
+  endif()
+  if(name IN_LIST thread_suites)
+    list(APPEND labels threads)
+    add_dependencies(thread_tests ${name})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${labels}")
 endforeach()
 
 # The installed package and examples/custom_metric built against it (tests/install_package_test.sh).
 add_test(NAME install_package
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install_package_test.sh" "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(install_package PROPERTIES TIMEOUT 600)
+
+# The fuzz corpus replayed through the fuzz targets' bodies (bench/fuzz).
+target_link_libraries(fuzz_corpus_test PRIVATE featureatlas_fuzz_targets)

@@ -1,0 +1,11 @@
+// libFuzzer entry: the pipeline configuration loader (fuzz_targets.hpp).
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "bench/fuzz/fuzz_targets.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  fa::fuzz::configuration(std::string_view(reinterpret_cast<const char*>(data), size));
+  return 0;
+}

@@ -1,0 +1,2 @@
+seed: [1
+segmenter: {name: feature, alpha: .nan}

@@ -1,0 +1,70 @@
+# featureatlas default configuration: the parameters of Zhang, Mischaikow & Turk 2005.
+# Built into the program (used when no --config is given); override single keys with
+# --set section.key=value.
+#
+# The baselines (segmenter disk-cut, parameterizer floater, packer shelf) are in
+# configs/baseline.yaml.
+
+seed: 1
+
+# Segmenter (Registry<Segmenter>): the paper's is `feature` (section 3-4); the baseline
+# `disk-cut` is in configs/baseline.yaml (--set segmenter.name=disk-cut).
+segmenter:
+  name: feature
+  feature_threshold: 1.4  # AGD maxima above it are feature tips (paper: 1.4, range 1.3-1.5)
+  bands: 100              # k, equal bands of the distance from a tip
+  gaussian_passes: 30     # N, low-pass passes over the band areas
+  epsilon: 0.02           # half width of the separating region around m
+  smoothing_rounds: 2     # t1/t2 shortening of the separating cycle (Fig. 7), twice
+  alpha: 1.1              # Reeb graph filter (eq. 8) for genus reduction
+  baseball: true          # spheres get the baseball decomposition
+  min_component_faces: 64 # smaller components are cut by the disk-cut baseline (no features)
+  # Not in the paper (see segmenters/separating_region.hpp and feature_identification.hpp):
+  min_jump: 0.001         # least A''(m) / max A for a junction; 0 accepts any positive peak
+  first_peak: true        # the A'' peak nearest the tip; false: the paper's global maximum
+  recut_features: false   # search features that were cut off for features of their own
+  min_feature_area: 0.001 # features below this fraction of the surface area stay on the body
+  min_chart_faces: 3      # charts of fewer input faces join a neighbour when the union is a disk
+  agd:
+    n: 2                  # AGD_2
+    sources: 64           # evenly spaced fast-marching sources
+    solver: fast-marching
+  filler:
+    subdivisions: 2       # filler fans subdivided twice
+    smoothing_iterations: 20
+
+# Parameterizer (Registry<Parameterizer>): the paper's `scaffold` (section 4): Floater initial map,
+# virtual square boundary with scaffold triangles, Green-Lagrange stretch. The paper's optimizer is
+# `random-line-search`; `projected-newton` (the default here) reaches lower stretch far sooner.
+parameterizer:
+  name: scaffold
+  metric: green-lagrange   # eq. 19
+  initializer: floater     # Floater 1997, boundary on a circle | lscm | arap (ARAP from LSCM; Floater where
+                           # that is not an embedding)
+  arap_iterations: 10      # ARAP local/global iterations (initializer: arap)
+  scaffold: true           # virtual square boundary + scaffold triangles (section 4.2)
+  trapped_filler_thinness: 0.03  # a free point in a filled hole leaves the scaffold once squeezed this thin
+  scale: surface-area      # each chart measured at UV area = 3D area (rho of eq. 16-17) | absolute
+  optimizer:
+    name: projected-newton # global Newton steps that never flip (the paper's is random-line-search)
+
+# Packer (Registry<Packer>): the paper's is `grid` (section 5).
+packer:
+  name: grid
+  resolution: 1024    # texels per side of the texture packed for
+  gutter: 2           # empty texels between charts
+  mirroring: false    # reflected charts would flip the UV winding
+  rotation: free      # free (minimum-area rectangle, then 90 degree steps) | quarter | none
+  chart_scale: uniform  # uniform (one texel density) | keep
+  orders: 3           # placement orders tried (1: the paper's largest area first only)
+
+# What the pipeline measures and reports.
+quality:
+  stretch_metrics: [green-lagrange, sander-l2, sander-linf, sorkine, symmetric-dirichlet]
+  # Image-based error (paper 6.1): checkerboard period 1/16 of the largest bbox side, 20 views
+  # from the dodecahedron's vertices, texture sizes 2^i.
+  image_error:
+    enabled: true
+    sizes: [64, 128, 256, 512]
+    views: 20
+    image_size: 512

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Sanitized builds and runs (cmake/sanitize.cmake), each in a build folder of its own.
+#
+#   bash scripts/sanitize.sh address   # build-asan: clang, ASan + UBSan, every report fatal; the
+#                                      # quick tests (ctest label quick), then the bounded fuzz
+#                                      # runs (label fuzz: each target over its corpus plus
+#                                      # seeded mutations, bench/fuzz/README.md)
+#   bash scripts/sanitize.sh thread    # build-tsan: ThreadSanitizer over the multi-threaded tests
+#                                      # (label threads, names with Thread or Concurrent)
+#
+# Only the targets those tests need are built. scripts/test.sh runs the address one after the
+# normal suite.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+kind=${1:?usage: sanitize.sh address|thread}
+bash scripts/deps.sh
+export CCACHE_BASEDIR="$(pwd)"
+jobs=$(nproc)
+# Reports stop the process (halt_on_error) with a non-zero exit, so that ctest sees a failure.
+# LeakSanitizer is on with ASan; symbolized stack traces come from llvm-symbolizer.
+export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+symbolizer=$(command -v llvm-symbolizer || command -v llvm-symbolizer-14 || true)
+[ -n "$symbolizer" ] && export ASAN_SYMBOLIZER_PATH="$symbolizer" TSAN_SYMBOLIZER_PATH="$symbolizer"
+
+common=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DFEATUREATLAS_BUILD_BENCH=OFF
+        -DFEATUREATLAS_BUILD_PYTHON=OFF)
+case "$kind" in
+  address)
+    cmake -S . -B build-asan "${common[@]}" -DFEATUREATLAS_SANITIZE=address -DFEATUREATLAS_FUZZ=ON > /dev/null
+    cmake --build build-asan -j"$jobs" --target quick_tests fuzzers
+    cd build-asan
+    ctest --output-on-failure -j"$jobs" -L quick
+    ctest --output-on-failure -j"$jobs" -L fuzz
+    ;;
+  thread)
+    cmake -S . -B build-tsan "${common[@]}" -DFEATUREATLAS_SANITIZE=thread > /dev/null
+    cmake --build build-tsan -j"$jobs" --target thread_tests
+    cd build-tsan
+    ctest --output-on-failure -j"$jobs" -L threads -R 'Thread|Concurrent'
+    ;;
+  *)
+    echo "usage: sanitize.sh address|thread" >&2
+    exit 2
+    ;;
+esac
