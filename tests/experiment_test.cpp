@@ -85,6 +85,21 @@ TEST_F(ExperimentTest, RejectsGlobsAndPathsThatMatchNothing) {
   EXPECT_NE(load_error("seeds: [1]\n").find("'meshes' is missing"), std::string::npos);
 }
 
+TEST_F(ExperimentTest, AMissingBaseConfigurationIsAnErrorOfTheExperiment) {
+  // Found by the experiment fuzzer: the message named only the missing file, not the experiment
+  // that asks for it.
+  const std::string path = dir_ / "experiment.yaml";
+  write_text(path, "config: nowhere.yaml\nmeshes: [meshes/ball.obj]\n");
+  try {
+    load_experiment(path);
+    FAIL() << "no error for a missing base configuration";
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind(path + ": 'config': ", 0), 0u) << message;
+    EXPECT_NE(message.find("nowhere.yaml: no such file"), std::string::npos) << message;
+  }
+}
+
 TEST_F(ExperimentTest, ValidatesEveryVariantAgainstThePlugins) {
   const std::string option = load_error(
       "meshes: [meshes/ball.obj]\nvariants: [{name: ok}, {name: typo, set: {packer.no_such_option: 3}}]\n");

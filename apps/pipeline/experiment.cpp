@@ -204,9 +204,14 @@ Experiment load_experiment(const std::string& path) {
   reader.finish();
 
   if (!config.empty()) experiment.config_path = resolve(base_dir, config);
-  experiment.base_config =
-      clone_yaml(experiment.config_path.empty() ? YAML::Load(std::string(kDefaultConfigYaml))
-                                                : load_yaml_file(experiment.config_path));
+  try {
+    experiment.base_config =
+        clone_yaml(experiment.config_path.empty() ? YAML::Load(std::string(kDefaultConfigYaml))
+                                                  : load_yaml_file(experiment.config_path));
+  } catch (const ConfigError& e) {
+    // The base configuration's own message names only that file; say which experiment wants it.
+    throw ConfigError(path + ": 'config': " + e.what());
+  }
   apply_overrides(experiment.base_config, read_overrides(set, path + ": 'set'"), path + ": 'set'");
 
   if (!meshes) throw ConfigError(path + ": 'meshes' is missing (a list of mesh files or globs)");
