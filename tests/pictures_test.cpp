@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 #include "core/errors.hpp"
 #include "core/shapes.hpp"
@@ -100,11 +101,18 @@ TEST(Pictures, UnwrapWritesThemWithThePicturesFlag) {
                               (dir / "pictures").string() + " --set quality.image_error.enabled=false";
   std::filesystem::create_directories(dir);
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::set<std::string> expected;
   for (const char* name : {"atlas_normal_map.png", "atlas_checker.png", "model_charts.png",
                            "model_textured.png", "model_signal.png"}) {
     const LoadedImage image = load((dir / "pictures" / name).string());
     EXPECT_GT(image.width, 0) << name;
+    expected.insert(name);
   }
+  // Written through temporary files that are renamed into place: none of them is left behind.
+  std::set<std::string> found;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "pictures"))
+    found.insert(entry.path().filename().string());
+  EXPECT_EQ(found, expected);
   std::filesystem::remove_all(dir);
 }
 

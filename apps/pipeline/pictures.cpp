@@ -5,20 +5,13 @@
 #include <filesystem>
 #include <limits>
 
+#include "apps/pipeline/png_file.hpp"
 #include "core/errors.hpp"
 #include "core/triangle_raster.hpp"
 #include "core/validation.hpp"
 #include "metrics/checker_signal.hpp"
 #include "metrics/texture_bake.hpp"
 #include "metrics/view_render.hpp"
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#include <stb/stb_image_write.h>
-#pragma GCC diagnostic pop
 
 namespace fa {
 namespace {
@@ -36,8 +29,7 @@ struct Image {
 };
 
 void write_png(const Image& image, const std::string& path) {
-  if (!stbi_write_png(path.c_str(), image.width, image.height, 3, image.rgb.data(), image.width * 3))
-    throw InputError("pictures: cannot write '" + path + "'");
+  write_png_file(path, image.width, image.height, image.rgb);
 }
 
 //! Area-weighted vertex normals, so the normal map and the shading are smooth inside charts.

@@ -6,20 +6,9 @@
 #include <map>
 #include <sstream>
 
+#include "apps/pipeline/png_file.hpp"
 #include "core/atomic_file.hpp"
-#include "core/errors.hpp"
 #include "metrics/view_render.hpp"
-
-// Static, so this file's copy of the writer cannot clash with another one in the program.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#define STB_IMAGE_WRITE_STATIC
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#include <stb/stb_image_write.h>
-#pragma GCC diagnostic pop
 
 namespace fa {
 
@@ -52,8 +41,7 @@ void write_labelled_views_png(const Mesh& mesh, const std::vector<int>& face_lab
           rgb[pixel + k] = static_cast<unsigned char>(std::lround(255.0 * std::clamp(colour[k], 0.0, 1.0)));
       }
   }
-  if (!stbi_write_png(path.c_str(), width, size, 3, rgb.data(), width * 3))
-    throw InputError("cannot write the picture '" + path + "'");
+  write_png_file(path, width, size, rgb);
 }
 
 void write_labelled_ply(const Mesh& mesh, const std::vector<int>& face_label, const std::string& path) {
