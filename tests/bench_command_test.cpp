@@ -94,7 +94,8 @@ TEST_F(BenchCommandTest, FailedAndTimedOutRunsAreRecordedAndTheSuiteGoesOn) {
     }
   }
 
-  // A mesh big enough that its run cannot finish in 50 ms is killed and recorded.
+  // A mesh big enough that its run cannot finish in 50 ms stops at its --time-limit by itself
+  // (exit 3, within a second; the parent would kill it only 5 s past the timeout) and is recorded.
   testing::write_obj_file(shapes::icosphere(6), dir_ / "large.obj");
   write_suite("slow.yaml", "meshes: [large.obj]\n");
   const testing::CliResult slow =
@@ -104,8 +105,23 @@ TEST_F(BenchCommandTest, FailedAndTimedOutRunsAreRecordedAndTheSuiteGoesOn) {
   ASSERT_EQ(timed_out.size(), 2u);
   for (const json& r : timed_out) {
     EXPECT_EQ(r.at("status"), "timeout") << r.dump();
+    EXPECT_EQ(r.value("exit_code", -1), 3) << r.dump();
+    EXPECT_NE(r.at("error").get<std::string>().find("time limit of 0.05 s exceeded"), std::string::npos) << r.dump();
     EXPECT_LT(r.at("wall_seconds").get<double>(), 5.0);
     EXPECT_FALSE(r.contains("report"));
+  }
+
+  // --memory-limit reaches every run the same way: 1 MB is less than any process holds (the large
+  // mesh, so that the run is still going at the limit's first check).
+  const testing::CliResult small =
+      run_cli("--quiet bench slow.yaml --out small.jsonl --timeout 0 --memory-limit 1", dir_.path());
+  ASSERT_EQ(small.exit_code, 0) << small.output;
+  const std::vector<json> over_memory = read_jsonl(dir_ / "small.jsonl");
+  ASSERT_EQ(over_memory.size(), 2u);
+  for (const json& r : over_memory) {
+    EXPECT_EQ(r.at("status"), "failed") << r.dump();
+    EXPECT_EQ(r.value("exit_code", -1), 3) << r.dump();
+    EXPECT_NE(r.at("error").get<std::string>().find("memory limit of 1 MB exceeded"), std::string::npos) << r.dump();
   }
 }
 

@@ -1,7 +1,10 @@
-// `featureatlas bench EXPERIMENT.yaml [--out results.jsonl] [--shard i/n] [--resume] [--timeout S]`:
+// `featureatlas bench EXPERIMENT.yaml [--out results.jsonl] [--shard i/n] [--resume] [--timeout S]
+//                                    [--memory-limit MB]`:
 // runs every (mesh, variant, seed, repetition) of an experiment, each in a child process, and
 // appends one JSON line per run with the run's report, its status, wall time and peak memory.
-// A failed, crashed or timed-out run is recorded as such and the suite goes on.
+// A failed, crashed or timed-out run is recorded as such and the suite goes on. The child gets the
+// timeout and the memory limit as its --time-limit and --memory-limit, so that it stops by itself
+// (exit 3, no partial output); the parent kills it only if it is still there a few seconds later.
 
 #include <unistd.h>
 
@@ -34,6 +37,7 @@ struct BenchArguments {
   std::string shard;    //!< "i/n"
   std::string match;    //!< regex on the mesh file name
   double timeout = -1;  //!< < 0: the experiment's `timeout`
+  double memory_limit_mb = 0;  //!< per run; 0: none
   bool resume = false;
   bool retry_failed = false;
   bool overwrite = false;
@@ -156,7 +160,11 @@ std::set<std::string> resume_from(const std::string& path, bool keep_only_ok) {
   return done;
 }
 
-json run_record(const Experiment& experiment, const ExperimentRun& run, double timeout,
+//! A child past its --time-limit ends itself within about a second (run_guard.hpp); this is how
+//! much longer the parent waits before it kills one that did not.
+constexpr double kKillMarginSeconds = 5.0;
+
+json run_record(const Experiment& experiment, const ExperimentRun& run, double timeout, double memory_limit_mb,
                 const fs::path& scratch) {
   const ExperimentVariant& variant = experiment.variants[static_cast<size_t>(run.variant)];
   json overrides = json::object();
@@ -185,17 +193,27 @@ json run_record(const Experiment& experiment, const ExperimentRun& run, double t
     argv.push_back(std::to_string(global_options().threads));
   }
   for (const std::string& arg : {std::string("run-one"), fs::absolute(experiment.path).string(), run.id,
-                                 std::string("--out"), report_path})
+                                 std::string("--out"), report_path, std::string("--time-limit"),
+                                 std::to_string(timeout), std::string("--memory-limit"),
+                                 std::to_string(memory_limit_mb)})
     argv.push_back(arg);
-  const ChildOutcome outcome = run_child(argv, timeout, stdout_path, stderr_path);
+  const ChildOutcome outcome =
+      run_child(argv, timeout > 0 ? timeout + kKillMarginSeconds : 0.0, stdout_path, stderr_path);
 
   record["wall_seconds"] = outcome.wall_seconds;
   record["peak_memory_mb"] = outcome.peak_memory_mb;
   record["timeout_seconds"] = timeout;
   const std::string child_stderr = tail(file_text(stderr_path), 2000);
+  // Exit code 3: the child stopped itself at a limit; its message says which.
+  const bool time_limit = outcome.status == ChildOutcome::Status::Exited && outcome.exit_code == 3 &&
+                          child_stderr.find("time limit") != std::string::npos;
   if (outcome.status == ChildOutcome::Status::TimedOut) {
     record["status"] = "timeout";
-    record["error"] = "killed after " + std::to_string(timeout) + " s";
+    record["error"] = "killed after " + std::to_string(timeout + kKillMarginSeconds) + " s";
+  } else if (time_limit) {
+    record["status"] = "timeout";
+    record["exit_code"] = outcome.exit_code;
+    record["error"] = child_stderr;
   } else if (outcome.status == ChildOutcome::Status::Signaled) {
     record["status"] = "failed";
     record["error"] = "killed by signal " + std::to_string(outcome.signal) + " (" +
@@ -261,7 +279,7 @@ void bench(const BenchArguments& arguments) {
   RunProgress progress(runs.size(), global_options().quiet);
   for (const ExperimentRun& run : runs) {
     progress.start(run.id);
-    const json record = run_record(experiment, run, timeout, scratch);
+    const json record = run_record(experiment, run, timeout, arguments.memory_limit_mb, scratch);
     // One flushed line per run: an interrupted suite loses at most the run in flight.
     results << record.dump() << "\n" << std::flush;
     if (!results) throw InputError(out + ": write failed");
@@ -287,8 +305,11 @@ const CommandRegistrar registrar([](CLI::App& program) {
   app.add_option("--out", arguments->out, "results file (JSON Lines); default: <experiment name>.jsonl");
   app.add_option("--shard", arguments->shard, "run only shard i of n (0-based): runs k with k mod n = i");
   app.add_option("--timeout", arguments->timeout,
-                 "seconds per run before it is killed (0: none); default: "
+                 "seconds per run before it stops (exit 3, recorded as timeout; 0: none); default: "
                  "the experiment's 'timeout'")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--memory-limit", arguments->memory_limit_mb,
+                 "resident memory per run in MB past which it stops (exit 3, recorded as failed; 0: none)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--match", arguments->match, "only meshes whose file name matches this regular expression");
   app.add_flag("--resume", arguments->resume, "skip the runs already in the results file and append");
