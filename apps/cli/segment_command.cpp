@@ -1,6 +1,6 @@
 // `featureatlas segment IN -o OUT.ply [--regions] [--png OUT.png]`: runs only the configured
-// segmenter and writes the input mesh coloured by chart (or by feature region), so that a person can
-// look at the segmentation.
+// segmenter and writes the input mesh (every input face, in input order) coloured by chart (or by
+// feature region), so that a person can look at the segmentation.
 
 #include <fstream>
 #include <iostream>
@@ -9,6 +9,7 @@
 
 #include "apps/cli/command.hpp"
 #include "apps/pipeline/default_config.hpp"
+#include "apps/pipeline/restore_faces.hpp"
 #include "apps/pipeline/segmentation_pictures.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
@@ -89,9 +90,18 @@ void run_segment(const SegmentArguments& arguments) {
   report["charts"] = charts;
   report["regions"] = regions;
 
-  const std::vector<int>& labels = arguments.regions ? region_label : chart_label;
-  write_labelled_ply(input.mesh, labels, arguments.output);
-  if (!arguments.picture.empty()) write_labelled_views_png(input.mesh, labels, arguments.picture);
+  // Every input face in the PLY, in input order, as in unwrap's atlas: the faces validation set
+  // aside go back by the same rule (restore_faces.hpp), with the label of the face they join. The
+  // labels ride as charts; segment has no UVs, so every face points at one UV nobody reads.
+  Atlas labelled;
+  labelled.mesh = input.mesh;
+  labelled.input_face = input.face_source;
+  labelled.face_chart = arguments.regions ? region_label : chart_label;
+  labelled.uv.assign(1, Vec2::Zero());
+  labelled.uv_faces.assign(input.mesh.faces.size(), Face{0, 0, 0});
+  restore_dropped_faces(input, labelled);
+  write_labelled_ply(labelled.mesh, labelled.face_chart, arguments.output);
+  if (!arguments.picture.empty()) write_labelled_views_png(labelled.mesh, labelled.face_chart, arguments.picture);
   if (!arguments.report_file.empty()) write_file_atomically(arguments.report_file, report.dump(2) + "\n");
   if (!global_options().quiet)
     std::cerr << "featureatlas: " << arguments.output << ": " << charts << " charts, " << regions
