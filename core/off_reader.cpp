@@ -115,7 +115,7 @@ void read_off(std::string_view raw, PolygonSoup& soup) {
     std::vector<int> polygon;
     if (!parse_integer(tokens[0], size) || size < 0) {
       problem = "face size '" + std::string(tokens[0]) + "' is not a count";
-    } else if (static_cast<long long>(tokens.size()) < size + 1) {
+    } else if (static_cast<long long>(tokens.size()) - 1 < size) {  // not size + 1: size may be LLONG_MAX
       problem = "face of size " + std::to_string(size) + " lists only " + std::to_string(tokens.size() - 1) + " values";
     } else if (size < 3) {
       problem = "a face needs three vertices (" + std::to_string(size) + " given)";

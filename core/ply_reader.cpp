@@ -46,6 +46,20 @@ int type_size(Type t) {
 
 bool is_integer(Type t) { return t != Type::float32 && t != Type::float64; }
 
+//! True when `value` is in the range of the integer type `t`.
+bool fits(Type t, long long value) {
+  switch (t) {
+    case Type::int8: return value >= INT8_MIN && value <= INT8_MAX;
+    case Type::uint8: return value >= 0 && value <= UINT8_MAX;
+    case Type::int16: return value >= INT16_MIN && value <= INT16_MAX;
+    case Type::uint16: return value >= 0 && value <= UINT16_MAX;
+    case Type::int32: return value >= INT32_MIN && value <= INT32_MAX;
+    case Type::uint32: return value >= 0 && value <= UINT32_MAX;
+    case Type::float32: case Type::float64: break;
+  }
+  return true;
+}
+
 struct Property {
   std::string name;
   Type type = Type::float32;
@@ -176,6 +190,12 @@ class BodyReader {
       long long v = 0;
       if (!parse_integer(token, v)) {
         problem_ = "'" + std::string(token) + "' is not an integer";
+        return 0.0;
+      }
+      // As in a binary file, a value is one of its type: a larger one would also not convert
+      // back from double exactly (or at all, past 2^63).
+      if (!fits(type, v)) {
+        problem_ = "'" + std::string(token) + "' is out of the range of its property's type";
         return 0.0;
       }
       return static_cast<double>(v);

@@ -210,6 +210,14 @@ TEST_F(MeshIo, MalformedOffFaceLinesAreSkippedWithTheirLine) {
   EXPECT_EQ(loaded.report.skipped_records[0].line, 8);
   EXPECT_EQ(loaded.face_source, (std::vector<int>{0, 2}));
   EXPECT_NE(load_error(path, true).find("malformed"), std::string::npos);
+
+  // A face size as large as a long long holds is a count the line does not have (UBSan found
+  // the size + 1 that overflowed).
+  const ValidatedMesh huge = load_mesh(write("huge.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n9223372036854775807 0 1 2\n3 0 1 2\n"));
+  ASSERT_EQ(huge.report.skipped_records.size(), 1u);
+  EXPECT_NE(huge.report.skipped_records[0].reason.find("lists only 3 values"), std::string::npos)
+      << huge.report.skipped_records[0].reason;
+  EXPECT_EQ(huge.face_source, (std::vector<int>{1}));
 }
 
 TEST_F(MeshIo, MoebiusStripIsCutOpenAndReported) {

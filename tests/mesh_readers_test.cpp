@@ -235,6 +235,18 @@ TEST_F(MeshReaders, BadPlysHaveClearErrors) {
   ASSERT_EQ(soup.skipped_records.size(), 1u);
   EXPECT_EQ(soup.skipped_records[0].line, 14);
   EXPECT_EQ(soup.polygon_record, std::vector<int>{1});
+
+  // An ascii value out of its type's range is a problem of its face, as a float is (UBSan found
+  // the index 2^63 - 1 of an `int` list turned into a double and back: undefined past 2^63).
+  const PolygonSoup range = read_polygon_soup(
+      write("range.ply", ply_header("ascii", vertex + "element face 3\nproperty list uchar int vertex_indices\n") +
+                             "0 0 0\n1 0 0\n0 1 0\n3 0 1 9223372036854775807\n256 0 1 2\n3 0 1 2\n"));
+  ASSERT_EQ(range.skipped_records.size(), 2u);
+  EXPECT_NE(range.skipped_records[0].reason.find("'9223372036854775807' is out of the range"), std::string::npos)
+      << range.skipped_records[0].reason;
+  EXPECT_NE(range.skipped_records[1].reason.find("'256' is out of the range"), std::string::npos)
+      << range.skipped_records[1].reason;
+  EXPECT_EQ(range.polygon_record, std::vector<int>{2});
 }
 
 }  // namespace
