@@ -3,9 +3,10 @@ include(GoogleTest)
 # Suites that take more than a few seconds in a Release build (the shared meshes, whole atlases of
 # the bunny, the workflow tools): every other suite is labelled `quick`, and the sanitized build
 # runs those (scripts/sanitize.sh address; ASan and UBSan make a run 2-5 times slower).
-set(slow_suites degenerate_charts_test feature_segmenter_meshes_test genus_reduction_test reeb_graph_test
-    restore_faces_test scaffold_contact_test shared_meshes_test snakemake_workflow_test stop_cli_test
-    unfolding_shared_test unwrap_cli_test)
+set(slow_suites agd_test degenerate_charts_test feature_segmenter_meshes_test featureatlas_api_test
+    genus_reduction_test grid_packer_test projected_newton_test reeb_graph_test restore_faces_test
+    scaffold_contact_test shared_meshes_test snakemake_workflow_test stop_cli_test unfolding_shared_test
+    unfolding_test unwrap_cli_test)
 # Suites with multi-threaded tests (label `threads`): results for one and two threads, calls on
 # several threads at once. Those tests have Thread or Concurrent in their names, which is how
 # scripts/sanitize.sh thread picks them out of these suites for ThreadSanitizer.

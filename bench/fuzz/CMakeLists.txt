@@ -8,14 +8,17 @@ if(NOT FEATUREATLAS_FUZZ)
   return()
 endif()
 
-# CI's bounded part (README.md): every target over its corpus, then this many seeded mutations.
-set(FEATUREATLAS_FUZZ_RUNS 2000 CACHE STRING "libFuzzer -runs for each fuzz_* ctest (after the corpus)")
+# CI's bounded part (README.md): every target over its corpus, then seeded mutations, up to this
+# many runs in all for a reader or loader (a few milliseconds each) and a tenth of it for the unwrap
+# of tiny meshes (a tenth of a second or more each under ASan).
+set(FEATUREATLAS_FUZZ_RUNS 2000 CACHE STRING "libFuzzer -runs for each fuzz_* ctest (fuzz_unwrap_tiny: a tenth)")
 set(FEATUREATLAS_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed for the fuzz_* ctests")
+math(EXPR featureatlas_unwrap_fuzz_runs "${FEATUREATLAS_FUZZ_RUNS} / 10")
 
 # fuzz_<target> executables (all of them: target fuzzers); fuzz_<target> ctests (label fuzz) over
 # corpus/<corpus>.
 add_custom_target(fuzzers)
-function(featureatlas_fuzzer target source corpus max_len)
+function(featureatlas_fuzzer target source corpus max_len runs)
   add_executable(fuzz_${target} ${source})
   add_dependencies(fuzzers fuzz_${target})
   target_link_libraries(fuzz_${target} PRIVATE featureatlas_fuzz_targets)
@@ -24,7 +27,7 @@ function(featureatlas_fuzzer target source corpus max_len)
   # a CI run never touches the committed corpus (the second folder).
   set(scratch "${CMAKE_CURRENT_BINARY_DIR}/found/${target}")
   add_test(NAME fuzz_${target}
-           COMMAND fuzz_${target} -runs=${FEATUREATLAS_FUZZ_RUNS} -seed=${FEATUREATLAS_FUZZ_SEED}
+           COMMAND fuzz_${target} -runs=${runs} -seed=${FEATUREATLAS_FUZZ_SEED}
                    -max_len=${max_len} -timeout=20 -rss_limit_mb=2048 -print_final_stats=1
                    "${scratch}" "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus}")
   set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz TIMEOUT 600 FIXTURES_REQUIRED fuzz_scratch)
@@ -32,12 +35,12 @@ function(featureatlas_fuzzer target source corpus max_len)
 endfunction()
 
 foreach(format obj off ply stl)
-  featureatlas_fuzzer(${format}_reader mesh_reader_fuzzer.cpp ${format} 32768)
+  featureatlas_fuzzer(${format}_reader mesh_reader_fuzzer.cpp ${format} 32768 ${FEATUREATLAS_FUZZ_RUNS})
   target_compile_definitions(fuzz_${format}_reader PRIVATE FEATUREATLAS_FUZZ_FORMAT="${format}")
 endforeach()
-featureatlas_fuzzer(configuration configuration_fuzzer.cpp configuration 8192)
-featureatlas_fuzzer(experiment experiment_fuzzer.cpp experiment 4096)
-featureatlas_fuzzer(unwrap_tiny unwrap_tiny_fuzzer.cpp unwrap_tiny 4096)
+featureatlas_fuzzer(configuration configuration_fuzzer.cpp configuration 8192 ${FEATUREATLAS_FUZZ_RUNS})
+featureatlas_fuzzer(experiment experiment_fuzzer.cpp experiment 4096 ${FEATUREATLAS_FUZZ_RUNS})
+featureatlas_fuzzer(unwrap_tiny unwrap_tiny_fuzzer.cpp unwrap_tiny 4096 ${featureatlas_unwrap_fuzz_runs})
 
 # Fresh scratch folders before the fuzz tests, so that each CI run starts from the corpus alone.
 get_property(scratch_dirs DIRECTORY PROPERTY featureatlas_fuzz_scratch)

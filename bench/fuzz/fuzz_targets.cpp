@@ -155,9 +155,10 @@ void unwrap_tiny(std::string_view bytes) {
   if (soup.positions.size() > 64 || soup.polygons.size() > 64) return;
   register_builtin_plugins();
   // The image-based error renders 20 views per texture size: seconds per input, and it measures
-  // the atlas rather than making it.
-  const UnwrapOptions options =
-      make_unwrap_options({.yaml = {}, .file = {}, .overrides = {"quality.image_error.enabled=false"}}, 1, false);
+  // the atlas rather than making it. Packing for 1024 texels a side is most of what is left (0.7 s
+  // for 48 faces); 128 packs the same code for a texture a tiny mesh needs no more than.
+  const UnwrapOptions options = make_unwrap_options(
+      {.yaml = {}, .file = {}, .overrides = {"quality.image_error.enabled=false", "packer.resolution=128"}}, 1, false);
   // A tiny mesh takes well under a second; a run still going after five is stopped as the
   // library's progress callback would stop it, so that only a stage that stops reporting
   // progress (a real hang) reaches libFuzzer's timeout.
