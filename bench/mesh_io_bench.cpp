@@ -3,6 +3,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+
 #include <yaml-cpp/yaml.h>
 
 #include "apps/pipeline/pipeline.hpp"
@@ -25,6 +27,18 @@ void BM_ValidateAndRepair(benchmark::State& state) {
   state.counters["faces"] = static_cast<double>(soup.polygons.size());
 }
 BENCHMARK(BM_ValidateAndRepair)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A large mesh of the user's (for example a subdivided kitten from bench/scale.sh), read and
+// validated as `unwrap` does: FEATUREATLAS_BENCH_MESH=path mesh_io_bench.
+void BM_LoadLargeMesh(benchmark::State& state) {
+  const char* path = std::getenv("FEATUREATLAS_BENCH_MESH");
+  if (!path) {
+    state.SkipWithError("set FEATUREATLAS_BENCH_MESH to a mesh file");
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(load_mesh(path).mesh.faces.size());
+}
+BENCHMARK(BM_LoadLargeMesh)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 void BM_UnwrapBaseline(benchmark::State& state) {
   UnwrapOptions options;

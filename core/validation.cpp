@@ -21,40 +21,47 @@ struct EdgeUse {
   int lo, hi, face, corner;
 };
 
+// Sorts `items` by bucket(item) in [0, num_buckets), then each bucket by `less`, stably: the order
+// of a stable sort by (bucket, less) in linear time when the buckets are small, as a vertex's
+// edges or faces are (insertion sort; std::stable_sort in a bucket of high valence). A comparison
+// sort of the 5M edge uses of a 1.7M-face scan took most of its validation.
+template <class Item, class Bucket, class Less>
+std::vector<Item> bucket_sort(const std::vector<Item>& items, int num_buckets, Bucket bucket, Less less) {
+  std::vector<int> bucket_start(num_buckets + 1, 0);
+  for (const Item& item : items) ++bucket_start[bucket(item) + 1];
+  for (int b = 0; b < num_buckets; ++b) bucket_start[b + 1] += bucket_start[b];
+  std::vector<Item> sorted(items.size());
+  std::vector<int> fill(bucket_start.begin(), bucket_start.end() - 1);
+  for (const Item& item : items) sorted[fill[bucket(item)]++] = item;
+  for (int b = 0; b < num_buckets; ++b) {
+    Item* const begin = sorted.data() + bucket_start[b];
+    Item* const end = sorted.data() + bucket_start[b + 1];
+    if (end - begin > 32) {
+      std::stable_sort(begin, end, less);
+      continue;
+    }
+    for (Item* i = begin + 1; i < end; ++i)
+      for (Item* j = i; j > begin && less(*j, *(j - 1)); --j) std::swap(*(j - 1), *j);
+  }
+  return sorted;
+}
+
 // Groups the edge uses of `faces` by undirected edge; calls visit(begin, end) on each group,
 // sorted by face then corner.
 template <class Visit>
 void for_each_edge_group(const std::vector<Face>& faces, Visit visit) {
-  // A counting sort by the lower vertex (stable, so each bucket stays in face and corner order),
-  // then a stable sort by the higher one within each bucket, which holds a vertex's few edges
-  // (insertion sort unless there are many): the order of a sort by (lo, hi, face, corner) in
-  // linear time. A comparison sort of the 5M edge uses of a 1.7M-face scan took most of its
-  // validation.
   int num_vertices = 0;
   for (const Face& f : faces)
     for (int v : f) num_vertices = std::max(num_vertices, v + 1);
-  std::vector<int> bucket_start(num_vertices + 1, 0);
-  for (const Face& f : faces)
-    for (int k = 0; k < 3; ++k) ++bucket_start[std::min(f[k], f[(k + 1) % 3]) + 1];
-  for (int v = 0; v < num_vertices; ++v) bucket_start[v + 1] += bucket_start[v];
-  std::vector<EdgeUse> uses(3 * faces.size());
-  std::vector<int> fill(bucket_start.begin(), bucket_start.end() - 1);
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * faces.size());
   for (int f = 0; f < static_cast<int>(faces.size()); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = faces[f][k], b = faces[f][(k + 1) % 3];
-      uses[fill[std::min(a, b)]++] = {std::min(a, b), std::max(a, b), f, k};
+      uses.push_back({std::min(a, b), std::max(a, b), f, k});
     }
-  const auto by_hi = [](const EdgeUse& x, const EdgeUse& y) { return x.hi < y.hi; };
-  for (int v = 0; v < num_vertices; ++v) {
-    EdgeUse* const begin = uses.data() + bucket_start[v];
-    EdgeUse* const end = uses.data() + bucket_start[v + 1];
-    if (end - begin > 32) {
-      std::stable_sort(begin, end, by_hi);  // a vertex of high valence: no quadratic insertion sort
-      continue;
-    }
-    for (EdgeUse* i = begin + 1; i < end; ++i)
-      for (EdgeUse* j = i; j > begin && by_hi(*j, *(j - 1)); --j) std::swap(*(j - 1), *j);
-  }
+  uses = bucket_sort(uses, num_vertices, [](const EdgeUse& u) { return u.lo; },
+                     [](const EdgeUse& x, const EdgeUse& y) { return x.hi < y.hi; });
   for (size_t i = 0; i < uses.size();) {
     size_t j = i;
     while (j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) ++j;
@@ -380,10 +387,14 @@ ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptio
     d.vertices = corners;
     dropped_order.push_back(number);
   };
+  faces.reserve(soup.polygons.size());
+  face_source.reserve(soup.polygons.size());
+  order.reserve(soup.polygons.size());
+  std::vector<int> polygon;
   for (size_t p = 0; p < soup.polygons.size(); ++p) {
     const int record = soup.polygon_record[p];
     const std::vector<int>& raw = soup.polygons[p];
-    std::vector<int> polygon;
+    polygon.clear();
     for (int v : raw)
       if (polygon.empty() || polygon.back() != v) polygon.push_back(v);
     while (polygon.size() > 1 && polygon.front() == polygon.back()) polygon.pop_back();
@@ -394,17 +405,22 @@ ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptio
       drop(DroppedFace::Reason::repeated_index, record, Face{raw[0], raw[1 % n], raw[2 % n]}, triangle++);
       continue;
     }
-    if (polygon.size() > 3) ++report.triangulated_polygons;
-    for (const Face& t : triangulate_polygon(soup.positions, polygon)) {
+    auto add_triangle = [&](const Face& t) {
       if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
         report.repeated_index_faces.push_back(record);
         drop(DroppedFace::Reason::repeated_index, record, t, triangle++);
-        continue;
+        return;
       }
       faces.push_back(t);
       face_source.push_back(record);
       order.push_back(triangle++);
+    };
+    if (polygon.size() == 3) {  // most faces: no triangulation (and no allocation)
+      add_triangle({polygon[0], polygon[1], polygon[2]});
+      continue;
     }
+    ++report.triangulated_polygons;
+    for (const Face& t : triangulate_polygon(soup.positions, polygon)) add_triangle(t);
   }
 
   report.collapsed_edges = collapse_zero_length_edges(soup.positions, faces, dropped);
@@ -421,7 +437,9 @@ ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptio
     }
     std::vector<int> by_key(faces.size());
     std::iota(by_key.begin(), by_key.end(), 0);
-    std::stable_sort(by_key.begin(), by_key.end(), [&](int a, int b) { return keys[a] < keys[b]; });
+    by_key = bucket_sort(by_key, nv, [&](int f) { return keys[f][0]; }, [&](int a, int b) {
+      return std::tie(keys[a][1], keys[a][2]) < std::tie(keys[b][1], keys[b][2]);
+    });
     std::vector<int> first_of_key(faces.size());  // the earliest face with the same vertex set
     for (size_t i = 0; i < by_key.size(); ++i)
       first_of_key[by_key[i]] = i > 0 && keys[by_key[i]] == keys[by_key[i - 1]] ? first_of_key[by_key[i - 1]] : by_key[i];
@@ -457,15 +475,21 @@ ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptio
   // Manifold structure and orientation on the glued faces.
   Gluing gluing;
   report.non_manifold_edges = glue_shared_edges(faces, gluing);
-  {
-    int fans_added = 0;
-    split_into_fans(faces, gluing, nv, fans_added, report.non_manifold_vertices);
-  }
+  // The input's non-manifold vertices are those with several fans before orientation cuts any
+  // edge. Flipping faces keeps every fan, so without cuts they are counted on the first split
+  // below, which spares a split of every corner (a tenth of a 1.7M-face scan's validation).
+  const std::vector<Face> unoriented_faces = faces;
+  const Gluing unoriented_gluing = gluing;
   orient_components(faces, gluing, report);
+  if (report.orientation_cut_edges > 0) {
+    int fans_added = 0;
+    split_into_fans(unoriented_faces, unoriented_gluing, nv, fans_added, report.non_manifold_vertices);
+  }
   std::vector<int> corner_vertex;
-  for (;;) {
+  for (bool first = true;; first = false) {
     int fans_added = 0, split_vertices = 0;
     corner_vertex = split_into_fans(faces, gluing, nv, fans_added, split_vertices);
+    if (first && report.orientation_cut_edges == 0) report.non_manifold_vertices = split_vertices;
     report.vertex_copies_added = fans_added;
     const int loose = cut_loose_unpaired_faces(faces_from_corners(corner_vertex), faces, gluing);
     if (loose == 0) break;
