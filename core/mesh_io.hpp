@@ -33,7 +33,8 @@ struct PolygonSoup {
   //! What an OBJ holds beyond the surface, so that its atlas keeps it (empty for other formats):
   //! the `mtllib` lines' file names in order, the `usemtl` names, per polygon its material (index
   //! into materials; -1 before any usemtl), the `vn` normals and per polygon the normal of each
-  //! corner (index into normals; -1 where the reference has none).
+  //! corner (index into normals; -1 where the reference has none; no entries at all when none of
+  //! the polygon's references has one, which spares a scan without normals a list per face).
   struct ObjAttributes {
     std::vector<std::string> material_libraries;
     std::vector<std::string> materials;

@@ -1,7 +1,6 @@
 #include "core/mesh_readers.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <cmath>
 
@@ -23,16 +22,28 @@ std::vector<std::string_view> split_lines(std::string_view text) {
   return lines;
 }
 
-std::vector<std::string_view> split_tokens(std::string_view line) {
-  std::vector<std::string_view> tokens;
+namespace {
+
+// std::isspace in the "C" locale, inline: the call per character was a tenth of reading a large OBJ.
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
+
+}  // namespace
+
+void split_tokens(std::string_view line, std::vector<std::string_view>& tokens) {
+  tokens.clear();
   size_t i = 0;
   while (i < line.size()) {
-    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    while (i < line.size() && is_space(line[i])) ++i;
     size_t j = i;
-    while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
+    while (j < line.size() && !is_space(line[j])) ++j;
     if (j > i) tokens.push_back(line.substr(i, j - i));
     i = j;
   }
+}
+
+std::vector<std::string_view> split_tokens(std::string_view line) {
+  std::vector<std::string_view> tokens;
+  split_tokens(line, tokens);
   return tokens;
 }
 
@@ -49,11 +60,11 @@ double parse_coordinate(std::string_view token, size_t line, const std::string& 
   if (digits.size() > 1 && digits[0] == '+') digits.remove_prefix(1);
   double value = 0.0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  const std::string where = path + ": line " + std::to_string(line) + ": ";
+  auto where = [&] { return path + ": line " + std::to_string(line) + ": "; };
   if (end != digits.data() + digits.size() || (error != std::errc() && error != std::errc::result_out_of_range))
-    throw InputError(where + "vertex coordinate '" + std::string(token) + "' is not a number");
+    throw InputError(where() + "vertex coordinate '" + std::string(token) + "' is not a number");
   if (error == std::errc::result_out_of_range || !std::isfinite(value))
-    throw InputError(where + "vertex has a NaN or infinite coordinate ('" + std::string(token) + "')");
+    throw InputError(where() + "vertex has a NaN or infinite coordinate ('" + std::string(token) + "')");
   return value;
 }
 

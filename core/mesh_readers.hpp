@@ -17,6 +17,8 @@ namespace fa::io {
 std::vector<std::string_view> split_lines(std::string_view text);
 //! The whitespace-separated words of `line`.
 std::vector<std::string_view> split_tokens(std::string_view line);
+//! The same into `tokens` (cleared first), whose storage a reader reuses from line to line.
+void split_tokens(std::string_view line, std::vector<std::string_view>& tokens);
 //! True when the whole token is a decimal integer (a leading '+' allowed); sets `value`.
 bool parse_integer(std::string_view token, long long& value);
 //! A coordinate: the whole token a decimal number, to the nearest double.

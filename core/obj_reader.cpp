@@ -35,8 +35,9 @@ void read_obj(std::string_view raw, PolygonSoup& soup) {
   int record = 0;
   int material = -1;
   PolygonSoup::ObjAttributes& obj = soup.obj;
+  std::vector<std::string_view> tokens;
   for (size_t l = 0; l < lines.size(); ++l) {
-    const std::vector<std::string_view> tokens = split_tokens(lines[l]);
+    split_tokens(lines[l], tokens);
     if (tokens.empty()) continue;
     const int line = continued ? line_of_joined[std::min(l, line_of_joined.size() - 1)] : static_cast<int>(l + 1);
     if (tokens[0] == "v") {
@@ -83,6 +84,7 @@ void read_obj(std::string_view raw, PolygonSoup& soup) {
       }
       if (problem.empty() && polygon.size() < 3)
         problem = "a face needs three vertex references (" + std::to_string(polygon.size()) + " given)";
+      if (std::all_of(normals.begin(), normals.end(), [](int n) { return n < 0; })) normals.clear();
       if (problem.empty()) {
         obj.polygon_material.push_back(material);
         obj.polygon_normals.push_back(std::move(normals));

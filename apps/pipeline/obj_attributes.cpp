@@ -26,7 +26,7 @@ void carry_obj_attributes(const PolygonSoup& soup, Atlas& atlas) {
       const Vec3& position = atlas.mesh.positions[atlas.mesh.faces[f][k]];
       for (size_t c = 0; c < corners.size(); ++c)
         if (soup.positions[corners[c]] == position) {
-          atlas.normal_faces[f][k] = obj.polygon_normals[p][c];
+          if (c < obj.polygon_normals[p].size()) atlas.normal_faces[f][k] = obj.polygon_normals[p][c];
           break;
         }
     }
