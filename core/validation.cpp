@@ -9,229 +9,22 @@
 #include <unordered_map>
 
 #include "core/errors.hpp"
+#include "core/surface_gluing.hpp"
 #include "core/union_find.hpp"
 
 namespace fa {
+
+using gluing::bucket_sort;
+using gluing::cut_loose_unpaired_faces;
+using gluing::faces_from_corners;
+using gluing::glue_shared_edges;
+using gluing::Gluing;
+using gluing::kNone;
+using gluing::orient_components;
+using gluing::split_into_fans;
+
 namespace {
 
-constexpr int kNone = -1;
-
-// One undirected edge occurrence in a face: edge k of face f runs from corner k to corner k+1.
-struct EdgeUse {
-  int lo, hi, face, corner;
-};
-
-// Groups the edge uses of `faces` by undirected edge; calls visit(begin, end) on each group,
-// sorted by face then corner.
-template <class Visit>
-void for_each_edge_group(const std::vector<Face>& faces, Visit visit) {
-  // A counting sort by the lower vertex (stable, so each bucket stays in face and corner order),
-  // then a stable sort by the higher one within each bucket, which holds a vertex's few edges
-  // (insertion sort unless there are many): the order of a sort by (lo, hi, face, corner) in
-  // linear time. A comparison sort of the 5M edge uses of a 1.7M-face scan took most of its
-  // validation.
-  int num_vertices = 0;
-  for (const Face& f : faces)
-    for (int v : f) num_vertices = std::max(num_vertices, v + 1);
-  std::vector<int> bucket_start(num_vertices + 1, 0);
-  for (const Face& f : faces)
-    for (int k = 0; k < 3; ++k) ++bucket_start[std::min(f[k], f[(k + 1) % 3]) + 1];
-  for (int v = 0; v < num_vertices; ++v) bucket_start[v + 1] += bucket_start[v];
-  std::vector<EdgeUse> uses(3 * faces.size());
-  std::vector<int> fill(bucket_start.begin(), bucket_start.end() - 1);
-  for (int f = 0; f < static_cast<int>(faces.size()); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = faces[f][k], b = faces[f][(k + 1) % 3];
-      uses[fill[std::min(a, b)]++] = {std::min(a, b), std::max(a, b), f, k};
-    }
-  const auto by_hi = [](const EdgeUse& x, const EdgeUse& y) { return x.hi < y.hi; };
-  for (int v = 0; v < num_vertices; ++v) {
-    EdgeUse* const begin = uses.data() + bucket_start[v];
-    EdgeUse* const end = uses.data() + bucket_start[v + 1];
-    if (end - begin > 32) {
-      std::stable_sort(begin, end, by_hi);  // a vertex of high valence: no quadratic insertion sort
-      continue;
-    }
-    for (EdgeUse* i = begin + 1; i < end; ++i)
-      for (EdgeUse* j = i; j > begin && by_hi(*j, *(j - 1)); --j) std::swap(*(j - 1), *j);
-  }
-  for (size_t i = 0; i < uses.size();) {
-    size_t j = i;
-    while (j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) ++j;
-    visit(uses.data() + i, uses.data() + j);
-    i = j;
-  }
-}
-
-// The surface as glued triangles: glue[f][k] is the face joined to f across its edge k (or kNone).
-// Splitting vertices into fans and orienting both work on this relation, not on shared indices.
-struct Gluing {
-  std::vector<std::array<int, 3>> glue;
-
-  void join(int f, int kf, int g, int kg) {
-    glue[f][kf] = g;
-    glue[g][kg] = f;
-  }
-  void cut(const std::vector<Face>& faces, int f, int k) {
-    const int g = glue[f][k];
-    if (g == kNone) return;
-    for (int j = 0; j < 3; ++j)
-      if (glue[g][j] == f && same_edge(faces[f], k, faces[g], j)) glue[g][j] = kNone;
-    glue[f][k] = kNone;
-  }
-  static bool same_edge(const Face& a, int ka, const Face& b, int kb) {
-    const int a0 = a[ka], a1 = a[(ka + 1) % 3], b0 = b[kb], b1 = b[(kb + 1) % 3];
-    return (a0 == b0 && a1 == b1) || (a0 == b1 && a1 == b0);
-  }
-};
-
-// True when edge k of face f and edge j of face g run in the same direction (then the two faces
-// disagree in orientation).
-bool same_direction(const Face& f, int k, const Face& g, int j) {
-  return f[k] == g[j] && f[(k + 1) % 3] == g[(j + 1) % 3];
-}
-
-// Glues every edge shared by exactly two faces; on an edge with more faces only the first face
-// and its first oppositely oriented partner (or the second face) are glued. Returns the number
-// of edges with more than two faces.
-int glue_shared_edges(const std::vector<Face>& faces, Gluing& gluing) {
-  gluing.glue.assign(faces.size(), {kNone, kNone, kNone});
-  int non_manifold = 0;
-  for_each_edge_group(faces, [&](const EdgeUse* begin, const EdgeUse* end) {
-    const long count = end - begin;
-    if (count < 2) return;
-    if (count > 2) ++non_manifold;
-    const EdgeUse& first = begin[0];
-    const EdgeUse* partner = begin + 1;
-    for (const EdgeUse* u = begin + 1; u != end; ++u)
-      if (!same_direction(faces[first.face], first.corner, faces[u->face], u->corner)) {
-        partner = u;
-        break;
-      }
-    gluing.join(first.face, first.corner, partner->face, partner->corner);
-  });
-  return non_manifold;
-}
-
-// Vertex of every corner after splitting each vertex into its fans (the corners joined through
-// glued edges). The fan holding the lowest corner keeps the original index; the others get new
-// indices from `next_vertex` up, in order of their lowest corner. corner c = 3 * face + k.
-std::vector<int> split_into_fans(const std::vector<Face>& faces, const Gluing& gluing, int num_vertices,
-                                 int& fans_added, int& split_vertices) {
-  const int corners = 3 * static_cast<int>(faces.size());
-  UnionFind corner_sets(corners);
-  for (int f = 0; f < static_cast<int>(faces.size()); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int g = gluing.glue[f][k];
-      if (g == kNone || g < f) continue;
-      for (int side = 0; side < 2; ++side) {
-        const int corner_f = (k + side) % 3;
-        const int v = faces[f][corner_f];
-        for (int j = 0; j < 3; ++j)
-          if (faces[g][j] == v) corner_sets.unite(3 * f + corner_f, 3 * g + j);
-      }
-    }
-  std::vector<int> corner_vertex(corners, kNone);
-  std::vector<int> root_vertex(corners, kNone);
-  std::vector<char> vertex_taken(num_vertices, 0);
-  std::vector<char> vertex_split(num_vertices, 0);
-  int next_vertex = num_vertices;
-  fans_added = 0;
-  for (int c = 0; c < corners; ++c) {
-    const int root = corner_sets.find(c);
-    if (root_vertex[root] == kNone) {
-      const int v = faces[c / 3][c % 3];
-      if (!vertex_taken[v]) {
-        vertex_taken[v] = 1;
-        root_vertex[root] = v;
-      } else {
-        root_vertex[root] = next_vertex++;
-        ++fans_added;
-        vertex_split[v] = 1;
-      }
-    }
-    corner_vertex[c] = root_vertex[root];
-  }
-  split_vertices = static_cast<int>(std::count(vertex_split.begin(), vertex_split.end(), 1));
-  return corner_vertex;
-}
-
-std::vector<Face> faces_from_corners(const std::vector<int>& corner_vertex) {
-  std::vector<Face> faces(corner_vertex.size() / 3);
-  for (size_t f = 0; f < faces.size(); ++f)
-    faces[f] = {corner_vertex[3 * f], corner_vertex[3 * f + 1], corner_vertex[3 * f + 2]};
-  return faces;
-}
-
-// Orients every glued component consistently by breadth-first search; a glued edge that
-// contradicts the orientation found so far (only possible on a non-orientable surface) is cut.
-// Flips the faces so that each component keeps the winding of most of its faces.
-void orient_components(std::vector<Face>& faces, Gluing& gluing, RepairReport& report) {
-  const int n = static_cast<int>(faces.size());
-  std::vector<int> flip(n, kNone);
-  for (int seed = 0; seed < n; ++seed) {
-    if (flip[seed] != kNone) continue;
-    std::vector<int> component{seed};
-    flip[seed] = 0;
-    int cuts = 0;
-    for (size_t head = 0; head < component.size(); ++head) {
-      const int f = component[head];
-      for (int k = 0; k < 3; ++k) {
-        const int g = gluing.glue[f][k];
-        if (g == kNone) continue;
-        int j = 0;
-        while (j < 3 && !(gluing.glue[g][j] == f && Gluing::same_edge(faces[f], k, faces[g], j))) ++j;
-        if (j == 3) continue;  // unreachable: the gluing is symmetric
-        const int wanted = flip[f] ^ (same_direction(faces[f], k, faces[g], j) ? 1 : 0);
-        if (flip[g] == kNone) {
-          flip[g] = wanted;
-          component.push_back(g);
-        } else if (flip[g] != wanted) {
-          gluing.cut(faces, f, k);
-          ++cuts;
-        }
-      }
-    }
-    int flipped = 0;
-    for (int f : component) flipped += flip[f];
-    const bool invert = 2 * flipped > static_cast<int>(component.size());
-    for (int f : component) {
-      if ((flip[f] != 0) != invert) {
-        std::swap(faces[f][1], faces[f][2]);
-        // Edge k runs from corner k to k+1: swapping corners 1 and 2 maps edge 0 to edge 2 and
-        // keeps edge 1.
-        std::swap(gluing.glue[f][0], gluing.glue[f][2]);
-        ++report.flipped_faces;
-      }
-    }
-    if (cuts > 0) {
-      ++report.non_orientable_components;
-      report.orientation_cut_edges += cuts;
-    }
-  }
-}
-
-// Cuts loose (unglues all edges of) every face on an edge that, with the current fans, is still
-// shared by faces that are not a glued pair. Returns the number of faces cut loose.
-int cut_loose_unpaired_faces(const std::vector<Face>& split_faces, const std::vector<Face>& faces, Gluing& gluing) {
-  std::vector<int> loose;
-  for_each_edge_group(split_faces, [&](const EdgeUse* begin, const EdgeUse* end) {
-    if (end - begin < 2) return;
-    for (const EdgeUse* u = begin; u != end; ++u) {
-      const int partner = gluing.glue[u->face][u->corner];
-      bool paired = false;
-      for (const EdgeUse* w = begin; w != end; ++w) paired |= (w != u && w->face == partner);
-      // Keep one glued pair; everything else on the edge goes.
-      if (!paired || (end - begin > 2 && u != begin && u->face != gluing.glue[begin->face][begin->corner]))
-        loose.push_back(u->face);
-    }
-  });
-  std::sort(loose.begin(), loose.end());
-  loose.erase(std::unique(loose.begin(), loose.end()), loose.end());
-  for (int f : loose)
-    for (int k = 0; k < 3; ++k) gluing.cut(faces, f, k);
-  return static_cast<int>(loose.size());
-}
 
 // The classes of vertices each face corner belongs to, with the faces around each class.
 struct VertexClasses {
@@ -380,10 +173,14 @@ ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptio
     d.vertices = corners;
     dropped_order.push_back(number);
   };
+  faces.reserve(soup.polygons.size());
+  face_source.reserve(soup.polygons.size());
+  order.reserve(soup.polygons.size());
+  std::vector<int> polygon;
   for (size_t p = 0; p < soup.polygons.size(); ++p) {
     const int record = soup.polygon_record[p];
     const std::vector<int>& raw = soup.polygons[p];
-    std::vector<int> polygon;
+    polygon.clear();
     for (int v : raw)
       if (polygon.empty() || polygon.back() != v) polygon.push_back(v);
     while (polygon.size() > 1 && polygon.front() == polygon.back()) polygon.pop_back();
@@ -394,17 +191,22 @@ ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptio
       drop(DroppedFace::Reason::repeated_index, record, Face{raw[0], raw[1 % n], raw[2 % n]}, triangle++);
       continue;
     }
-    if (polygon.size() > 3) ++report.triangulated_polygons;
-    for (const Face& t : triangulate_polygon(soup.positions, polygon)) {
+    auto add_triangle = [&](const Face& t) {
       if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
         report.repeated_index_faces.push_back(record);
         drop(DroppedFace::Reason::repeated_index, record, t, triangle++);
-        continue;
+        return;
       }
       faces.push_back(t);
       face_source.push_back(record);
       order.push_back(triangle++);
+    };
+    if (polygon.size() == 3) {  // most faces: no triangulation (and no allocation)
+      add_triangle({polygon[0], polygon[1], polygon[2]});
+      continue;
     }
+    ++report.triangulated_polygons;
+    for (const Face& t : triangulate_polygon(soup.positions, polygon)) add_triangle(t);
   }
 
   report.collapsed_edges = collapse_zero_length_edges(soup.positions, faces, dropped);
@@ -421,7 +223,9 @@ ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptio
     }
     std::vector<int> by_key(faces.size());
     std::iota(by_key.begin(), by_key.end(), 0);
-    std::stable_sort(by_key.begin(), by_key.end(), [&](int a, int b) { return keys[a] < keys[b]; });
+    by_key = bucket_sort(by_key, nv, [&](int f) { return keys[f][0]; }, [&](int a, int b) {
+      return std::tie(keys[a][1], keys[a][2]) < std::tie(keys[b][1], keys[b][2]);
+    });
     std::vector<int> first_of_key(faces.size());  // the earliest face with the same vertex set
     for (size_t i = 0; i < by_key.size(); ++i)
       first_of_key[by_key[i]] = i > 0 && keys[by_key[i]] == keys[by_key[i - 1]] ? first_of_key[by_key[i - 1]] : by_key[i];
@@ -457,15 +261,21 @@ ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptio
   // Manifold structure and orientation on the glued faces.
   Gluing gluing;
   report.non_manifold_edges = glue_shared_edges(faces, gluing);
-  {
-    int fans_added = 0;
-    split_into_fans(faces, gluing, nv, fans_added, report.non_manifold_vertices);
-  }
+  // The input's non-manifold vertices are those with several fans before orientation cuts any
+  // edge. Flipping faces keeps every fan, so without cuts they are counted on the first split
+  // below, which spares a split of every corner (a tenth of a 1.7M-face scan's validation).
+  const std::vector<Face> unoriented_faces = faces;
+  const Gluing unoriented_gluing = gluing;
   orient_components(faces, gluing, report);
+  if (report.orientation_cut_edges > 0) {
+    int fans_added = 0;
+    split_into_fans(unoriented_faces, unoriented_gluing, nv, fans_added, report.non_manifold_vertices);
+  }
   std::vector<int> corner_vertex;
-  for (;;) {
+  for (bool first = true;; first = false) {
     int fans_added = 0, split_vertices = 0;
     corner_vertex = split_into_fans(faces, gluing, nv, fans_added, split_vertices);
+    if (first && report.orientation_cut_edges == 0) report.non_manifold_vertices = split_vertices;
     report.vertex_copies_added = fans_added;
     const int loose = cut_loose_unpaired_faces(faces_from_corners(corner_vertex), faces, gluing);
     if (loose == 0) break;
