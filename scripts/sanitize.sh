@@ -2,9 +2,10 @@
 # Sanitized builds and runs (cmake/sanitize.cmake), each in a build folder of its own.
 #
 #   bash scripts/sanitize.sh address   # build-asan: clang, ASan + UBSan, every report fatal; the
-#                                      # quick tests (ctest label quick), then the bounded fuzz
-#                                      # runs (label fuzz: each target over its corpus plus
-#                                      # seeded mutations, bench/fuzz/README.md)
+#                                      # suites labelled sanitize (tests/CMakeLists.txt), then the
+#                                      # bounded fuzz runs (label fuzz: each target over its corpus
+#                                      # plus seeded mutations, bench/fuzz/README.md)
+#   bash scripts/sanitize.sh address --all   # the same over every quick suite
 #   bash scripts/sanitize.sh thread    # build-tsan: ThreadSanitizer over the multi-threaded tests
 #                                      # (label threads, names with Thread or Concurrent)
 #
@@ -12,7 +13,9 @@
 # normal suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-kind=${1:?usage: sanitize.sh address|thread}
+kind=${1:?usage: sanitize.sh address [--all] | thread}
+suites=sanitize
+[ "${2:-}" = --all ] && suites=quick
 bash scripts/deps.sh
 export CCACHE_BASEDIR="$(pwd)"
 jobs=$(nproc)
@@ -29,9 +32,9 @@ common=(-DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DFEATUREATLAS_B
 case "$kind" in
   address)
     cmake -S . -B build-asan "${common[@]}" -DFEATUREATLAS_SANITIZE=address -DFEATUREATLAS_FUZZ=ON > /dev/null
-    cmake --build build-asan -j"$jobs" --target quick_tests fuzzers
+    cmake --build build-asan -j"$jobs" --target "${suites}_tests" fuzzers
     cd build-asan
-    ctest --output-on-failure -j"$jobs" -L quick
+    ctest --output-on-failure -j"$jobs" -L "$suites"
     ctest --output-on-failure -j"$jobs" -L fuzz
     ;;
   thread)
@@ -41,7 +44,7 @@ case "$kind" in
     ctest --output-on-failure -j"$jobs" -L threads -R 'Thread|Concurrent'
     ;;
   *)
-    echo "usage: sanitize.sh address|thread" >&2
+    echo "usage: sanitize.sh address [--all] | thread" >&2
     exit 2
     ;;
 esac

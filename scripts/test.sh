@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Builds (if needed) and runs the whole test suite, then the quick tests again under AddressSanitizer
-# and UndefinedBehaviorSanitizer and the bounded fuzz runs (scripts/sanitize.sh address, in
-# build-asan). Tests over ../shared/meshes skip themselves when that folder is absent.
+# Builds (if needed) and runs the whole test suite, then the suites labelled sanitize again under
+# AddressSanitizer and UndefinedBehaviorSanitizer and the bounded fuzz runs (scripts/sanitize.sh
+# address, in build-asan). Tests over ../shared/meshes skip themselves when that folder is absent.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh

@@ -1,8 +1,7 @@
 include(GoogleTest)
 
 # Suites that take more than a few seconds in a Release build (the shared meshes, whole atlases of
-# the bunny, the workflow tools): every other suite is labelled `quick`, and the sanitized build
-# runs those (scripts/sanitize.sh address; ASan and UBSan make a run 2-5 times slower).
+# the bunny, the workflow tools): every other suite is labelled `quick`.
 set(slow_suites agd_test degenerate_charts_test feature_segmenter_meshes_test featureatlas_api_test
     genus_reduction_test grid_packer_test projected_newton_test reeb_graph_test restore_faces_test
     scaffold_contact_test shared_meshes_test snakemake_workflow_test stop_cli_test unfolding_shared_test
@@ -12,7 +11,17 @@ set(slow_suites agd_test degenerate_charts_test feature_segmenter_meshes_test fe
 # scripts/sanitize.sh thread picks them out of these suites for ThreadSanitizer.
 set(thread_suites agd_test arap_test coarse_to_fine_test featureatlas_api_test grid_packer_test image_error_test
     newton_system_test projected_newton_test serial_openmp_test unwrap_cli_test)
+# Quick suites that CI runs again under ASan + UBSan (label `sanitize`, scripts/sanitize.sh address):
+# the readers and the repairs of bad input, the topology edits, geodesics, rasterization, and the
+# commands end to end (their CLI runs are sanitized too); fuzz_corpus_test unwraps degenerate tiny
+# meshes through every stage. Each suite costs its compile in the sanitized build, so the list is
+# kept to what covers the code that handles untrusted input; all of `quick` runs with
+# scripts/sanitize.sh address --all.
+set(sanitize_suites cut_mesh_test experiment_test fast_marching_test fuzz_corpus_test hole_filling_test
+    mesh_io_test mesh_readers_test obj_attributes_test pictures_test segment_cli_test topology_test
+    triangle_raster_test)
 add_custom_target(quick_tests)
+add_custom_target(sanitize_tests)
 add_custom_target(thread_tests)
 
 # One executable per *_test.cpp file, so a suite can be built and run on its own.
@@ -29,6 +38,10 @@ foreach(source ${test_sources})
   else()
     set(labels quick)
     add_dependencies(quick_tests ${name})
+  endif()
+  if(name IN_LIST sanitize_suites)
+    list(APPEND labels sanitize)
+    add_dependencies(sanitize_tests ${name})
   endif()
   if(name IN_LIST thread_suites)
     list(APPEND labels threads)
