@@ -47,7 +47,11 @@ foreach(source ${test_sources})
     list(APPEND labels threads)
     add_dependencies(thread_tests ${name})
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${labels}")
+  # One label per test, the suite's tags joined by '_' ("quick_sanitize"): gtest_discover_tests
+  # would split a list of labels into separate properties, and ctest -L takes a regular expression,
+  # so -L sanitize finds quick_sanitize and -L quick finds it too.
+  list(JOIN labels _ label)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${label})
 endforeach()
 
 # The installed package and examples/custom_metric built against it (tests/install_package_test.sh).
