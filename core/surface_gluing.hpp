@@ -33,15 +33,17 @@ std::vector<Item> bucket_sort(const std::vector<Item>& items, int num_buckets, B
   std::vector<Item> sorted(items.size());
   std::vector<int> fill(bucket_start.begin(), bucket_start.end() - 1);
   for (const Item& item : items) sorted[fill[bucket(item)]++] = item;
+  // By index, not pointer: an empty bucket's begin + 1 would point past the array (or, with no
+  // items at all, offset a null data(); UBSan reported that for a file whose every face record
+  // was unreadable).
   for (int b = 0; b < num_buckets; ++b) {
-    Item* const begin = sorted.data() + bucket_start[b];
-    Item* const end = sorted.data() + bucket_start[b + 1];
+    const int begin = bucket_start[b], end = bucket_start[b + 1];
     if (end - begin > 32) {
-      std::stable_sort(begin, end, less);
+      std::stable_sort(sorted.begin() + begin, sorted.begin() + end, less);
       continue;
     }
-    for (Item* i = begin + 1; i < end; ++i)
-      for (Item* j = i; j > begin && less(*j, *(j - 1)); --j) std::swap(*(j - 1), *j);
+    for (int i = begin + 1; i < end; ++i)
+      for (int j = i; j > begin && less(sorted[j], sorted[j - 1]); --j) std::swap(sorted[j - 1], sorted[j]);
   }
   return sorted;
 }

@@ -220,6 +220,16 @@ TEST_F(MeshIo, MalformedOffFaceLinesAreSkippedWithTheirLine) {
   EXPECT_EQ(huge.face_source, (std::vector<int>{1}));
 }
 
+TEST_F(MeshIo, AFileWhoseOnlyFaceRepeatsAVertexIsAnError) {
+  // Every face dropped before the duplicate search: its bucket sort had no items, and UBSan (the
+  // off reader's fuzzer) reported the null data() it offset. Run in the sanitized build, this test
+  // keeps that fixed; everywhere it checks the message.
+  const std::string path = write("repeated.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 5 0\n3 0 1 0\n");
+  const std::string message = load_error(path);
+  EXPECT_EQ(message.rfind(path + ": no faces left", 0), 0u) << message;
+  EXPECT_NE(message.find("1 repeated-index"), std::string::npos) << message;
+}
+
 TEST_F(MeshIo, MoebiusStripIsCutOpenAndReported) {
   // A Moebius strip of 8 quads: a closed band whose ends are glued with a half twist.
   std::string obj;
