@@ -18,6 +18,9 @@ void OptionReader::finish() const {
   if (!node_ || node_.IsNull()) return;
   if (!node_.IsMap()) throw ConfigError(where_ + ": expected a map of options");
   for (const auto& entry : node_) {
+    // YAML allows a map or a list as a key ("? [a, b]: 1"); as<std::string> would throw
+    // YAML::TypedBadConversion, which no caller expects (found by the configuration fuzzer).
+    if (!entry.first.IsScalar()) throw ConfigError(where_ + ": a key must be a name, not a map or a list");
     const std::string key = entry.first.as<std::string>();
     if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
     std::vector<std::string> valid = known_;

@@ -79,6 +79,10 @@ TEST_F(ExperimentTest, RejectsGlobsAndPathsThatMatchNothing) {
   const std::string path = load_error("meshes: [meshes/missing.obj]\n");
   EXPECT_NE(path.find("'meshes/missing.obj'"), std::string::npos) << path;
   EXPECT_NE(path.find("is not a file"), std::string::npos) << path;
+  // A name longer than the system takes is not a file either, rather than a filesystem_error
+  // (found by the experiment fuzzer).
+  const std::string long_name = load_error("meshes: [" + std::string(5000, 'm') + ".obj]\n");
+  EXPECT_NE(long_name.find("is not a file"), std::string::npos) << long_name;
 
   EXPECT_NE(load_error("meshes: ['meshes/*.obj']\nexclude: ['*.obj']\n").find("drops every mesh"),
             std::string::npos);

@@ -59,6 +59,14 @@ TEST(Options, UnknownKeysAndNamesListTheValidOnes) {
     EXPECT_NE(std::string(e.what()).find("valid names: box"), std::string::npos);
   }
   EXPECT_THROW(registry.create(YAML::Load("{name: box, size: big}"), "widget"), ConfigError);
+  // A key that is a map or a list (YAML's "? key") is a ConfigError too, not yaml-cpp's bad
+  // conversion (found by the configuration fuzzer).
+  try {
+    registry.create(YAML::Load("{name: box, ? [size, 2]: 1}"), "widget");
+    FAIL() << "a list as a key accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("widget 'box': a key must be a name, not a map or a list"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Options, AChoiceIsReadAsItsValueAndAnyOtherNameListsTheValidOnes) {

@@ -32,8 +32,11 @@ std::vector<std::string> expand_mesh_entry(const std::string& where, const fs::p
                                            const std::string& entry) {
   const std::string pattern = resolve(base_dir, entry);
   std::vector<std::string> files;
+  // The error_code overloads: a name the system refuses (too long, say) is not a file, rather than
+  // a filesystem_error no caller expects (found by the experiment fuzzer).
+  std::error_code error;
   if (!is_glob(entry)) {
-    if (!fs::is_regular_file(pattern))
+    if (!fs::is_regular_file(pattern, error))
       throw ConfigError(where + ": mesh '" + entry + "' (" + pattern + ") is not a file");
     files.push_back(pattern);
     return files;
@@ -42,7 +45,7 @@ std::vector<std::string> expand_mesh_entry(const std::string& where, const fs::p
   const int status = glob(pattern.c_str(), GLOB_BRACE | GLOB_TILDE, nullptr, &matches);
   if (status == 0) {
     for (size_t i = 0; i < matches.gl_pathc; ++i)
-      if (fs::is_regular_file(matches.gl_pathv[i])) files.emplace_back(matches.gl_pathv[i]);
+      if (fs::is_regular_file(matches.gl_pathv[i], error)) files.emplace_back(matches.gl_pathv[i]);
   }
   globfree(&matches);
   if (status != 0 && status != GLOB_NOMATCH)
