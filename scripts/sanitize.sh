@@ -9,6 +9,13 @@
 #   bash scripts/sanitize.sh thread    # build-tsan: ThreadSanitizer over the multi-threaded tests
 #                                      # (label threads, names with Thread or Concurrent)
 #
+# ThreadSanitizer needs every library that synchronizes threads instrumented. Debian's oneTBB is
+# not: a task's hand-over between threads happens inside libtbb.so, so TSan reports every value a
+# parallel loop reads that the thread starting it wrote (158 reports in one run of
+# Facade.ConcurrentCallsGiveTheAtlasOfOneAlone, all through oneTBB tasks). Point CMAKE_PREFIX_PATH
+# at a oneTBB built with -fsanitize=thread for runs whose reports mean something; tests that use
+# only std::thread (NewtonSystem.OrderingsOnTwoThreadsAtOnce...) are clean as they are.
+#
 # Only the targets those tests need are built. scripts/test.sh runs the address one after the
 # normal suite.
 set -euo pipefail
