@@ -25,6 +25,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(TinyGLTF REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 

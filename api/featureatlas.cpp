@@ -147,7 +147,7 @@ LoadedMesh load_mesh_file(const std::string& path, bool strict) {
   return loaded;
 }
 
-void write_atlas_obj(const UnwrapResult& atlas, const std::string& path) {
+void write_atlas(const UnwrapResult& atlas, const std::string& path) {
   const size_t nv = atlas.positions.size() / 3, nf = atlas.faces.size() / 3;
   if (atlas.positions.size() % 3 != 0 || atlas.faces.size() % 3 != 0 || atlas.uv.size() % 2 != 0 ||
       atlas.uv_faces.size() != atlas.faces.size() || atlas.chart.size() != nf)
@@ -169,7 +169,7 @@ void write_atlas_obj(const UnwrapResult& atlas, const std::string& path) {
   out.input_face = atlas.input_face;
   out.face_chart = atlas.chart;
   out.report = atlas.report.empty() ? nlohmann::json::object() : nlohmann::json::parse(atlas.report);
-  write_obj(out, path);
+  write_atlas(out, path);
 }
 
 std::string stretch(const LayoutInput& layout, const std::vector<std::string>& metrics) {

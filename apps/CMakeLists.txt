@@ -6,7 +6,7 @@ add_library(featureatlas::pipeline ALIAS featureatlas_pipeline)
 set_target_properties(featureatlas_pipeline PROPERTIES EXPORT_NAME pipeline)
 featureatlas_library_settings(featureatlas_pipeline)
 target_link_libraries(featureatlas_pipeline PUBLIC featureatlas::core featureatlas::metrics
-                      featureatlas::solvers featureatlas::segmenters)
+                      featureatlas::solvers featureatlas::segmenters PRIVATE TinyGLTF::TinyGLTF)
 # configs/paper.yaml is compiled in as the default configuration (re-run when it changes).
 set(default_config_file "${PROJECT_SOURCE_DIR}/configs/paper.yaml")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${default_config_file}")

@@ -33,7 +33,8 @@ std::string file_extension(const std::string& path) {
 }
 
 bool is_supported_mesh_extension(const std::string& extension) {
-  return extension == "obj" || extension == "off" || extension == "ply" || extension == "stl";
+  return extension == "obj" || extension == "off" || extension == "ply" || extension == "stl" || extension == "gltf" ||
+         extension == "glb";
 }
 
 PolygonSoup read_polygon_soup(const std::string& path) {
@@ -44,7 +45,7 @@ PolygonSoup read_polygon_soup(const std::string& path) {
   const std::string extension = file_extension(path);
   if (!is_supported_mesh_extension(extension))
     throw InputError(path + ": unknown extension '" + (extension.empty() ? "" : "." + extension) +
-                     "' (supported: .obj, .off, .ply, .stl)");
+                     "' (supported: .obj, .off, .ply, .stl, .gltf, .glb)");
   if (!std::ifstream(path, std::ios::binary).good()) throw InputError(path + ": cannot open the file for reading");
   if (fs::file_size(path, error) == 0) throw InputError(path + ": the file is empty");
 
@@ -60,8 +61,9 @@ PolygonSoup read_polygon_soup(const std::string& path) {
   if (extension == "obj") io::read_obj(bytes, soup);
   else if (extension == "off") io::read_off(bytes, soup);
   else if (extension == "ply") io::read_ply(bytes, soup);
-  else io::read_stl(bytes, soup);
-  if (extension == "stl") {
+  else if (extension == "stl") io::read_stl(bytes, soup);
+  else io::read_gltf(bytes, soup);
+  if (extension == "stl" || extension == "gltf" || extension == "glb") {
     const std::vector<int> new_index = weld_identical_positions(soup.positions);
     for (std::vector<int>& polygon : soup.polygons)
       for (int& v : polygon)

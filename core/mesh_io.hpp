@@ -1,8 +1,9 @@
 #pragma once
-// Reading mesh files (OBJ, OFF ascii/binary, PLY ascii/binary, STL ascii/binary) into the raw
-// vertices and polygons they hold, in double precision (mesh_readers.hpp: the readers are the
-// project's own, so that text coordinates are read to the nearest double and no face record is
-// lost unseen); checking and repairing happens on the index arrays (validation.hpp).
+// Reading mesh files (OBJ, OFF ascii/binary, PLY ascii/binary, STL ascii/binary, glTF 2.0 .gltf
+// and .glb) into the raw vertices and polygons they hold, in double precision (mesh_readers.hpp:
+// the readers are the project's own, so that text coordinates are read to the nearest double and
+// no face record is lost unseen; glTF is parsed by tinygltf); checking and repairing happens on
+// the index arrays (validation.hpp).
 
 #include <span>
 #include <string>
@@ -15,7 +16,7 @@ namespace fa {
 //! A file's contents as the parser saw them: unchecked positions and polygons by vertex index.
 struct PolygonSoup {
   std::string path;
-  std::string format;  //!< "obj", "off", "ply" or "stl"
+  std::string format;  //!< "obj", "off", "ply", "stl", "gltf" or "glb"
   std::vector<Vec3> positions;
   std::vector<std::vector<int>> polygons;  //!< indices as stored; may be out of range or repeated
   //! #polygons: the number of the face record in the file each polygon comes from (0-based, in
@@ -50,7 +51,8 @@ std::string file_extension(const std::string& path);
 //! True for the extensions read_polygon_soup understands.
 bool is_supported_mesh_extension(const std::string& extension);
 
-//! Reads a mesh file. STL files are welded by exact position (STL stores every corner separately).
+//! Reads a mesh file. STL and glTF files are welded by exact position (STL stores every corner
+//! separately, glTF a vertex per distinct normal and uv).
 //! \throw InputError naming the file when it is missing, unreadable, has an unknown extension,
 //! or the parser rejects it. Index range and geometry are not checked here.
 PolygonSoup read_polygon_soup(const std::string& path);

@@ -36,5 +36,7 @@ void read_obj(std::string_view bytes, PolygonSoup& soup);
 void read_off(std::string_view bytes, PolygonSoup& soup);
 void read_ply(std::string_view bytes, PolygonSoup& soup);
 void read_stl(std::string_view bytes, PolygonSoup& soup);
+//! glTF 2.0, JSON or binary (told apart by the bytes); soup.path's folder holds external buffers.
+void read_gltf(std::string_view bytes, PolygonSoup& soup);
 
 }  // namespace fa::io

@@ -254,12 +254,12 @@ Ctrl-C cancels too. Returns an Atlas (uv, uv_faces, chart, report, ...).)doc");
     }
     return py::make_tuple(array_of(mesh.positions, 3), array_of(mesh.faces, 3));
   }, py::arg("path"), py::arg("strict") = false,
-        "Reads a mesh file (OBJ, OFF, PLY, STL), checked and repaired as unwrap does: returns (V, F).");
+        "Reads a mesh file (OBJ, OFF, PLY, STL, glTF), checked and repaired as unwrap does: returns (V, F).");
 
   m.def("save", [](const std::string& path, const fa::UnwrapResult& atlas) {
     py::gil_scoped_release released;
-    fa::write_atlas_obj(atlas, path);
-  }, py::arg("path"), py::arg("atlas"), "Writes the atlas as an OBJ with v, vt and f v/vt lines (as the CLI's -o).");
+    fa::write_atlas(atlas, path);
+  }, py::arg("path"), py::arg("atlas"), "Writes the atlas as the CLI's -o does: glTF for .gltf and .glb, else an OBJ with v, vt and f v/vt.");
 
   m.def("stretch", [](const py::object& v, const py::object& f, const py::object& uv, const py::object& uv_faces,
                       const py::object& chart, const std::vector<std::string>& metrics) {

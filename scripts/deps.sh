@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(build-essential cmake ccache libeigen3-dev libceres-dev libtbb-dev libbenchmark-dev libgtest-dev
           libopenmesh-dev libyaml-cpp-dev libstb-dev libcli11-dev nlohmann-json3-dev libcgal-dev
-          libsuitesparse-dev
+          libsuitesparse-dev libtinygltf-dev
           pybind11-dev python3-dev python3-numpy python3-pytest)  # the Python module and its tests
 # snakemake (bench/Snakefile) pulls in ~95 MB of Python packages: only CI, which tests the
 # workflow, or whoever asks for it with FEATUREATLAS_WITH_SNAKEMAKE=1 gets it.

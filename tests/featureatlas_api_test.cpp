@@ -114,7 +114,7 @@ TEST_F(Facade, ArraysGiveTheAtlasOfTheCli) {
                               cli_obj.string() + " --set " + kNoImageError;
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command;
-  write_atlas_obj(atlas, api_obj.string());
+  write_atlas(atlas, api_obj.string());
   const std::string cli_text = read_file(cli_obj);
   ASSERT_FALSE(cli_text.empty());
   EXPECT_TRUE(cli_text == read_file(api_obj)) << "the façade's atlas differs from the CLI's";

@@ -31,6 +31,7 @@ struct UnwrapArguments {
   std::optional<std::uint64_t> seed;
   std::string report_file;
   std::string pictures_dir;
+  std::string gltf_texture = "checker";
   bool strict = false;
   RunLimits limits;
 };
@@ -105,11 +106,21 @@ void run_unwrap(const UnwrapArguments& arguments) {
     for (const auto& warning : atlas.report["repairs"]["warnings"])
       std::cerr << "featureatlas: warning: " << arguments.input << ": " << warning.get<std::string>() << "\n";
 
+  // The pictures come first, so that a glTF output can embed the texture they made.
+  std::string texture_png;
+  if (!arguments.pictures_dir.empty()) {
+    write_pictures(atlas, arguments.pictures_dir);
+    const std::string texture = (std::filesystem::path(arguments.pictures_dir) /
+                                 (arguments.gltf_texture == "checker" ? "atlas_checker.png" : "atlas_normal_map.png"))
+                                    .string();
+    std::ifstream file(texture, std::ios::binary);
+    texture_png.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+    if (!file) throw InputError(texture + ": cannot read the texture back");
+  }
   const auto write_start = std::chrono::steady_clock::now();
-  write_obj(atlas, arguments.output);
+  write_atlas(atlas, arguments.output, texture_png);
   atlas.report["stage_seconds"]["write"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
-  if (!arguments.pictures_dir.empty()) write_pictures(atlas, arguments.pictures_dir);
   if (!arguments.report_file.empty()) {
     const std::filesystem::path parent = std::filesystem::path(arguments.report_file).parent_path();
     std::error_code ignored;  // a failure shows when the file cannot be opened
@@ -124,9 +135,11 @@ void run_unwrap(const UnwrapArguments& arguments) {
 const CommandRegistrar registrar([](CLI::App& program) {
   static UnwrapArguments arguments;
   Command command;
-  CLI::App* app = program.add_subcommand("unwrap", "Build a texture atlas for a mesh (OBJ, OFF, PLY, STL)");
+  CLI::App* app = program.add_subcommand("unwrap", "Build a texture atlas for a mesh (OBJ, OFF, PLY, STL, glTF)");
   app->add_option("input", arguments.input, "input mesh file")->required();
-  app->add_option("-o,--output", arguments.output, "output OBJ with texture coordinates")->required();
+  app->add_option("-o,--output", arguments.output,
+                  "output atlas: glTF for .gltf and .glb (TEXCOORD_0), else an OBJ with texture coordinates")
+      ->required();
   app->add_option("--config", arguments.config_file, "YAML configuration (default: the built-in configs/paper.yaml)");
   app->add_option("--set", arguments.overrides, "override one configuration key: section.key=value (repeatable)")
       ->allow_extra_args(false)
@@ -141,7 +154,11 @@ const CommandRegistrar registrar([](CLI::App& program) {
                   "stop with exit code 3 when the process's resident memory passes this many MB (default 0: no limit)")
       ->check(CLI::NonNegativeNumber);
   app->add_option("--pictures", arguments.pictures_dir,
-                  "write PNG pictures of the atlas (normal map, checker texture, charts, textured model) here");
+                  "write PNG pictures of the atlas (normal map, checker texture, charts, textured model) here; "
+                  "a glTF output embeds one of them as its texture");
+  app->add_option("--gltf-texture", arguments.gltf_texture,
+                  "the picture a glTF output embeds with --pictures (default checker)")
+      ->check(CLI::IsMember({"checker", "normal-map"}));
   command.app = app;
   command.run = [] { run_unwrap(arguments); };
   return command;

@@ -15,6 +15,7 @@
 #include <tbb/task_group.h>
 
 #include "apps/pipeline/builtin.hpp"
+#include "apps/pipeline/gltf_writer.hpp"
 #include "apps/pipeline/image_quality.hpp"
 #include "apps/pipeline/memory_budget.hpp"
 #include "apps/pipeline/obj_attributes.hpp"
@@ -319,6 +320,12 @@ Atlas unwrap_file(const std::string& path, const UnwrapOptions& options, Progres
 
 Atlas unwrap_soup(const PolygonSoup& soup, const UnwrapOptions& options, Progress& progress) {
   return run_pipeline({soup.path, soup.format, &soup}, options, progress);
+}
+
+void write_atlas(const Atlas& atlas, const std::string& path, std::string_view texture_png) {
+  const std::string extension = file_extension(path);
+  if (extension == "gltf" || extension == "glb") write_gltf(atlas, path, texture_png);
+  else write_obj(atlas, path);
 }
 
 void write_obj(const Atlas& atlas, const std::string& path) {

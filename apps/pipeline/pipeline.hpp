@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -57,5 +58,9 @@ Atlas unwrap_soup(const PolygonSoup& soup, const UnwrapOptions& options, Progres
 //! Writes `v`, `vt` and `f v/vt` lines (with an OBJ input's `mtllib`, `usemtl` and `vn`, and
 //! `f v/vt/vn` where a corner has a normal); every atlas face once, positions unchanged.
 void write_obj(const Atlas& atlas, const std::string& path);
+
+//! Writes the atlas in the format `path`'s extension names: glTF for .gltf and .glb (write_gltf,
+//! with `texture_png` embedded when given), OBJ for any other (without the texture).
+void write_atlas(const Atlas& atlas, const std::string& path, std::string_view texture_png = {});
 
 }  // namespace fa

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
     fa::UnwrapSettings settings;
     settings.config.file = argv[2];
     const fa::UnwrapResult atlas = fa::unwrap(std::string(argv[1]), settings);
-    fa::write_atlas_obj(atlas, argv[3]);
+    fa::write_atlas(atlas, argv[3]);
 
     const nlohmann::json report = nlohmann::json::parse(atlas.report);
     bool ok = true;

@@ -79,7 +79,7 @@ struct UnwrapResult {
 //! TopologyError, SolverError, CancelledError.
 UnwrapResult unwrap(const MeshInput& mesh, const UnwrapSettings& settings = {});
 
-//! Runs the configured pipeline on a mesh file (OBJ, OFF, PLY, STL), as `featureatlas unwrap`.
+//! Runs the configured pipeline on a mesh file (OBJ, OFF, PLY, STL, glTF), as `featureatlas unwrap`.
 UnwrapResult unwrap(const std::string& path, const UnwrapSettings& settings = {});
 
 //! A mesh file read, checked and repaired as unwrap() would (faces triangulated).
@@ -92,9 +92,10 @@ struct LoadedMesh {
 //! \throw InputError naming the file.
 LoadedMesh load_mesh_file(const std::string& path, bool strict = false);
 
-//! Writes the atlas as an OBJ with `v`, `vt` and `f v/vt` lines (as the CLI's -o).
+//! Writes the atlas as the CLI's -o does, in the format the extension names: glTF 2.0 for .gltf
+//! and .glb (POSITION, TEXCOORD_0, indices), else an OBJ with `v`, `vt` and `f v/vt` lines.
 //! \throw InputError when the file cannot be written or `atlas` is inconsistent.
-void write_atlas_obj(const UnwrapResult& atlas, const std::string& path);
+void write_atlas(const UnwrapResult& atlas, const std::string& path);
 
 //! A UV layout of a triangle mesh, for stretch(): shapes as in UnwrapResult.
 struct LayoutInput {
