@@ -17,7 +17,7 @@ install(DIRECTORY core metrics solvers segmenters DESTINATION ${CMAKE_INSTALL_IN
         FILES_MATCHING PATTERN "*.hpp")
 install(DIRECTORY apps/pipeline DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/featureatlas/apps
         FILES_MATCHING PATTERN "*.hpp")
-install(FILES include/featureatlas/featureatlas.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/featureatlas)
+install(FILES include/featureatlas/featureatlas.hpp include/featureatlas/stages.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/featureatlas)
 install(EXPORT featureatlasTargets NAMESPACE featureatlas:: DESTINATION ${FEATUREATLAS_CMAKE_DIR})
 
 configure_package_config_file(cmake/featureatlasConfig.cmake.in

@@ -17,7 +17,7 @@ if(NOT pybind11_FOUND)
   return()
 endif()
 
-pybind11_add_module(featureatlas_python featureatlas_module.cpp)
+pybind11_add_module(featureatlas_python featureatlas_module.cpp stages.cpp arrays.cpp)
 set_target_properties(featureatlas_python PROPERTIES OUTPUT_NAME featureatlas)
 target_link_libraries(featureatlas_python PRIVATE featureatlas::featureatlas)
 

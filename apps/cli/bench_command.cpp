@@ -51,23 +51,6 @@ std::pair<int, int> parse_shard(const std::string& text) {
   return {shard, count};
 }
 
-//! A YAML scalar becomes a JSON number, boolean or null when it reads as one, a string otherwise.
-json yaml_to_json(const YAML::Node& node) {
-  if (node.IsMap()) {
-    json object = json::object();
-    for (const auto& entry : node) object[entry.first.as<std::string>()] = yaml_to_json(entry.second);
-    return object;
-  }
-  if (node.IsSequence()) {
-    json array = json::array();
-    for (const YAML::Node& item : node) array.push_back(yaml_to_json(item));
-    return array;
-  }
-  if (!node.IsScalar()) return nullptr;
-  const json parsed = json::parse(node.Scalar(), nullptr, /*allow_exceptions=*/false);
-  return parsed.is_discarded() || parsed.is_object() || parsed.is_array() ? json(node.Scalar()) : parsed;
-}
-
 std::string utc_now() {
   const std::time_t now = std::time(nullptr);
   std::tm utc{};
@@ -158,22 +141,9 @@ std::set<std::string> resume_from(const std::string& path, bool keep_only_ok) {
 
 json run_record(const Experiment& experiment, const ExperimentRun& run, double timeout,
                 const fs::path& scratch) {
-  const ExperimentVariant& variant = experiment.variants[static_cast<size_t>(run.variant)];
-  json overrides = json::object();
-  for (const auto& [key, value] : variant.overrides) overrides[key] = yaml_to_json(value);
-  json record = {{"experiment", experiment.name},
-                 {"run", run.id},
-                 {"index", run.index},
-                 {"mesh", run.mesh},
-                 {"model", fs::path(run.mesh).stem().string()},
-                 {"variant", variant.name},
-                 {"layout", experiment.layout},
-                 {"overrides", overrides},
-                 {"seed", run.seed},
-                 {"repetition", run.repetition},
-                 {"started", utc_now()},
-                 {"host", host_name()},
-                 {"version", FEATUREATLAS_VERSION}};
+  json record = run_description(experiment, run);
+  record["started"] = utc_now();
+  record["host"] = host_name();
 
   const std::string report_path = (scratch / "report.json").string();
   const std::string stdout_path = (scratch / "stdout.txt").string();

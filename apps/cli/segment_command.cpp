@@ -9,11 +9,11 @@
 
 #include "apps/cli/command.hpp"
 #include "apps/pipeline/default_config.hpp"
+#include "apps/pipeline/segment_mesh.hpp"
 #include "apps/pipeline/segmentation_pictures.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
-#include "core/topology.hpp"
 #include "core/validation.hpp"
 #include "segmenters/segmenter.hpp"
 
@@ -55,47 +55,21 @@ void run_segment(const SegmentArguments& arguments) {
   }
 
   const ValidatedMesh input = load_mesh(arguments.input);
-  const ComponentLabels components = connected_components(input.mesh);
-  std::vector<std::vector<int>> component_faces(components.count);
-  for (int f = 0; f < input.mesh.num_faces(); ++f) component_faces[components.face_component[f]].push_back(f);
-
-  // Labels over the input faces: chart numbers, or feature regions numbered across components.
-  std::vector<int> chart_label(input.mesh.num_faces(), -1), region_label(input.mesh.num_faces(), -1);
-  int charts = 0, regions = 0;
-  nlohmann::json report = {{"input", arguments.input}, {"segmenter", segmenter->name()}};
   Progress progress;
-  for (int c = 0; c < components.count; ++c) {
-    const Submesh part = extract_submesh(input.mesh, component_faces[c]);
-    Segmentation segmentation;
-    try {
-      segmentation = segmenter->segment(part.mesh, progress);
-    } catch (const Error& e) {
-      throw TopologyError(arguments.input + ": component " + std::to_string(c) + ": " + e.what());
-    }
-    int component_regions = 0;
-    for (const Chart& chart : segmentation.charts) {
-      for (int f = 0; f < chart.mesh.num_faces(); ++f) {
-        if (chart.is_filler(f)) continue;
-        const int face = part.face_source[chart.face_source[f]];
-        chart_label[face] = charts;
-        region_label[face] = chart.region >= 0 ? regions + chart.region : -1;
-      }
-      component_regions = std::max(component_regions, chart.region + 1);
-      ++charts;
-    }
-    regions += component_regions;
-    report["components"].push_back(segmentation.diagnostics);
-  }
-  report["charts"] = charts;
-  report["regions"] = regions;
+  const MeshSegmentation segmentation = segment_mesh(input.mesh, *segmenter, arguments.input, progress);
+  const nlohmann::json report = {{"input", arguments.input},
+                                 {"segmenter", segmenter->name()},
+                                 {"components", segmentation.diagnostics},
+                                 {"charts", segmentation.charts},
+                                 {"regions", segmentation.regions}};
 
-  const std::vector<int>& labels = arguments.regions ? region_label : chart_label;
+  const std::vector<int>& labels = arguments.regions ? segmentation.face_region : segmentation.face_chart;
   write_labelled_ply(input.mesh, labels, arguments.output);
   if (!arguments.picture.empty()) write_labelled_views_png(input.mesh, labels, arguments.picture);
   if (!arguments.report_file.empty()) write_file_atomically(arguments.report_file, report.dump(2) + "\n");
   if (!global_options().quiet)
-    std::cerr << "featureatlas: " << arguments.output << ": " << charts << " charts, " << regions
-              << " feature regions, " << components.count << " components\n";
+    std::cerr << "featureatlas: " << arguments.output << ": " << segmentation.charts << " charts, "
+              << segmentation.regions << " feature regions, " << segmentation.components << " components\n";
 }
 
 const CommandRegistrar registrar([](CLI::App& program) {

@@ -15,6 +15,23 @@
 namespace fa {
 namespace {
 
+//! A YAML scalar becomes a JSON number, boolean or null when it reads as one, a string otherwise.
+nlohmann::json yaml_to_json(const YAML::Node& node) {
+  if (node.IsMap()) {
+    nlohmann::json object = nlohmann::json::object();
+    for (const auto& entry : node) object[entry.first.as<std::string>()] = yaml_to_json(entry.second);
+    return object;
+  }
+  if (node.IsSequence()) {
+    nlohmann::json array = nlohmann::json::array();
+    for (const YAML::Node& item : node) array.push_back(yaml_to_json(item));
+    return array;
+  }
+  if (!node.IsScalar()) return nullptr;
+  const nlohmann::json parsed = nlohmann::json::parse(node.Scalar(), nullptr, /*allow_exceptions=*/false);
+  return parsed.is_discarded() || parsed.is_object() || parsed.is_array() ? nlohmann::json(node.Scalar()) : parsed;
+}
+
 namespace fs = std::filesystem;
 
 bool is_glob(const std::string& pattern) {
@@ -293,6 +310,23 @@ YAML::Node run_config(const Experiment& experiment, const ExperimentRun& run) {
   apply_overrides(config, variant.overrides, experiment.path + ": variant '" + variant.name + "'");
   config["seed"] = run.seed;
   return config;
+}
+
+nlohmann::json run_description(const Experiment& experiment, const ExperimentRun& run) {
+  const ExperimentVariant& variant = experiment.variants.at(static_cast<size_t>(run.variant));
+  nlohmann::json overrides = nlohmann::json::object();
+  for (const auto& [key, value] : variant.overrides) overrides[key] = yaml_to_json(value);
+  return {{"experiment", experiment.name},
+          {"run", run.id},
+          {"index", run.index},
+          {"mesh", run.mesh},
+          {"model", std::filesystem::path(run.mesh).stem().string()},
+          {"variant", variant.name},
+          {"layout", experiment.layout},
+          {"overrides", overrides},
+          {"seed", run.seed},
+          {"repetition", run.repetition},
+          {"version", FEATUREATLAS_VERSION}};
 }
 
 }  // namespace fa

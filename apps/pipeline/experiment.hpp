@@ -21,6 +21,7 @@
 //   timeout: 600                      # seconds per run for `bench` unless --timeout is given
 //   layout: table1                    # the default layout of `featureatlas table`
 
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
@@ -80,5 +81,10 @@ std::vector<ExperimentRun> select_shard(const std::vector<ExperimentRun>& runs, 
 //! The full pipeline configuration of a run: base config, `set`, the variant's overrides, and the
 //! run's seed as `seed`.
 YAML::Node run_config(const Experiment& experiment, const ExperimentRun& run);
+
+//! What a results line (results_file.hpp) says about the run before its outcome: experiment, run
+//! (the id), index, mesh, model (the mesh file's stem), variant, layout, overrides (the variant's,
+//! as JSON), seed, repetition, version.
+nlohmann::json run_description(const Experiment& experiment, const ExperimentRun& run);
 
 }  // namespace fa

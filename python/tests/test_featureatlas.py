@@ -176,6 +176,19 @@ def test_save_then_load(bunny_atlas, tmp_path):
         fa.load(str(tmp_path / "missing.obj"))
 
 
+def test_save_gltf_then_load(bunny_atlas, tmp_path):
+    for name in ("atlas.gltf", "atlas.glb"):
+        fa.save(str(tmp_path / name), bunny_atlas)
+        V, F = fa.load(str(tmp_path / name))
+        # glTF stores float32 positions, numbered in order of first use; the faces come back in
+        # order, every corner where it was.
+        assert len(V) == len(bunny_atlas.V) and len(F) == len(bunny_atlas.F)
+        assert np.array_equal(V[F], bunny_atlas.V[bunny_atlas.F].astype(np.float32).astype(np.float64))
+    (tmp_path / "bad.glb").write_bytes(b"glTF\x02\x00\x00\x00")
+    with pytest.raises(fa.InputError, match="bad.glb: not a valid glTF file"):
+        fa.load(str(tmp_path / "bad.glb"))
+
+
 def test_plugins_and_version():
     plugins = fa.plugins()
     assert "green-lagrange" in plugins["stretch metric"]
