@@ -97,13 +97,18 @@ TEST(Pictures, UnwrapWritesThemWithThePicturesFlag) {
   std::filesystem::remove_all(dir);
   const std::string command = std::string(FEATUREATLAS_CLI) + " --quiet unwrap " + FEATUREATLAS_DATA_DIR +
                               "/hemisphere.off -o " + (dir / "out.obj").string() + " --pictures " +
-                              (dir / "pictures").string() + " --set quality.image_error.enabled=false";
+                              (dir / "pictures").string() + " --picture-size 128 --set quality.image_error.enabled=false";
   std::filesystem::create_directories(dir);
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  for (const char* name : {"atlas_normal_map.png", "atlas_checker.png", "model_charts.png",
-                           "model_textured.png", "model_signal.png"}) {
+  for (const char* name : {"atlas_normal_map.png", "atlas_checker.png"}) {
     const LoadedImage image = load((dir / "pictures" / name).string());
-    EXPECT_GT(image.width, 0) << name;
+    EXPECT_EQ(image.width, 128) << name;
+    EXPECT_EQ(image.height, 128) << name;
+  }
+  for (const char* name : {"model_charts.png", "model_textured.png", "model_signal.png"}) {
+    const LoadedImage image = load((dir / "pictures" / name).string());
+    EXPECT_EQ(image.width, 4 * 64) << name;  // four views of half the texture's size
+    EXPECT_EQ(image.height, 64) << name;
   }
   std::filesystem::remove_all(dir);
 }

@@ -32,6 +32,7 @@ struct UnwrapArguments {
   std::string report_file;
   std::string pictures_dir;
   std::string gltf_texture = "checker";
+  int picture_size = PictureOptions{}.texture_size;
   bool strict = false;
   RunLimits limits;
 };
@@ -109,7 +110,11 @@ void run_unwrap(const UnwrapArguments& arguments) {
   // The pictures come first, so that a glTF output can embed the texture they made.
   std::string texture_png;
   if (!arguments.pictures_dir.empty()) {
-    write_pictures(atlas, arguments.pictures_dir);
+    PictureOptions pictures;
+    pictures.texture_size = arguments.picture_size;
+    // The model's four views side by side at half the texture's size: two textures wide.
+    pictures.view_size = std::max(1, arguments.picture_size / 2);
+    write_pictures(atlas, arguments.pictures_dir, pictures);
     const std::string texture = (std::filesystem::path(arguments.pictures_dir) /
                                  (arguments.gltf_texture == "checker" ? "atlas_checker.png" : "atlas_normal_map.png"))
                                     .string();
@@ -156,6 +161,9 @@ const CommandRegistrar registrar([](CLI::App& program) {
   app->add_option("--pictures", arguments.pictures_dir,
                   "write PNG pictures of the atlas (normal map, checker texture, charts, textured model) here; "
                   "a glTF output embeds one of them as its texture");
+  app->add_option("--picture-size", arguments.picture_size,
+                  "texels per side of the atlas pictures (default 1024); each view of the model is half as wide")
+      ->check(CLI::Range(2, 8192));
   app->add_option("--gltf-texture", arguments.gltf_texture,
                   "the picture a glTF output embeds with --pictures (default checker)")
       ->check(CLI::IsMember({"checker", "normal-map"}));
