@@ -1,6 +1,6 @@
 #pragma once
-// How every façade call runs (internal to api/): in a oneTBB arena of its own with the caller's
-// thread count, and with the caller's progress callback behind a sink that asks it one call at a
+// How every façade call runs (internal to api/): with the caller's configuration, in a oneTBB
+// arena of its own with the caller's thread count, and with the caller's progress callback behind a sink that asks it one call at a
 // time (workers report concurrently) and, once it has said no, throws CancelledError at every
 // later report, so that each worker leaves its task at its next report.
 
@@ -10,10 +10,16 @@
 
 #include <tbb/task_arena.h>
 
+#include "apps/pipeline/configuration.hpp"
 #include "core/progress.hpp"
 #include "featureatlas/featureatlas.hpp"
 
 namespace fa::api {
+
+//! The façade's ConfigSource as the pipeline's (apps/pipeline/configuration.hpp).
+inline ConfigurationSource configuration_source(const ConfigSource& source) {
+  return {source.yaml, source.file, source.overrides};
+}
 
 class CancellableSink {
  public:

@@ -17,16 +17,12 @@
 namespace fa {
 namespace {
 
-ConfigurationSource configuration_source(const ConfigSource& source) {
-  return {source.yaml, source.file, source.overrides};
-}
-
 // `call` (the pipeline on one input) in an arena of settings.threads threads, with the settings'
 // configuration and progress callback; the Atlas as arrays.
 template <class Call>
 UnwrapResult run(const std::string& name, const UnwrapSettings& settings, const Call& call) {
   register_builtin_plugins();
-  const ConfigurationSource source = configuration_source(settings.config);
+  const ConfigurationSource source = api::configuration_source(settings.config);
   const std::string config_name = configuration_name(source);
   // A configuration of its own for every call: yaml-cpp nodes share their memory between copies.
   const UnwrapOptions options = make_unwrap_options(source, settings.seed, settings.strict);
@@ -115,7 +111,7 @@ std::string stretch(const LayoutInput& layout, const std::vector<std::string>& m
 
 std::string resolve_config(const ConfigSource& source) {
   register_builtin_plugins();
-  const ConfigurationSource configuration = configuration_source(source);
+  const ConfigurationSource configuration = api::configuration_source(source);
   const YAML::Node config = load_configuration(configuration);
   try {
     validate_config(config);

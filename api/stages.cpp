@@ -22,14 +22,10 @@
 namespace fa {
 namespace {
 
-ConfigurationSource configuration_source(const ConfigSource& source) {
-  return {source.yaml, source.file, source.overrides};
-}
-
 // The configuration and seed of a call, with errors naming where the configuration came from.
 UnwrapOptions load_options(const ConfigSource& config, std::optional<std::uint64_t> seed, bool strict) {
   register_builtin_plugins();
-  return make_unwrap_options(configuration_source(config), seed, strict);
+  return make_unwrap_options(api::configuration_source(config), seed, strict);
 }
 
 }  // namespace
@@ -56,7 +52,7 @@ std::vector<double> agd(const MeshInput& mesh, const AgdSettings& settings) {
 
 SegmentResult segment(const MeshInput& mesh, const UnwrapSettings& settings) {
   const UnwrapOptions options = load_options(settings.config, settings.seed, settings.strict);
-  const std::string config_name = configuration_name(configuration_source(settings.config));
+  const std::string config_name = configuration_name(api::configuration_source(settings.config));
   std::unique_ptr<Segmenter> segmenter;
   try {
     validate_config(options.config);
@@ -95,7 +91,7 @@ std::string image_error(const LayoutInput& layout, const ImageErrorSettings& set
     quality = read_image_quality_options(reader);
     reader.finish();
   } catch (const ConfigError& e) {
-    throw ConfigError(configuration_name(configuration_source(settings.config)) + ": " + e.what());
+    throw ConfigError(configuration_name(api::configuration_source(settings.config)) + ": " + e.what());
   }
   quality.enabled = true;
   api::Layout arrays = api::layout_of(layout, "image_error");

@@ -1,5 +1,6 @@
 #include "apps/pipeline/gltf_writer.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
