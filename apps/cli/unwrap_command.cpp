@@ -15,6 +15,7 @@
 #include "apps/cli/command.hpp"
 #include "apps/cli/run_guard.hpp"
 #include "apps/pipeline/configuration.hpp"
+#include "apps/pipeline/gltf_writer.hpp"
 #include "apps/pipeline/pictures.hpp"
 #include "apps/pipeline/pipeline.hpp"
 #include "core/atomic_file.hpp"
@@ -115,6 +116,8 @@ void run_unwrap(const UnwrapArguments& arguments) {
     // The model's four views side by side at half the texture's size: two textures wide.
     pictures.view_size = std::max(1, arguments.picture_size / 2);
     write_pictures(atlas, arguments.pictures_dir, pictures);
+  }
+  if (!arguments.pictures_dir.empty() && is_gltf_path(arguments.output)) {
     const std::string texture = (std::filesystem::path(arguments.pictures_dir) /
                                  (arguments.gltf_texture == "checker" ? "atlas_checker.png" : "atlas_normal_map.png"))
                                     .string();

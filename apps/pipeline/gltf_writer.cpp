@@ -52,9 +52,14 @@ int add_accessor(tinygltf::Model& model, int buffer_view, int component_type, in
 
 }  // namespace
 
-void write_gltf(const Atlas& atlas, const std::string& path, std::string_view texture_png) {
+bool is_gltf_path(const std::string& path) {
   const std::string extension = file_extension(path);
-  if (extension != "gltf" && extension != "glb") throw InputError(path + ": a glTF file ends in .gltf or .glb");
+  return extension == "gltf" || extension == "glb";
+}
+
+void write_gltf(const Atlas& atlas, const std::string& path, std::string_view texture_png) {
+  if (!is_gltf_path(path)) throw InputError(path + ": a glTF file ends in .gltf or .glb");
+  const bool binary = file_extension(path) == "glb";
   const Mesh& mesh = atlas.mesh;
   if (atlas.uv_faces.size() != mesh.faces.size())
     throw InputError(path + ": the atlas has " + std::to_string(atlas.uv_faces.size()) + " uv faces for " +
@@ -143,8 +148,7 @@ void write_gltf(const Atlas& atlas, const std::string& path, std::string_view te
   if (!parent.empty()) std::filesystem::create_directories(parent, error);
   std::ostringstream bytes;
   tinygltf::TinyGLTF serializer;
-  if (!serializer.WriteGltfSceneToStream(&model, bytes, /*prettyPrint=*/extension == "gltf",
-                                         /*writeBinary=*/extension == "glb"))
+  if (!serializer.WriteGltfSceneToStream(&model, bytes, /*prettyPrint=*/!binary, /*writeBinary=*/binary))
     throw InputError(path + ": the glTF could not be serialized");
   write_file_atomically(path, bytes.str());
 }

@@ -12,6 +12,9 @@
 
 namespace fa {
 
+//! True when `path` ends in .gltf or .glb (case ignored): the files write_gltf writes.
+bool is_gltf_path(const std::string& path);
+
 //! Writes `atlas` to `path`: JSON with the buffer embedded as a data URI for ".gltf", the binary
 //! container for ".glb" (by the extension, case ignored). A non-empty `texture_png` (the bytes of
 //! a PNG, as the pictures step writes them, row 0 at the top) is embedded as the base colour of an

@@ -323,8 +323,7 @@ Atlas unwrap_soup(const PolygonSoup& soup, const UnwrapOptions& options, Progres
 }
 
 void write_atlas(const Atlas& atlas, const std::string& path, std::string_view texture_png) {
-  const std::string extension = file_extension(path);
-  if (extension == "gltf" || extension == "glb") write_gltf(atlas, path, texture_png);
+  if (is_gltf_path(path)) write_gltf(atlas, path, texture_png);
   else write_obj(atlas, path);
 }
 
