@@ -200,19 +200,6 @@ TEST(CoarseToFine, TheAffineProlongationKeepsTheCoarseOptimum) {
   }
 }
 
-// A flat unit square of 20 × 20 cells mapped to itself.
-UnfoldingDomain unit_square_to_itself() {
-  const Mesh square = shapes::grid(20, 20, 1.0, 1.0);
-  std::vector<Vec2> identity;
-  for (const Vec3& p : square.positions) identity.push_back(p.head<2>());
-  return make_unfolding_domain(chart_of(square), identity, ScaffoldOptions{}, "square");
-}
-
-int centre_of_square(const UnfoldingDomain& domain) {
-  for (int v = 0; v < domain.num_chart_vertices; ++v)
-    if ((domain.positions[v].head<2>() - Vec2(0.5, 0.5)).norm() < 1e-9) return v;
-  return -1;
-}
 
 TEST(CoarseToFine, UntangleMendsAFoldAndMovesOnlyVerticesNearIt) {
   // The fold of RepairFlipsMendsAFoldAndBarelyMovesTheRest: what untangle() does not need to move

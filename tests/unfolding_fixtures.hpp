@@ -14,6 +14,7 @@
 #include "core/shapes.hpp"
 #include "core/topology.hpp"
 #include "core/validation.hpp"
+#include "solvers/unfold/unfolding_domain.hpp"
 
 namespace fa::fixtures {
 
@@ -100,6 +101,21 @@ inline Chart wavy_patch_with_filled_hole(int n = 24) {
     if ((centroid.head<2>() - Eigen::Vector2d(1.2, 0.9)).norm() < 0.35) chart.face_source[f] = -1;
   }
   return chart;
+}
+
+// A flat unit square of 20 × 20 cells mapped to itself.
+inline UnfoldingDomain unit_square_to_itself() {
+  const Mesh square = shapes::grid(20, 20, 1.0, 1.0);
+  std::vector<Vec2> identity;
+  for (const Vec3& p : square.positions) identity.push_back(p.head<2>());
+  return make_unfolding_domain(chart_of(square), identity, ScaffoldOptions{}, "square");
+}
+
+// The vertex at the square's centre (−1 if there is none).
+inline int centre_of_square(const UnfoldingDomain& domain) {
+  for (int v = 0; v < domain.num_chart_vertices; ++v)
+    if ((domain.positions[v].head<2>() - Vec2(0.5, 0.5)).norm() < 1e-9) return v;
+  return -1;
 }
 
 }  // namespace fa::fixtures

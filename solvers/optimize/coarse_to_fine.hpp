@@ -30,6 +30,7 @@
 #include <optional>
 #include <vector>
 
+#include "solvers/optimize/outlier_relaxation.hpp"
 #include "solvers/unfold/unfolding_domain.hpp"
 #include "solvers/unfold/unfolding_objective.hpp"
 
@@ -74,6 +75,13 @@ struct CoarseToFineOptions {
   //! triangles that straddle coarse edges, which would otherwise take the global iterations
   //! many steps that each halve it.
   int local_sweeps = 4;
+  //! After the local sweeps, vertex-local moves around the triangles that still hold far more than
+  //! their share of the energy (solvers/optimize/outlier_relaxation.hpp; options
+  //! `prolongation_outlier_factor` (default 20), `prolongation_outlier_rounds` (default 0: off)).
+  //! Off by default: with the affine prolongation 20 rounds cut kitten_106k's fine iterations by a
+  //! third at lower stretch, but armadillo_86k's new chart shapes pack worse (image error +9 %),
+  //! and with the mean-value one they lower the stretch but add iterations (bench/README.md).
+  OutlierRelaxationOptions outliers = {.factor = 20.0, .rings = 2, .rounds = 0};
   //! Local/global iterations of ARAP (solvers/unfold/arap.hpp) over the chart's inside, its boundaries
   //! held, from the carried-over map, before the local sweeps (relax_inside_by_arap; default 10,
   //! option `prolongation_arap_iterations`; 0 never). Only after the mean-value prolongation (also

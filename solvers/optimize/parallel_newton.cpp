@@ -74,6 +74,15 @@ void parallel_newton_sweep(UnfoldingDomain& domain, const UnfoldingObjective& ob
     }
 }
 
+void relax_vertices(UnfoldingDomain& domain, const UnfoldingObjective& objective, const std::vector<int>& vertices,
+                    const ParallelNewtonOptions& options, int rounds) {
+  for (int round = 0; round < rounds; ++round) {
+    const UnfoldingObjective::Sums global =
+        objective.uses_global_scale() ? objective.sums() : UnfoldingObjective::Sums{};
+    for (int v : vertices) newton_step(domain, objective, global, v, options);
+  }
+}
+
 OptimizationReport ParallelNewtonOptimizer::optimize(UnfoldingDomain& domain, const StretchMetric& metric,
                                                      std::uint64_t, Progress& progress) const {
   auto sweep = [&](int, const UnfoldingObjective& objective) { parallel_newton_sweep(domain, objective, options_); };

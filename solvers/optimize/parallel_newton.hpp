@@ -33,4 +33,9 @@ class ParallelNewtonOptimizer : public Optimizer {
 void parallel_newton_sweep(UnfoldingDomain& domain, const UnfoldingObjective& objective,
                            const ParallelNewtonOptions& options);
 
+//! Vertex-local moves of `vertices` only, one after another in the given order, `rounds` times
+//! (the global sums taken afresh each round).
+void relax_vertices(UnfoldingDomain& domain, const UnfoldingObjective& objective, const std::vector<int>& vertices,
+                    const ParallelNewtonOptions& options, int rounds);
+
 }  // namespace fa

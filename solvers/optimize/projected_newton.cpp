@@ -52,6 +52,12 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   options.read("prolongation_local_sweeps", coarse_to_fine.local_sweeps);
   options.read("prolongation_repair_rings", coarse_to_fine.repair_rings);
   options.read("prolongation_arap_iterations", coarse_to_fine.arap_iterations);
+  options.read("prolongation_outlier_factor", coarse_to_fine.outliers.factor);
+  options.read("prolongation_outlier_rounds", coarse_to_fine.outliers.rounds);
+  if (!(coarse_to_fine.outliers.factor > 1.0))
+    throw ConfigError(options.where() + ": prolongation_outlier_factor must be > 1");
+  if (coarse_to_fine.outliers.rounds < 0)
+    throw ConfigError(options.where() + ": prolongation_outlier_rounds must be >= 0");
   options.read("cut_step_retries", cut_step_retries);
   if (cut_step_retries < 0) throw ConfigError(options.where() + ": cut_step_retries must be >= 0");
   options.read_choice("prolongation", coarse_to_fine.prolongation,
@@ -161,6 +167,8 @@ void ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, 
         parallel_newton_sweep(domain, objective, local);
         retriangulate_scaffold(domain);
       }
+      if (relax_outlier_triangles(domain, objective, options_.coarse_to_fine.outliers) > 0)
+        retriangulate_scaffold(domain);
       const double coarse_energy = objective.total();  // +inf if any triangle is flipped
       better = coarse_energy < energy;
       if (better) energy = coarse_energy;

@@ -77,8 +77,9 @@ struct ProjectedNewtonOptions {
   //! is optimized the same way. Options `coarse_to_fine_min_triangles` (default 4000; 0 never),
   //! `coarse_level` (edge-collapse (default) | delaunay), `coarsening` (default 10),
   //! `prolongation` (mean-value (default) | affine), `prolongation_repair_rings` (default 2),
-  //! `prolongation_arap_iterations` (default 10; after the mean-value prolongation only) and
-  //! `prolongation_local_sweeps` (default 4).
+  //! `prolongation_arap_iterations` (default 10; after the mean-value prolongation only),
+  //! `prolongation_local_sweeps` (default 4), `prolongation_outlier_factor` (default 20) and
+  //! `prolongation_outlier_rounds` (default 0: off).
   CoarseToFineOptions coarse_to_fine;
   void read(OptionReader& options);
 };
