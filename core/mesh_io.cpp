@@ -33,7 +33,8 @@ std::string file_extension(const std::string& path) {
 }
 
 bool is_supported_mesh_extension(const std::string& extension) {
-  return extension == "obj" || extension == "off" || extension == "ply" || extension == "stl";
+  return extension == "obj" || extension == "off" || extension == "ply" || extension == "stl" || extension == "gltf" ||
+         extension == "glb";
 }
 
 PolygonSoup read_polygon_soup(const std::string& path) {
@@ -44,7 +45,7 @@ PolygonSoup read_polygon_soup(const std::string& path) {
   const std::string extension = file_extension(path);
   if (!is_supported_mesh_extension(extension))
     throw InputError(path + ": unknown extension '" + (extension.empty() ? "" : "." + extension) +
-                     "' (supported: .obj, .off, .ply, .stl)");
+                     "' (supported: .obj, .off, .ply, .stl, .gltf, .glb)");
   if (!std::ifstream(path, std::ios::binary).good()) throw InputError(path + ": cannot open the file for reading");
   if (fs::file_size(path, error) == 0) throw InputError(path + ": the file is empty");
 
@@ -59,15 +60,16 @@ PolygonSoup read_polygon_soup(const std::string& path) {
 
 PolygonSoup parse_polygon_soup(std::string_view bytes, const std::string& format, const std::string& path) {
   if (!is_supported_mesh_extension(format))
-    throw InputError(path + ": unknown mesh format '" + format + "' (supported: obj, off, ply, stl)");
+    throw InputError(path + ": unknown mesh format '" + format + "' (supported: obj, off, ply, stl, gltf, glb)");
   PolygonSoup soup;
   soup.path = path;
   soup.format = format;
   if (format == "obj") io::read_obj(bytes, soup);
   else if (format == "off") io::read_off(bytes, soup);
   else if (format == "ply") io::read_ply(bytes, soup);
-  else io::read_stl(bytes, soup);
-  if (format == "stl") {
+  else if (format == "stl") io::read_stl(bytes, soup);
+  else io::read_gltf(bytes, soup);
+  if (format == "stl" || format == "gltf" || format == "glb") {
     const std::vector<int> new_index = weld_identical_positions(soup.positions);
     for (std::vector<int>& polygon : soup.polygons)
       for (int& v : polygon)

@@ -38,13 +38,15 @@ void read_obj(std::string_view bytes, PolygonSoup& soup);
 void read_off(std::string_view bytes, PolygonSoup& soup);
 void read_ply(std::string_view bytes, PolygonSoup& soup);
 void read_stl(std::string_view bytes, PolygonSoup& soup);
+//! glTF 2.0, JSON or binary (told apart by the bytes); soup.path's folder holds external buffers.
+void read_gltf(std::string_view bytes, PolygonSoup& soup);
 
 }  // namespace fa::io
 
 namespace fa {
 
 //! What read_polygon_soup does with a file's bytes once read: parses `bytes` as `format` ("obj",
-//! "off", "ply" or "stl"; STL welded), naming `path` in errors. For callers that hold the bytes
+//! "off", "ply", "stl", "gltf" or "glb"; STL and glTF welded), naming `path` in errors. For callers that hold the bytes
 //! already (the fuzzers of bench/fuzz).
 //! \throw InputError naming `path` when the format is unknown or the parser rejects the bytes.
 PolygonSoup parse_polygon_soup(std::string_view bytes, const std::string& format, const std::string& path);
