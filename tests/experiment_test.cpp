@@ -79,10 +79,29 @@ TEST_F(ExperimentTest, RejectsGlobsAndPathsThatMatchNothing) {
   const std::string path = load_error("meshes: [meshes/missing.obj]\n");
   EXPECT_NE(path.find("'meshes/missing.obj'"), std::string::npos) << path;
   EXPECT_NE(path.find("is not a file"), std::string::npos) << path;
+  // A name longer than the system takes is not a file either, rather than a filesystem_error
+  // (found by the experiment fuzzer).
+  const std::string long_name = load_error("meshes: [" + std::string(5000, 'm') + ".obj]\n");
+  EXPECT_NE(long_name.find("is not a file"), std::string::npos) << long_name;
 
   EXPECT_NE(load_error("meshes: ['meshes/*.obj']\nexclude: ['*.obj']\n").find("drops every mesh"),
             std::string::npos);
   EXPECT_NE(load_error("seeds: [1]\n").find("'meshes' is missing"), std::string::npos);
+}
+
+TEST_F(ExperimentTest, AMissingBaseConfigurationIsAnErrorOfTheExperiment) {
+  // Found by the experiment fuzzer: the message named only the missing file, not the experiment
+  // that asks for it.
+  const std::string path = dir_ / "experiment.yaml";
+  write_text(path, "config: nowhere.yaml\nmeshes: [meshes/ball.obj]\n");
+  try {
+    load_experiment(path);
+    FAIL() << "no error for a missing base configuration";
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind(path + ": 'config': ", 0), 0u) << message;
+    EXPECT_NE(message.find("nowhere.yaml: no such file"), std::string::npos) << message;
+  }
 }
 
 TEST_F(ExperimentTest, ValidatesEveryVariantAgainstThePlugins) {

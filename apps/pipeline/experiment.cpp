@@ -49,8 +49,11 @@ std::vector<std::string> expand_mesh_entry(const std::string& where, const fs::p
                                            const std::string& entry) {
   const std::string pattern = resolve(base_dir, entry);
   std::vector<std::string> files;
+  // The error_code overloads: a name the system refuses (too long, say) is not a file, rather than
+  // a filesystem_error no caller expects (found by the experiment fuzzer).
+  std::error_code error;
   if (!is_glob(entry)) {
-    if (!fs::is_regular_file(pattern))
+    if (!fs::is_regular_file(pattern, error))
       throw ConfigError(where + ": mesh '" + entry + "' (" + pattern + ") is not a file");
     files.push_back(pattern);
     return files;
@@ -59,7 +62,7 @@ std::vector<std::string> expand_mesh_entry(const std::string& where, const fs::p
   const int status = glob(pattern.c_str(), GLOB_BRACE | GLOB_TILDE, nullptr, &matches);
   if (status == 0) {
     for (size_t i = 0; i < matches.gl_pathc; ++i)
-      if (fs::is_regular_file(matches.gl_pathv[i])) files.emplace_back(matches.gl_pathv[i]);
+      if (fs::is_regular_file(matches.gl_pathv[i], error)) files.emplace_back(matches.gl_pathv[i]);
   }
   globfree(&matches);
   if (status != 0 && status != GLOB_NOMATCH)
@@ -221,9 +224,14 @@ Experiment load_experiment(const std::string& path) {
   reader.finish();
 
   if (!config.empty()) experiment.config_path = resolve(base_dir, config);
-  experiment.base_config =
-      clone_yaml(experiment.config_path.empty() ? YAML::Load(std::string(kDefaultConfigYaml))
-                                                : load_yaml_file(experiment.config_path));
+  try {
+    experiment.base_config =
+        clone_yaml(experiment.config_path.empty() ? YAML::Load(std::string(kDefaultConfigYaml))
+                                                  : load_yaml_file(experiment.config_path));
+  } catch (const ConfigError& e) {
+    // The base configuration's own message names only that file; say which experiment wants it.
+    throw ConfigError(path + ": 'config': " + e.what());
+  }
   apply_overrides(experiment.base_config, read_overrides(set, path + ": 'set'"), path + ": 'set'");
 
   if (!meshes) throw ConfigError(path + ": 'meshes' is missing (a list of mesh files or globs)");
