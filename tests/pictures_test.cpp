@@ -101,19 +101,20 @@ TEST(Pictures, UnwrapWritesThemWithThePicturesFlag) {
                               (dir / "pictures").string() + " --picture-size 128 --set quality.image_error.enabled=false";
   std::filesystem::create_directories(dir);
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::set<std::string> expected;
   for (const char* name : {"atlas_normal_map.png", "atlas_checker.png"}) {
     const LoadedImage image = load((dir / "pictures" / name).string());
     EXPECT_EQ(image.width, 128) << name;
     EXPECT_EQ(image.height, 128) << name;
+    expected.insert(name);
   }
   for (const char* name : {"model_charts.png", "model_textured.png", "model_signal.png"}) {
     const LoadedImage image = load((dir / "pictures" / name).string());
     EXPECT_EQ(image.width, 4 * 64) << name;  // four views of half the texture's size
     EXPECT_EQ(image.height, 64) << name;
+    expected.insert(name);
   }
   // Written through temporary files that are renamed into place: none of them is left behind.
-  const std::set<std::string> expected = {"atlas_normal_map.png", "atlas_checker.png", "model_charts.png",
-                                          "model_textured.png", "model_signal.png"};
   std::set<std::string> found;
   for (const auto& entry : std::filesystem::directory_iterator(dir / "pictures"))
     found.insert(entry.path().filename().string());
