@@ -63,15 +63,31 @@ std::vector<int> expected_records(const PolygonSoup& soup) {
   return records;
 }
 
-//! A scratch folder for the targets that need files, made once per process and left for the
-//! system's temporary-file cleaning (libFuzzer ends the process without running destructors).
-const std::filesystem::path& scratch_dir() {
-  static const std::filesystem::path dir = [] {
+//! A scratch folder for the targets that need files, made once per process and removed by its
+//! static destructor when the process exits normally (the corpus replay test; libFuzzer ends a
+//! -runs run with exit()); after a crash it stays for the system's temporary-file cleaning.
+class ScratchDir {
+ public:
+  ScratchDir() {
     std::string pattern = (std::filesystem::temp_directory_path() / "featureatlas_fuzz_XXXXXX").string();
     if (!mkdtemp(pattern.data())) fail("cannot make a scratch folder");
-    return std::filesystem::path(pattern);
-  }();
-  return dir;
+    path_ = pattern;
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+const std::filesystem::path& scratch_dir() {
+  static const ScratchDir dir;
+  return dir.path();
 }
 
 }  // namespace
