@@ -4,10 +4,6 @@ set -euo pipefail
 packages=(build-essential cmake ccache libeigen3-dev libceres-dev libtbb-dev libbenchmark-dev libgtest-dev
           libopenmesh-dev libyaml-cpp-dev libstb-dev libcli11-dev nlohmann-json3-dev libcgal-dev
           libsuitesparse-dev libtinygltf-dev
-          # CHOLMOD's dense kernels through OpenBLAS (one thread: the charts run in parallel, and a
-          # BLAS without threads gives the same bytes for any thread count) rather than the generic
-          # ATLAS that libsuitesparse-dev pulls in: the Newton factorizations are 8-12 % faster.
-          libopenblas0-serial
           clang libclang-rt-14-dev llvm  # the sanitized build and the fuzzers (scripts/sanitize.sh)
           pybind11-dev python3-dev python3-numpy python3-pytest)  # the Python module and its tests
 # snakemake (bench/Snakefile) pulls in ~95 MB of Python packages: only CI, which tests the
