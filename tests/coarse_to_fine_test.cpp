@@ -18,11 +18,6 @@ namespace {
 
 using namespace fixtures;
 
-std::unique_ptr<StretchMetric> green_lagrange() {
-  register_metrics();
-  return StretchMetricRegistry::instance().create(YAML::Node("green-lagrange"), "metric");
-}
-
 UnfoldingDomain floater_domain(const Chart& chart) {
   return make_unfolding_domain(chart, floater_parameterization(chart.mesh, "chart"), ScaffoldOptions{},
                                "chart");

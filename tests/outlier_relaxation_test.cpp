@@ -10,11 +10,6 @@ namespace {
 
 using namespace fixtures;
 
-std::unique_ptr<StretchMetric> green_lagrange() {
-  register_metrics();
-  return StretchMetricRegistry::instance().create(YAML::Node("green-lagrange"), "metric");
-}
-
 TEST(OutlierRelaxation, AnIsometryHasNoOutliersAndDoesNotMove) {
   UnfoldingDomain domain = unit_square_to_itself();
   const auto metric = green_lagrange();

@@ -14,6 +14,7 @@
 #include "core/shapes.hpp"
 #include "core/topology.hpp"
 #include "core/validation.hpp"
+#include "metrics/register.hpp"
 #include "solvers/unfold/unfolding_domain.hpp"
 
 namespace fa::fixtures {
@@ -101,6 +102,12 @@ inline Chart wavy_patch_with_filled_hole(int n = 24) {
     if ((centroid.head<2>() - Eigen::Vector2d(1.2, 0.9)).norm() < 0.35) chart.face_source[f] = -1;
   }
   return chart;
+}
+
+// The registered Green-Lagrange metric, as the configuration names it.
+inline std::unique_ptr<StretchMetric> green_lagrange() {
+  register_metrics();
+  return StretchMetricRegistry::instance().create(YAML::Node("green-lagrange"), "metric");
 }
 
 // A flat unit square of 20 × 20 cells mapped to itself.
