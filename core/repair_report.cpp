@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "core/validation.hpp"
+#include "core/repair_report.hpp"
 
 namespace fa {
 namespace {

@@ -7,10 +7,11 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "core/mesh.hpp"
-#include "core/validation.hpp"
+#include "core/repair_report.hpp"
 
 namespace fa::gluing {
 
@@ -116,8 +117,11 @@ std::vector<Face> faces_from_corners(const std::vector<int>& corner_vertex);
 //! Orients every glued component consistently by breadth-first search; a glued edge that
 //! contradicts the orientation found so far (only possible on a non-orientable surface) is cut.
 //! Flips the faces so that each component keeps the winding of most of its faces; counts the
-//! flips and cuts in `report`.
-void orient_components(std::vector<Face>& faces, Gluing& gluing, RepairReport& report);
+//! flips and cuts in `report`. `before_first_cut`, if given, sees the faces and gluing just before
+//! the first cut: some components flipped already, which keeps every fan, and no edge cut.
+void orient_components(
+    std::vector<Face>& faces, Gluing& gluing, RepairReport& report,
+    const std::function<void(const std::vector<Face>&, const Gluing&)>& before_first_cut = {});
 
 //! Cuts loose (unglues all edges of) every face on an edge that, with the current fans
 //! (`split_faces`), is still shared by faces that are not a glued pair. Returns the number of
