@@ -74,9 +74,11 @@ std::vector<Face> faces_from_corners(const std::vector<int>& corner_vertex) {
   return faces;
 }
 
-void orient_components(std::vector<Face>& faces, Gluing& gluing, RepairReport& report) {
+void orient_components(std::vector<Face>& faces, Gluing& gluing, RepairReport& report,
+                       const std::function<void(const std::vector<Face>&, const Gluing&)>& before_first_cut) {
   const int n = static_cast<int>(faces.size());
   std::vector<int> flip(n, kNone);
+  bool any_cut = false;
   for (int seed = 0; seed < n; ++seed) {
     if (flip[seed] != kNone) continue;
     std::vector<int> component{seed};
@@ -95,6 +97,8 @@ void orient_components(std::vector<Face>& faces, Gluing& gluing, RepairReport& r
           flip[g] = wanted;
           component.push_back(g);
         } else if (flip[g] != wanted) {
+          if (before_first_cut && !any_cut) before_first_cut(faces, gluing);
+          any_cut = true;
           gluing.cut(faces, f, k);
           ++cuts;
         }

@@ -264,13 +264,10 @@ ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptio
   // The input's non-manifold vertices are those with several fans before orientation cuts any
   // edge. Flipping faces keeps every fan, so without cuts they are counted on the first split
   // below, which spares a split of every corner (a tenth of a 1.7M-face scan's validation).
-  const std::vector<Face> unoriented_faces = faces;
-  const Gluing unoriented_gluing = gluing;
-  orient_components(faces, gluing, report);
-  if (report.orientation_cut_edges > 0) {
+  orient_components(faces, gluing, report, [&](const std::vector<Face>& uncut_faces, const Gluing& uncut_gluing) {
     int fans_added = 0;
-    split_into_fans(unoriented_faces, unoriented_gluing, nv, fans_added, report.non_manifold_vertices);
-  }
+    split_into_fans(uncut_faces, uncut_gluing, nv, fans_added, report.non_manifold_vertices);
+  });
   std::vector<int> corner_vertex;
   for (bool first = true;; first = false) {
     int fans_added = 0, split_vertices = 0;

@@ -230,8 +230,8 @@ TEST_F(MeshIo, AFileWhoseOnlyFaceRepeatsAVertexIsAnError) {
   EXPECT_NE(message.find("1 repeated-index"), std::string::npos) << message;
 }
 
-TEST_F(MeshIo, MoebiusStripIsCutOpenAndReported) {
-  // A Moebius strip of 8 quads: a closed band whose ends are glued with a half twist.
+// A Moebius strip of 8 quads as OBJ text: a closed band whose ends are glued with a half twist.
+std::string moebius_strip_obj() {
   std::string obj;
   const int n = 8;
   for (int i = 0; i < n; ++i) {
@@ -249,6 +249,11 @@ TEST_F(MeshIo, MoebiusStripIsCutOpenAndReported) {
     if (i == n - 1) std::swap(c, d);  // the half twist
     obj += "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + " " + std::to_string(d) + "\n";
   }
+  return obj;
+}
+
+TEST_F(MeshIo, MoebiusStripIsCutOpenAndReported) {
+  const std::string obj = moebius_strip_obj();
   const std::string path = write("moebius.obj", obj);
   const ValidatedMesh loaded = load_mesh(path);
   EXPECT_EQ(loaded.report.non_orientable_components, 1);
@@ -259,6 +264,17 @@ TEST_F(MeshIo, MoebiusStripIsCutOpenAndReported) {
   EXPECT_EQ(info[0].euler_characteristic, 1);
   EXPECT_EQ(info[0].boundary_loops, 1);
   EXPECT_NE(load_error(path, true).find("non-orientable"), std::string::npos);
+}
+
+TEST_F(MeshIo, NonManifoldVerticesAreCountedBeforeAnOrientationCut) {
+  // The strip's cut gives the ends of the cut edge two fans each, which the file's surface does
+  // not have; the bowtie beside it (two triangles sharing only vertex 17) has one.
+  const std::string obj = moebius_strip_obj() +
+                          "v 5 0 0\nv 6 0 0\nv 6 1 0\nv 4 0 0\nv 4 -1 0\n"
+                          "f 17 18 19\nf 17 20 21\n";
+  const ValidatedMesh loaded = load_mesh(write("moebius_bowtie.obj", obj));
+  EXPECT_GE(loaded.report.orientation_cut_edges, 1);
+  EXPECT_EQ(loaded.report.non_manifold_vertices, 1);
 }
 
 TEST_F(MeshIo, WeldsOnlyIdenticalPositions) {
