@@ -13,27 +13,12 @@
 #include "apps/pipeline/restore_faces.hpp"
 #include "core/errors.hpp"
 #include "core/validation.hpp"
+#include "tests/soup_records.hpp"
 
 namespace fa {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The input face record of every output triangle, as the README documents the triangulation:
-// an n-gon gives n − 2 triangles once repeated consecutive corners are merged, and a face with
-// fewer than three distinct corners one triangle.
-std::vector<int> expected_records(const PolygonSoup& soup) {
-  std::vector<int> records;
-  for (size_t p = 0; p < soup.polygons.size(); ++p) {
-    std::vector<int> merged;
-    for (int v : soup.polygons[p])
-      if (merged.empty() || merged.back() != v) merged.push_back(v);
-    while (merged.size() > 1 && merged.front() == merged.back()) merged.pop_back();
-    const size_t triangles = merged.size() < 3 ? 1 : merged.size() - 2;
-    records.insert(records.end(), triangles, soup.polygon_record[p]);
-  }
-  return records;
-}
 
 // An atlas of the validated mesh as the pipeline would hand it over: every face its own UV
 // triangle, charts by face number modulo 3 (so that a neighbour's chart often lacks a corner).
@@ -54,7 +39,7 @@ Atlas stand_in_atlas(const ValidatedMesh& input) {
 // kept faces' UVs untouched, duplicates on their twin's UVs, every UV index valid.
 void expect_every_input_face(const PolygonSoup& soup, const ValidatedMesh& input, const Atlas& before,
                              const Atlas& after) {
-  const std::vector<int> records = expected_records(soup);
+  const std::vector<int> records = expected_face_records(soup);
   ASSERT_EQ(after.mesh.num_faces(), static_cast<int>(records.size()));
   ASSERT_EQ(after.input_face, records);
   ASSERT_EQ(after.uv_faces.size(), records.size());
@@ -187,7 +172,7 @@ TEST(RestoreFaces, UnwrapKeepsEveryFaceOfDefectiveMeshes) {
     const ValidatedMesh input = validate_and_repair(soup);
     Progress quiet;
     const Atlas atlas = unwrap_file(path, options, quiet);
-    EXPECT_EQ(atlas.input_face, expected_records(soup));
+    EXPECT_EQ(atlas.input_face, expected_face_records(soup));
     EXPECT_EQ(atlas.report["input"]["restored_faces"].get<size_t>(), input.dropped_faces.size());
     EXPECT_EQ(atlas.report["stretch"]["triangles"].get<int>(), input.mesh.num_faces());
     for (const Face& t : atlas.uv_faces)

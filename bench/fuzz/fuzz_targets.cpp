@@ -21,6 +21,7 @@
 #include "core/errors.hpp"
 #include "core/mesh_readers.hpp"
 #include "core/validation.hpp"
+#include "tests/soup_records.hpp"
 
 namespace fa::fuzz {
 namespace {
@@ -45,22 +46,6 @@ void check_message(const Error& error, const std::string& name) {
 
 std::set<int> readable_records(const PolygonSoup& soup) {
   return {soup.polygon_record.begin(), soup.polygon_record.end()};
-}
-
-//! The face record of every output triangle as the README documents the triangulation: an n-gon
-//! gives n − 2 triangles once repeated consecutive corners are merged, a face with fewer than three
-//! distinct corners one triangle.
-std::vector<int> expected_records(const PolygonSoup& soup) {
-  std::vector<int> records;
-  for (size_t p = 0; p < soup.polygons.size(); ++p) {
-    std::vector<int> merged;
-    for (int v : soup.polygons[p])
-      if (merged.empty() || merged.back() != v) merged.push_back(v);
-    while (merged.size() > 1 && merged.front() == merged.back()) merged.pop_back();
-    const size_t triangles = merged.size() < 3 ? 1 : merged.size() - 2;
-    records.insert(records.end(), triangles, soup.polygon_record[p]);
-  }
-  return records;
 }
 
 //! A scratch folder for the targets that need files, made once per process and removed by its
@@ -197,7 +182,7 @@ void unwrap_tiny(std::string_view bytes) {
   check(atlas.input_face.size() == mesh.faces.size() && atlas.uv_faces.size() == mesh.faces.size() &&
             atlas.face_chart.size() == mesh.faces.size(),
         "the atlas's per-face arrays differ in length");
-  check(atlas.input_face == expected_records(soup),
+  check(atlas.input_face == expected_face_records(soup),
         "the atlas does not hold every triangle of every readable face record, in input order");
   for (const Face& face : mesh.faces)
     for (int v : face) check(v >= 0 && v < mesh.num_vertices(), "an atlas face index out of range");
