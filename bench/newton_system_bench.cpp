@@ -58,8 +58,8 @@ void BM_NewtonFactorization(benchmark::State& state) {
 BENCHMARK(BM_NewtonFactorization)->ArgName("configuration")->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 
 // The simplicial/supernodal threshold (NewtonSolveOptions::supernodal_min_unknowns): numeric
-// factorization and one solve of an analyzed pattern, by each solver, on patches of 40² to 130²
-// vertices (about 3k to 34k unknowns).
+// factorization and one solve of an analyzed pattern, by each solver, on patches of 20² to 130²
+// vertices (about 0.8k to 34k unknowns).
 void BM_NewtonFactorizationBySize(benchmark::State& state) {
   static std::map<int, fixtures::NewtonProblem> problems;
   const int n = static_cast<int>(state.range(0));
@@ -83,7 +83,7 @@ void BM_NewtonFactorizationBySize(benchmark::State& state) {
 }
 BENCHMARK(BM_NewtonFactorizationBySize)
     ->ArgNames({"side", "supernodal"})
-    ->ArgsProduct({{40, 60, 80, 100, 130}, {0, 1}})
+    ->ArgsProduct({{20, 30, 40, 60, 80, 100, 130}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
