@@ -9,6 +9,7 @@
 #include "api/arrays.hpp"
 #include "api/call.hpp"
 #include "apps/pipeline/builtin.hpp"
+#include "apps/pipeline/chart_budget.hpp"
 #include "apps/pipeline/configuration.hpp"
 #include "apps/pipeline/experiment.hpp"
 #include "apps/pipeline/image_quality.hpp"
@@ -56,7 +57,9 @@ SegmentResult segment(const MeshInput& mesh, const UnwrapSettings& settings) {
   std::unique_ptr<Segmenter> segmenter;
   try {
     validate_config(options.config);
-    segmenter = SegmenterRegistry::instance().create(options.config["segmenter"], "segmenter");
+    // The budgets need unfolded charts: segmenting alone gives the segmenter's charts.
+    segmenter = SegmenterRegistry::instance().create(read_segmenter_section(options.config["segmenter"]).segmenter,
+                                                     "segmenter");
   } catch (const ConfigError& e) {
     throw ConfigError(config_name + ": " + e.what());
   }

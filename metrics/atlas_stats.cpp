@@ -24,6 +24,18 @@ double weighted_percentile(std::vector<std::pair<double, double>> figure_weight,
   return figure_weight.back().first;
 }
 
+// The input (non-filler) triangles of `chart`, numbered `number`.
+void add_chart_samples(const ChartUV& chart, int number, std::vector<StretchSample>& samples) {
+  const Mesh& mesh = chart.chart.mesh;
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    if (chart.chart.is_filler(f)) continue;
+    const Face& t = mesh.faces[f];
+    samples.push_back({flatten_triangle(mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]),
+                       {chart.uv[t[0]], chart.uv[t[1]], chart.uv[t[2]]},
+                       number});
+  }
+}
+
 }  // namespace
 
 nlohmann::json AtlasStretchStats::to_json() const {
@@ -112,16 +124,13 @@ AtlasStretchStats measure_stretch(const std::vector<StretchSample>& samples, con
 
 AtlasStretchStats measure_stretch(const std::vector<ChartUV>& charts, const StretchStatsOptions& options) {
   std::vector<StretchSample> samples;
-  for (size_t c = 0; c < charts.size(); ++c) {
-    const Mesh& mesh = charts[c].chart.mesh;
-    for (int f = 0; f < mesh.num_faces(); ++f) {
-      if (charts[c].chart.is_filler(f)) continue;
-      const Face& t = mesh.faces[f];
-      samples.push_back({flatten_triangle(mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]),
-                         {charts[c].uv[t[0]], charts[c].uv[t[1]], charts[c].uv[t[2]]},
-                         static_cast<int>(c)});
-    }
-  }
+  for (size_t c = 0; c < charts.size(); ++c) add_chart_samples(charts[c], static_cast<int>(c), samples);
+  return measure_stretch(samples, options);
+}
+
+AtlasStretchStats measure_stretch(const ChartUV& chart, const StretchStatsOptions& options) {
+  std::vector<StretchSample> samples;
+  add_chart_samples(chart, 0, samples);
   return measure_stretch(samples, options);
 }
 

@@ -56,6 +56,9 @@ AtlasStretchStats measure_stretch(const std::vector<StretchSample>& samples, con
 //! Over the input (non-filler) faces of `charts`, each chart numbered by its index.
 AtlasStretchStats measure_stretch(const std::vector<ChartUV>& charts, const StretchStatsOptions& options = {});
 
+//! Over the input faces of one chart, with the chart's own ρ.
+AtlasStretchStats measure_stretch(const ChartUV& chart, const StretchStatsOptions& options = {});
+
 //! Over an atlas: positions and faces of `mesh`, texture corners `uv[uv_faces[f][k]]`, charts
 //! `face_chart[f]` (all #F).
 AtlasStretchStats measure_stretch(const Mesh& mesh, const std::vector<Vec2>& uv, const std::vector<Face>& uv_faces,

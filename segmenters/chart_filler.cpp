@@ -286,4 +286,25 @@ void merge_small_charts(std::vector<Chart>& charts, int min_input_faces, FillerT
   charts.resize(kept);
 }
 
+std::vector<std::uint64_t> boundary_input_edge_keys(const Chart& chart) {
+  std::vector<std::uint64_t> keys;
+  for (const auto& [key, side] : boundary_input_edges(chart)) keys.push_back(key);
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  return keys;
+}
+
+std::optional<Chart> glue_neighbour_charts(const Chart& host, const Chart& piece) {
+  std::unordered_map<std::uint64_t, InputEdgeSide> host_sides;
+  for (const auto& [key, side] : boundary_input_edges(host)) host_sides.emplace(key, side);
+  std::vector<std::pair<InputEdgeSide, InputEdgeSide>> shared;
+  for (const auto& [key, side] : boundary_input_edges(piece)) {
+    const auto it = host_sides.find(key);
+    if (it != host_sides.end()) shared.push_back({it->second, side});
+  }
+  if (shared.empty()) return std::nullopt;
+  FillerTrimReport ignored;
+  return glue_charts(host, piece, shared, ignored);
+}
+
 }  // namespace fa

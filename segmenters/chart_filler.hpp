@@ -7,6 +7,8 @@
 // is below rounding (inverted_triangles.obj: 9 input faces among 2735 filler faces, four of them
 // at relative area 1e-12). The filler a chart needs is what closes the holes of its input faces.
 
+#include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/chart.hpp"
@@ -38,5 +40,16 @@ std::vector<Chart> trim_chart_filler(Chart chart, FillerTrimReport* report = nul
 //! by the length of the shared boundary; the smallest charts go first, and merging repeats until
 //! nothing changes. A chart no neighbour takes stays as it is. The host keeps its profile and region.
 void merge_small_charts(std::vector<Chart>& charts, int min_input_faces, FillerTrimReport* report = nullptr);
+
+//! The input edges on the boundary of `chart`, each as one key of its two input vertices (either
+//! order gives the same key), sorted and without repeats: two charts of one component are
+//! neighbours when their lists meet.
+std::vector<std::uint64_t> boundary_input_edge_keys(const Chart& chart);
+
+//! `host` and `piece` glued along every input edge they share, as merge_small_charts glues them
+//! (trimmed of the filler the union does not need; the host's profile and region); nothing when
+//! they share no edge, the gluing is inconsistent, the union is not a disk, or trimming splits it.
+//! \pre both are charts of one component (their vertex_source names the same mesh).
+std::optional<Chart> glue_neighbour_charts(const Chart& host, const Chart& piece);
 
 }  // namespace fa

@@ -123,10 +123,12 @@ TEST(ResultsTable, SummaryHasOneRowPerMeshAndVariant) {
   std::vector<json> records = table1_records();
   records[0]["peak_memory_mb"] = 100.0;
   records[1]["peak_memory_mb"] = 200.0;
+  records[0]["report"]["seams"]["length_over_sqrt_area"] = 3.0;
+  records[1]["report"]["seams"]["length_over_sqrt_area"] = 4.5;
   const Table table = make_summary_table(records);
   ASSERT_EQ(table.rows.size(), 3u);
   EXPECT_EQ(table.rows[0], (std::vector<std::string>{"bunny", "base", "7.5", "0.250", "1.020", "–", "0.650",
-                                                     "–", "–", "–", "150", "2/2"}));
+                                                     "–", "–", "3.75", "–", "150", "2/2"}));
   EXPECT_EQ(table.rows[1].back(), "0/1");
   EXPECT_EQ(table.notes.size(), 1u);
 }

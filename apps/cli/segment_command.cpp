@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "apps/cli/command.hpp"
+#include "apps/pipeline/chart_budget.hpp"
 #include "apps/pipeline/default_config.hpp"
 #include "apps/pipeline/restore_faces.hpp"
 #include "apps/pipeline/segment_mesh.hpp"
@@ -50,7 +51,8 @@ void run_segment(const SegmentArguments& arguments) {
   if (!named) section = YAML::Load("{name: " + arguments.segmenter + "}");
   std::unique_ptr<Segmenter> segmenter;
   try {
-    segmenter = SegmenterRegistry::instance().create(section, "segmenter");
+    // The budgets need unfolded charts: segment shows the segmenter's charts before them.
+    segmenter = SegmenterRegistry::instance().create(read_segmenter_section(section).segmenter, "segmenter");
   } catch (const ConfigError& e) {
     throw ConfigError(config_name + ": " + e.what());
   }

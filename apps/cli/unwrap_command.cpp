@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -29,6 +30,8 @@ struct UnwrapArguments {
   std::string output;
   std::string config_file;
   std::vector<std::string> overrides;
+  std::optional<double> max_stretch;  //!< shorthand for --set segmenter.max_stretch=T
+  std::optional<int> max_charts;      //!< shorthand for --set segmenter.max_charts=N
   std::optional<std::uint64_t> seed;
   std::string report_file;
   std::string pictures_dir;
@@ -79,7 +82,14 @@ class ProgressPrinter {
 };
 
 void run_unwrap(const UnwrapArguments& arguments) {
-  const ConfigurationSource source{.file = arguments.config_file, .overrides = arguments.overrides};
+  std::vector<std::string> overrides = arguments.overrides;
+  if (arguments.max_stretch) {
+    char text[32];  // the shortest text that reads back as the same double
+    const auto [end, ignored] = std::to_chars(text, text + sizeof(text), *arguments.max_stretch);
+    overrides.push_back("segmenter.max_stretch=" + std::string(text, end));
+  }
+  if (arguments.max_charts) overrides.push_back("segmenter.max_charts=" + std::to_string(*arguments.max_charts));
+  const ConfigurationSource source{.file = arguments.config_file, .overrides = overrides};
   const std::string config_name = configuration_name(source);
   const UnwrapOptions options = make_unwrap_options(source, arguments.seed, arguments.strict);
 
@@ -152,6 +162,14 @@ const CommandRegistrar registrar([](CLI::App& program) {
   app->add_option("--set", arguments.overrides, "override one configuration key: section.key=value (repeatable)")
       ->allow_extra_args(false)
       ->take_all();
+  app->add_option("--max-stretch", arguments.max_stretch,
+                  "distortion budget: split every chart whose stretch (default GL mean) exceeds T "
+                  "(segmenter.max_stretch; default 0: off)")
+      ->check(CLI::NonNegativeNumber);
+  app->add_option("--max-charts", arguments.max_charts,
+                  "chart budget: merge neighbouring charts, cheapest first, down to N (segmenter.max_charts; "
+                  "default 0: off)")
+      ->check(CLI::NonNegativeNumber);
   app->add_option("--seed", arguments.seed, "seed of every random choice (default: the configuration's seed)");
   app->add_option("--report", arguments.report_file, "write the JSON report to this file");
   app->add_flag("--strict", arguments.strict, "treat repairable mesh defects as errors");

@@ -15,6 +15,7 @@
 #include <tbb/task_group.h>
 
 #include "apps/pipeline/builtin.hpp"
+#include "apps/pipeline/chart_budget.hpp"
 #include "apps/pipeline/gltf_writer.hpp"
 #include "apps/pipeline/image_quality.hpp"
 #include "apps/pipeline/memory_budget.hpp"
@@ -26,6 +27,7 @@
 #include "core/topology.hpp"
 #include "core/validation.hpp"
 #include "metrics/atlas_stats.hpp"
+#include "metrics/seam_length.hpp"
 #include "segmenters/segmenter.hpp"
 #include "solvers/pack/packer.hpp"
 #include "solvers/unfold/parameterizer.hpp"
@@ -72,6 +74,7 @@ struct ConfiguredStages {
   std::unique_ptr<Parameterizer> parameterizer;
   std::unique_ptr<Packer> packer;
   QualityOptions quality;
+  ChartBudgetOptions budget;  //!< the budget keys of the segmenter section (chart_budget.hpp)
 };
 
 ConfiguredStages configure_stages(const YAML::Node& config) {
@@ -83,7 +86,9 @@ ConfiguredStages configure_stages(const YAML::Node& config) {
     root.finish();
   }
   ConfiguredStages stages;
-  stages.segmenter = SegmenterRegistry::instance().create(config["segmenter"], "segmenter");
+  const SegmenterSection segmenter = read_segmenter_section(config["segmenter"]);
+  stages.segmenter = SegmenterRegistry::instance().create(segmenter.segmenter, "segmenter");
+  stages.budget = segmenter.budget;
   stages.parameterizer = ParameterizerRegistry::instance().create(config["parameterizer"], "parameterizer");
   stages.packer = PackerRegistry::instance().create(config["packer"], "packer");
   stages.quality = read_quality_options(config["quality"]);
@@ -104,6 +109,7 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
   const std::unique_ptr<Parameterizer> parameterizer = std::move(configured.parameterizer);
   const std::unique_ptr<Packer> packer = std::move(configured.packer);
   const QualityOptions quality = std::move(configured.quality);
+  const ChartBudgetOptions& budget = configured.budget;
 
   nlohmann::json report;
   nlohmann::json& stages = report["stage_seconds"];
@@ -146,9 +152,9 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
   std::vector<std::vector<int>> component_faces(components.count);
   for (int f = 0; f < input.mesh.num_faces(); ++f) component_faces[components.face_component[f]].push_back(f);
   std::vector<Chart> charts;
-  std::vector<std::vector<int>> chart_vertex_source;  // chart vertex → vertex of input.mesh (or -1)
-  std::vector<std::vector<int>> chart_face_source;    // chart face → face of input.mesh (or -1)
   std::vector<int> chart_component;
+  // Component vertex (face) → vertex (face) of input.mesh, for the charts' tracking.
+  std::vector<std::vector<int>> component_vertex_source(components.count), component_face_source(components.count);
   nlohmann::json segmentation_report = nlohmann::json::array();
   for (int c = 0; c < components.count; ++c) {
     const Submesh part = extract_submesh(input.mesh, component_faces[c]);
@@ -163,16 +169,11 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
     }
     if (segmentation_report.size() < 100) segmentation_report.push_back(segmentation.diagnostics);
     for (Chart& chart : segmentation.charts) {
-      std::vector<int> vertex_source(chart.vertex_source.size(), -1), face_source(chart.face_source.size(), -1);
-      for (size_t v = 0; v < vertex_source.size(); ++v)
-        if (chart.vertex_source[v] >= 0) vertex_source[v] = part.vertex_source[chart.vertex_source[v]];
-      for (size_t f = 0; f < face_source.size(); ++f)
-        if (chart.face_source[f] >= 0) face_source[f] = part.face_source[chart.face_source[f]];
-      chart_vertex_source.push_back(std::move(vertex_source));
-      chart_face_source.push_back(std::move(face_source));
       chart_component.push_back(c);
       charts.push_back(std::move(chart));
     }
+    component_vertex_source[c] = part.vertex_source;
+    component_face_source[c] = part.face_source;
   }
   progress.report("segment", 1.0);
   stages["segment"] = seconds_since(start);
@@ -181,67 +182,113 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
   // Parameterize every chart; each has its own seed, and results go to fixed slots, so the
   // outcome does not depend on the number of threads.
   start = Clock::now();
-  const int num_charts = static_cast<int>(charts.size());
-  std::vector<ChartUV> unfolded(num_charts);
-  std::vector<std::string> failures(num_charts);
-  std::vector<double> chart_seconds(num_charts, 0.0);
-  std::atomic<long long> faces_done{0};
-  long long total_faces = 0;
-  for (const Chart& chart : charts) total_faces += chart.mesh.num_faces();
-  // Largest charts first, each to whichever thread is free: a mesh of a few large charts is
-  // otherwise bound by the thread whose static share holds two of them.
-  std::vector<int> by_size(num_charts);
-  std::iota(by_size.begin(), by_size.end(), 0);
-  std::stable_sort(by_size.begin(), by_size.end(),
-                   [&](int a, int b) { return charts[a].mesh.num_faces() > charts[b].mesh.num_faces(); });
-  std::atomic<int> next{0};
-  // A chart's own reports (its optimizer's sweeps) are not shown, but passed on as the stage's
-  // fraction so far: a caller's sink hears from a long chart and may cancel it (CancelledError).
-  // By faces, not charts: one large chart is most of the work on a scan.
-  auto report_faces_done = [&](long long more) {
-    progress.report("parameterize", static_cast<double>(faces_done += more) / total_faces);
-  };
-  Progress chart_progress([&](std::string_view, double) { report_faces_done(0); });
-  auto worker = [&] {
-    for (int k = next++; k < num_charts && !tbb::is_current_task_group_canceling(); k = next++) {
-      const int c = by_size[k];
-      const std::string name =
-          path + ": component " + std::to_string(chart_component[c]) + ", chart " + std::to_string(c);
-      const Clock::time_point chart_start = Clock::now();
-      try {
-        unfolded[c] = parameterizer->parameterize(charts[c], name, chart_seed(options.seed, c), chart_progress);
-      } catch (const CancelledError&) {
-        throw;
-      } catch (const Error& e) {
-        failures[c] = e.what();
+  // Unfolds a batch of charts in parallel, reporting `stage` by faces done; a failure is recorded
+  // in its chart's slot for the caller to decide about.
+  auto unfold_batch = [&](const std::vector<UnfoldRequest>& requests, std::string_view stage) {
+    const int count = static_cast<int>(requests.size());
+    std::vector<UnfoldedChart> unfolded(count);
+    std::atomic<long long> faces_done{0};
+    long long total_faces = 0;
+    for (const UnfoldRequest& request : requests) total_faces += request.chart->mesh.num_faces();
+    // Largest charts first, each to whichever thread is free: a mesh of a few large charts is
+    // otherwise bound by the thread whose static share holds two of them.
+    std::vector<int> by_size(count);
+    std::iota(by_size.begin(), by_size.end(), 0);
+    std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) {
+      return requests[a].chart->mesh.num_faces() > requests[b].chart->mesh.num_faces();
+    });
+    std::atomic<int> next{0};
+    // A chart's own reports (its optimizer's sweeps) are not shown, but passed on as the stage's
+    // fraction so far: a caller's sink hears from a long chart and may cancel it (CancelledError).
+    // By faces, not charts: one large chart is most of the work on a scan.
+    auto report_faces_done = [&](long long more) {
+      progress.report(stage, static_cast<double>(faces_done += more) / total_faces);
+    };
+    Progress chart_progress([&](std::string_view, double) { report_faces_done(0); });
+    auto worker = [&] {
+      for (int k = next++; k < count && !tbb::is_current_task_group_canceling(); k = next++) {
+        const int c = by_size[k];
+        const UnfoldRequest& request = requests[c];
+        const std::string name = path + ": component " + std::to_string(request.component) + ", chart " +
+                                 std::to_string(request.number);
+        const Clock::time_point chart_start = Clock::now();
+        UnfoldedChart& result = unfolded[c];
+        result.number = request.number;
+        result.component = request.component;
+        try {
+          result.uv = parameterizer->parameterize(*request.chart, name,
+                                                  chart_seed(options.seed, request.number), chart_progress);
+        } catch (const CancelledError&) {
+          throw;
+        } catch (const Error& e) {
+          result.failure = e.what();
+        }
+        result.seconds = seconds_since(chart_start);
+        report_faces_done(request.chart->mesh.num_faces());
       }
-      chart_seconds[c] = seconds_since(chart_start);
-      report_faces_done(charts[c].mesh.num_faces());
-    }
+    };
+    tbb::task_group workers;
+    for (int w = 0; w < std::min(count, tbb::this_task_arena::max_concurrency()); ++w) workers.run(worker);
+    workers.wait();
+    return unfolded;
   };
-  tbb::task_group workers;
-  for (int w = 0; w < std::min(num_charts, tbb::this_task_arena::max_concurrency()); ++w) workers.run(worker);
-  workers.wait();
-  for (int c = 0; c < num_charts; ++c)
-    if (!failures[c].empty()) throw SolverError(failures[c]);
+  std::vector<UnfoldedChart> unfolded;
+  {
+    std::vector<UnfoldRequest> requests;
+    for (size_t c = 0; c < charts.size(); ++c)
+      requests.push_back({&charts[c], static_cast<int>(c), chart_component[c]});
+    unfolded = unfold_batch(requests, "parameterize");
+  }
+  for (const UnfoldedChart& chart : unfolded)
+    if (!chart.failure.empty()) throw SolverError(chart.failure);
+  for (UnfoldedChart& chart : unfolded) chart.stretch = chart_stretch(chart.uv, budget);
+  charts.clear();  // each ChartUV has its chart
+  stages["parameterize"] = seconds_since(start);
+  if (budget.active()) {
+    start = Clock::now();
+    int next_number = static_cast<int>(unfolded.size());
+    report["chart_budget"] = apply_chart_budget(
+        unfolded, budget, [&](const std::vector<UnfoldRequest>& requests) { return unfold_batch(requests, "chart budget"); },
+        next_number);
+    stages["chart_budget"] = seconds_since(start);
+  }
+
+  const int num_charts = static_cast<int>(unfolded.size());
   nlohmann::json parameterize_warnings = nlohmann::json::array();
-  for (const ChartUV& chart : unfolded)
-    for (const std::string& warning : chart.warnings) parameterize_warnings.push_back(warning);
+  for (const UnfoldedChart& chart : unfolded)
+    for (const std::string& warning : chart.uv.warnings) parameterize_warnings.push_back(warning);
   report["parameterize_warnings"] = parameterize_warnings;
   nlohmann::json parameterize_charts = nlohmann::json::array();
   for (int c = 0; c < num_charts; ++c) {
-    nlohmann::json chart = unfolded[c].unfolding;
+    nlohmann::json chart = unfolded[c].uv.unfolding;
     chart["chart"] = c;
-    chart["faces"] = charts[c].mesh.num_faces();
-    chart["seconds"] = chart_seconds[c];
+    chart["component"] = unfolded[c].component;
+    chart["faces"] = unfolded[c].uv.chart.mesh.num_faces();
+    chart["seconds"] = unfolded[c].seconds;
+    chart["stretch"] = unfolded[c].stretch;  // the budget's metric and statistic (default: GL mean)
+    chart["origin"] = unfolded[c].origin;
     parameterize_charts.push_back(chart);
   }
   report["parameterize_charts"] = parameterize_charts;
-  stages["parameterize"] = seconds_since(start);
+  // Chart vertex (face) → vertex (face) of input.mesh, or -1 for filler.
+  std::vector<std::vector<int>> chart_vertex_source(num_charts), chart_face_source(num_charts);
+  for (int c = 0; c < num_charts; ++c) {
+    const Chart& chart = unfolded[c].uv.chart;
+    const int component = unfolded[c].component;
+    chart_vertex_source[c].assign(chart.vertex_source.size(), -1);
+    chart_face_source[c].assign(chart.face_source.size(), -1);
+    for (size_t v = 0; v < chart.vertex_source.size(); ++v)
+      if (chart.vertex_source[v] >= 0) chart_vertex_source[c][v] = component_vertex_source[component][chart.vertex_source[v]];
+    for (size_t f = 0; f < chart.face_source.size(); ++f)
+      if (chart.face_source[f] >= 0) chart_face_source[c][f] = component_face_source[component][chart.face_source[f]];
+  }
+  std::vector<ChartUV> chart_uvs;
+  chart_uvs.reserve(num_charts);
+  for (UnfoldedChart& chart : unfolded) chart_uvs.push_back(std::move(chart.uv));
 
   // Pack all charts into one atlas.
   start = Clock::now();
-  report["packing"] = packer->pack(unfolded, progress);
+  report["packing"] = packer->pack(chart_uvs, progress);
   stages["pack"] = seconds_since(start);
 
   // Assemble: the input faces with per-corner uvs; filler faces and vertices are left out.
@@ -253,7 +300,7 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
   atlas.uv_faces.assign(nf, Face{-1, -1, -1});
   atlas.face_chart.assign(nf, -1);
   for (int c = 0; c < num_charts; ++c) {
-    const Chart& chart = unfolded[c].chart;
+    const Chart& chart = chart_uvs[c].chart;
     std::vector<int> uv_index(chart.mesh.num_vertices(), -1);
     for (int f = 0; f < chart.mesh.num_faces(); ++f) {
       const int face = chart_face_source[c][f];
@@ -272,7 +319,7 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
           throw SolverError(path + ": chart " + std::to_string(c) + " changed the vertices of face " + std::to_string(face));
         if (uv_index[chart_vertex] < 0) {
           uv_index[chart_vertex] = static_cast<int>(atlas.uv.size());
-          atlas.uv.push_back(unfolded[c].uv[chart_vertex]);
+          atlas.uv.push_back(chart_uvs[c].uv[chart_vertex]);
         }
         atlas.uv_faces[face][corner] = uv_index[chart_vertex];
       }
@@ -287,6 +334,7 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
   start = Clock::now();
   progress.report("measure", 0.0);
   report["stretch"] = measure_stretch(atlas.mesh, atlas.uv, atlas.uv_faces, atlas.face_chart, quality.stretch).to_json();
+  report["seams"] = measure_seams(atlas.mesh, atlas.uv_faces).to_json();
   progress.report("measure", 1.0);
   stages["measure"] = seconds_since(start);
   if (quality.image.enabled) {

@@ -331,8 +331,8 @@ Table make_table2(const std::vector<json>& records, const std::string& sander,
 Table make_summary_table(const std::vector<json>& records) {
   Table table;
   table.caption = "Atlas figures as in PEERS.md (mean over runs; image RMS in PEERS.md's surface form).";
-  table.header = {"model",   "variant",       "charts",        "GL mean E", "Sander L2", "flipped",
-                  "packing", "image RMS 128", "image RMS 256", "seconds",   "peak MB",   "runs ok"};
+  table.header = {"model",   "variant",       "charts",        "GL mean E",   "Sander L2", "flipped", "packing",
+                  "image RMS 128", "image RMS 256", "seam length", "seconds", "peak MB", "runs ok"};
   for (const RunGroup& group : group_runs(records)) {
     table.rows.push_back({group.model, group.variant, count(mean(group, ReportFields::patches)),
                           fixed(mean(group, ReportFields::stretch_green_lagrange), 3),
@@ -341,6 +341,7 @@ Table make_summary_table(const std::vector<json>& records) {
                           fixed(mean(group, ReportFields::packing_ratio), 3),
                           fixed(mean(group, ReportFields::surface_rms_128), 4),
                           fixed(mean(group, ReportFields::surface_rms_256), 4),
+                          fixed(mean(group, ReportFields::seam_length), 2),
                           fixed(mean(group, ReportFields::total_seconds), 2),
                           fixed(mean(group, ReportFields::peak_memory_mb), 0), runs_cell(group)});
     add_failure_notes(group, table.notes);

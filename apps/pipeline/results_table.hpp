@@ -35,7 +35,7 @@ Table make_table2(const std::vector<nlohmann::json>& records, const std::string&
 
 //! The figures PEERS.md compares tools by, per mesh and variant (means over the successful runs):
 //! charts, GL mean E, Sander L2, flipped triangles, packing, image RMS at 128 and 256 (PEERS.md's
-//! surface form), the whole run's seconds and peak memory.
+//! surface form), seam length over sqrt(surface area), the whole run's seconds and peak memory.
 Table make_summary_table(const std::vector<nlohmann::json>& records);
 
 //! The figures a table reads from a run's record, by JSON pointer into the record, in one place
@@ -53,6 +53,7 @@ struct ReportFields {
   static constexpr const char* flipped = "/report/stretch/flipped";
   static constexpr const char* surface_rms_128 = "/report/image_error/sizes/128/surface_rms";
   static constexpr const char* surface_rms_256 = "/report/image_error/sizes/256/surface_rms";
+  static constexpr const char* seam_length = "/report/seams/length_over_sqrt_area";
   static constexpr const char* total_seconds = "/report/stage_seconds/total";
   static constexpr const char* peak_memory_mb = "/peak_memory_mb";
 };
