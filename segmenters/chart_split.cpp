@@ -1,5 +1,7 @@
 #include "segmenters/chart_split.hpp"
 
+#include <algorithm>
+
 #include "core/covariance.hpp"
 #include "core/topology.hpp"
 #include "core/tracked_submesh.hpp"
@@ -13,7 +15,7 @@ std::vector<Chart> split_chart(const Chart& chart, const ChartSplitOptions& opti
   std::vector<Chart> unsplit{chart};
   if (mesh.num_faces() < 2) return unsplit;
   const SurfaceCovariance covariance = surface_covariance(mesh);
-  const Vec3 axis = covariance.axes.col(0);
+  const Vec3 axis = covariance.axes.col(std::clamp(options.axis, 0, 2));
   const Topology topology = build_topology(mesh);
   // The extreme vertices along the axis; the lowest index wins ties, so the split is reproducible.
   int low = -1, high = -1;

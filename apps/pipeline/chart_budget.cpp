@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <span>
 #include <utility>
 
 #include "core/errors.hpp"
@@ -18,13 +19,24 @@ namespace fa {
 namespace {
 
 constexpr const char* kBudgetKeys[] = {"max_stretch", "max_charts", "stretch_metric", "stretch_statistic",
-                                       "min_split_faces"};
+                                       "min_split_faces", "split_axes"};
 
 double input_area(const Chart& chart) {
   double area = 0.0;
   for (int f = 0; f < chart.mesh.num_faces(); ++f)
     if (!chart.is_filler(f)) area += face_area(chart.mesh, f);
   return area;
+}
+
+// The area-weighted mean stretch of unfolded pieces.
+double mean_stretch(std::span<const UnfoldedChart> pieces) {
+  double weighted = 0.0, area = 0.0;
+  for (const UnfoldedChart& piece : pieces) {
+    const double a = input_area(piece.uv.chart);
+    weighted += a * piece.stretch;
+    area += a;
+  }
+  return area > 0.0 ? weighted / area : 0.0;
 }
 
 // Splits every chart above the distortion budget until none is left to split; returns the number
@@ -34,7 +46,8 @@ nlohmann::json split_over_budget(std::vector<UnfoldedChart>& charts, const Chart
   int rounds = 0, split = 0;
   std::vector<char> settled(charts.size(), 0);  // cannot be split (too small, or no cut found)
   for (;;) {
-    std::vector<std::vector<Chart>> pieces(charts.size());
+    // Per chart, the splits tried (one per axis that cuts it), all unfolded in one batch.
+    std::vector<std::vector<std::vector<Chart>>> tries(charts.size());
     std::vector<UnfoldRequest> requests;
     for (size_t c = 0; c < charts.size(); ++c) {
       if (settled[c] || charts[c].stretch <= options.max_stretch) continue;
@@ -42,39 +55,43 @@ nlohmann::json split_over_budget(std::vector<UnfoldedChart>& charts, const Chart
         settled[c] = 1;
         continue;
       }
-      pieces[c] = split_chart(charts[c].uv.chart);
-      if (pieces[c].size() < 2) {
-        pieces[c].clear();
-        settled[c] = 1;
-        continue;
+      for (int axis = 0; axis < options.split_axes; ++axis) {
+        std::vector<Chart> pieces = split_chart(charts[c].uv.chart, {.axis = axis});
+        if (pieces.size() >= 2) tries[c].push_back(std::move(pieces));
       }
-      for (const Chart& piece : pieces[c]) requests.push_back({&piece, next_number++, charts[c].component});
+      if (tries[c].empty()) settled[c] = 1;
+      for (const std::vector<Chart>& pieces : tries[c])
+        for (const Chart& piece : pieces) requests.push_back({&piece, next_number++, charts[c].component});
     }
     if (requests.empty()) break;
     ++rounds;
     std::vector<UnfoldedChart> unfolded = unfold(requests);
+    for (UnfoldedChart& piece : unfolded)
+      if (piece.failure.empty()) piece.stretch = chart_stretch(piece.uv, options);
     std::vector<UnfoldedChart> next;
     std::vector<char> next_settled;
     size_t r = 0;
     for (size_t c = 0; c < charts.size(); ++c) {
-      const size_t count = pieces[c].size();
-      const bool failed = std::any_of(unfolded.begin() + r, unfolded.begin() + r + count,
-                                      [](const UnfoldedChart& u) { return !u.failure.empty(); });
-      if (count == 0 || failed) {
-        // A piece the parameterizer gave up on: the chart stays whole rather than the run failing.
-        next.push_back(std::move(charts[c]));
-        next_settled.push_back(count == 0 ? settled[c] : 1);
-      } else {
-        ++split;
-        for (size_t k = 0; k < count; ++k) {
-          UnfoldedChart& piece = unfolded[r + k];
-          piece.origin = "split";
-          piece.stretch = chart_stretch(piece.uv, options);
-          next.push_back(std::move(piece));
-          next_settled.push_back(0);
-        }
+      // The try whose pieces stretch least; one with a piece the parameterizer gave up on is out.
+      std::span<UnfoldedChart> best;
+      for (const std::vector<Chart>& pieces : tries[c]) {
+        const std::span<UnfoldedChart> these(unfolded.data() + r, pieces.size());
+        r += pieces.size();
+        if (std::any_of(these.begin(), these.end(), [](const UnfoldedChart& u) { return !u.failure.empty(); }))
+          continue;
+        if (best.empty() || mean_stretch(these) < mean_stretch(best)) best = these;
       }
-      r += count;
+      if (best.empty()) {
+        next.push_back(std::move(charts[c]));
+        next_settled.push_back(tries[c].empty() ? settled[c] : 1);
+        continue;
+      }
+      ++split;
+      for (UnfoldedChart& piece : best) {
+        piece.origin = "split";
+        next.push_back(std::move(piece));
+        next_settled.push_back(0);
+      }
     }
     charts = std::move(next);
     settled = std::move(next_settled);
@@ -180,7 +197,8 @@ nlohmann::json ChartBudgetOptions::to_json() const {
           {"max_charts", max_charts},
           {"stretch_metric", metric},
           {"stretch_statistic", statistic == StretchStatistic::Mean ? "mean" : "p95"},
-          {"min_split_faces", min_split_faces}};
+          {"min_split_faces", min_split_faces},
+          {"split_axes", split_axes}};
 }
 
 SegmenterSection read_segmenter_section(const YAML::Node& section) {
@@ -202,6 +220,7 @@ SegmenterSection read_segmenter_section(const YAML::Node& section) {
   reader.read_choice("stretch_statistic", budget.statistic,
                      {{"mean", StretchStatistic::Mean}, {"p95", StretchStatistic::P95}});
   reader.read("min_split_faces", budget.min_split_faces);
+  reader.read("split_axes", budget.split_axes);
   reader.finish();
   if (!(budget.max_stretch >= 0.0) || !std::isfinite(budget.max_stretch))
     throw ConfigError("segmenter.max_stretch must be a number >= 0 (0: no distortion budget); got " +
@@ -211,6 +230,8 @@ SegmenterSection read_segmenter_section(const YAML::Node& section) {
                       std::to_string(budget.max_charts));
   if (budget.min_split_faces < 1)
     throw ConfigError("segmenter.min_split_faces must be >= 1; got " + std::to_string(budget.min_split_faces));
+  if (budget.split_axes < 1 || budget.split_axes > 3)
+    throw ConfigError("segmenter.split_axes must be 1, 2 or 3; got " + std::to_string(budget.split_axes));
   register_metrics();
   if (!StretchMetricRegistry::instance().contains(budget.metric))
     throw ConfigError("segmenter.stretch_metric: unknown stretch metric '" + budget.metric + "'");

@@ -4,8 +4,9 @@
 // user fix a stretch threshold per chart instead, and take the fewest charts that meet it.
 //  - Distortion budget (`segmenter.max_stretch` T): after every chart is unfolded, each chart whose
 //    stretch exceeds T is cut in two by the paper's flat-ellipsoid split along its longest axis
-//    (segmenters/chart_split.hpp), the pieces are unfolded again, and so on until every chart meets
-//    T or has fewer input faces than `min_split_faces`.
+//    (segmenters/chart_split.hpp; the cuts across its two longest axes are both tried, and the one
+//    whose pieces stretch least is kept), the pieces are unfolded again, and so on until every
+//    chart meets T or has fewer input faces than `min_split_faces`.
 //  - Chart budget (`segmenter.max_charts` N): while there are more than N charts, the two
 //    neighbouring charts of one component whose union (still a disk with its filler, see
 //    glue_neighbour_charts) raises the stretch least are replaced by that union, unfolded; a union
@@ -39,6 +40,10 @@ struct ChartBudgetOptions {
   StretchStatistic statistic = StretchStatistic::Mean;
   //! Charts with fewer input faces are not split, whatever their stretch (default 100).
   int min_split_faces = 100;
+  //! Splits tried per chart: across its 1, 2 or 3 principal axes of largest extent; the one whose
+  //! pieces have the lowest area-weighted stretch is kept (default 2: each try costs an unfolding
+  //! of the pieces, and the third axis of a chart is its thickness).
+  int split_axes = 2;
 
   bool active() const { return max_stretch > 0.0 || max_charts > 0; }
   nlohmann::json to_json() const;
@@ -51,7 +56,8 @@ struct SegmenterSection {
 };
 
 //! Takes the budget keys out of a `segmenter` section (a name or a map): max_stretch (>= 0),
-//! max_charts (>= 0), stretch_metric, stretch_statistic (mean | p95), min_split_faces (>= 1).
+//! max_charts (>= 0), stretch_metric, stretch_statistic (mean | p95), min_split_faces (>= 1),
+//! split_axes (1 .. 3).
 //! The section itself is left as it is. \throw ConfigError naming `segmenter.<key>` for a bad value.
 SegmenterSection read_segmenter_section(const YAML::Node& section);
 
