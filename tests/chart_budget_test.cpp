@@ -110,25 +110,6 @@ TEST_F(ChartBudget, SameAtlasOnOneThreadAndTwoThreads) {
   EXPECT_EQ(bytes[1], bytes[2]);
 }
 
-// The segmenter's charts of `mesh`, unfolded by the built-in parameterizer, one after the other.
-struct Unfolder {
-  std::unique_ptr<Parameterizer> parameterizer;
-  UnfoldBatch batch() const {
-    return [this](const std::vector<UnfoldRequest>& requests) {
-      std::vector<UnfoldedChart> unfolded;
-      Progress quiet;
-      for (const UnfoldRequest& request : requests) {
-        UnfoldedChart chart;
-        chart.number = request.number;
-        chart.component = request.component;
-        chart.uv = parameterizer->parameterize(*request.chart, "chart", request.number + 1, quiet);
-        unfolded.push_back(std::move(chart));
-      }
-      return unfolded;
-    };
-  }
-};
-
 // Every input face of `charts` once, every chart a disk.
 void expect_disks_holding_every_face_once(const std::vector<UnfoldedChart>& charts, int num_faces) {
   std::vector<int> seen(num_faces, 0);
@@ -147,7 +128,7 @@ class ChartBudgetMerge : public ::testing::Test {
     const YAML::Node config = options_with({}).config;
     parameterizer_ = ParameterizerRegistry::instance().create(config["parameterizer"], "parameterizer");
   }
-  // The charts unfolded one after the other, with their stretch.
+  // The charts unfolded by the built-in parameterizer, one after the other, with their stretch.
   std::vector<UnfoldedChart> unfold(const std::vector<Chart>& charts, const ChartBudgetOptions& options) const {
     std::vector<UnfoldRequest> requests;
     for (size_t c = 0; c < charts.size(); ++c) requests.push_back({&charts[c], static_cast<int>(c), 0});
