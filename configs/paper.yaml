@@ -25,6 +25,9 @@ segmenter:
   recut_features: false   # search features that were cut off for features of their own
   min_feature_area: 0.001 # features below this fraction of the surface area stay on the body
   min_chart_faces: 3      # charts of fewer input faces join a neighbour when the union is a disk
+  # Budgets applied after unfolding, not in the paper, off unless set (docs/unfolding.md,
+  # "Distortion and chart budgets"): max_stretch T (--max-stretch), max_charts N (--max-charts),
+  # stretch_metric, stretch_statistic, min_split_faces, split_axes.
   agd:
     n: 2                  # AGD_2
     sources: 64           # evenly spaced fast-marching sources
