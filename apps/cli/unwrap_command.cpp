@@ -162,14 +162,22 @@ const CommandRegistrar registrar([](CLI::App& program) {
   app->add_option("--set", arguments.overrides, "override one configuration key: section.key=value (repeatable)")
       ->allow_extra_args(false)
       ->take_all();
+  // CLI11's own range checks print the type's largest value as the bound.
+  const CLI::Validator non_negative(
+      [](std::string& text) {
+        double value = 0.0;
+        return CLI::detail::lexical_cast(text, value) && value >= 0.0 ? std::string()
+                                                                      : "must be a number >= 0 (0: off); got " + text;
+      },
+      "NUMBER >= 0");
   app->add_option("--max-stretch", arguments.max_stretch,
                   "distortion budget: split every chart whose stretch (default GL mean) exceeds T "
                   "(segmenter.max_stretch; default 0: off)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative);
   app->add_option("--max-charts", arguments.max_charts,
                   "chart budget: merge neighbouring charts, cheapest first, down to N (segmenter.max_charts; "
                   "default 0: off)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative);
   app->add_option("--seed", arguments.seed, "seed of every random choice (default: the configuration's seed)");
   app->add_option("--report", arguments.report_file, "write the JSON report to this file");
   app->add_flag("--strict", arguments.strict, "treat repairable mesh defects as errors");
