@@ -7,6 +7,8 @@
 #include <atomic>
 #include <cmath>
 #include <random>
+#include <tuple>
+#include <utility>
 
 #include "core/errors.hpp"
 #include "metrics/checker_signal.hpp"
@@ -56,6 +58,31 @@ double squared_distance(const Vec3& a, const Vec3& b) {
   return (a - b).squaredNorm() / 3.0;
 }
 
+double chart_uv_area(const std::vector<Vec2>& uv, const std::vector<Face>& uv_faces) {
+  double area = 0.0;
+  for (const Face& f : uv_faces) {
+    const Vec2 e1 = uv[f[1]] - uv[f[0]], e2 = uv[f[2]] - uv[f[0]];
+    area += 0.5 * std::abs(e1.x() * e2.y() - e1.y() * e2.x());
+  }
+  return area;
+}
+
+//! The frame and texture size that put size² texels on the charts (TexelBudget::TexelDensity).
+//! The frame starts at the corner of the UV bounding box and its texel side is tied to the chart
+//! area, so a uniformly scaled and moved layout gets the same texel grid relative to its charts.
+std::pair<UvFrame, int> texel_density_frame(const std::vector<Vec2>& uv, double chart_area, int size) {
+  const UvFrame box = UvFrame::bounding_square(uv);
+  const double texel = std::sqrt(chart_area) / size;
+  const double texels = std::ceil(box.side / texel);
+  if (!(texels <= kMaxNormalizedTextureSize))
+    throw InputError("image error: size " + std::to_string(size) + " at equal texel density needs " +
+                     std::to_string(static_cast<long long>(std::min(texels, 1e15))) +
+                     " texels per side (the charts cover too little of their bounding square); at most " +
+                     std::to_string(kMaxNormalizedTextureSize));
+  const int texture_size = std::max(1, static_cast<int>(texels));
+  return {UvFrame{box.origin, texture_size * texel}, texture_size};
+}
+
 }  // namespace
 
 double colour_distance(const Vec3& a, const Vec3& b) {
@@ -71,12 +98,17 @@ nlohmann::json ImageErrorReport::to_json() const {
                          {"image_size", image_size},
                          {"surface_samples", surface_samples},
                          {"mean_visibility", mean_visibility}};
+  const bool normalized = normalize != TexelBudget::None;
+  if (normalized) json["normalize"] = "texel-density";
   nlohmann::json per_size = nlohmann::json::object();
-  for (const ImageErrorAtSize& s : sizes)
-    per_size[std::to_string(s.size)] = {{"rendered_rms", s.rendered_rms},
-                                        {"rendered_sum", s.rendered_sum},
-                                        {"visibility_weighted", s.visibility_weighted},
-                                        {"surface_rms", s.surface_rms}};
+  for (const ImageErrorAtSize& s : sizes) {
+    nlohmann::json& at = per_size[std::to_string(s.size)];
+    at = {{"rendered_rms", s.rendered_rms},
+          {"rendered_sum", s.rendered_sum},
+          {"visibility_weighted", s.visibility_weighted},
+          {"surface_rms", s.surface_rms}};
+    if (normalized) at["texture_size"] = s.texture_size;
+  }
   json["sizes"] = per_size;
   return json;
 }
@@ -100,15 +132,26 @@ ImageErrorReport measure_image_error(const Mesh& mesh, const std::vector<Vec2>& 
   const CheckerSignal checker(bounding_box(mesh), options.periods);
   const SurfaceSignal signal = [&](const Vec3& p) { return checker(p); };
   const UvFrame square = UvFrame::bounding_square(uv);
-  const bool same_frame = square.origin.isZero(1e-12) && std::abs(square.side - 1.0) < 1e-12;
+  const bool normalized = options.normalize == TexelBudget::TexelDensity;
+  // Normalized, one texture per size serves every figure; else the rendered figures look up the
+  // unit square and PEERS.md's the bounding square, one texture when the two are the same.
+  const bool same_frame =
+      normalized || (square.origin.isZero(1e-12) && std::abs(square.side - 1.0) < 1e-12);
   const size_t count = options.sizes.size();
+  std::vector<BakeOptions> bakes(count);
+  const double chart_area = normalized ? chart_uv_area(uv, uv_faces) : 0.0;
+  if (normalized && !(chart_area > 0.0))
+    throw InputError("image error: equal texel density needs charts of positive UV area");
+  for (size_t i = 0; i < count; ++i) {
+    bakes[i].size = options.sizes[i];
+    bakes[i].padding_passes = options.padding_passes;
+    if (normalized) std::tie(bakes[i].frame, bakes[i].size) = texel_density_frame(uv, chart_area, options.sizes[i]);
+  }
   std::vector<Texture> rendered(count), peers(count);
   tbb::parallel_for(size_t{0}, count, [&](size_t i) {
-    BakeOptions bake;
-    bake.size = options.sizes[i];
-    bake.padding_passes = options.padding_passes;
-    rendered[i] = bake_texture(mesh, uv, uv_faces, signal, bake);
+    rendered[i] = bake_texture(mesh, uv, uv_faces, signal, bakes[i]);
     if (!same_frame) {
+      BakeOptions bake = bakes[i];
       bake.frame = square;
       peers[i] = bake_texture(mesh, uv, uv_faces, signal, bake);
     }
@@ -180,6 +223,7 @@ ImageErrorReport measure_image_error(const Mesh& mesh, const std::vector<Vec2>& 
   report.views = views;
   report.image_size = options.image_size;
   report.surface_samples = static_cast<int>(samples.size());
+  report.normalize = options.normalize;
   double visibility = 0.0;
   std::vector<double> weighted(count, 0.0), plain(count, 0.0);
   for (const Sums& sums : chunk_sums) {
@@ -192,6 +236,7 @@ ImageErrorReport measure_image_error(const Mesh& mesh, const std::vector<Vec2>& 
   for (size_t i = 0; i < count; ++i) {
     ImageErrorAtSize at;
     at.size = options.sizes[i];
+    at.texture_size = bakes[i].size;
     double sum = 0.0;
     for (int n = 0; n < views; ++n) sum += view_error[n][i];
     at.rendered_sum = std::sqrt(sum);

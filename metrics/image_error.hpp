@@ -14,6 +14,21 @@
 
 namespace fa {
 
+//! How many texels the texture of each size puts on the charts (docs/image_error.md).
+enum class TexelBudget {
+  //! The paper's: a size x size texture over the unit square (rendered figures, eq. 22) or over
+  //! the UV bounding square (surface_rms); the texels on the charts grow with the packing.
+  None,
+  //! size² texels on the charts whatever the packing: texel side h = sqrt(Σ |A_UV|) / size, the
+  //! texture ceil(S / h) texels wide over the UV bounding square (S its side), so every atlas of
+  //! one mesh is sampled at size² / A_3D texels per unit of surface area.
+  TexelDensity,
+};
+
+//! The largest texture TexelBudget::TexelDensity may need (texels per side); a sparser packing
+//! is an error rather than gigabytes of texels.
+inline constexpr int kMaxNormalizedTextureSize = 8192;
+
 struct ImageErrorOptions {
   std::vector<int> sizes = {64, 128, 256, 512};  //!< texture sizes (texels per side)
   int views = 20;                //!< 20: the dodecahedron's vertices; otherwise a Fibonacci spiral
@@ -22,11 +37,13 @@ struct ImageErrorOptions {
   int surface_samples = 200000;  //!< area-uniform samples for eq. 22 and the PEERS figure
   int periods = 16;              //!< hats along the longest side of the bounding box
   std::uint64_t seed = 1;        //!< of the surface samples
+  TexelBudget normalize = TexelBudget::None;  //!< the texels each size stands for
 };
 
 //! The figures for one texture size.
 struct ImageErrorAtSize {
   int size = 0;
+  int texture_size = 0;  //!< texels per side of the texture baked: `size`, unless normalized
   //! Eq. 21 per pixel: sqrt(Σ_n D_n / Σ_n P_n), D_n the sum over the P_n surface pixels of view n
   //! of D²(M0, Mi) (eq. 23). Eq. 21 itself, sqrt(Σ_n D_n), grows with the image size; it is
   //! `rendered_sum`.
@@ -45,6 +62,7 @@ struct ImageErrorReport {
   int image_size = 0;
   int surface_samples = 0;
   double mean_visibility = 0.0;  //!< area-weighted mean of V(p)
+  TexelBudget normalize = TexelBudget::None;  //!< reported (with texture_size) unless None
   nlohmann::json to_json() const;
 };
 
@@ -57,7 +75,8 @@ double percent_difference(double error, double reference);
 
 //! All figures for the atlas given by positions and faces of `mesh` and the texture corners
 //! uv[uv_faces[f][k]] (#F). Parallel over views and samples, deterministic for any thread count.
-//! \throw InputError for a mesh without faces or uv_faces that do not match it;
+//! \throw InputError for a mesh without faces or uv_faces that do not match it, and, when
+//! normalized, for charts of zero UV area or a texture above kMaxNormalizedTextureSize;
 //! ConfigError for a size, view count or image size below 1.
 ImageErrorReport measure_image_error(const Mesh& mesh, const std::vector<Vec2>& uv,
                                      const std::vector<Face>& uv_faces, const ImageErrorOptions& options,

@@ -165,6 +165,39 @@ TEST_F(SphereAtlas, ScrambledAtlasIsWorse) {
   EXPECT_GT(percent_difference(bad.sizes[3].surface_rms, good.sizes[3].surface_rms), 100.0);
 }
 
+// The same cube atlas packed twice, once at 0.55 of its size and moved: at equal texel density the
+// texture follows the charts, so every figure is the same up to rounding (measured: 3e-15
+// relative; the tolerance is 1e-9), while the paper's fixed texture loses much of its sampling
+// (rendered_rms 0.113 -> 0.271 at 128).
+TEST(ImageError, TexelDensityIgnoresHowLargeThePackingIs) {
+  const Atlas atlas = fixtures::cube_atlas(6, 256);
+  std::vector<Vec2> shrunk = atlas.uv;
+  for (Vec2& t : shrunk) t = 0.55 * t + Vec2(0.3, 0.17);
+  ImageErrorOptions options;
+  options.sizes = {128, 256};
+  options.image_size = 128;
+  options.surface_samples = 20000;
+  Progress quiet;
+  const ImageErrorReport plain = measure_image_error(atlas.mesh, atlas.uv, atlas.uv_faces, options, quiet);
+  const ImageErrorReport plain_shrunk = measure_image_error(atlas.mesh, shrunk, atlas.uv_faces, options, quiet);
+  options.normalize = TexelBudget::TexelDensity;
+  const ImageErrorReport fixed = measure_image_error(atlas.mesh, atlas.uv, atlas.uv_faces, options, quiet);
+  const ImageErrorReport fixed_shrunk = measure_image_error(atlas.mesh, shrunk, atlas.uv_faces, options, quiet);
+  for (size_t i = 0; i < options.sizes.size(); ++i) {
+    const ImageErrorAtSize &a = fixed.sizes[i], &b = fixed_shrunk.sizes[i];
+    EXPECT_GT(plain_shrunk.sizes[i].rendered_rms, 1.2 * plain.sizes[i].rendered_rms);
+    EXPECT_EQ(a.texture_size, b.texture_size);
+    // The charts cover less than their bounding square: more than size texels per side.
+    EXPECT_GT(a.texture_size, options.sizes[i]);
+    EXPECT_NEAR(a.rendered_rms, b.rendered_rms, 1e-9 * a.rendered_rms);
+    EXPECT_NEAR(a.visibility_weighted, b.visibility_weighted, 1e-9 * a.visibility_weighted);
+    EXPECT_NEAR(a.surface_rms, b.surface_rms, 1e-9 * a.surface_rms);
+    EXPECT_LT(a.rendered_rms, plain_shrunk.sizes[i].rendered_rms);
+  }
+  EXPECT_EQ(fixed.to_json()["normalize"], "texel-density");
+  EXPECT_FALSE(plain.to_json().contains("normalize"));
+}
+
 TEST(ImageError, BadInputIsAnError) {
   const Mesh plane = shapes::grid(2, 2);
   std::vector<Vec2> uv(plane.positions.size(), Vec2::Zero());
@@ -178,6 +211,9 @@ TEST(ImageError, BadInputIsAnError) {
   ImageErrorOptions options;
   options.sizes = {0};
   EXPECT_THROW(measure_image_error(plane, uv, plane.faces, options, quiet), ConfigError);
+  options.sizes = {64};
+  options.normalize = TexelBudget::TexelDensity;  // every uv at the origin: no chart area
+  EXPECT_THROW(measure_image_error(plane, uv, plane.faces, options, quiet), InputError);
 }
 
 }  // namespace

@@ -20,6 +20,10 @@ TEST(ImageQuality, SectionIsReadStrictly) {
   OptionReader typo(YAML::Load("{sizez: [32]}"), "quality.image_error");
   read_image_quality_options(typo);
   EXPECT_THROW(typo.finish(), ConfigError);
+  OptionReader normalized(YAML::Load("{normalize: texel-density}"), "quality.image_error");
+  EXPECT_EQ(read_image_quality_options(normalized).error.normalize, TexelBudget::TexelDensity);
+  OptionReader unknown(YAML::Load("{normalize: texels}"), "quality.image_error");
+  EXPECT_THROW(read_image_quality_options(unknown), ConfigError);
   OptionReader zero(YAML::Load("{views: 0}"), "quality.image_error");
   EXPECT_THROW(read_image_quality_options(zero), ConfigError);
 }

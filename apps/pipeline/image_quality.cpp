@@ -10,6 +10,8 @@ ImageQualityOptions read_image_quality_options(OptionReader& reader) {
   reader.read("image_size", options.error.image_size);
   reader.read("samples", options.error.surface_samples);
   reader.read("padding", options.error.padding_passes);
+  reader.read_choice("normalize", options.error.normalize,
+                     {{"none", TexelBudget::None}, {"texel-density", TexelBudget::TexelDensity}});
   for (int size : options.error.sizes)
     if (size < 1 || size > 8192) throw ConfigError(reader.where() + ": texture sizes must be in [1, 8192]");
   if (options.error.views < 1 || options.error.image_size < 1 || options.error.image_size > 8192 ||

@@ -1,7 +1,8 @@
 #pragma once
 // The image-based error of an atlas as the pipeline reports it, configured by the
 // `quality.image_error` section: {sizes: [64, 128, 256, 512], views: 20, image_size: 512,
-// samples: 200000, padding: 4} (the defaults of ImageErrorOptions; `enabled: false` skips it).
+// samples: 200000, padding: 4, normalize: none} (the defaults of ImageErrorOptions; `normalize:
+// texel-density` bakes size² texels onto the charts, docs/image_error.md; `enabled: false` skips it).
 
 #include <yaml-cpp/yaml.h>
 
