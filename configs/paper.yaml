@@ -29,6 +29,8 @@ segmenter:
     n: 2                  # AGD_2
     sources: 64           # evenly spaced fast-marching sources
     solver: fast-marching
+    start: first-vertex   # not in the paper: where farthest-point sampling starts; seeded: the
+                          # run's seed picks the vertex (docs/experiments.md, "Seeds")
   filler:
     subdivisions: 2       # filler fans subdivided twice
     smoothing_iterations: 20
@@ -68,3 +70,5 @@ quality:
     sizes: [64, 128, 256, 512]
     views: 20
     image_size: 512
+    normalize: none       # not in the paper: texel-density puts size^2 texels on the charts,
+                          # whatever the packing (docs/image_error.md)

@@ -36,7 +36,8 @@ void check_agd_options(const AgdOptions& options) {
                       std::to_string(options.sources));
 }
 
-AgdSources agd_sources(const GeodesicSolver& solver, std::span<const int> component, int count) {
+AgdSources agd_sources(const GeodesicSolver& solver, std::span<const int> component, const AgdOptions& options) {
+  const int count = options.sources;
   AgdSources result;
   const int size = static_cast<int>(component.size());
   if (count == 0 || count >= size) {
@@ -45,7 +46,8 @@ AgdSources agd_sources(const GeodesicSolver& solver, std::span<const int> compon
     for (int i = 0; i < size; ++i) result.cell[i] = i;
     return result;
   }
-  FarthestPointSamples samples = farthest_point_samples(solver, count, component.front());
+  const int start = options.start == AgdStart::Seeded ? component[options.seed % component.size()] : component.front();
+  FarthestPointSamples samples = farthest_point_samples(solver, count, start);
   result.vertices = std::move(samples.samples);
   result.cell.resize(size);
   for (int i = 0; i < size; ++i) result.cell[i] = samples.nearest_sample[component[i]];
@@ -88,7 +90,7 @@ std::vector<double> average_geodesic_distance(const Mesh& mesh, const GeodesicSo
   std::vector<WeightedSource> sources;
   for (int c = 0; c < components.count; ++c) {
     const std::vector<int>& vertices = component_vertices[c];
-    const AgdSources chosen = agd_sources(solver, vertices, options.sources);
+    const AgdSources chosen = agd_sources(solver, vertices, options);
     std::vector<double> cell_area(chosen.vertices.size(), 0.0);
     for (size_t i = 0; i < vertices.size(); ++i) cell_area[chosen.cell[i]] += areas[vertices[i]];
     for (size_t i = 0; i < chosen.vertices.size(); ++i) sources.push_back({chosen.vertices[i], c, cell_area[i]});

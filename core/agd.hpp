@@ -7,6 +7,7 @@
 // exact vertex-area quadrature of eq. 1. Distances are symmetric, so g(p, s) for all p comes from
 // one geodesic solve per source.
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -19,6 +20,12 @@ namespace fa {
 
 //! The paper's minimal feature size: maxima of AGD above it are feature tips (§3.1, 1.4).
 inline constexpr double kAgdFeatureThreshold = 1.4;
+
+//! Where farthest-point sampling starts on each component.
+enum class AgdStart {
+  FirstVertex,  //!< the component's first vertex (lowest index): the same sources for every seed
+  Seeded,       //!< the vertex at position `seed` mod #V of the component's vertex list
+};
 
 struct AgdOptions {
   //! The exponent n of AGD_n: 1, 2 (the paper's choice) or 0 for infinity.
@@ -33,6 +40,8 @@ struct AgdOptions {
   //! 4 % at K = 128); use sources = 0 when n = 0 must be accurate.
   int sources = 128;
   GeodesicBackend backend = GeodesicBackend::FastMarching;
+  AgdStart start = AgdStart::FirstVertex;
+  std::uint64_t seed = 1;  //!< picks the first source when start is Seeded
 };
 
 //! \throw ConfigError for n not in {0, 1, 2} or sources < 0.
@@ -46,10 +55,10 @@ struct AgdSources {
   std::vector<int> cell;
 };
 
-//! Every vertex of `component` (its vertices, ascending) when `count` is 0 or at least their
-//! number, else `count` farthest-point samples from its first vertex, each cell the vertices
-//! nearest to its source.
-AgdSources agd_sources(const GeodesicSolver& solver, std::span<const int> component, int count);
+//! Every vertex of `component` (its vertices, ascending) when options.sources is 0 or at least
+//! their number, else options.sources farthest-point samples from the vertex options.start
+//! names, each cell the vertices nearest to its source.
+AgdSources agd_sources(const GeodesicSolver& solver, std::span<const int> component, const AgdOptions& options);
 
 //! One source's contribution to a vertex's running sum of A_n: weight · g^n, or the maximum of the
 //! distances for n = 0.

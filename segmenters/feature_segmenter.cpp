@@ -47,6 +47,7 @@ FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
   std::string solver = std::string(geodesic_backend_name(options.agd.backend));
   agd.read("solver", solver);
   options.agd.backend = parse_geodesic_backend(solver);
+  agd.read_choice("start", options.agd.start, {{"first-vertex", AgdStart::FirstVertex}, {"seeded", AgdStart::Seeded}});
   if (reader.child("agd")) agd.finish();
 
   OptionReader filler(reader.child("filler"), reader.where() + ".filler");

@@ -57,6 +57,17 @@ class FeatureSegmenter : public Segmenter {
   Segmentation segment(const Mesh& component, Progress& progress) const override {
     return segment_by_features(component, options_, progress);
   }
+  //! `seed` picks where the AGD sources start when agd.start is `seeded`.
+  Segmentation seeded_segment(const Mesh& component, std::uint64_t seed, Progress& progress) const override {
+    FeatureSegmenterOptions seeded = options_;
+    seeded.agd.seed = seed;
+    seeded.features.agd.seed = seed;
+    return segment_by_features(component, seeded, progress);
+  }
+  std::vector<std::string> seeded_choices() const override {
+    if (options_.agd.start == AgdStart::Seeded) return {"agd start"};
+    return {};
+  }
 
  private:
   FeatureSegmenterOptions options_;

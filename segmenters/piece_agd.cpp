@@ -35,7 +35,7 @@ PieceAgd::PieceAgd(const TrackedMesh& surface, const GeodesicSolver& solver, con
   std::vector<int> component;
   for (int v = 0; v < nv; ++v)
     if (referenced[v]) component.push_back(v);
-  const AgdSources chosen = agd_sources(solver, component, options.sources);
+  const AgdSources chosen = agd_sources(solver, component, options);
   const std::vector<int>& samples = chosen.vertices;
   cell_.assign(nv, -1);
   for (size_t i = 0; i < component.size(); ++i) cell_[component[i]] = chosen.cell[i];

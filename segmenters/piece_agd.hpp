@@ -22,8 +22,8 @@ class PieceAgd {
  public:
   //! Samples `surface` (one closed or open connected surface; its face_source and vertex_source
   //! name the input faces and vertices that later pieces refer to) as average_geodesic_distance
-  //! does: options.sources farthest-point samples from the first vertex, every vertex when 0 or
-  //! more than #V. Stores the
+  //! does: options.sources farthest-point samples from the vertex options.start names, every
+  //! vertex when 0 or more than #V. Stores the
   //! K x #V distances as floats (4 K bytes per vertex). `solver` is built for surface.mesh.
   //! \throw ConfigError for n not in {0, 1, 2}, sources < 0, or more than 2^28 stored distances;
   //! InputError for a surface without faces.

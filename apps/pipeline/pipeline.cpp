@@ -48,6 +48,12 @@ std::uint64_t chart_seed(std::uint64_t seed, std::uint64_t chart) {
   return z ^ (z >> 31);
 }
 
+// The segmenter's seed for component c: another stream than the charts' (the seed with its bits
+// flipped), so that component c and chart c draw unrelated numbers.
+std::uint64_t component_seed(std::uint64_t seed, std::uint64_t component) {
+  return chart_seed(~seed, component);
+}
+
 // The `quality` section: which stretch metrics to summarize, and the image-based error.
 struct QualityOptions {
   StretchStatsOptions stretch;
@@ -157,7 +163,7 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
     });
     Segmentation segmentation;
     try {
-      segmentation = segmenter->segment(part.mesh, component_progress);
+      segmentation = segmenter->seeded_segment(part.mesh, component_seed(options.seed, c), component_progress);
     } catch (const TopologyError& e) {
       throw TopologyError(path + ": component " + std::to_string(c) + ": " + e.what());
     }
@@ -303,6 +309,13 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
 
   report["charts"] = num_charts;
   report["seed"] = options.seed;
+  // What the seed changes: the choices of these options that draw from it. The packers make none
+  // (ties are broken by a total order), nor does projected Newton.
+  nlohmann::json reaches = nlohmann::json::array();
+  for (const std::string& choice : segmenter->seeded_choices()) reaches.push_back(choice);
+  for (const std::string& choice : parameterizer->seeded_choices()) reaches.push_back(choice);
+  if (quality.image.enabled) reaches.push_back("image error samples");
+  report["seed_reaches"] = reaches;
   report["plugins"] = {{"segmenter", segmenter->name()}, {"parameterizer", parameterizer->name()},
                        {"packer", packer->name()}};
   report["version"] = FEATUREATLAS_VERSION;

@@ -53,6 +53,8 @@ class Optimizer {
   //! not increase.
   virtual OptimizationReport optimize(UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t seed,
                                       Progress& progress) const = 0;
+  //! The random choices `seed` reaches, for the report; none by default (deterministic).
+  virtual std::vector<std::string> seeded_choices() const { return {}; }
 };
 
 using OptimizerRegistry = Registry<Optimizer>;

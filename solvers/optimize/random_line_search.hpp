@@ -21,6 +21,7 @@ class RandomLineSearchOptimizer : public Optimizer {
  public:
   explicit RandomLineSearchOptimizer(RandomLineSearchOptions options) : options_(options) {}
   std::string name() const override { return "random-line-search"; }
+  std::vector<std::string> seeded_choices() const override { return {"random line search directions"}; }
   OptimizationReport optimize(UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t seed,
                               Progress& progress) const override;
 

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/chart.hpp"
 #include "core/progress.hpp"
@@ -20,6 +21,8 @@ class Parameterizer {
   //! solve fails; the message names the chart by `chart_name`.
   virtual ChartUV parameterize(const Chart& chart, const std::string& chart_name, std::uint64_t seed,
                                Progress& progress) const = 0;
+  //! The random choices `seed` reaches with these options, for the report; none by default.
+  virtual std::vector<std::string> seeded_choices() const { return {}; }
 };
 
 using ParameterizerRegistry = Registry<Parameterizer>;

@@ -39,6 +39,7 @@ class ScaffoldParameterizer : public Parameterizer {
   static std::unique_ptr<Parameterizer> from_options(OptionReader& options);
 
   std::string name() const override { return "scaffold"; }
+  std::vector<std::string> seeded_choices() const override { return optimizer_->seeded_choices(); }
   ChartUV parameterize(const Chart& chart, const std::string& chart_name, std::uint64_t seed,
                        Progress& progress) const override;
   //! The same, also returning what the optimizer did.
