@@ -1,11 +1,13 @@
-// `featureatlas table results.jsonl... --format markdown|csv|latex [--layout table1|table2]`:
-// renders suite results as the paper's Table I or II, with the paper's figures beside ours.
+// `featureatlas table results.jsonl... --format markdown|csv|latex [--layout table1|table2|summary|
+// compare --baseline VARIANT]`: renders suite results as the paper's Table I or II, with the
+// paper's figures beside ours, or every variant against a baseline with statistics.
 
 #include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "apps/cli/command.hpp"
+#include "apps/pipeline/compare_table.hpp"
 #include "apps/pipeline/results_file.hpp"
 #include "apps/pipeline/results_table.hpp"
 #include "core/errors.hpp"
@@ -19,6 +21,8 @@ struct TableArguments {
   std::string layout;  //!< empty: the layout the experiment names, else table1
   std::string sander = "sander";
   std::string green_lagrange = "green-lagrange";
+  std::string baseline;  //!< compare: the variant the others are paired with
+  std::string spread = "min-max";
   std::string out;
 };
 
@@ -38,17 +42,23 @@ void table(const TableArguments& arguments) {
   const std::vector<nlohmann::json> records = read_results(arguments.results);
   if (records.empty()) throw InputError(arguments.results.front() + ": no results");
   const std::string layout = arguments.layout.empty() ? layout_of(records) : arguments.layout;
+  if (layout != "compare" && !arguments.baseline.empty())
+    throw ConfigError("--baseline is for --layout compare (the layout is " + layout + ")");
   Table rendered;
-  if (layout == "table1") {
+  std::string text;
+  if (layout == "compare") {
+    if (arguments.baseline.empty()) throw ConfigError("--layout compare needs --baseline VARIANT");
+    text = render_tables(make_compare_tables(records, {arguments.baseline, parse_spread(arguments.spread)}), format);
+  } else if (layout == "table1") {
     rendered = make_table1(records);
   } else if (layout == "table2") {
     rendered = make_table2(records, arguments.sander, arguments.green_lagrange);
   } else if (layout == "summary") {
     rendered = make_summary_table(records);
   } else {
-    throw ConfigError("table layout '" + layout + "': expected table1, table2 or summary");
+    throw ConfigError("table layout '" + layout + "': expected table1, table2, summary or compare");
   }
-  const std::string text = render_table(rendered, format);
+  if (layout != "compare") text = render_table(rendered, format);
   if (arguments.out.empty()) {
     std::cout << text;
     return;
@@ -70,10 +80,15 @@ const CommandRegistrar registrar([](CLI::App& program) {
   app.add_option("--format", arguments->format, "markdown, csv or latex")->capture_default_str();
   app.add_option(
       "--layout", arguments->layout,
-      "table1, table2 or summary (PEERS.md's figures); default: the experiment's 'layout', else table1");
+      "table1, table2, summary (PEERS.md's figures) or compare (every variant against --baseline, "
+      "medians over seeds, Wilcoxon test across meshes); default: the experiment's 'layout', else table1");
   app.add_option("--sander", arguments->sander, "table2: the variant optimized with Sander's metric")
       ->capture_default_str();
   app.add_option("--gl", arguments->green_lagrange, "table2: the variant optimized with Green-Lagrange")
+      ->capture_default_str();
+  app.add_option("--baseline", arguments->baseline, "compare: the variant every other is paired with");
+  app.add_option("--spread", arguments->spread,
+                 "compare: min-max, or bootstrap (95 % interval of the median, 2000 resamples, seed 1)")
       ->capture_default_str();
   app.add_option("-o,--out", arguments->out, "write the table here instead of stdout");
   command.run = [arguments] { table(*arguments); };

@@ -21,16 +21,7 @@ using nlohmann::json;
 
 constexpr const char* kMissing = "–";
 
-//! The runs of one (mesh, variant).
-struct RunGroup {
-  std::string mesh;
-  std::string model;  //!< the mesh file's stem
-  std::string variant;
-  long first_index = 0;
-  std::vector<const json*> ok;
-  std::vector<const json*> failed;
-  int total() const { return static_cast<int>(ok.size() + failed.size()); }
-};
+}  // namespace
 
 std::vector<RunGroup> group_runs(const std::vector<json>& records) {
   std::map<std::pair<std::string, std::string>, RunGroup> groups;
@@ -58,6 +49,8 @@ std::vector<RunGroup> group_runs(const std::vector<json>& records) {
   });
   return list;
 }
+
+namespace {
 
 //! Mean of a numeric field over the group's successful runs; nullopt when none has it.
 std::optional<double> mean(const RunGroup& group, const char* pointer) {
@@ -101,7 +94,8 @@ std::string runs_cell(const RunGroup& group) {
   return std::to_string(group.ok.size()) + "/" + std::to_string(group.total());
 }
 
-//! One line per failed or timed-out run: its id, status and the first line of its error.
+}  // namespace
+
 void add_failure_notes(const RunGroup& group, std::vector<std::string>& notes) {
   for (const json* record : group.failed) {
     std::string error = record->value("error", "");
@@ -110,6 +104,8 @@ void add_failure_notes(const RunGroup& group, std::vector<std::string>& notes) {
                     (error.empty() ? "" : ": " + error));
   }
 }
+
+namespace {
 
 bool numeric_cell(const std::string& cell) {
   return !cell.empty() &&

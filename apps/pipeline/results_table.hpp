@@ -18,6 +18,24 @@ struct Table {
 
 enum class TableFormat { Markdown, Csv, Latex };
 
+//! The runs of one (mesh, variant) in suite results.
+struct RunGroup {
+  std::string mesh;
+  std::string model;  //!< the mesh file's stem
+  std::string variant;
+  long first_index = 0;
+  std::vector<const nlohmann::json*> ok;  //!< into the records given to group_runs
+  std::vector<const nlohmann::json*> failed;
+  int total() const { return static_cast<int>(ok.size() + failed.size()); }
+};
+
+//! The records grouped by (mesh, variant), in mesh order, then the order of the variants' first
+//! runs; a run id seen twice (shards merged twice, a resumed file) counts once.
+std::vector<RunGroup> group_runs(const std::vector<nlohmann::json>& records);
+
+//! One line per failed or timed-out run of the group: its id, status and the first line of its error.
+void add_failure_notes(const RunGroup& group, std::vector<std::string>& notes);
+
 //! "markdown", "csv" or "latex". \throw ConfigError otherwise.
 TableFormat parse_table_format(const std::string& name);
 
