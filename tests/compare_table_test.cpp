@@ -49,10 +49,11 @@ std::vector<json> known_records() {
   return records;
 }
 
-// Worked by hand: image error 128 medians a 0.052 / 0.056, b 0.042 / 0.043, c 0.030 / 0.028, so
-// the differences are +7.69, +2.38, -6.67 %; their ranks 3, 1, 2 give W+ = 4, W- = 2, and 6 of
-// the 8 sign patterns of ranks {1, 2, 3} are as far from the centre 3 (all but the two with
-// W+ = 3): p = 0.75. Charts: +20, 0, -20: the zero is dropped, the tie shares rank 1.5, p = 1.
+// Worked by hand: image error 128, seed by seed, a: +10.00, +5.56, +7.69 % (median 7.69); b: +2.50,
+// +2.27 (seed 3 of the baseline failed; median 2.39); c: -3.33, -10.00, -6.67 (median -6.67). The
+// ranks 3, 1, 2 of those medians give W+ = 4, W- = 2, and 6 of the 8 sign patterns of ranks
+// {1, 2, 3} are as far from the centre 3 (all but the two with W+ = 3): p = 0.75. Charts: +20, 0,
+// -20: the zero is dropped, the tie shares rank 1.5, p = 1.
 TEST(CompareTable, ReproducesAKnownTable) {
   const std::string expected =
       "Per mesh and variant: median over seeds and repetitions (min–max over the runs).\n\n"
@@ -67,13 +68,14 @@ TEST(CompareTable, ReproducesAKnownTable) {
       "\n"
       "- failed: b.obj|gl|seed=3|rep=0: exit code 3\n"
       "\n"
-      "Per mesh: paired difference to the baseline 'gl' in percent, 100 (median_variant - median_baseline) / "
-      "median_baseline.\n\n"
+      "Per mesh: median over the seeds and repetitions both ran of the paired difference to the baseline 'gl' in "
+      "percent, 100 (variant - baseline) / baseline, run by run (one seed is one segmentation for every variant)."
+      "\n\n"
       "| model | variant | charts difference (%) | GL mean E difference (%) | Sander L2 difference (%) | "
       "packing difference (%) | image error 128 difference (%) | image error 256 difference (%) |\n"
       "|---|---|---:|---:|---|---|---:|---|\n"
       "| a | s | 20.00 | 33.33 | – | – | 7.69 | – |\n"
-      "| b | s | 0.00 | – | – | – | 2.38 | – |\n"
+      "| b | s | 0.00 | – | – | – | 2.39 | – |\n"
       "| c | s | -20.00 | – | – | – | -6.67 | – |\n"
       "\n"
       "Across meshes, against 'gl': median of the per-mesh differences, the meshes where the variant is lower, and "
@@ -83,9 +85,9 @@ TEST(CompareTable, ReproducesAKnownTable) {
       "|---|---|---:|---:|---:|---:|---:|---:|---|\n"
       "| s | charts | 3 | 0.00 | 1 of 3 | 1.5 | 1.5 | 1 | exact |\n"
       "| s | GL mean E | 1 | 33.33 | 0 of 1 | 1.0 | 0.0 | 1 | exact |\n"
-      "| s | image error 128 | 3 | 2.38 | 1 of 3 | 4.0 | 2.0 | 0.75 | exact |\n"
+      "| s | image error 128 | 3 | 2.39 | 1 of 3 | 4.0 | 2.0 | 0.75 | exact |\n"
       "\n"
-      "- image error 128: 's' lower than 'gl' on 1 of 3 meshes, median difference 2.38 %, p = 0.75\n";
+      "- image error 128: 's' lower than 'gl' on 1 of 3 meshes, median difference 2.39 %, p = 0.75\n";
   EXPECT_EQ(render_tables(make_compare_tables(known_records(), {"gl"}), TableFormat::Markdown), expected);
 }
 
@@ -94,7 +96,7 @@ TEST(CompareTable, CsvAndLatexHoldTheSameCells) {
   const std::string csv = render_tables(tables, TableFormat::Csv);
   EXPECT_NE(csv.find("model,variant,charts difference (%),"), std::string::npos);
   EXPECT_NE(csv.find("\nc,s,-20.00,,,,-6.67,\n"), std::string::npos);
-  EXPECT_NE(csv.find("\ns,image error 128,3,2.38,1 of 3,4.0,2.0,0.75,exact\n"), std::string::npos);
+  EXPECT_NE(csv.find("\ns,image error 128,3,2.39,1 of 3,4.0,2.0,0.75,exact\n"), std::string::npos);
   const std::string latex = render_tables(tables, TableFormat::Latex);
   EXPECT_NE(latex.find("a & gl & 3/3 & 10.0 (10.0--10.0) & 0.300 (0.300--0.300) & -- & -- & "
                        "0.0520 (0.0500--0.0540) & -- \\\\"),

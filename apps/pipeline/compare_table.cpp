@@ -30,16 +30,39 @@ const Figure kFigures[] = {
     {"image error 256", ReportFields::image_error_256, 4},
 };
 
+std::optional<double> figure_of(const json& record, const char* pointer) {
+  const json::json_pointer where(pointer);
+  if (!record.contains(where) || !record.at(where).is_number()) return std::nullopt;
+  return record.at(where).get<double>();
+}
+
 //! The figure of every successful run of the group that has it.
 std::vector<double> values(const RunGroup& group, const char* pointer) {
-  const json::json_pointer where(pointer);
   std::vector<double> list;
-  for (const json* record : group.ok) {
-    if (!record->contains(where)) continue;
-    const json& value = record->at(where);
-    if (value.is_number()) list.push_back(value.get<double>());
-  }
+  for (const json* record : group.ok)
+    if (const std::optional<double> value = figure_of(*record, pointer)) list.push_back(*value);
   return list;
+}
+
+//! The group's successful runs by (seed, repetition).
+std::map<std::pair<std::uint64_t, long>, const json*> runs_by_seed(const RunGroup& group) {
+  std::map<std::pair<std::uint64_t, long>, const json*> runs;
+  for (const json* record : group.ok)
+    runs.emplace(std::pair{record->value("seed", std::uint64_t{0}), record->value("repetition", 0L)}, record);
+  return runs;
+}
+
+//! 100 (variant - baseline) / baseline for every (seed, repetition) both have the figure of.
+std::vector<double> paired_differences(const RunGroup& baseline, const RunGroup& variant, const char* pointer) {
+  const auto variant_runs = runs_by_seed(variant);
+  std::vector<double> differences;
+  for (const auto& [key, record] : runs_by_seed(baseline)) {
+    const auto other = variant_runs.find(key);
+    if (other == variant_runs.end()) continue;
+    const std::optional<double> b = figure_of(*record, pointer), v = figure_of(*other->second, pointer);
+    if (b && v && *b > 0.0) differences.push_back(100.0 * (*v - *b) / *b);
+  }
+  return differences;
 }
 
 std::string number(double value, int decimals) {
@@ -53,9 +76,6 @@ std::string p_value_text(double p) {
   std::snprintf(text, sizeof text, "%.4g", p);
   return text;
 }
-
-//! Per figure, the median over the group's runs (nullopt without any).
-using Medians = std::vector<std::optional<double>>;
 
 }  // namespace
 
@@ -86,24 +106,22 @@ std::vector<Table> make_compare_tables(const std::vector<json>& records, const C
   per_mesh.header = {"model", "variant", "runs ok"};
   for (const Figure& figure : kFigures) per_mesh.header.push_back(figure.name);
 
-  std::map<std::pair<std::string, std::string>, Medians> medians;  // (mesh, variant)
+  std::map<std::pair<std::string, std::string>, const RunGroup*> group_of;  // (mesh, variant)
   std::map<std::string, std::string> model_of;
   for (const RunGroup& group : groups) {
+    group_of[{group.mesh, group.variant}] = &group;
     model_of[group.mesh] = group.model;
     std::vector<std::string> row{group.model, group.variant,
                                  std::to_string(group.ok.size()) + "/" + std::to_string(group.total())};
-    Medians& m = medians[{group.mesh, group.variant}];
     for (const Figure& figure : kFigures) {
       const std::vector<double> list = values(group, figure.pointer);
       if (list.empty()) {
-        m.push_back(std::nullopt);
         row.push_back("–");
         continue;
       }
-      m.push_back(median(list));
       Interval spread{*std::min_element(list.begin(), list.end()), *std::max_element(list.begin(), list.end())};
       if (options.spread == Spread::Bootstrap) spread = bootstrap_median_interval(list);
-      row.push_back(number(*m.back(), figure.decimals) + " (" + number(spread.low, figure.decimals) + "–" +
+      row.push_back(number(median(list), figure.decimals) + " (" + number(spread.low, figure.decimals) + "–" +
                     number(spread.high, figure.decimals) + ")");
     }
     per_mesh.rows.push_back(row);
@@ -111,32 +129,32 @@ std::vector<Table> make_compare_tables(const std::vector<json>& records, const C
   }
 
   Table paired;
-  paired.caption = "Per mesh: paired difference to the baseline '" + options.baseline +
-                   "' in percent, 100 (median_variant - median_baseline) / median_baseline.";
+  paired.caption = "Per mesh: median over the seeds and repetitions both ran of the paired difference to the "
+                   "baseline '" + options.baseline + "' in percent, 100 (variant - baseline) / baseline, run by "
+                   "run (one seed is one segmentation for every variant).";
   paired.header = {"model", "variant"};
   for (const Figure& figure : kFigures) paired.header.push_back(std::string(figure.name) + " difference (%)");
-  // Per (variant, figure), the differences over the meshes that have both medians.
+  // Per (variant, figure), the per-mesh differences over the meshes that have any pair.
   std::map<std::pair<std::string, size_t>, std::vector<double>> differences;
   for (const std::string& mesh : meshes) {
-    const auto base = medians.find({mesh, options.baseline});
+    const auto base = group_of.find({mesh, options.baseline});
     for (const std::string& variant : variants) {
       if (variant == options.baseline) continue;
-      const auto other = medians.find({mesh, variant});
-      if (other == medians.end() || base == medians.end()) {
+      const auto other = group_of.find({mesh, variant});
+      if (other == group_of.end() || base == group_of.end()) {
         paired.notes.push_back(model_of[mesh] + ": no runs of variant '" +
-                               (base == medians.end() ? options.baseline : variant) + "'; not paired");
+                               (base == group_of.end() ? options.baseline : variant) + "'; not paired");
         continue;
       }
       std::vector<std::string> row{model_of[mesh], variant};
       for (size_t f = 0; f < std::size(kFigures); ++f) {
-        const std::optional<double> b = base->second[f], v = other->second[f];
-        if (!b || !v || !(*b > 0.0)) {
+        const std::vector<double> runs = paired_differences(*base->second, *other->second, kFigures[f].pointer);
+        if (runs.empty()) {
           row.push_back("–");
           continue;
         }
-        const double difference = 100.0 * (*v - *b) / *b;
-        differences[{variant, f}].push_back(difference);
-        row.push_back(number(difference, 2));
+        differences[{variant, f}].push_back(median(runs));
+        row.push_back(number(median(runs), 2));
       }
       paired.rows.push_back(row);
     }
@@ -173,7 +191,10 @@ std::vector<Table> make_compare_tables(const std::vector<json>& records, const C
 
 std::string render_tables(const std::vector<Table>& tables, TableFormat format) {
   std::string text;
-  for (size_t t = 0; t < tables.size(); ++t) text += (t ? "\n" : "") + render_table(tables[t], format);
+  for (size_t t = 0; t < tables.size(); ++t) {
+    if (t > 0) text += "\n";
+    text += render_table(tables[t], format);
+  }
   return text;
 }
 

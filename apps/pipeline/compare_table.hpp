@@ -4,7 +4,8 @@
 //   1. per mesh and variant, the median over the successful runs of each figure and its spread
 //      (min–max, or the bootstrap 95 % interval of the median);
 //   2. per mesh, each variant's paired difference to the baseline in percent of the baseline,
-//      100 (median_variant - median_baseline) / median_baseline (bench/compare_plot.py draws it);
+//      100 (variant - baseline) / baseline run by run (same seed and repetition: with a seeded
+//      segmenter, the same segmentation), the median over the pairs (bench/compare_plot.py draws it);
 //   3. across meshes, per variant and figure: the median of those differences, on how many meshes
 //      the variant is lower, and the Wilcoxon signed-rank test of the differences (statistics.hpp).
 
