@@ -2,6 +2,8 @@
 
 #include <mutex>
 
+#include "metrics/area_distortion.hpp"
+#include "metrics/conformal_mips.hpp"
 #include "metrics/green_lagrange.hpp"
 #include "metrics/sander_l2.hpp"
 #include "metrics/sander_linf.hpp"
@@ -26,6 +28,10 @@ void register_metrics() {
                 [](OptionReader&) { return std::make_unique<SorkineStretchMetric>(); });
     metrics.add("symmetric-dirichlet", "symmetric Dirichlet |J|^2 + |J^-1|^2 (4 for an isometry)",
                 [](OptionReader&) { return std::make_unique<SymmetricDirichletMetric>(); });
+    metrics.add("conformal-mips", "Hormann & Greiner 2000 conformal MIPS |J|^2 / det J (2 for a similarity)",
+                [](OptionReader&) { return std::make_unique<ConformalMipsMetric>(); });
+    metrics.add("area-distortion", "area distortion det J + 1 / det J (2 for an area-preserving map)",
+                [](OptionReader&) { return std::make_unique<AreaDistortionMetric>(); });
   });
 }
 

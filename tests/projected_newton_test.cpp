@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include <Eigen/Eigenvalues>
@@ -87,7 +88,7 @@ TEST(ProjectedHessian, RotationSvdReconstructsWithRotations) {
 
 TEST(ProjectedHessian, IsPositiveSemiDefiniteAndExactWhereTheEnergyIsConvex) {
   std::mt19937 random(11);
-  for (const char* name : {"green-lagrange", "sander-l2", "symmetric-dirichlet"}) {
+  for (const char* name : {"green-lagrange", "sander-l2", "symmetric-dirichlet", "conformal-mips", "area-distortion"}) {
     const auto metric = metric_named(name);
     int convex_cases = 0;
     for (int trial = 0; trial < 300; ++trial) {
@@ -111,8 +112,11 @@ TEST(ProjectedHessian, IsPositiveSemiDefiniteAndExactWhereTheEnergyIsConvex) {
         EXPECT_LT((projected - exact).norm(), 1e-4 * scale) << name << " trial " << trial;
       }
     }
-    // Sander's density ‖J‖²/2 is never convex in the UVs (it falls as a triangle grows).
-    if (std::string(name) != "sander-l2") {
+    // Sander's density ‖J‖²/2 is never convex in the UVs (it falls as a triangle grows), nor are
+    // ‖F‖²/det F (conformal MIPS) and det F + 1/det F (area distortion): det F is an indefinite
+    // quadratic form of F = J⁻¹, which is linear in the UVs.
+    const std::string never_convex[] = {"sander-l2", "conformal-mips", "area-distortion"};
+    if (std::find(std::begin(never_convex), std::end(never_convex), name) == std::end(never_convex)) {
       EXPECT_GT(convex_cases, 0) << name;
     }
   }

@@ -12,8 +12,8 @@
 namespace fa {
 namespace {
 
-const std::vector<std::string> kMetrics = {"green-lagrange", "sander-l2", "sander-linf", "sorkine",
-                                           "symmetric-dirichlet"};
+const std::vector<std::string> kMetrics = {"green-lagrange", "sander-l2",          "sander-linf",    "sorkine",
+                                           "symmetric-dirichlet", "conformal-mips", "area-distortion"};
 
 std::unique_ptr<StretchMetric> make_metric(const std::string& name) {
   register_metrics();
@@ -151,7 +151,29 @@ TEST(StretchMetric, IsometryHasTheIdealValues) {
     EXPECT_NEAR(figure("sander-linf"), 1.0, 1e-9);
     EXPECT_NEAR(figure("sorkine"), 1.0, 1e-9);
     EXPECT_NEAR(figure("symmetric-dirichlet"), 4.0, 1e-9);
+    EXPECT_NEAR(figure("conformal-mips"), 2.0, 1e-9);
+    EXPECT_NEAR(figure("area-distortion"), 2.0, 1e-9);
   }
+}
+
+// Each of the two sees one half of the distortion: MIPS the angles, area distortion the area.
+TEST(StretchMetric, ConformalMipsAndAreaDistortionSeparateAnglesFromArea) {
+  const auto mips = make_metric("conformal-mips");
+  const auto area = make_metric("area-distortion");
+  const Matrix2 similarity = 1.7 * Eigen::Rotation2Dd(0.4).toRotationMatrix();
+  EXPECT_NEAR(mips->density(similarity, nullptr), 2.0, 1e-12);
+  EXPECT_NEAR(area->density(similarity, nullptr), 1.7 * 1.7 + 1.0 / (1.7 * 1.7), 1e-12);
+  const Matrix2 shear_keeping_area = (Matrix2() << 2.0, 0.0, 0.0, 0.5).finished();
+  EXPECT_NEAR(area->density(shear_keeping_area, nullptr), 2.0, 1e-12);
+  EXPECT_NEAR(mips->density(shear_keeping_area, nullptr), 2.0 / 0.5 + 0.5 / 2.0, 1e-12);
+  const Matrix2 flipped = (Matrix2() << 1.0, 0.0, 0.0, -1.0).finished();
+  EXPECT_TRUE(std::isinf(mips->density(flipped, nullptr)));
+  EXPECT_TRUE(std::isinf(area->density(flipped, nullptr)));
+  // The scale terms give the density of the scaled map: J·sqrt(r) for r = 2.5.
+  const Matrix2 j = (Matrix2() << 1.2, 0.3, -0.2, 0.7).finished();
+  for (const auto* metric : {mips.get(), area.get()})
+    EXPECT_NEAR(scaled_density(*metric->scale_terms(j), 2.5), metric->density(std::sqrt(2.5) * j, nullptr), 1e-12)
+        << metric->name();
 }
 
 TEST(StretchMetric, TensorsOfEquation18ShareSanderButNotGreenLagrange) {

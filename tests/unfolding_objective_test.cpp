@@ -100,7 +100,7 @@ TEST(UnfoldingObjective, AtTheSurfaceAreaItDoesNotDependOnTheLayoutsSize) {
 
 TEST(UnfoldingObjective, GradientsMatchFiniteDifferencesAndMovesAreExact) {
   for (const UnfoldingScale scale : {UnfoldingScale::SurfaceArea, UnfoldingScale::Absolute})
-    for (const char* name : {"green-lagrange", "sander-l2", "symmetric-dirichlet"}) {
+    for (const char* name : {"green-lagrange", "sander-l2", "symmetric-dirichlet", "conformal-mips", "area-distortion"}) {
       const auto metric = make_metric(name);
       if (scale == UnfoldingScale::Absolute && metric->needs_global_scale()) continue;
       UnfoldingDomain domain = wavy_domain(scale);
