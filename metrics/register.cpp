@@ -4,6 +4,7 @@
 
 #include "metrics/area_distortion.hpp"
 #include "metrics/conformal_mips.hpp"
+#include "metrics/exponential_symmetric_dirichlet.hpp"
 #include "metrics/green_lagrange.hpp"
 #include "metrics/sander_l2.hpp"
 #include "metrics/sander_linf.hpp"
@@ -30,6 +31,14 @@ void register_metrics() {
                 [](OptionReader&) { return std::make_unique<SymmetricDirichletMetric>(); });
     metrics.add("conformal-mips", "Hormann & Greiner 2000 conformal MIPS |J|^2 / det J (2 for a similarity)",
                 [](OptionReader&) { return std::make_unique<ConformalMipsMetric>(); });
+    metrics.add("exp-symmetric-dirichlet",
+                "Rabinovich 2017 exponential symmetric Dirichlet exp(s (|J|^2 + |J^-1|^2 - 4)), option s (0.1); "
+                "scale: absolute",
+                [](OptionReader& options) {
+                  double s = 0.1;
+                  options.read("s", s);
+                  return std::make_unique<ExponentialSymmetricDirichletMetric>(s);
+                });
     metrics.add("area-distortion", "area distortion det J + 1 / det J (2 for an area-preserving map)",
                 [](OptionReader&) { return std::make_unique<AreaDistortionMetric>(); });
   });

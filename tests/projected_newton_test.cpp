@@ -88,11 +88,15 @@ TEST(ProjectedHessian, RotationSvdReconstructsWithRotations) {
 
 TEST(ProjectedHessian, IsPositiveSemiDefiniteAndExactWhereTheEnergyIsConvex) {
   std::mt19937 random(11);
-  for (const char* name : {"green-lagrange", "sander-l2", "symmetric-dirichlet", "conformal-mips", "area-distortion"}) {
+  for (const char* name : {"green-lagrange", "sander-l2", "symmetric-dirichlet", "conformal-mips", "area-distortion",
+                           "exp-symmetric-dirichlet"}) {
     const auto metric = metric_named(name);
     int convex_cases = 0;
     for (int trial = 0; trial < 300; ++trial) {
       const auto [surface, uv] = random_triangles(random, trial < 150 ? 0.05 : 0.4);
+      // The exponential reaches 1e130 on the strongly distorted half, where the finite-difference
+      // Hessian it is checked against means nothing; it is checked on the mildly distorted half.
+      if (std::string(name) == "exp-symmetric-dirichlet" && trial >= 150) continue;
       const Matrix6 projected = projected_triangle_hessian(*metric, surface, uv);
       const Matrix6 exact = numeric_hessian(*metric, surface, uv);
       const Eigen::SelfAdjointEigenSolver<Matrix6> projected_eigen(projected), exact_eigen(exact);

@@ -12,8 +12,9 @@
 namespace fa {
 namespace {
 
-const std::vector<std::string> kMetrics = {"green-lagrange", "sander-l2",          "sander-linf",    "sorkine",
-                                           "symmetric-dirichlet", "conformal-mips", "area-distortion"};
+const std::vector<std::string> kMetrics = {"green-lagrange",      "sander-l2",      "sander-linf",
+                                           "sorkine",             "symmetric-dirichlet",
+                                           "conformal-mips",      "area-distortion", "exp-symmetric-dirichlet"};
 
 std::unique_ptr<StretchMetric> make_metric(const std::string& name) {
   register_metrics();
@@ -153,11 +154,13 @@ TEST(StretchMetric, IsometryHasTheIdealValues) {
     EXPECT_NEAR(figure("symmetric-dirichlet"), 4.0, 1e-9);
     EXPECT_NEAR(figure("conformal-mips"), 2.0, 1e-9);
     EXPECT_NEAR(figure("area-distortion"), 2.0, 1e-9);
+    EXPECT_NEAR(figure("exp-symmetric-dirichlet"), 1.0, 1e-9);
   }
 }
 
-// Each of the two sees one half of the distortion: MIPS the angles, area distortion the area.
-TEST(StretchMetric, ConformalMipsAndAreaDistortionSeparateAnglesFromArea) {
+// Each of the two sees one half of the distortion: MIPS the angles, area distortion the area; the
+// exponential symmetric Dirichlet is its exponent.
+TEST(StretchMetric, ConformalMipsAreaDistortionAndExponentialSymmetricDirichlet) {
   const auto mips = make_metric("conformal-mips");
   const auto area = make_metric("area-distortion");
   const Matrix2 similarity = 1.7 * Eigen::Rotation2Dd(0.4).toRotationMatrix();
@@ -169,6 +172,15 @@ TEST(StretchMetric, ConformalMipsAndAreaDistortionSeparateAnglesFromArea) {
   const Matrix2 flipped = (Matrix2() << 1.0, 0.0, 0.0, -1.0).finished();
   EXPECT_TRUE(std::isinf(mips->density(flipped, nullptr)));
   EXPECT_TRUE(std::isinf(area->density(flipped, nullptr)));
+  // exp(s (SD - 4)) with the option s: e at a symmetric Dirichlet of 4 + 1/s.
+  register_metrics();
+  const auto exp_sd = StretchMetricRegistry::instance().create(YAML::Load("{name: exp-symmetric-dirichlet, s: 0.5}"), "metric");
+  const auto sd = make_metric("symmetric-dirichlet");
+  EXPECT_NEAR(exp_sd->density(shear_keeping_area, nullptr),
+              std::exp(0.5 * (sd->density(shear_keeping_area, nullptr) - 4.0)), 1e-12);
+  EXPECT_FALSE(exp_sd->scale_terms(shear_keeping_area));
+  EXPECT_THROW(StretchMetricRegistry::instance().create(YAML::Load("{name: exp-symmetric-dirichlet, s: 0}"), "metric"),
+               ConfigError);
   // The scale terms give the density of the scaled map: J·sqrt(r) for r = 2.5.
   const Matrix2 j = (Matrix2() << 1.2, 0.3, -0.2, 0.7).finished();
   for (const auto* metric : {mips.get(), area.get()})
