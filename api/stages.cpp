@@ -63,7 +63,7 @@ SegmentResult segment(const MeshInput& mesh, const UnwrapSettings& settings) {
   const PolygonSoup soup = api::soup_of(mesh);
   return api::run_in_arena(settings.threads, settings.progress, mesh.name, [&](Progress& progress) {
     const ValidatedMesh input = validate_and_repair(soup, {.strict = settings.strict});
-    MeshSegmentation segmentation = segment_mesh(input.mesh, *segmenter, mesh.name, progress);
+    MeshSegmentation segmentation = segment_mesh(input.mesh, *segmenter, mesh.name, options.seed, progress);
     SegmentResult result;
     result.positions = api::flat(input.mesh.positions);
     result.faces = api::flat(input.mesh.faces);

@@ -7,9 +7,12 @@
 #include <vector>
 
 #include "apps/pipeline/configuration.hpp"
+#include "apps/pipeline/builtin.hpp"
 #include "apps/pipeline/pipeline.hpp"
+#include "apps/pipeline/segment_mesh.hpp"
 #include "core/agd.hpp"
 #include "core/shapes.hpp"
+#include "core/validation.hpp"
 
 namespace fa {
 namespace {
@@ -17,13 +20,19 @@ namespace {
 const std::string kRabbit = std::string(FEATUREATLAS_DATA_DIR) + "/rabbit_lowpoly.off";
 
 // Small settings for speed: few AGD sources, a coarse image error.
-Atlas unwrap(std::uint64_t seed, std::vector<std::string> overrides) {
+UnwrapOptions small_options(std::uint64_t seed, std::vector<std::string> overrides) {
   for (const char* small : {"segmenter.agd.sources=16", "quality.image_error.sizes=[32]",
                             "quality.image_error.image_size=64", "quality.image_error.samples=2000",
                             "quality.image_error.views=4"})
     overrides.emplace_back(small);
+  ConfigurationSource source;
+  source.overrides = std::move(overrides);
+  return make_unwrap_options(source, seed, false);
+}
+
+Atlas unwrap(std::uint64_t seed, std::vector<std::string> overrides) {
   Progress quiet;
-  return unwrap_file(kRabbit, make_unwrap_options({.overrides = overrides}, seed, false), quiet);
+  return unwrap_file(kRabbit, small_options(seed, std::move(overrides)), quiet);
 }
 
 std::vector<std::string> reaches(const Atlas& atlas) {
@@ -75,6 +84,14 @@ TEST(Seeds, SeededAgdStartMovesTheSourcesOnly) {
   const Atlas one = unwrap(1, seeded), again = unwrap(1, seeded);
   EXPECT_EQ(reaches(one), std::vector<std::string>{"agd start"});
   EXPECT_TRUE(same_layout(one, again));
+
+  // `featureatlas segment` and fa::segment give the charts unwrap cut with the same seed.
+  register_builtin_plugins();
+  const UnwrapOptions run = small_options(1, seeded);
+  const auto segmenter = SegmenterRegistry::instance().create(run.config["segmenter"], "segmenter");
+  const ValidatedMesh input = validate_and_repair(read_polygon_soup(kRabbit), {});
+  Progress quiet;
+  EXPECT_EQ(segment_mesh(input.mesh, *segmenter, kRabbit, 1, quiet).face_chart, one.face_chart);
 }
 
 }  // namespace

@@ -38,7 +38,7 @@ TEST_F(SegmentMesh, EveryFaceHasAChartNumberedByComponent) {
   const Mesh mesh = two_spheres();
   const auto segmenter = SegmenterRegistry::instance().create(YAML::Load("{name: disk-cut}"), "segmenter");
   Progress progress;
-  const MeshSegmentation segmentation = segment_mesh(mesh, *segmenter, "two spheres", progress);
+  const MeshSegmentation segmentation = segment_mesh(mesh, *segmenter, "two spheres", 1, progress);
   EXPECT_EQ(segmentation.components, 2);
   EXPECT_EQ(segmentation.charts, 2);  // disk-cut: one chart per component
   ASSERT_EQ(segmentation.face_chart.size(), mesh.faces.size());
@@ -48,7 +48,7 @@ TEST_F(SegmentMesh, EveryFaceHasAChartNumberedByComponent) {
 
   // The feature segmenter on the same mesh: charts of the first sphere come before the second's.
   const auto feature = SegmenterRegistry::instance().create(YAML::Load("{name: feature}"), "segmenter");
-  const MeshSegmentation features = segment_mesh(mesh, *feature, "two spheres", progress);
+  const MeshSegmentation features = segment_mesh(mesh, *feature, "two spheres", 1, progress);
   int last_of_first = -1, first_of_second = features.charts;
   for (int f = 0; f < mesh.num_faces(); ++f) {
     ASSERT_GE(features.face_chart[f], 0);

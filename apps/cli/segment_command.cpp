@@ -57,7 +57,14 @@ void run_segment(const SegmentArguments& arguments) {
 
   const ValidatedMesh input = load_mesh(arguments.input);
   Progress progress;
-  const MeshSegmentation segmentation = segment_mesh(input.mesh, *segmenter, arguments.input, progress);
+  // The configuration's seed, as unwrap takes it without --seed: the same charts as its atlas.
+  std::uint64_t seed = 1;
+  try {
+    if (config["seed"]) seed = config["seed"].as<std::uint64_t>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(config_name + ": seed must be a non-negative integer");
+  }
+  const MeshSegmentation segmentation = segment_mesh(input.mesh, *segmenter, arguments.input, seed, progress);
   const nlohmann::json report = {{"input", arguments.input},
                                  {"segmenter", segmenter->name()},
                                  {"components", segmentation.diagnostics},

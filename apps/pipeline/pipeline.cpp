@@ -20,6 +20,7 @@
 #include "apps/pipeline/memory_budget.hpp"
 #include "apps/pipeline/obj_attributes.hpp"
 #include "apps/pipeline/restore_faces.hpp"
+#include "apps/pipeline/run_seeds.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
@@ -37,21 +38,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-// A seed per chart that depends only on the run's seed and the chart's number, so results do not
-// depend on the order in which threads pick charts up (SplitMix64 finalizer).
-std::uint64_t chart_seed(std::uint64_t seed, std::uint64_t chart) {
-  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (chart + 1);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-// The segmenter's seed for component c: another stream than the charts' (the seed with its bits
-// flipped), so that component c and chart c draw unrelated numbers.
-std::uint64_t component_seed(std::uint64_t seed, std::uint64_t component) {
-  return chart_seed(~seed, component);
 }
 
 // The `quality` section: which stretch metrics to summarize, and the image-based error.

@@ -2,13 +2,14 @@
 
 #include <algorithm>
 
+#include "apps/pipeline/run_seeds.hpp"
 #include "core/errors.hpp"
 #include "core/topology.hpp"
 
 namespace fa {
 
 MeshSegmentation segment_mesh(const Mesh& mesh, const Segmenter& segmenter, const std::string& name,
-                              Progress& progress) {
+                              std::uint64_t seed, Progress& progress) {
   const ComponentLabels components = connected_components(mesh);
   std::vector<std::vector<int>> component_faces(components.count);
   for (int f = 0; f < mesh.num_faces(); ++f) component_faces[components.face_component[f]].push_back(f);
@@ -24,7 +25,7 @@ MeshSegmentation segment_mesh(const Mesh& mesh, const Segmenter& segmenter, cons
     });
     Segmentation segmentation;
     try {
-      segmentation = segmenter.segment(part.mesh, component_progress);
+      segmentation = segmenter.seeded_segment(part.mesh, component_seed(seed, c), component_progress);
     } catch (const CancelledError&) {
       throw;
     } catch (const Error& e) {

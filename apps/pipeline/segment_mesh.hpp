@@ -4,6 +4,7 @@
 // component is segmented on its own, as the pipeline does, and the charts are numbered component
 // after component in the segmenter's order, as the pipeline numbers them.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -22,11 +23,12 @@ struct MeshSegmentation {
   nlohmann::json diagnostics = nlohmann::json::array();  //!< the segmenter's, per component
 };
 
-//! Segments every connected component of `mesh` (a validated mesh) with `segmenter`; progress
-//! goes to `progress` as the fraction of components done. `name` names the mesh in messages.
+//! Segments every connected component of `mesh` (a validated mesh) with `segmenter`, component c
+//! with component_seed(seed, c) as unwrap does (run_seeds.hpp); progress goes to `progress` as
+//! the fraction of components done. `name` names the mesh in messages.
 //! \post every face has a chart. \throw TopologyError naming `name` and the component;
 //! CancelledError from `progress`.
 MeshSegmentation segment_mesh(const Mesh& mesh, const Segmenter& segmenter, const std::string& name,
-                              Progress& progress);
+                              std::uint64_t seed, Progress& progress);
 
 }  // namespace fa

@@ -38,8 +38,8 @@ struct SegmentResult {
   std::string report;             //!< JSON: segmenter, charts, regions, components (its diagnostics), repairs
 };
 
-//! Segments every connected component with the configuration's `segmenter` (settings.seed is
-//! not used: segmenters are deterministic). \throw InputError, ConfigError, TopologyError,
+//! Segments every connected component with the configuration's `segmenter`, as unwrap does
+//! (settings.seed matters only with `segmenter.agd.start: seeded`). \throw InputError, ConfigError, TopologyError,
 //! CancelledError.
 SegmentResult segment(const MeshInput& mesh, const UnwrapSettings& settings = {});
 
