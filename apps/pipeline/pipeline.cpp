@@ -21,6 +21,7 @@
 #include "apps/pipeline/memory_budget.hpp"
 #include "apps/pipeline/obj_attributes.hpp"
 #include "apps/pipeline/restore_faces.hpp"
+#include "apps/pipeline/run_seeds.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
@@ -39,15 +40,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-// A seed per chart that depends only on the run's seed and the chart's number, so results do not
-// depend on the order in which threads pick charts up (SplitMix64 finalizer).
-std::uint64_t chart_seed(std::uint64_t seed, std::uint64_t chart) {
-  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (chart + 1);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
 }
 
 // The `quality` section: which stretch metrics to summarize, and the image-based error.
@@ -163,7 +155,7 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
     });
     Segmentation segmentation;
     try {
-      segmentation = segmenter->segment(part.mesh, component_progress);
+      segmentation = segmenter->seeded_segment(part.mesh, component_seed(options.seed, c), component_progress);
     } catch (const TopologyError& e) {
       throw TopologyError(path + ": component " + std::to_string(c) + ": " + e.what());
     }
@@ -351,6 +343,13 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
 
   report["charts"] = num_charts;
   report["seed"] = options.seed;
+  // What the seed changes: the choices of these options that draw from it. The packers make none
+  // (ties are broken by a total order), nor does projected Newton.
+  nlohmann::json reaches = nlohmann::json::array();
+  for (const std::string& choice : segmenter->seeded_choices()) reaches.push_back(choice);
+  for (const std::string& choice : parameterizer->seeded_choices()) reaches.push_back(choice);
+  if (quality.image.enabled) reaches.push_back("image error samples");
+  report["seed_reaches"] = reaches;
   report["plugins"] = {{"segmenter", segmenter->name()}, {"parameterizer", parameterizer->name()},
                        {"packer", packer->name()}};
   report["version"] = FEATUREATLAS_VERSION;
