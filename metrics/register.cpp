@@ -2,6 +2,7 @@
 
 #include <mutex>
 
+#include "metrics/arap_distortion.hpp"
 #include "metrics/area_distortion.hpp"
 #include "metrics/conformal_mips.hpp"
 #include "metrics/exponential_symmetric_dirichlet.hpp"
@@ -39,6 +40,8 @@ void register_metrics() {
                   options.read("s", s);
                   return std::make_unique<ExponentialSymmetricDirichletMetric>(s);
                 });
+    metrics.add("arap", "Liu 2008 as-rigid-as-possible |J - R|^2 (0 for an isometry); scale: absolute",
+                [](OptionReader&) { return std::make_unique<ArapDistortionMetric>(); });
     metrics.add("area-distortion", "area distortion det J + 1 / det J (2 for an area-preserving map)",
                 [](OptionReader&) { return std::make_unique<AreaDistortionMetric>(); });
   });

@@ -40,7 +40,7 @@ PolygonSoup soup_of(const Mesh& mesh, const std::string& name) {
 // The built-in configuration without the image error (not what is tested, and the slow part).
 UnwrapOptions options_with(std::vector<std::string> overrides) {
   overrides.push_back("quality.image_error.enabled=false");
-  return make_unwrap_options({.overrides = overrides}, 1, false);
+  return make_unwrap_options({.yaml = {}, .file = {}, .overrides = overrides}, 1, false);
 }
 
 Atlas unwrap_mesh(const Mesh& mesh, const std::vector<std::string>& overrides) {

@@ -20,8 +20,11 @@ void expect_pieces_of(const Chart& chart, const std::vector<Chart>& pieces) {
     for (int f = 0; f < piece.mesh.num_faces(); ++f)
       if (!piece.is_filler(f)) ++seen[piece.face_source[f]];
   }
-  for (int f = 0; f < chart.mesh.num_faces(); ++f)
-    if (!chart.is_filler(f)) EXPECT_EQ(seen[chart.face_source[f]], 1) << "face " << f;
+  for (int f = 0; f < chart.mesh.num_faces(); ++f) {
+    if (!chart.is_filler(f)) {
+      EXPECT_EQ(seen[chart.face_source[f]], 1) << "face " << f;
+    }
+  }
 }
 
 TEST(ChartSplit, LongStripIsCutAcrossItsLength) {

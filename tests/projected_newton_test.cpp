@@ -89,7 +89,7 @@ TEST(ProjectedHessian, RotationSvdReconstructsWithRotations) {
 TEST(ProjectedHessian, IsPositiveSemiDefiniteAndExactWhereTheEnergyIsConvex) {
   std::mt19937 random(11);
   for (const char* name : {"green-lagrange", "sander-l2", "symmetric-dirichlet", "conformal-mips", "area-distortion",
-                           "exp-symmetric-dirichlet"}) {
+                           "exp-symmetric-dirichlet", "arap"}) {
     const auto metric = metric_named(name);
     int convex_cases = 0;
     for (int trial = 0; trial < 300; ++trial) {

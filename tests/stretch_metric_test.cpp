@@ -14,7 +14,8 @@ namespace {
 
 const std::vector<std::string> kMetrics = {"green-lagrange",      "sander-l2",      "sander-linf",
                                            "sorkine",             "symmetric-dirichlet",
-                                           "conformal-mips",      "area-distortion", "exp-symmetric-dirichlet"};
+                                           "conformal-mips",      "area-distortion", "exp-symmetric-dirichlet",
+                                           "arap"};
 
 std::unique_ptr<StretchMetric> make_metric(const std::string& name) {
   register_metrics();
@@ -155,7 +156,21 @@ TEST(StretchMetric, IsometryHasTheIdealValues) {
     EXPECT_NEAR(figure("conformal-mips"), 2.0, 1e-9);
     EXPECT_NEAR(figure("area-distortion"), 2.0, 1e-9);
     EXPECT_NEAR(figure("exp-symmetric-dirichlet"), 1.0, 1e-9);
+    EXPECT_NEAR(figure("arap"), 0.0, 1e-9);
   }
+}
+
+// ARAP is (σ_max − 1)² + (σ_min − 1)² against the nearest rotation, also where J is rotated.
+TEST(StretchMetric, ArapIsTheDistanceToTheNearestRotation) {
+  const auto arap = make_metric("arap");
+  const Matrix2 rotation = Eigen::Rotation2Dd(0.9).toRotationMatrix();
+  const Matrix2 stretch = (Matrix2() << 2.0, 0.0, 0.0, 0.5).finished();
+  EXPECT_NEAR(arap->density(rotation * stretch, nullptr), 1.0 + 0.25, 1e-12);
+  EXPECT_NEAR(arap->density(3.0 * rotation, nullptr), 2.0 * 4.0, 1e-12);
+  // Finite where the map collapses or flips: a collapse to a segment is (2 − 1)² + (0 − 1)².
+  EXPECT_NEAR(arap->density((Matrix2() << 2.0, 0.0, 0.0, 0.0).finished(), nullptr), 2.0, 1e-12);
+  EXPECT_TRUE(std::isfinite(arap->density((Matrix2() << 1.0, 0.0, 0.0, -1.0).finished(), nullptr)));
+  EXPECT_FALSE(arap->scale_terms(stretch));
 }
 
 // Each of the two sees one half of the distortion: MIPS the angles, area distortion the area; the

@@ -89,7 +89,7 @@ void run_unwrap(const UnwrapArguments& arguments) {
     overrides.push_back("segmenter.max_stretch=" + std::string(text, end));
   }
   if (arguments.max_charts) overrides.push_back("segmenter.max_charts=" + std::to_string(*arguments.max_charts));
-  const ConfigurationSource source{.file = arguments.config_file, .overrides = overrides};
+  const ConfigurationSource source{.yaml = {}, .file = arguments.config_file, .overrides = overrides};
   const std::string config_name = configuration_name(source);
   const UnwrapOptions options = make_unwrap_options(source, arguments.seed, arguments.strict);
 
