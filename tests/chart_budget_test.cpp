@@ -223,6 +223,17 @@ TEST(ChartBudgetOptions, BadBudgetsNameTheirKey) {
   EXPECT_DOUBLE_EQ(section.segmenter["alpha"].as<double>(), 1.2);
 }
 
+// A configuration without a segmenter section hands over the node yaml-cpp gives for a missing
+// key: a ConfigError of the registry, not yaml-cpp's InvalidNode (found by fuzz_configuration).
+TEST(ChartBudgetOptions, MissingSegmenterSectionIsAConfigError) {
+  const YAML::Node config = YAML::Load("{parameterizer: scaffold}");
+  const YAML::Node& const_config = config;
+  const SegmenterSection section = read_segmenter_section(const_config["segmenter"]);
+  register_builtin_plugins();
+  EXPECT_THROW(SegmenterRegistry::instance().create(section.segmenter, "segmenter"), ConfigError);
+  EXPECT_FALSE(section.budget.active());
+}
+
 TEST(ChartBudgetCli, NegativeMaxStretchIsAnErrorNamingTheOption) {
   const std::string command = std::string(FEATUREATLAS_CLI) + " unwrap " + FEATUREATLAS_SOURCE_DIR +
                               "/data/tiny_torus.obj -o /dev/null --max-stretch -1 2>&1";

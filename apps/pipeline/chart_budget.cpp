@@ -204,7 +204,9 @@ nlohmann::json ChartBudgetOptions::to_json() const {
 SegmenterSection read_segmenter_section(const YAML::Node& section) {
   SegmenterSection result;
   if (!section || !section.IsMap()) {
-    result.segmenter = section;
+    // A section the document cannot have (the configuration is not a map) stays null, which the
+    // registry reports; assigning such a node would throw yaml-cpp's InvalidNode instead.
+    if (section.IsDefined()) result.segmenter = section;
     return result;
   }
   result.segmenter = YAML::Clone(section);
