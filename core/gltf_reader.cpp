@@ -204,12 +204,29 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
   return true;
 }
 
+// External buffers are read only from regular files: a glTF that names a device or a pipe
+// ("/dev/stdin", a FIFO) would otherwise have the reader block or read without end.
+bool read_regular_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user_data) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    if (err) *err += "buffer '" + path + "' is not a regular file\n";
+    return false;
+  }
+  return tinygltf::ReadWholeFile(out, err, path, user_data);
+}
+
+bool refuse_write(std::string* err, const std::string& path, const std::vector<unsigned char>&, void*) {
+  if (err) *err += "the reader writes no file ('" + path + "')\n";
+  return false;
+}
+
 }  // namespace
 
 void read_gltf(std::string_view bytes, PolygonSoup& soup) {
   if (bytes.size() > std::numeric_limits<unsigned int>::max()) throw InputError(soup.path + ": the file is too large for the glTF reader (4 GB)");
   tinygltf::TinyGLTF parser;
   parser.SetImageLoader(&skip_image, nullptr);
+  parser.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_regular_file, &refuse_write, nullptr});
   tinygltf::Model model;
   std::string error, warning;
   // External buffers ("mesh.bin") are found beside the file.

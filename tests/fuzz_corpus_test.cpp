@@ -36,7 +36,7 @@ size_t replay(const std::string& folder, const std::function<void(std::string_vi
 }
 
 TEST(FuzzCorpus, MeshReadersHandleEveryInput) {
-  for (const char* format : {"obj", "off", "ply", "stl"})
+  for (const char* format : {"obj", "off", "ply", "stl", "gltf", "glb"})
     EXPECT_GE(replay(format, [&](std::string_view bytes) { fa::fuzz::mesh_reader(format, bytes); }), 5u) << format;
 }
 

@@ -230,6 +230,12 @@ TEST_F(GltfIo, BadFilesAreInputErrorsNamingTheFile) {
       {write("broken.gltf", "{ \"asset\": { \"version\": \"2.0\" }, \"meshes\": [ "), "not a valid glTF file"},
       {write("truncated.glb", std::string("glTF\x02\0\0\0\x40\0\0\0", 12)), "not a valid glTF file"},
       {write("no_triangles.gltf", "{ \"asset\": { \"version\": \"2.0\" } }"), "no triangle primitives"},
+      // A buffer that is a device, not a file (a pipe would block the reader): refused unread.
+      // Buffer paths are taken relative to the file's folder.
+      {write("device_buffer.gltf", "{ \"asset\": { \"version\": \"2.0\" }, \"buffers\": [ { \"uri\": \"" +
+                                       std::filesystem::relative("/dev/zero", dir_).string() +
+                                       "\", \"byteLength\": 64 } ] }"),
+       "dev/zero' is not a regular file"},
   };
   for (const auto& [path, problem] : cases) {
     try {

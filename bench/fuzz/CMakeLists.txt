@@ -34,7 +34,7 @@ function(featureatlas_fuzzer target source corpus max_len runs)
   set_property(DIRECTORY APPEND PROPERTY featureatlas_fuzz_scratch "${scratch}")
 endfunction()
 
-foreach(format obj off ply stl)
+foreach(format obj off ply stl gltf glb)
   featureatlas_fuzzer(${format}_reader mesh_reader_fuzzer.cpp ${format} 32768 ${FEATUREATLAS_FUZZ_RUNS})
   target_compile_definitions(fuzz_${format}_reader PRIVATE FEATUREATLAS_FUZZ_FORMAT="${format}")
 endforeach()

@@ -1,4 +1,4 @@
-// libFuzzer entry: the mesh reader of FEATUREATLAS_FUZZ_FORMAT (obj, off, ply, stl; one executable
+// libFuzzer entry: the mesh reader of FEATUREATLAS_FUZZ_FORMAT (obj, off, ply, stl, gltf, glb; one executable
 // per format, from CMakeLists.txt), then validation and repair (fuzz_targets.hpp).
 #include <cstddef>
 #include <cstdint>
