@@ -7,14 +7,17 @@
 #                                      # plus seeded mutations, bench/fuzz/README.md)
 #   bash scripts/sanitize.sh address --all   # the same over every quick suite
 #   bash scripts/sanitize.sh thread    # build-tsan: ThreadSanitizer over the multi-threaded tests
-#                                      # (label threads, names with Thread or Concurrent)
+#                                      # (label threads, names with Thread, Concurrent or
+#                                      # Determinis[tm]), against a oneTBB built with TSan
 #
 # ThreadSanitizer needs every library that synchronizes threads instrumented. Debian's oneTBB is
-# not: a task's hand-over between threads happens inside libtbb.so, so TSan reports every value a
-# parallel loop reads that the thread starting it wrote (158 reports in one run of
-# Facade.ConcurrentCallsGiveTheAtlasOfOneAlone, all through oneTBB tasks). Point CMAKE_PREFIX_PATH
-# at a oneTBB built with -fsanitize=thread for runs whose reports mean something; tests that use
-# only std::thread (NewtonSystem.OrderingsOnTwoThreadsAtOnce...) are clean as they are.
+# not: a task's hand-over between threads happens inside libtbb.so, so against it TSan reports
+# every value a parallel loop reads that the thread starting it wrote (158 reports in one run of
+# Facade.ConcurrentCallsGiveTheAtlasOfOneAlone, all through oneTBB tasks). The thread run
+# therefore builds oneTBB from Debian's source with -fsanitize=thread first (scripts/tsan_tbb.sh,
+# once, into ~/.cache/featureatlas; ~1 min) and puts it first in CMAKE_PREFIX_PATH, so that the
+# tests link and load it (the build tree's RUNPATH) instead of /usr/lib's. tsan.supp holds the
+# suppressions, each with its reason.
 #
 # Only the targets those tests need are built. scripts/test.sh runs the address one after the
 # normal suite.
@@ -45,10 +48,13 @@ case "$kind" in
     ctest --output-on-failure -j"$jobs" -L fuzz
     ;;
   thread)
-    cmake -S . -B build-tsan "${common[@]}" -DFEATUREATLAS_SANITIZE=thread > /dev/null
+    tbb_prefix=$(bash scripts/tsan_tbb.sh | tail -n 1)
+    export TSAN_OPTIONS="$TSAN_OPTIONS:suppressions=$(pwd)/scripts/tsan.supp"
+    cmake -S . -B build-tsan "${common[@]}" -DFEATUREATLAS_SANITIZE=thread \
+          -DCMAKE_PREFIX_PATH="$tbb_prefix" -DTBB_DIR="$tbb_prefix/lib/cmake/TBB" > /dev/null
     cmake --build build-tsan -j"$jobs" --target thread_tests
     cd build-tsan
-    ctest --output-on-failure -j"$jobs" -L threads -R 'Thread|Concurrent'
+    ctest --output-on-failure -j"$jobs" -L threads -R 'Thread|Concurrent|Determinis'
     ;;
   *)
     echo "usage: sanitize.sh address [--all] | thread" >&2
