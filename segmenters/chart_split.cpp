@@ -41,6 +41,7 @@ std::vector<Chart> split_chart(const Chart& chart, const ChartSplitOptions& opti
   }
   merge_small_charts(pieces, options.min_piece_faces);
   if (pieces.size() < 2) return unsplit;
+  straighten_seams(pieces, options.seams);
   return pieces;
 }
 

@@ -11,6 +11,7 @@
 
 #include "core/chart.hpp"
 #include "core/geodesic_solver.hpp"
+#include "segmenters/seam_straightening.hpp"
 
 namespace fa {
 
@@ -22,6 +23,9 @@ struct ChartSplitOptions {
   //! Pieces with fewer input faces (crumbs of the disk-preserving growth) are glued to a
   //! neighbouring piece (merge_small_charts); default 3, as the feature segmenter's min_chart_faces.
   int min_piece_faces = 3;
+  //! The border between the pieces straightened within a band (segmenters/seam_straightening.hpp;
+  //! off by default, as in the feature segmenter): the Voronoi border is a staircase of edges.
+  SeamStraighteningOptions seams;
 };
 
 //! The pieces of `chart` (see the file comment), each a topological disk with only the filler it

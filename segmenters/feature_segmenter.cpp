@@ -54,6 +54,7 @@ FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
   filler.read("subdivisions", options.filling.subdivisions);
   filler.read("smoothing_iterations", options.filling.smoothing_iterations);
   if (reader.child("filler")) filler.finish();
+  options.seams = SeamStraighteningOptions::read(reader);
 
   if (features.threshold <= 1.0) throw ConfigError(reader.where() + ": feature_threshold must be > 1");
   if (features.region.bands < 3) throw ConfigError(reader.where() + ": bands must be >= 3");
@@ -184,6 +185,13 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
                                 {"charts_merged", filler_report.charts_merged}};
   diagnostics["charts"] = segmentation.charts.size();
   diagnostics["seconds_patch_creation"] = seconds_since(stage);
+
+  if (options.seams.straighten) {
+    stage = std::chrono::steady_clock::now();
+    progress.report("seam straightening", 0.0);
+    diagnostics["seam_straightening"] = straighten_seams(segmentation.charts, options.seams).to_json();
+    diagnostics["seconds_seam_straightening"] = seconds_since(stage);
+  }
 
   segmentation.cut_edges = chart_seams(component, segmentation.charts);
   diagnostics["cut_edges"] = segmentation.cut_edges.size();

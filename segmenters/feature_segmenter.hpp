@@ -13,6 +13,7 @@
 #include "core/progress.hpp"
 #include "segmenters/feature_identification.hpp"
 #include "segmenters/patch_creation.hpp"
+#include "segmenters/seam_straightening.hpp"
 #include "segmenters/segmenter.hpp"
 
 namespace fa {
@@ -31,11 +32,15 @@ struct FeatureSegmenterOptions {
   //! (merge_small_charts): the pieces of one or two triangles that filler trimming splits off. 0 or
   //! 1 keeps every chart.
   int min_chart_faces = 3;
+  //! The last stage: the borders between charts shortened within a band around them
+  //! (segmenters/seam_straightening.hpp; off by default; band of 4 rings, 3 rounds). Not in the paper.
+  SeamStraighteningOptions seams;
 
   //! Reads the YAML `segmenter` section: feature_threshold, bands, gaussian_passes, epsilon,
   //! smoothing_rounds, min_jump, first_peak, max_feature_area, min_feature_area, min_faces, max_features,
   //! min_piece_samples, recut_features, alpha, baseball, min_component_faces, min_chart_faces,
-  //! agd: {n, sources, solver}, filler: {subdivisions, smoothing_iterations}.
+  //! agd: {n, sources, solver}, filler: {subdivisions, smoothing_iterations},
+  //! seams: {straighten, band_rings, rounds}.
   static FeatureSegmenterOptions read(OptionReader& reader);
 };
 

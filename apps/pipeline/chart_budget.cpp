@@ -56,7 +56,7 @@ nlohmann::json split_over_budget(std::vector<UnfoldedChart>& charts, const Chart
         continue;
       }
       for (int axis = 0; axis < options.split_axes; ++axis) {
-        std::vector<Chart> pieces = split_chart(charts[c].uv.chart, {.axis = axis});
+        std::vector<Chart> pieces = split_chart(charts[c].uv.chart, {.axis = axis, .seams = options.seams});
         if (pieces.size() >= 2) tries[c].push_back(std::move(pieces));
       }
       if (tries[c].empty()) settled[c] = 1;
@@ -224,6 +224,8 @@ SegmenterSection read_segmenter_section(const YAML::Node& section) {
   reader.read("min_split_faces", budget.min_split_faces);
   reader.read("split_axes", budget.split_axes);
   reader.finish();
+  OptionReader whole(section, "segmenter");
+  budget.seams = SeamStraighteningOptions::read(whole);
   if (!(budget.max_stretch >= 0.0) || !std::isfinite(budget.max_stretch))
     throw ConfigError("segmenter.max_stretch must be a number >= 0 (0: no distortion budget); got " +
                       std::to_string(budget.max_stretch));

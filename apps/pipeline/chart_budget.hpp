@@ -25,6 +25,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/chart.hpp"
+#include "segmenters/seam_straightening.hpp"
 
 namespace fa {
 
@@ -44,6 +45,9 @@ struct ChartBudgetOptions {
   //! pieces have the lowest area-weighted stretch is kept (default 2: each try costs an unfolding
   //! of the pieces, and the third axis of a chart is its thickness).
   int split_axes = 2;
+  //! The `seams` map of the segmenter section (read here as well as by the feature segmenter):
+  //! whether the border between the pieces of a split is straightened (default off).
+  SeamStraighteningOptions seams;
 
   bool active() const { return max_stretch > 0.0 || max_charts > 0; }
   nlohmann::json to_json() const;
@@ -57,7 +61,7 @@ struct SegmenterSection {
 
 //! Takes the budget keys out of a `segmenter` section (a name or a map): max_stretch (>= 0),
 //! max_charts (>= 0), stretch_metric, stretch_statistic (mean | p95), min_split_faces (>= 1),
-//! split_axes (1 .. 3).
+//! split_axes (1 .. 3); and the `seams` map, which stays in the section for the segmenter too.
 //! The section itself is left as it is. \throw ConfigError naming `segmenter.<key>` for a bad value.
 SegmenterSection read_segmenter_section(const YAML::Node& section);
 
