@@ -139,7 +139,6 @@ class Straightener {
     in_band_.assign(nv, 0);
     hops_.assign(nv, -1);
     on_curve_.assign(nv, 0);
-    allowed_edge_.assign(ne, 0);
     old_border_.assign(ne, 0);
     new_border_.assign(ne, 0);
     band_face_.assign(surface.mesh.num_faces(), 0);
@@ -313,15 +312,9 @@ class Straightener {
           band_faces_.push_back(f);
         }
       }
-    for (int f : band_faces_)
-      for (int e : topology.face_edges[f]) {
-        bool interior = true;
-        for (int g : topology.edge_faces.row(e)) interior = interior && band_face_[g];
-        if (interior || old_border_[e]) mark_edge(allowed_edge_, e);
-      }
-
     EdgePathOptions within;
-    within.allowed_edges = allowed_edge_;
+    within.allowed_faces = band_face_;
+    within.allowed_edges = old_border_;
     within.allowed_vertices = in_band_;
     const std::vector<int> targets{t};
     within.targets = targets;
@@ -429,7 +422,7 @@ class Straightener {
 
   void clear_scratch() {
     for (int v : touched_vertices_) in_band_[v] = 0, hops_[v] = -1, on_curve_[v] = 0;
-    for (int e : touched_edges_) allowed_edge_[e] = old_border_[e] = new_border_[e] = 0;
+    for (int e : touched_edges_) old_border_[e] = new_border_[e] = 0;
     for (int f : band_faces_) band_face_[f] = 0, new_chart_[f] = -1;
     touched_vertices_.clear();
     touched_edges_.clear();
@@ -441,7 +434,7 @@ class Straightener {
   const SeamStraighteningOptions& options_;
   SeamStraighteningReport& report_;
   // Scratch of one curve, cleared after it (flags over the whole surface, and what was set).
-  std::vector<char> in_band_, on_curve_, allowed_edge_, old_border_, new_border_, band_face_;
+  std::vector<char> in_band_, on_curve_, old_border_, new_border_, band_face_;
   std::vector<char> near_border_;  // #V: within band_rings edges of a border before the first round
   std::vector<int> hops_, new_chart_;
   std::vector<int> touched_vertices_, touched_edges_, band_faces_;

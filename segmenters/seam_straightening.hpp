@@ -9,8 +9,9 @@
 // the new curve change chart. A closed border (two charts sharing one loop) is straightened as two
 // halves between two of its vertices, which change from round to round.
 // A replacement is kept only when it is strictly shorter, both charts are still topological disks
-// (their filler untouched: faces that touch filler, a cut inside a chart or a third chart never
-// move) and every input face stays in exactly one chart. Seams inside one chart (a linear
+// and every input face stays in exactly one chart. Only faces whose corners are free (no filler,
+// cut inside a chart, third chart or surface boundary at them), or are the curve's two ends, may
+// change chart, so a chart's filler stays as it is and the borders with other charts too. Seams inside one chart (a linear
 // ellipsoid's cut, already a shortest path) are left as they are.
 // Cost per round: one Dijkstra restricted to the band per border curve, and for each kept
 // replacement a rebuild and disk check of the two charts: O(#curves * #F log #F) at worst.
