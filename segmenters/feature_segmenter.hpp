@@ -33,7 +33,7 @@ struct FeatureSegmenterOptions {
   //! 1 keeps every chart.
   int min_chart_faces = 3;
   //! The last stage: the borders between charts shortened within a band around them
-  //! (segmenters/seam_straightening.hpp; off by default; band of 4 rings, 3 rounds). Not in the paper.
+  //! (segmenters/seam_straightening.hpp; off by default; band of 2 rings, 3 rounds). Not in the paper.
   SeamStraighteningOptions seams;
 
   //! Reads the YAML `segmenter` section: feature_threshold, bands, gaussian_passes, epsilon,

@@ -254,6 +254,9 @@ class Straightener {
   bool straighten(const Curve& curve) {
     const std::vector<int>& path = curve.vertices;
     if (path.size() < 3) return false;  // one edge is already the shortest path
+    // A border between feature regions is a separating cycle or a genus cut, already shortened
+    // by its own construction (§3.3, §3.4); region growing made the borders inside a region.
+    if (charts_[curve.a].region != charts_[curve.b].region) return false;
     const Topology& topology = surface_.topology;
     for (size_t i = 0; i + 1 < path.size(); ++i) {
       const int e = topology.find_edge(path[i], path[i + 1]);
