@@ -16,9 +16,11 @@
 #include "core/topology.hpp"
 #include "core/tracked_submesh.hpp"
 #include "core/validation.hpp"
+#include "featureatlas/featureatlas.hpp"
 #include "segmenters/chart_split.hpp"
 #include "segmenters/feature_segmenter.hpp"
 #include "segmenters/seam_straightening.hpp"
+#include "solvers/unfold/embedding_check.hpp"
 
 namespace fa {
 namespace {
@@ -229,6 +231,34 @@ TEST_F(SeamStraighteningBunny, EveryChartADiskEveryFaceOnceNoSeamLonger) {
     EXPECT_EQ(again.charts[c].face_source, straight.charts[c].face_source);
     EXPECT_EQ(again.charts[c].vertex_source, straight.charts[c].vertex_source);
   }
+}
+
+TEST(SeamStraighteningAtlas, BunnyAtlasHasNoFlipNoOverlapAndTheSameBytesOnOneAndTwoThreads) {
+  UnwrapSettings settings;
+  settings.config.overrides = {"segmenter.seams.straighten=true", "quality.image_error.enabled=false"};
+  std::vector<UnwrapResult> runs;
+  for (int threads : {1, 2}) {
+    settings.threads = threads;
+    runs.push_back(unwrap(std::string(FEATUREATLAS_SOURCE_DIR) + "/data/bunny.obj", settings));
+  }
+  EXPECT_EQ(runs[0].uv, runs[1].uv);
+  EXPECT_EQ(runs[0].uv_faces, runs[1].uv_faces);
+  EXPECT_EQ(runs[0].chart, runs[1].chart);
+  const nlohmann::json report = nlohmann::json::parse(runs[0].report);
+  EXPECT_EQ(report["stretch"]["flipped"], 0);
+  EXPECT_GE(report["segmentation"][0]["seam_straightening"]["straightened"].get<int>(), 1);
+  // No two UV edges cross unless they share a texture vertex: no overlap within or between charts.
+  std::vector<Vec2> points;
+  for (size_t i = 0; i + 1 < runs[0].uv.size(); i += 2) points.emplace_back(runs[0].uv[i], runs[0].uv[i + 1]);
+  std::vector<std::array<int, 2>> edges;
+  for (size_t t = 0; t + 2 < runs[0].uv_faces.size(); t += 3)
+    for (int k = 0; k < 3; ++k) {
+      const int a = runs[0].uv_faces[t + k], b = runs[0].uv_faces[t + (k + 1) % 3];
+      edges.push_back({std::min(a, b), std::max(a, b)});
+    }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  EXPECT_EQ(count_segment_crossings(points, edges), 0);
 }
 
 TEST(SeamStraighteningConfig, ReadFromTheSegmenterSection) {
