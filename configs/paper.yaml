@@ -28,6 +28,9 @@ segmenter:
   # Budgets applied after unfolding, not in the paper, off unless set (docs/unfolding.md,
   # "Distortion and chart budgets"): max_stretch T (--max-stretch), max_charts N (--max-charts),
   # stretch_metric, stretch_statistic, min_split_faces, split_axes.
+  # Seam straightening, not in the paper, off unless set (docs/unfolding.md, "Seam straightening";
+  # configs/seams.yaml): seams: {straighten: false, band_rings: 2, rounds: 3} shortens the borders
+  # that region growing made within a band of band_rings edges, in up to `rounds` passes.
   agd:
     n: 2                  # AGD_2
     sources: 64           # evenly spaced fast-marching sources
