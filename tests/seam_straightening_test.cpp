@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "apps/pipeline/chart_budget.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
 #include "core/shapes.hpp"
@@ -277,6 +278,12 @@ TEST(SeamStraighteningConfig, ReadFromTheSegmenterSection) {
   EXPECT_FALSE(SeamStraighteningOptions::read(absent).straighten);
   OptionReader feature(YAML::Load("{seams: {straighten: true}}"), "segmenter");
   EXPECT_TRUE(FeatureSegmenterOptions::read(feature).seams.straighten);
+  // The budget's splits read the same map, which stays in the section for the segmenter.
+  const SegmenterSection both = read_segmenter_section(YAML::Load("{name: feature, seams: {straighten: true, rounds: 1}}"));
+  EXPECT_TRUE(both.budget.seams.straighten);
+  EXPECT_EQ(both.budget.seams.rounds, 1);
+  EXPECT_TRUE(both.segmenter["seams"]);
+  EXPECT_THROW(read_segmenter_section(YAML::Load("{name: feature, seams: {rounds: -2}}")), ConfigError);
 }
 
 }  // namespace
