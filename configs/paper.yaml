@@ -27,7 +27,7 @@ segmenter:
   min_chart_faces: 3      # charts of fewer input faces join a neighbour when the union is a disk
   # Budgets applied after unfolding, not in the paper, off unless set (docs/unfolding.md,
   # "Distortion and chart budgets"): max_stretch T (--max-stretch), max_charts N (--max-charts),
-  # stretch_metric, stretch_statistic, min_split_faces, split_axes.
+  # stretch_metric, stretch_statistic, min_split_faces, split_axes, merge_shape_weight.
   agd:
     n: 2                  # AGD_2
     sources: 64           # evenly spaced fast-marching sources

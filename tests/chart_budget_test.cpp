@@ -6,7 +6,10 @@
 #include <tbb/task_arena.h>
 
 #include <fstream>
+#include <cmath>
 #include <map>
+#include <numbers>
+#include <set>
 #include <sstream>
 
 #include "apps/pipeline/builtin.hpp"
@@ -17,6 +20,7 @@
 #include "core/shapes.hpp"
 #include "core/shapes_protrusions.hpp"
 #include "core/topology.hpp"
+#include "core/tracked_submesh.hpp"
 #include "segmenters/chart_split.hpp"
 #include "segmenters/segmenter.hpp"
 #include "solvers/unfold/parameterizer.hpp"
@@ -201,6 +205,45 @@ TEST_F(ChartBudgetMerge, FeatureChartsMergeOnlyWhereTheUnionIsADisk) {
   expect_disks_holding_every_face_once(unfolded, shape.num_faces());
 }
 
+TEST_F(ChartBudgetMerge, ShapeWeightMergesTheNotchIntoTheLShape) {
+  // A 3 x 2 block of unit cells (4 x 4 quads each): A = the L of cells (0,0), (1,0), (0,1),
+  // B = the notch (1,1), C = the column (2,0), (2,1), listed A, C, B. By stretch alone A + C is
+  // the cheapest union; by hull fill A + B (a square) gains and the others lose.
+  const int n = 4;
+  Mesh plane = shapes::grid(3 * n, 2 * n, 3.0, 2.0);
+  // A bump inside the notch makes every union with B stretch a little more than A + C.
+  for (Vec3& p : plane.positions)
+    if (p.x() > 1.0 && p.x() < 2.0 && p.y() > 1.0) p.z() = 0.3 * std::sin(std::numbers::pi * (p.x() - 1.0)) * std::sin(std::numbers::pi * (p.y() - 1.0));
+  auto cell_of = [&](int f) {
+    const Face& face = plane.faces[f];
+    const Vec3 centre = (plane.positions[face[0]] + plane.positions[face[1]] + plane.positions[face[2]]) / 3.0;
+    return std::pair<int, int>(static_cast<int>(centre.x()), static_cast<int>(centre.y()));
+  };
+  std::vector<std::vector<int>> faces(3);
+  for (int f = 0; f < plane.num_faces(); ++f) {
+    const auto [x, y] = cell_of(f);
+    faces[x == 2 ? 1 : (x == 1 && y == 1 ? 2 : 0)].push_back(f);  // A, C, B
+  }
+  const TrackedMesh whole = TrackedMesh::from_input(plane);
+  std::vector<Chart> charts;
+  for (const std::vector<int>& part : faces) charts.push_back(make_chart(extract_tracked_submesh(whole, part), "flat", -1));
+  ChartBudgetOptions options;
+  options.max_charts = 2;
+  options.merge_shape_weight = 1.0;
+  std::vector<UnfoldedChart> unfolded = unfold(charts, options);
+  int next_number = 3;
+  apply_chart_budget(unfolded, options, batch(), next_number);
+  ASSERT_EQ(unfolded.size(), 2u);
+  expect_disks_holding_every_face_once(unfolded, plane.num_faces());
+  for (const UnfoldedChart& chart : unfolded) {
+    std::set<std::pair<int, int>> cells;
+    for (int f = 0; f < chart.uv.chart.mesh.num_faces(); ++f) cells.insert(cell_of(chart.uv.chart.face_source[f]));
+    const bool column = cells == std::set<std::pair<int, int>>{{2, 0}, {2, 1}};
+    const bool square = cells == std::set<std::pair<int, int>>{{0, 0}, {1, 0}, {0, 1}, {1, 1}};
+    EXPECT_TRUE(column || square) << chart.uv.chart.num_input_faces() << " faces";
+  }
+}
+
 TEST(ChartBudgetOptions, BadBudgetsNameTheirKey) {
   const auto error_of = [](const std::string& yaml) {
     try {
@@ -214,6 +257,7 @@ TEST(ChartBudgetOptions, BadBudgetsNameTheirKey) {
   EXPECT_NE(error_of("{name: feature, max_charts: -2}").find("segmenter.max_charts"), std::string::npos);
   EXPECT_NE(error_of("{name: feature, min_split_faces: 0}").find("segmenter.min_split_faces"), std::string::npos);
   EXPECT_NE(error_of("{name: feature, stretch_statistic: median}").find("stretch_statistic"), std::string::npos);
+  EXPECT_NE(error_of("{name: feature, merge_shape_weight: -1}").find("segmenter.merge_shape_weight"), std::string::npos);
   EXPECT_NE(error_of("{name: feature, stretch_metric: nope}").find("segmenter.stretch_metric"), std::string::npos);
   const SegmenterSection section = read_segmenter_section(
       YAML::Load("{name: feature, alpha: 1.2, max_stretch: 0.3, stretch_statistic: p95}"));

@@ -8,9 +8,13 @@
 #include <span>
 #include <utility>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/convex_hull_2.h>
+
 #include "core/errors.hpp"
 #include "core/options.hpp"
 #include "metrics/atlas_stats.hpp"
+#include "metrics/stretch_metric.hpp"
 #include "metrics/register.hpp"
 #include "segmenters/chart_filler.hpp"
 #include "segmenters/chart_split.hpp"
@@ -19,13 +23,36 @@ namespace fa {
 namespace {
 
 constexpr const char* kBudgetKeys[] = {"max_stretch", "max_charts", "stretch_metric", "stretch_statistic",
-                                       "min_split_faces", "split_axes"};
+                                       "min_split_faces", "split_axes", "merge_shape_weight"};
 
 double input_area(const Chart& chart) {
   double area = 0.0;
   for (int f = 0; f < chart.mesh.num_faces(); ++f)
     if (!chart.is_filler(f)) area += face_area(chart.mesh, f);
   return area;
+}
+
+// The chart's UV area (input faces) over the area of its UV convex hull: 1 for a convex chart,
+// small for a snake or a crescent, which waste the packer's rectangles around them.
+double hull_fill(const ChartUV& chart) {
+  using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_2;
+  std::vector<Point> points, hull;
+  points.reserve(chart.uv.size());
+  for (const Vec2& p : chart.uv) points.emplace_back(p.x(), p.y());
+  CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));
+  double hull_area = 0.0;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Point& a = hull[i];
+    const Point& b = hull[(i + 1) % hull.size()];
+    hull_area += 0.5 * (a.x() * b.y() - b.x() * a.y());
+  }
+  double area = 0.0;
+  for (int f = 0; f < chart.chart.mesh.num_faces(); ++f) {
+    if (chart.chart.is_filler(f)) continue;
+    const Face& face = chart.chart.mesh.faces[f];
+    area += std::abs(signed_area({chart.uv[face[0]], chart.uv[face[1]], chart.uv[face[2]]}));
+  }
+  return hull_area > 0.0 ? std::min(1.0, area / hull_area) : 0.0;
 }
 
 // The area-weighted mean stretch of unfolded pieces.
@@ -104,7 +131,9 @@ nlohmann::json split_over_budget(std::vector<UnfoldedChart>& charts, const Chart
 // The union of two neighbouring charts, unfolded, and what taking it costs.
 struct MergeCandidate {
   std::optional<UnfoldedChart> merged;  //!< nothing when the union is not a disk or did not unfold
-  double increase = 0.0;                //!< stretch of the union minus the pair's area-weighted mean
+  //! Stretch of the union minus the pair's area-weighted mean, plus merge_shape_weight times the
+  //! hull fill the union loses against the pair's area-weighted mean.
+  double increase = 0.0;
 };
 
 // Merges neighbouring charts, cheapest first, down to options.max_charts; returns the number of
@@ -161,6 +190,12 @@ nlohmann::json merge_to_chart_budget(std::vector<UnfoldedChart>& charts, const C
       const double area_a = input_area(a.uv.chart), area_b = input_area(b.uv.chart);
       const double before = area_a + area_b > 0.0 ? (area_a * a.stretch + area_b * b.stretch) / (area_a + area_b) : 0.0;
       candidate.increase = candidate.merged->stretch - before;
+      if (options.merge_shape_weight > 0.0) {
+        const double fill_before = area_a + area_b > 0.0
+                                       ? (area_a * hull_fill(a.uv) + area_b * hull_fill(b.uv)) / (area_a + area_b)
+                                       : 0.0;
+        candidate.increase += options.merge_shape_weight * (fill_before - hull_fill(candidate.merged->uv));
+      }
     }
 
     // The cheapest admissible pair; the first in list order among equals.
@@ -198,7 +233,8 @@ nlohmann::json ChartBudgetOptions::to_json() const {
           {"stretch_metric", metric},
           {"stretch_statistic", statistic == StretchStatistic::Mean ? "mean" : "p95"},
           {"min_split_faces", min_split_faces},
-          {"split_axes", split_axes}};
+          {"split_axes", split_axes},
+          {"merge_shape_weight", merge_shape_weight}};
 }
 
 SegmenterSection read_segmenter_section(const YAML::Node& section) {
@@ -223,6 +259,7 @@ SegmenterSection read_segmenter_section(const YAML::Node& section) {
                      {{"mean", StretchStatistic::Mean}, {"p95", StretchStatistic::P95}});
   reader.read("min_split_faces", budget.min_split_faces);
   reader.read("split_axes", budget.split_axes);
+  reader.read("merge_shape_weight", budget.merge_shape_weight);
   reader.finish();
   if (!(budget.max_stretch >= 0.0) || !std::isfinite(budget.max_stretch))
     throw ConfigError("segmenter.max_stretch must be a number >= 0 (0: no distortion budget); got " +
@@ -234,6 +271,9 @@ SegmenterSection read_segmenter_section(const YAML::Node& section) {
     throw ConfigError("segmenter.min_split_faces must be >= 1; got " + std::to_string(budget.min_split_faces));
   if (budget.split_axes < 1 || budget.split_axes > 3)
     throw ConfigError("segmenter.split_axes must be 1, 2 or 3; got " + std::to_string(budget.split_axes));
+  if (!(budget.merge_shape_weight >= 0.0) || !std::isfinite(budget.merge_shape_weight))
+    throw ConfigError("segmenter.merge_shape_weight must be a number >= 0; got " +
+                      std::to_string(budget.merge_shape_weight));
   register_metrics();
   if (!StretchMetricRegistry::instance().contains(budget.metric))
     throw ConfigError("segmenter.stretch_metric: unknown stretch metric '" + budget.metric + "'");

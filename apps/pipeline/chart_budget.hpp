@@ -9,8 +9,9 @@
 //    chart meets T or has fewer input faces than `min_split_faces`.
 //  - Chart budget (`segmenter.max_charts` N): while there are more than N charts, the two
 //    neighbouring charts of one component whose union (still a disk with its filler, see
-//    glue_neighbour_charts) raises the stretch least are replaced by that union, unfolded; a union
-//    above T, when T is given, is never taken.
+//    glue_neighbour_charts) raises the stretch least, and loses least convexity (weighted by
+//    `merge_shape_weight`), are replaced by that union, unfolded; a union above T, when T is
+//    given, is never taken.
 // Both sit between unfolding and packing, so they work with any segmenter and parameterizer; the
 // segmenter knows nothing of them. Off (the defaults), the pipeline is the paper's, byte for byte.
 // Cost: every split unfolds its pieces once; the chart budget unfolds the union of every
@@ -44,6 +45,11 @@ struct ChartBudgetOptions {
   //! pieces have the lowest area-weighted stretch is kept (default 2: each try costs an unfolding
   //! of the pieces, and the third axis of a chart is its thickness).
   int split_axes = 2;
+  //! The chart budget's price of a merge adds this weight times the convex-hull fill (UV area over
+  //! UV hull area) the union loses against the pair (default 1). 0 prices stretch alone, which
+  //! chains pieces into snakes: bunny at T = 0.3, N = 6 packs at 0.50 instead of 0.59 and its image
+  //! RMS at 128 is 15 % higher (bench/RESULTS.md, "Budgets").
+  double merge_shape_weight = 1.0;
 
   bool active() const { return max_stretch > 0.0 || max_charts > 0; }
   nlohmann::json to_json() const;
