@@ -25,6 +25,9 @@
 //   segmentation's filler faces are coarsened with the rest and carry stretch on that level.
 // Either way every coarse vertex is a fine vertex, and prolong() builds the fine map from the
 // coarse optimum at those vertices (see there).
+//
+// The coarse level is built in coarse_level.cpp, the prolongation and its repairs are in
+// prolongation.cpp.
 
 #include <array>
 #include <optional>
