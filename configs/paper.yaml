@@ -18,7 +18,11 @@ segmenter:
   smoothing_rounds: 2     # t1/t2 shortening of the separating cycle (Fig. 7), twice
   alpha: 1.1              # Reeb graph filter (eq. 8) for genus reduction
   baseball: true          # spheres get the baseball decomposition
-  min_component_faces: 64 # smaller components are cut by the disk-cut baseline (no features)
+  min_component_faces: 64 # smaller components have no features: charted along creases (not in the paper)
+  small_components: creases  # creases | disk-cut (docs/unfolding.md, "Small components")
+  crease_degrees: 40      # dihedral angle of a crease
+  cone_degrees: 60        # a crease region's normal cone
+  developable_degrees: 1  # regions join where the union unfolds without stretch (0: never)
   # Not in the paper (see segmenters/separating_region.hpp and feature_identification.hpp):
   min_jump: 0.001         # least A''(m) / max A for a junction; 0 accepts any positive peak
   first_peak: true        # the A'' peak nearest the tip; false: the paper's global maximum

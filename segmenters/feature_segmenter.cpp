@@ -39,6 +39,12 @@ FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
   reader.read("alpha", options.alpha);
   reader.read("baseball", options.patches.baseball);
   reader.read("min_component_faces", options.min_component_faces);
+  reader.read_choice("small_components", options.small_components,
+                     {{"creases", FeatureSegmenterOptions::SmallComponents::Creases},
+                      {"disk-cut", FeatureSegmenterOptions::SmallComponents::DiskCut}});
+  reader.read("crease_degrees", options.creases.crease_degrees);
+  reader.read("cone_degrees", options.creases.cone_degrees);
+  reader.read("developable_degrees", options.creases.developable_degrees);
   reader.read("min_chart_faces", options.min_chart_faces);
 
   OptionReader agd(reader.child("agd"), reader.where() + ".agd");
@@ -55,6 +61,13 @@ FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
   filler.read("smoothing_iterations", options.filling.smoothing_iterations);
   if (reader.child("filler")) filler.finish();
 
+  for (const auto& [key, degrees] : {std::pair{"crease_degrees", options.creases.crease_degrees},
+                                     std::pair{"cone_degrees", options.creases.cone_degrees}})
+    if (!(degrees > 0.0 && degrees <= 180.0))
+      throw ConfigError(reader.where() + ": " + key + " must be in (0, 180] degrees; got " + std::to_string(degrees));
+  if (!(options.creases.developable_degrees >= 0.0 && options.creases.developable_degrees <= 180.0))
+    throw ConfigError(reader.where() + ": developable_degrees must be in [0, 180]; got " +
+                      std::to_string(options.creases.developable_degrees));
   if (features.threshold <= 1.0) throw ConfigError(reader.where() + ": feature_threshold must be > 1");
   if (features.region.bands < 3) throw ConfigError(reader.where() + ": bands must be >= 3");
   if (features.region.smoothing_passes < 0) throw ConfigError(reader.where() + ": gaussian_passes must be >= 0");
@@ -105,9 +118,13 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
   }
 
   if (component.num_faces() < options.min_component_faces) {
+    std::optional<Segmentation> by_creases;
+    if (options.small_components == FeatureSegmenterOptions::SmallComponents::Creases)
+      by_creases = segment_by_creases(component, options.creases);
     Progress quiet;
-    segmentation = DiskCutSegmenter().segment(component, quiet);
+    segmentation = by_creases ? std::move(*by_creases) : DiskCutSegmenter().segment(component, quiet);
     diagnostics["too_small_for_features"] = true;
+    diagnostics["small_component_charts"] = by_creases ? "creases" : "disk-cut";
     diagnostics["charts"] = segmentation.charts.size();
     diagnostics["seconds"] = seconds_since(start);
     return segmentation;

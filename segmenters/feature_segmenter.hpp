@@ -11,6 +11,7 @@
 #include "core/hole_filling.hpp"
 #include "core/options.hpp"
 #include "core/progress.hpp"
+#include "segmenters/crease_charts.hpp"
 #include "segmenters/feature_identification.hpp"
 #include "segmenters/patch_creation.hpp"
 #include "segmenters/segmenter.hpp"
@@ -24,9 +25,15 @@ struct FeatureSegmenterOptions {
   PatchCreationOptions patches;
   HoleFillingOptions filling;            //!< filler: subdivided twice, then Laplacian smoothing
   //! Components with fewer faces have no features to find (AGD and the band analysis need a
-  //! surface, not a handful of triangles): they are cut by the `disk-cut` baseline into one
-  //! chart, and the diagnostics say so. Pieces of a soup or of a cracked scan are the usual case.
+  //! surface, not a handful of triangles): they become charts bounded by their sharp creases
+  //! (segment_by_creases, options `crease_degrees`, `cone_degrees`, `developable_degrees`), or with `small_components:
+  //! disk-cut` (or where a crease region cannot be made a disk) one chart cut open by the `disk-cut`
+  //! baseline; the diagnostics say which. Pieces of a soup, of a cracked scan or of an assembly of
+  //! parts are the usual case.
   int min_component_faces = 64;
+  enum class SmallComponents { Creases, DiskCut };
+  SmallComponents small_components = SmallComponents::Creases;
+  CreaseChartOptions creases;
   //! Charts with fewer input faces are glued to a neighbouring chart when the union stays a disk
   //! (merge_small_charts): the pieces of one or two triangles that filler trimming splits off. 0 or
   //! 1 keeps every chart.
@@ -34,7 +41,8 @@ struct FeatureSegmenterOptions {
 
   //! Reads the YAML `segmenter` section: feature_threshold, bands, gaussian_passes, epsilon,
   //! smoothing_rounds, min_jump, first_peak, max_feature_area, min_feature_area, min_faces, max_features,
-  //! min_piece_samples, recut_features, alpha, baseball, min_component_faces, min_chart_faces,
+  //! min_piece_samples, recut_features, alpha, baseball, min_component_faces, small_components
+  //! (creases | disk-cut), crease_degrees, cone_degrees, developable_degrees, min_chart_faces,
   //! agd: {n, sources, solver}, filler: {subdivisions, smoothing_iterations}.
   static FeatureSegmenterOptions read(OptionReader& reader);
 };
