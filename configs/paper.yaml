@@ -18,7 +18,11 @@ segmenter:
   smoothing_rounds: 2     # t1/t2 shortening of the separating cycle (Fig. 7), twice
   alpha: 1.1              # Reeb graph filter (eq. 8) for genus reduction
   baseball: true          # spheres get the baseball decomposition
-  min_component_faces: 64 # smaller components are cut by the disk-cut baseline (no features)
+  min_component_faces: 64 # smaller components have no features: charted along creases (not in the paper)
+  small_components: creases  # creases | disk-cut (docs/unfolding.md, "Small components")
+  crease_degrees: 40      # dihedral angle of a crease
+  cone_degrees: 60        # a crease region's normal cone
+  developable_degrees: 1  # regions join where the union unfolds without stretch (0: never)
   # Not in the paper (see segmenters/separating_region.hpp and feature_identification.hpp):
   min_jump: 0.001         # least A''(m) / max A for a junction; 0 accepts any positive peak
   first_peak: true        # the A'' peak nearest the tip; false: the paper's global maximum
@@ -27,7 +31,10 @@ segmenter:
   min_chart_faces: 3      # charts of fewer input faces join a neighbour when the union is a disk
   # Budgets applied after unfolding, not in the paper, off unless set (docs/unfolding.md,
   # "Distortion and chart budgets"): max_stretch T (--max-stretch), max_charts N (--max-charts),
-  # stretch_metric, stretch_statistic, min_split_faces, split_axes.
+  # stretch_metric, stretch_statistic, min_split_faces, split_axes, merge_shape_weight.
+  # Seam straightening, not in the paper, off unless set (docs/unfolding.md, "Seam straightening";
+  # configs/seams.yaml): seams: {straighten: false, band_rings: 2, rounds: 3} shortens the borders
+  # that region growing made within a band of band_rings edges, in up to `rounds` passes.
   agd:
     n: 2                  # AGD_2
     sources: 64           # evenly spaced fast-marching sources
