@@ -10,8 +10,8 @@ set(slow_suites agd_test degenerate_charts_test feature_segmenter_meshes_test fe
 # several threads at once. Those tests have Thread or Concurrent in their names, which is how
 # scripts/sanitize.sh thread picks them out of these suites for ThreadSanitizer.
 set(thread_suites agd_test arap_test chart_budget_test coarse_to_fine_test featureatlas_api_test grid_packer_test
-    image_error_test newton_system_test projected_newton_test serial_openmp_test unfolding_shared_test
-    seam_straightening_test unfolding_test unwrap_cli_test)
+    image_error_test newton_system_test projected_newton_test seam_straightening_test serial_openmp_test
+    unfolding_shared_test unfolding_test unwrap_cli_test)
 # Quick suites that CI runs again under ASan + UBSan (label `sanitize`, scripts/sanitize.sh address):
 # the readers and the repairs of bad input, the topology edits, geodesics, rasterization, and the
 # commands end to end (their CLI runs are sanitized too); fuzz_corpus_test unwraps degenerate tiny
