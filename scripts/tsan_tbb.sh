@@ -41,13 +41,15 @@ apt_options=(-o Dir::Etc::SourceList="$root/apt/sources.list" -o Dir::Etc::Sourc
              -o APT::Sandbox::User=root)
 apt-get "${apt_options[@]}" -qq update
 (cd "$root/download" && apt-get "${apt_options[@]}" -qq source --download-only "onetbb=$version")
-dpkg-source -x "$root"/download/onetbb_*.dsc "$root/source" > /dev/null  # applies Debian's patches
+# Applies Debian's patches. Its gpgv warning (no Debian keyring here) goes to the log: apt has
+# already checked the files against the hashes of the signed Sources index.
+dpkg-source -x "$root"/download/onetbb_*.dsc "$root/source" > "$root/dpkg-source.log" 2>&1
 
 # Only libtbb: the project links TBB::tbb alone (tbbmalloc would replace nothing under TSan, whose
 # own allocator serves malloc). No tests or examples; warnings are not errors with clang 14. IPO
 # is off for TSan in oneTBB's own CMake files already.
 cmake -S "$root/source" -B "$root/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang -DCMAKE_INSTALL_PREFIX="$prefix" \
+  -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_INSTALL_PREFIX="$prefix" \
   -DCMAKE_INSTALL_LIBDIR=lib -DTBB_SANITIZE=thread -DTBB_TEST=OFF -DTBB_EXAMPLES=OFF -DTBB_STRICT=OFF \
   -DTBBMALLOC_BUILD=OFF -DTBB4PY_BUILD=OFF -DTBB_DISABLE_HWLOC_AUTOMATIC_SEARCH=ON > /dev/null
 nice cmake --build "$root/build" -j"$(nproc)" > "$root/build.log"
