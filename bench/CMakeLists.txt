@@ -5,3 +5,7 @@ foreach(source ${bench_sources})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE featureatlas::pipeline benchmark::benchmark)
 endforeach()
+
+# Packs the charts of finished atlases (OBJ) again with a given packer section (packer figures).
+add_executable(repack_atlas repack_atlas.cpp)
+target_link_libraries(repack_atlas PRIVATE featureatlas::pipeline)

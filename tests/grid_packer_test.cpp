@@ -80,6 +80,14 @@ std::vector<ChartUV> packed(std::vector<ChartUV> charts, const GridPackerOptions
   return charts;
 }
 
+//! Today's layouts before issue 18: the paper's rule, one base angle per chart.
+GridPackerOptions papers_greedy() {
+  GridPackerOptions options;
+  options.placement = PlacementChoice::Corner;
+  options.angles = 1;
+  return options;
+}
+
 TEST(GridPacker, ChartsDoNotOverlapAndStayInTheUnitSquare) {
   GridPackerOptions options;
   options.resolution = 256;
@@ -233,7 +241,7 @@ TEST(GridPacker, MoreOrdersNeverPackWorse) {
   // several seeds it must help at least once, and no chart may overlap another.
   int better = 0;
   for (unsigned seed : {3u, 7u, 11u, 19u, 23u}) {
-    GridPackerOptions options;
+    GridPackerOptions options = papers_greedy();
     options.resolution = 256;
     nlohmann::json one, three;
     options.orders = 1;
@@ -303,6 +311,164 @@ TEST(GridPacker, DegenerateChartsArePlacedToo) {
   EXPECT_GT(report["efficiency"].get<double>(), 0.3);
 }
 
+//! The tile each chart lies in ([k, k + 1] x [0, 1]), or -1 for a chart that crosses a tile's
+//! border or leaves [0, 1] in v.
+std::vector<int> tile_of_charts(const std::vector<ChartUV>& charts) {
+  std::vector<int> tiles;
+  for (const ChartUV& chart : charts) {
+    Vec2 lo = chart.uv.front(), hi = lo;
+    for (const Vec2& uv : chart.uv) lo = lo.cwiseMin(uv), hi = hi.cwiseMax(uv);
+    const int tile = static_cast<int>(std::floor(lo.x()));
+    tiles.push_back(hi.x() <= tile + 1.0 && lo.y() >= 0.0 && hi.y() <= 1.0 ? tile : -1);
+  }
+  return tiles;
+}
+
+//! The charts that lie in tile `tile`, moved onto [0,1]^2.
+std::vector<ChartUV> charts_in_tile(const std::vector<ChartUV>& charts, int tile) {
+  const std::vector<int> tiles = tile_of_charts(charts);
+  std::vector<ChartUV> inside;
+  for (size_t c = 0; c < charts.size(); ++c) {
+    if (tiles[c] != tile) continue;
+    inside.push_back(charts[c]);
+    for (Vec2& uv : inside.back().uv) uv.x() -= tile;
+  }
+  return inside;
+}
+
+// The default searches the paper's greedy layouts first and keeps another only when it is denser,
+// so on every chart set it packs at least as densely; over these sets it must be denser often.
+TEST(GridPacker, DefaultPacksAtLeastAsDenselyAsThePapersGreedy) {
+  std::vector<std::vector<ChartUV>> sets;
+  for (unsigned seed : {3u, 7u, 11u, 19u}) sets.push_back(fixtures::assorted_charts(14, seed));
+  sets.push_back(guillotine_rectangles(9, 5));
+  sets.push_back(guillotine_rectangles(20, 6));
+  int denser = 0;
+  double gain = 0.0;
+  for (size_t i = 0; i < sets.size(); ++i) {
+    GridPackerOptions paper = papers_greedy(), now;
+    paper.resolution = now.resolution = 256;
+    nlohmann::json before, after;
+    packed(sets[i], paper, &before);
+    const std::vector<ChartUV> result = packed(sets[i], now, &after);
+    const double old_efficiency = before["efficiency"].get<double>(), new_efficiency = after["efficiency"].get<double>();
+    EXPECT_GE(new_efficiency, old_efficiency - 1e-12) << "set " << i;
+    denser += new_efficiency > old_efficiency + 1e-3;
+    gain += new_efficiency - old_efficiency;
+    RecordProperty("paper_vs_default_" + std::to_string(i),
+                   std::to_string(old_efficiency) + " vs " + std::to_string(new_efficiency));
+    EXPECT_EQ(shared_pixels(result, 2048, -1), 0) << "set " << i;
+    // Gutter 2 at 256 is 16 pixels at 2048: growing both sides by 7 keeps them apart.
+    EXPECT_EQ(shared_pixels(result, 2048, 7), 0) << "set " << i;
+  }
+  EXPECT_GE(denser, 3);
+  EXPECT_GT(gain / sets.size(), 0.003);
+}
+
+TEST(GridPacker, EachPlacementRuleAndAngleCountPacksWithoutOverlap) {
+  const std::vector<ChartUV> input = fixtures::assorted_charts(16, 5);
+  for (PlacementChoice rule : {PlacementChoice::Corner, PlacementChoice::BottomLeft, PlacementChoice::Square})
+    for (int angles : {1, 3}) {
+      GridPackerOptions options;
+      options.resolution = 256;
+      options.placement = rule;
+      options.angles = angles;
+      nlohmann::json report;
+      const std::vector<ChartUV> result = packed(input, options, &report);
+      EXPECT_NEAR(input_uv_area(result), report["efficiency"].get<double>(), 1e-12);
+      EXPECT_GT(report["efficiency"].get<double>(), 0.4);
+      EXPECT_EQ(shared_pixels(result, 2048, 7), 0) << static_cast<int>(rule) << " " << angles;
+      for (const ChartUV& chart : result)
+        for (const Vec2& uv : chart.uv) ASSERT_TRUE(uv.minCoeff() >= 0.0 && uv.maxCoeff() <= 1.0);
+    }
+}
+
+TEST(GridPacker, TilesHoldEveryChartInsideOneTileApartFromTheOthers) {
+  // Charts of similar sizes, so that no single one bounds the density.
+  std::vector<ChartUV> input;
+  for (int i = 0; i < 40; ++i) {
+    Mesh disk = shapes::disk(3, 16, 1.0);
+    for (Vec3& p : disk.positions) p.x() *= 1.0 + 0.02 * i;
+    input.push_back(fixtures::flat_chart(std::move(disk), 0.5 + 0.1 * i, 0.3 * i));
+  }
+  GridPackerOptions options;
+  options.resolution = 256;
+  options.tiles = 3;
+  nlohmann::json report;
+  const std::vector<ChartUV> result = packed(input, options, &report);
+  const std::vector<int> tiles = tile_of_charts(result);
+  const int used = report["tiles"].get<int>();
+  EXPECT_GE(used, 2);
+  EXPECT_LE(used, 3);
+  for (size_t c = 0; c < tiles.size(); ++c) {
+    EXPECT_GE(tiles[c], 0) << c;
+    EXPECT_LT(tiles[c], used) << c;
+  }
+  double area = 0.0;
+  for (int tile = 0; tile < used; ++tile) {
+    const std::vector<ChartUV> inside = charts_in_tile(result, tile);
+    EXPECT_FALSE(inside.empty()) << tile;
+    EXPECT_EQ(shared_pixels(inside, 2048, 7), 0) << tile;
+    area += input_uv_area(inside);
+  }
+  EXPECT_NEAR(area, input_uv_area(result), 1e-9);  // no chart left out of every tile
+  EXPECT_NEAR(report["efficiency"].get<double>(), area / used, 1e-12);
+  // More room gives every chart more texels: the density grows with the tile count.
+  GridPackerOptions one = options;
+  one.tiles = 1;
+  nlohmann::json single;
+  packed(input, one, &single);
+  EXPECT_GT(report["texels_per_unit"].get<double>(), 1.3 * single["texels_per_unit"].get<double>());
+}
+
+TEST(GridPacker, TexelsPerUnitFixesTheDensityAndSpillsIntoFurtherTiles) {
+  // Unit squares at 100 texels per unit are 100 x 100 texels: 30 of them need 2 tiles of 256^2 ...
+  std::vector<ChartUV> input;
+  for (int i = 0; i < 30; ++i) input.push_back(fixtures::flat_chart(shapes::grid(2, 2), 0.1 + 0.3 * i, 0.2 * i));
+  GridPackerOptions options;
+  options.resolution = 256;
+  options.texels_per_unit = 100.0;
+  nlohmann::json report;
+  const std::vector<ChartUV> result = packed(input, options, &report);
+  const int used = report["tiles"].get<int>();
+  EXPECT_GE(used, 5);  // 30 squares of 102^2 cells (a gutter of 2), at most 4 a tile
+  for (int tile : tile_of_charts(result)) {
+    EXPECT_GE(tile, 0);
+    EXPECT_LT(tile, used);
+  }
+  for (int tile = 0; tile < used; ++tile) EXPECT_EQ(shared_pixels(charts_in_tile(result, tile), 2048, 7), 0);
+  // ... and every chart has exactly the asked density: its UV area is 1 / 256^2 per texel.
+  for (const ChartUV& chart : result)
+    EXPECT_NEAR(input_uv_area({chart}) * 256.0 * 256.0, 100.0 * 100.0, 1e-6);
+  EXPECT_NEAR(report["texels_per_unit"].get<double>(), 100.0, 1e-9);
+  // At most two tiles at that density is an error that says what to change.
+  options.tiles = 2;
+  std::vector<ChartUV> charts = input;
+  Progress quiet;
+  EXPECT_THROW(pack_charts_on_grid(charts, options, quiet), InputError);
+  options.tiles = 0;
+  options.texels_per_unit = 1000.0;  // a chart wider than a tile
+  charts = input;
+  EXPECT_THROW(pack_charts_on_grid(charts, options, quiet), InputError);
+}
+
+TEST(GridPacker, TilesAreTheSameForOneAndTwoThreads) {
+  GridPackerOptions options;
+  options.resolution = 256;
+  options.tiles = 2;
+  std::vector<ChartUV> one, two;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = packed(fixtures::assorted_charts(20), options);
+  }
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    two = packed(fixtures::assorted_charts(20), options);
+  }
+  for (size_t c = 0; c < one.size(); ++c)
+    for (size_t v = 0; v < one[c].uv.size(); ++v) ASSERT_EQ(one[c].uv[v], two[c].uv[v]) << c << " " << v;
+}
+
 TEST(GridPacker, BadInputIsAnError) {
   std::vector<ChartUV> none;
   Progress quiet;
@@ -326,6 +492,14 @@ TEST(GridPacker, RegisteredWithStrictOptions) {
                ConfigError);
   EXPECT_THROW(PackerRegistry::instance().create(YAML::Load("{name: grid, resolution: 2}"), "packer"),
                ConfigError);
+  for (const char* bad : {"{name: grid, angles: 0}", "{name: grid, angles: 9}", "{name: grid, orders: 17}",
+                          "{name: grid, tiles: -1}", "{name: grid, texels_per_unit: -2}",
+                          "{name: grid, placement: diagonal}", "{name: grid, scale_probes: 99}"})
+    EXPECT_THROW(PackerRegistry::instance().create(YAML::Load(bad), "packer"), ConfigError) << bad;
+  EXPECT_EQ(PackerRegistry::instance()
+                .create(YAML::Load("{name: grid, placement: square, angles: 2, tiles: 4, texels_per_unit: 64}"), "packer")
+                ->name(),
+            "grid");
 }
 
 }  // namespace

@@ -1,20 +1,17 @@
 #include "solvers/pack/grid_packer.hpp"
 
-#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <numeric>
-#include <optional>
+#include <random>
 
 #include "core/errors.hpp"
-#include "core/topology.hpp"
-#include "core/triangle_raster.hpp"
+#include "solvers/pack/cell_canvas.hpp"
 
 namespace fa {
 namespace {
@@ -23,369 +20,209 @@ double signed_area(const Vec2& a, const Vec2& b, const Vec2& c) {
   return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
 }
 
-//! A chart in its packing frame: local = linear * uv, shifted so its bounding box starts at 0.
-struct PreparedChart {
-  int index = 0;
-  Eigen::Matrix2d linear = Eigen::Matrix2d::Identity();
-  Vec2 origin = Vec2::Zero();
-  Vec2 extent = Vec2::Zero();
-  double area = 0.0;  //!< of the input triangles, in local units
-  bool rotated = false;
-  std::vector<int> input_faces;
-};
-
-//! Rows of occupied cells of an m x n grid as runs [lo, hi] per row.
-struct CellMask {
-  int width = 0;
-  int height = 0;
-  struct Run {
-    int row, lo, hi;
-  };
-  std::vector<Run> runs;
-};
-
-//! Variation v = 4 * mirrored + quarter turns: first x -> width - x if mirrored, then turned
-//! counter-clockwise by 90° per quarter turn inside the box, which stays anchored at the origin.
-Vec2 transform_point(int variation, Vec2 p, int width, int height) {
-  if (variation >= 4) p.x() = width - p.x();
-  for (int turn = 0; turn < variation % 4; ++turn) {
-    p = Vec2(height - p.y(), p.x());
-    std::swap(width, height);
-  }
-  return p;
-}
-
-CellMask make_mask(const std::vector<std::uint8_t>& cells, int width, int height, int variation) {
-  CellMask mask;
-  const bool swapped = (variation % 4) % 2 == 1;
-  mask.width = swapped ? height : width;
-  mask.height = swapped ? width : height;
-  std::vector<std::uint8_t> turned(static_cast<size_t>(mask.width) * mask.height, 0);
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) {
-      if (!cells[static_cast<size_t>(y) * width + x]) continue;
-      const Vec2 centre = transform_point(variation, Vec2(x + 0.5, y + 0.5), width, height);
-      const int tx = static_cast<int>(std::floor(centre.x()));
-      const int ty = static_cast<int>(std::floor(centre.y()));
-      turned[static_cast<size_t>(ty) * mask.width + tx] = 1;
-    }
-  for (int y = 0; y < mask.height; ++y) {
-    int x = 0;
-    while (x < mask.width) {
-      if (!turned[static_cast<size_t>(y) * mask.width + x]) {
-        ++x;
-        continue;
-      }
-      const int lo = x;
-      while (x < mask.width && turned[static_cast<size_t>(y) * mask.width + x]) ++x;
-      mask.runs.push_back({y, lo, x - 1});
-    }
-  }
-  return mask;
-}
-
-//! The canvas: occupied cells (already grown by the gutter) and, per cell, the length of the run of
-//! equal cells that starts there going right (positive for free runs, negative for occupied ones),
-//! which lets a failed placement test jump past the obstacle at once.
-class Canvas {
- public:
-  explicit Canvas(int size)
-      : size_(size),
-        occupied_(static_cast<size_t>(size) * size, 0),
-        run_right_(static_cast<size_t>(size) * size) {
-    for (int y = 0; y < size; ++y) update_row(y);
-  }
-  int size() const { return size_; }
-  int run_right(int x, int y) const { return run_right_[static_cast<size_t>(y) * size_ + x]; }
-
-  void occupy(const CellMask& mask, int a, int b, int gutter) {
-    for (const CellMask::Run& run : mask.runs) {
-      const int y0 = std::max(0, b + run.row - gutter), y1 = std::min(size_ - 1, b + run.row + gutter);
-      const int x0 = std::max(0, a + run.lo - gutter), x1 = std::min(size_ - 1, a + run.hi + gutter);
-      for (int y = y0; y <= y1; ++y)
-        std::fill(occupied_.begin() + static_cast<size_t>(y) * size_ + x0,
-                  occupied_.begin() + static_cast<size_t>(y) * size_ + x1 + 1, 1);
-    }
-    for (int y = std::max(0, b - gutter); y <= std::min(size_ - 1, b + mask.height - 1 + gutter); ++y)
-      update_row(y);
-  }
-
- private:
-  void update_row(int y) {
-    int run = 0;
-    for (int x = size_ - 1; x >= 0; --x) {
-      const size_t i = static_cast<size_t>(y) * size_ + x;
-      if (occupied_[i])
-        run = run < 0 ? run - 1 : -1;
-      else
-        run = run > 0 ? run + 1 : 1;
-      run_right_[i] = run;
-    }
-  }
-
-  int size_;
-  std::vector<std::uint8_t> occupied_;
-  std::vector<int> run_right_;
-};
-
-//! Placements are ranked by (max(a + m, b + n), variation, b, a): one total order, so the
-//! winner does not depend on which thread finds what first.
-constexpr int kCoordinateBits = 20;
-std::uint64_t placement_key(int k, int variation, int b, int a) {
-  return ((((static_cast<std::uint64_t>(k) << 3) | variation) << kCoordinateBits | b) << kCoordinateBits) | a;
-}
-int key_extent(std::uint64_t key) {
-  return static_cast<int>(key >> (3 + 2 * kCoordinateBits));
-}
-
-//! -1 if `mask` fits at (a, b), else the next a worth testing on this row.
-int test_position(const Canvas& canvas, const CellMask& mask, int a, int b, size_t& hint) {
-  const size_t count = mask.runs.size();
-  for (size_t step = 0; step < count; ++step) {
-    const size_t r = (hint + step) % count;
-    const CellMask::Run& run = mask.runs[r];
-    const int cells = canvas.run_right(a + run.lo, b + run.row);
-    if (cells < run.hi - run.lo + 1) {
-      hint = r;
-      // Inside an occupied run, skip to its end; a free run that is too short can only be used
-      // by starting past the obstacle that ends it.
-      return cells < 0 ? a - cells : a + cells + 1;
-    }
-  }
-  return -1;
-}
-
-//! The best placement over the allowed variations, or nothing if none fits on the canvas.
-std::optional<std::uint64_t> best_placement(const Canvas& canvas, const std::vector<CellMask>& masks,
-                                            const std::vector<int>& variations) {
-  const std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
-  std::atomic<std::uint64_t> best{none};
-  const int size = canvas.size();
-  tbb::parallel_for(0, static_cast<int>(variations.size()), [&](int vi) {
-    const int variation = variations[vi];
-    const CellMask& mask = masks[variation];
-    if (mask.width > size || mask.height > size || mask.runs.empty()) return;
-    tbb::parallel_for(tbb::blocked_range<int>(0, size - mask.height + 1, 16), [&](const auto& rows) {
-      size_t hint = 0;
-      for (int b = rows.begin(); b != rows.end(); ++b) {
-        const std::uint64_t current = best.load(std::memory_order_relaxed);
-        const int bound = current == none ? size : key_extent(current);
-        if (b + mask.height > bound) break;
-        const int a_max = std::min(size, bound) - mask.width;
-        int a = 0;
-        while (a <= a_max) {
-          const int next = test_position(canvas, mask, a, b, hint);
-          if (next >= 0) {
-            a = next;
-            continue;
-          }
-          const std::uint64_t key = placement_key(std::max(a + mask.width, b + mask.height), variation, b, a);
-          std::uint64_t seen = best.load(std::memory_order_relaxed);
-          while (key < seen && !best.compare_exchange_weak(seen, key, std::memory_order_relaxed)) {
-          }
-          break;
-        }
-      }
-    });
-  });
-  if (best.load() == none) return std::nullopt;
-  return best.load();
-}
-
-std::vector<Vec2> convex_hull(std::vector<Vec2> points) {
-  std::sort(points.begin(), points.end(),
-            [](const Vec2& p, const Vec2& q) { return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y()); });
-  points.erase(std::unique(points.begin(), points.end()), points.end());
-  if (points.size() < 3) return points;
-  std::vector<Vec2> hull(2 * points.size());
-  size_t k = 0;
-  auto cross = [](const Vec2& o, const Vec2& p, const Vec2& q) {
-    return (p - o).x() * (q - o).y() - (p - o).y() * (q - o).x();
-  };
-  for (size_t i = 0; i < points.size(); ++i) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
-    hull[k++] = points[i];
-  }
-  for (size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
-    while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
-    hull[k++] = points[i];
-  }
-  hull.resize(k - 1);
-  return hull;
-}
-
-//! The rotation that makes the minimum-area bounding rectangle of `points` axis aligned (one of
-//! its sides lies along a convex hull edge).
-Eigen::Matrix2d minimum_rectangle_rotation(const std::vector<Vec2>& points) {
-  const std::vector<Vec2> hull = convex_hull(points);
-  Eigen::Matrix2d best = Eigen::Matrix2d::Identity();
-  if (hull.size() < 3) return best;
-  double best_area = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < hull.size(); ++i) {
-    const Vec2 edge = hull[(i + 1) % hull.size()] - hull[i];
-    const double length = edge.norm();
-    if (length == 0.0) continue;
-    Eigen::Matrix2d rotation;
-    rotation << edge.x() / length, edge.y() / length, -edge.y() / length, edge.x() / length;
-    Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for (const Vec2& p : hull) {
-      const Vec2 q = rotation * p;
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-    }
-    const double area = (hi - lo).prod();
-    if (area < best_area * (1.0 - 1e-9)) {
-      best_area = area;
-      best = rotation;
-    }
-  }
-  return best;
-}
-
-// Length of the boundary of `faces`.
-double boundary_length(const Mesh& mesh, const std::vector<int>& faces) {
-  Mesh part;
-  part.positions = mesh.positions;
-  for (int f : faces) part.faces.push_back(mesh.faces[f]);
-  const Topology topology = build_topology(part);
-  double length = 0.0;
-  for (int e = 0; e < topology.num_edges(); ++e)
-    if (topology.is_boundary_edge(e))
-      length += (mesh.positions[topology.edges[e][0]] - mesh.positions[topology.edges[e][1]]).norm();
-  return length;
-}
-
-PreparedChart prepare_chart(const ChartUV& chart, int index, const GridPackerOptions& options) {
-  PreparedChart prepared;
-  prepared.index = index;
-  const Mesh& mesh = chart.chart.mesh;
-  double uv_area = 0.0, surface = 0.0;
-  std::vector<Vec2> points;
-  for (int f = 0; f < mesh.num_faces(); ++f) {
-    if (chart.chart.is_filler(f)) continue;
-    prepared.input_faces.push_back(f);
-    const Face& face = mesh.faces[f];
-    uv_area += std::abs(signed_area(chart.uv[face[0]], chart.uv[face[1]], chart.uv[face[2]]));
-    surface += face_area(mesh, f);
-    for (int v : face) points.push_back(chart.uv[v]);
-  }
-  if (points.empty()) return prepared;
-  double scale = 1.0;
-  if (options.chart_scale == ChartScale::Uniform && uv_area > 0.0 && surface > 0.0) {
-    scale = std::sqrt(surface / uv_area);
-    // A chart whose map nearly collapses its triangles would be blown up without bound by the
-    // area ratio. A flattening without stretch is no wider than half the chart's 3D boundary
-    // length (a planar disk's diameter is at most half its perimeter): allow twice that. (The 3D
-    // bounding box is no bound: a long curled strip, such as a baseball patch, unrolls wider.)
-    Vec2 uv_lo = points.front(), uv_hi = points.front();
-    for (const Vec2& p : points) {
-      uv_lo = uv_lo.cwiseMin(p);
-      uv_hi = uv_hi.cwiseMax(p);
-    }
-    const double uv_extent = (uv_hi - uv_lo).maxCoeff();
-    const double perimeter = boundary_length(mesh, prepared.input_faces);
-    if (uv_extent > 0.0 && perimeter > 0.0) scale = std::min(scale, perimeter / uv_extent);
-  }
-  Eigen::Matrix2d rotation = Eigen::Matrix2d::Identity();
-  if (options.rotation == ChartRotation::Free) {
-    rotation = minimum_rectangle_rotation(points);
-    prepared.rotated = !rotation.isIdentity();
-  }
-  prepared.linear = scale * rotation;
-  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const Vec2& p : points) {
-    const Vec2 q = prepared.linear * p;
-    lo = lo.cwiseMin(q);
-    hi = hi.cwiseMax(q);
-  }
-  prepared.origin = lo;
-  prepared.extent = hi - lo;
-  prepared.area = scale * scale * uv_area;
-  return prepared;
-}
-
-//! The base cell grid of a chart at `scale` cells per local unit.
-std::vector<std::uint8_t> rasterize_chart(const ChartUV& chart, const PreparedChart& prepared, double scale,
-                                          int& width, int& height) {
-  width = static_cast<int>(std::floor(prepared.extent.x() * scale)) + 1;
-  height = static_cast<int>(std::floor(prepared.extent.y() * scale)) + 1;
-  std::vector<std::uint8_t> cells(static_cast<size_t>(width) * height, 0);
-  auto local = [&](int v) { return Vec2((prepared.linear * chart.uv[v] - prepared.origin) * scale); };
-  for (int f : prepared.input_faces) {
-    const Face& face = chart.chart.mesh.faces[f];
-    rasterize_conservative(local(face[0]), local(face[1]), local(face[2]), width, height,
-                           [&](int x, int y) { cells[static_cast<size_t>(y) * width + x] = 1; });
-  }
-  return cells;
-}
-
-//! A chart rasterized at one scale, in each allowed variation (masks indexed by variation).
+//! A chart rasterized at one scale: per base frame its cell box, per variation its mask.
 struct RasterizedChart {
-  int base_width = 0, base_height = 0;
-  std::vector<CellMask> masks = std::vector<CellMask>(8);
+  std::vector<int> base_width, base_height;
+  std::vector<CellMask> masks;
 };
 
 std::vector<RasterizedChart> rasterize_charts(const std::vector<ChartUV>& charts,
                                               const std::vector<PreparedChart>& prepared,
-                                              const std::vector<int>& variations, double scale) {
+                                              const std::vector<std::vector<int>>& variations, double scale) {
   std::vector<RasterizedChart> rasters(prepared.size());
   tbb::parallel_for(0, static_cast<int>(prepared.size()), [&](int i) {
     RasterizedChart& raster = rasters[i];
-    const std::vector<std::uint8_t> cells =
-        rasterize_chart(charts[prepared[i].index], prepared[i], scale, raster.base_width, raster.base_height);
-    for (int variation : variations)
-      raster.masks[variation] = make_mask(cells, raster.base_width, raster.base_height, variation);
+    const size_t frames = prepared[i].frames.size();
+    raster.base_width.resize(frames);
+    raster.base_height.resize(frames);
+    raster.masks.resize(frames * kGridSymmetries);
+    for (size_t f = 0; f < frames; ++f) {
+      if (static_cast<size_t>(variations[i].back() / kGridSymmetries) < f) break;
+      const std::vector<std::uint8_t> cells = rasterize_frame(charts[prepared[i].index], prepared[i],
+                                                              prepared[i].frames[f], scale,
+                                                              raster.base_width[f], raster.base_height[f]);
+      for (int variation : variations[i])
+        if (static_cast<size_t>(variation / kGridSymmetries) == f)
+          raster.masks[variation] = make_mask(cells, raster.base_width[f], raster.base_height[f], variation);
+    }
   });
   return rasters;
 }
 
 struct Placement {
-  int variation = 0, a = 0, b = 0, width = 0, height = 0, base_width = 0, base_height = 0;
+  int tile = 0, variation = 0, a = 0, b = 0;
 };
 
 struct Attempt {
   bool fits = false;
-  int used = 0;                       //!< M: the side of the occupied square
+  double scale = 0.0;  //!< cells per local unit
+  int tiles = 0;       //!< canvases used
+  int width = 0, height = 0;  //!< of the occupied cells' box (over all tiles)
+  int used = 0;               //!< M = max(width, height): the side of the occupied square
+  double cell_area = 0.0;
+  int plan = 0, order = 0;            //!< which search plan and placement order made it
   std::vector<Placement> placements;  //!< per prepared chart
+  //! Whether this layout beats `other` (which may not fit): in a single square the higher ratio
+  //! of chart area to the M x M square (the packing efficiency once M is stretched onto [0,1]^2);
+  //! with tiles, whose cells stay texels, the larger scale (more texels per unit of surface),
+  //! then fewer tiles, then the smaller occupied square.
+  bool better_than(const Attempt& other, bool single_square) const {
+    if (!fits) return false;
+    if (!other.fits) return true;
+    if (single_square)
+      return cell_area / (std::max(1.0, 1.0 * used) * used) > other.cell_area / (std::max(1.0, 1.0 * other.used) * other.used);
+    if (scale != other.scale) return scale > other.scale;
+    return tiles != other.tiles ? tiles < other.tiles : used < other.used;
+  }
 };
 
+//! Places the charts in `order`, each on the first tile where it fits (a tile is opened when
+//! none does, up to `max_tiles`); fails when a chart fits no tile.
 Attempt pack_in_order(const std::vector<RasterizedChart>& rasters, const std::vector<int>& order,
-                      const std::vector<int>& variations, const GridPackerOptions& options) {
+                      const std::vector<std::vector<int>>& variations, PlacementRule rule, const GridPackerOptions& options,
+                      int max_tiles) {
   Attempt attempt;
   attempt.placements.resize(rasters.size());
-  Canvas canvas(options.resolution);
+  std::vector<Canvas> canvases;
   for (const int i : order) {
     const RasterizedChart& raster = rasters[i];
     Placement& placement = attempt.placements[i];
-    placement.base_width = raster.base_width;
-    placement.base_height = raster.base_height;
-    const std::optional<std::uint64_t> key = best_placement(canvas, raster.masks, variations);
-    if (!key) return attempt;
-    placement.a = static_cast<int>(*key & ((1u << kCoordinateBits) - 1));
-    placement.b = static_cast<int>((*key >> kCoordinateBits) & ((1u << kCoordinateBits) - 1));
-    placement.variation = static_cast<int>((*key >> (2 * kCoordinateBits)) & 7);
-    placement.width = raster.masks[placement.variation].width;
-    placement.height = raster.masks[placement.variation].height;
-    canvas.occupy(raster.masks[placement.variation], placement.a, placement.b, options.gutter);
-    attempt.used = std::max({attempt.used, placement.a + placement.width, placement.b + placement.height});
+    std::optional<CellPlacement> found;
+    for (int tile = 0; !found; ++tile) {
+      const bool fresh = tile == static_cast<int>(canvases.size());
+      if (fresh) {
+        if (tile == max_tiles) return attempt;
+        canvases.emplace_back(options.resolution);
+      }
+      found = best_placement(canvases[tile], raster.masks, variations[i], rule, attempt.used);
+      if (!found && fresh) return attempt;  // a chart that does not fit an empty tile fits none
+      placement.tile = tile;
+    }
+    placement.variation = found->variation;
+    placement.a = found->a;
+    placement.b = found->b;
+    const CellMask& mask = raster.masks[found->variation];
+    canvases[placement.tile].occupy(mask, found->a, found->b, options.gutter);
+    attempt.width = std::max(attempt.width, found->a + mask.width);
+    attempt.height = std::max(attempt.height, found->b + mask.height);
+    attempt.used = std::max(attempt.width, attempt.height);
+    attempt.tiles = std::max(attempt.tiles, placement.tile + 1);
   }
   attempt.fits = true;
   return attempt;
 }
 
-//! The placement orders at one scale, each on its own canvas (in parallel); the smallest square
-//! wins, the earlier order on ties.
-Attempt pack_at_scale(const std::vector<ChartUV>& charts, const std::vector<PreparedChart>& prepared,
-                      const std::vector<std::vector<int>>& orders, const std::vector<int>& variations,
-                      double scale, const GridPackerOptions& options) {
-  const std::vector<RasterizedChart> rasters = rasterize_charts(charts, prepared, variations, scale);
-  std::vector<Attempt> candidates(orders.size());
-  tbb::parallel_for(0, static_cast<int>(orders.size()),
-                    [&](int k) { candidates[k] = pack_in_order(rasters, orders[k], variations, options); });
+//! One way of searching layouts: a placement rule and, per prepared chart, the variations tried.
+struct SearchPlan {
+  PlacementRule rule = PlacementRule::Corner;
+  int angles = 1;     //!< base angles of the large charts
+  size_t orders = 1;  //!< how many of the placement orders are tried
+  std::vector<std::vector<int>> variations;
+};
+
+//! What every plan's search shares.
+struct SearchInput {
+  const std::vector<ChartUV>& charts;
+  const std::vector<PreparedChart>& prepared;
+  const std::vector<std::vector<int>>& orders;
+  const GridPackerOptions& options;
+  int max_tiles;
+  bool single_square;
+};
+
+//! The placement orders at one scale, each on its own canvases (in parallel); the densest
+//! layout wins, the earlier order on ties.
+Attempt pack_at_scale(const SearchInput& input, const SearchPlan& plan, double scale) {
+  const std::vector<RasterizedChart> rasters = rasterize_charts(input.charts, input.prepared, plan.variations, scale);
+  double cell_area = 0.0;
+  for (const PreparedChart& chart : input.prepared) cell_area += chart.area * scale * scale;
+  std::vector<Attempt> candidates(std::min(input.orders.size(), plan.orders));
+  tbb::parallel_for(0, static_cast<int>(candidates.size()), [&](int k) {
+    candidates[k] = pack_in_order(rasters, input.orders[k], plan.variations, plan.rule, input.options, input.max_tiles);
+    candidates[k].scale = scale;
+    candidates[k].cell_area = cell_area;
+    candidates[k].order = k;
+  });
   Attempt best;
+  best.scale = scale;
   for (Attempt& candidate : candidates)
-    if (candidate.fits && (!best.fits || candidate.used < best.used)) best = std::move(candidate);
+    if (candidate.better_than(best, input.single_square))
+      best = std::move(candidate);
   return best;
+}
+
+//! The densest layout of `plan` over a search of the scale (cells per local unit) from `scale`,
+//! at most `budget` scales: with one tile the packed square M is brought close to the canvas
+//! (then the final texture has `resolution` texels where the canvas had cells and every gutter
+//! is >= `gutter` texels), with several tiles the scale grows while all charts fit. Returns a
+//! layout that does not fit when none was found; `largest_scale` is the largest that fitted.
+Attempt search_scale(const SearchInput& input, const SearchPlan& plan, double scale, int budget, int& attempts,
+                     double& largest_scale, Progress& progress) {
+  const double n = input.options.resolution;
+  double total_area = 0.0;
+  for (const PreparedChart& chart : input.prepared) total_area += chart.area;
+  Attempt best, largest;  // the densest layout, and the one at the largest scale that fits
+  double failed_scale = std::numeric_limits<double>::infinity();
+  for (int round = 0; round < 60; ++round) {
+    ++attempts;
+    Attempt attempt = pack_at_scale(input, plan, scale);
+    progress.report("packing", std::min(1.0, attempts / 16.0));
+    if (!attempt.fits)
+      failed_scale = std::min(failed_scale, scale);
+    else if (!largest.fits || attempt.scale > largest.scale)
+      largest = attempt;
+    if (attempt.better_than(best, input.single_square))
+      best = std::move(attempt);
+    // Nearly the whole canvas in use: a larger scale cannot fit.
+    const bool full = input.single_square && largest.width * static_cast<double>(largest.height) >= 0.97 * n * n;
+    if (largest.fits && (full || failed_scale < largest.scale * 1.01 || round + 1 >= budget)) break;
+    if (!largest.fits) {
+      scale *= 0.85;
+      if (scale * std::max(1e-300, std::sqrt(total_area)) < 1e-6)
+        throw InputError("grid packer: " + std::to_string(input.prepared.size()) + " charts do not fit a " +
+                         std::to_string(input.options.resolution) + "^2 canvas with a gutter of " +
+                         std::to_string(input.options.gutter) + " texels; raise the resolution");
+    } else {
+      // Grow towards the scale at which the occupied box would fill the canvas.
+      const double box = std::max(1.0, largest.width * static_cast<double>(largest.height));
+      const double grown = input.single_square ? largest.scale * n / std::sqrt(box) * 0.995 : largest.scale * 1.2;
+      scale = std::isfinite(failed_scale) ? std::min(grown, 0.5 * (largest.scale + failed_scale)) : grown;
+      if (scale <= largest.scale) break;
+    }
+  }
+  largest_scale = largest.fits ? largest.scale : 0.0;
+  // The greedy layout changes with the rasterization: a slightly smaller scale can give a
+  // tighter square, so a few are tried and the densest layout kept.
+  for (int probe = 1; largest.fits && input.single_square && probe <= input.options.scale_probes; ++probe) {
+    ++attempts;
+    Attempt attempt = pack_at_scale(input, plan, largest_scale * (1.0 - 0.006 * probe));
+    if (attempt.better_than(best, true)) best = std::move(attempt);
+  }
+  return best;
+}
+
+//! Largest first by area, by longest side, by bounding rectangle; then the area order with
+//! neighbours swapped by a fixed pseudo-random pattern (std::mt19937 is the same everywhere).
+//! The index breaks ties so each order is total; repeated orders are dropped.
+std::vector<std::vector<int>> placement_orders(const std::vector<PreparedChart>& prepared, int count) {
+  const std::function<double(const PreparedChart&)> sizes[] = {
+      [](const PreparedChart& c) { return c.area; },
+      [](const PreparedChart& c) { return c.frames.front().extent.maxCoeff(); },
+      [](const PreparedChart& c) { return c.frames.front().extent.prod(); }};
+  std::vector<std::vector<int>> orders;
+  for (int k = 0; k < count; ++k) {
+    std::vector<int> order(prepared.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int p, int q) { return sizes[std::min(k, 2)](prepared[p]) > sizes[std::min(k, 2)](prepared[q]); });
+    if (k >= 3) {
+      std::mt19937 random(static_cast<unsigned>(k));
+      for (size_t i = 0; i + 1 < order.size(); ++i)
+        if (random() % 3 == 0) std::swap(order[i], order[i + 1]), ++i;
+    }
+    if (std::find(orders.begin(), orders.end(), order) == orders.end()) orders.push_back(std::move(order));
+  }
+  return orders;
 }
 
 }  // namespace
@@ -407,18 +244,33 @@ GridPackerOptions read_grid_packer_options(OptionReader& reader) {
   reader.read("gutter", options.gutter);
   reader.read("mirroring", options.mirroring);
   reader.read("orders", options.orders);
-  if (options.orders < 1 || options.orders > 3)
-    throw ConfigError(reader.where() + ": orders must be 1, 2 or 3, got " + std::to_string(options.orders));
+  reader.read("angles", options.angles);
+  reader.read("scale_probes", options.scale_probes);
+  reader.read("search_faces", options.search_faces);
+  reader.read("tiles", options.tiles);
+  reader.read("texels_per_unit", options.texels_per_unit);
   reader.read_choice("rotation", options.rotation,
                      {{"free", ChartRotation::Free}, {"quarter", ChartRotation::Quarter}, {"none", ChartRotation::None}});
+  reader.read_choice("placement", options.placement,
+                     {{"corner", PlacementChoice::Corner}, {"bottom-left", PlacementChoice::BottomLeft},
+                      {"square", PlacementChoice::Square}, {"all", PlacementChoice::All}});
   reader.read_choice("chart_scale", options.chart_scale,
                      {{"uniform", ChartScale::Uniform}, {"keep", ChartScale::Keep}});
-  if (options.resolution < 8 || options.resolution > 16384)
-    throw ConfigError(reader.where() + ": resolution must be in [8, 16384], got " +
-                      std::to_string(options.resolution));
-  if (options.gutter < 0 || options.gutter * 4 > options.resolution)
-    throw ConfigError(reader.where() + ": gutter must be in [0, resolution / 4], got " +
-                      std::to_string(options.gutter));
+  auto check = [&](bool valid, const std::string& what) {
+    if (!valid) throw ConfigError(reader.where() + ": " + what);
+  };
+  check(options.resolution >= 8 && options.resolution <= 16384,
+        "resolution must be in [8, 16384], got " + std::to_string(options.resolution));
+  check(options.gutter >= 0 && options.gutter * 4 <= options.resolution,
+        "gutter must be in [0, resolution / 4], got " + std::to_string(options.gutter));
+  check(options.orders >= 1 && options.orders <= 16, "orders must be in [1, 16], got " + std::to_string(options.orders));
+  check(options.angles >= 1 && options.angles <= 8, "angles must be in [1, 8], got " + std::to_string(options.angles));
+  check(options.scale_probes >= 0 && options.scale_probes <= 16,
+        "scale_probes must be in [0, 16], got " + std::to_string(options.scale_probes));
+  check(options.search_faces >= 0, "search_faces must be >= 0, got " + std::to_string(options.search_faces));
+  check(options.tiles >= 0 && options.tiles <= 1000, "tiles must be in [0, 1000], got " + std::to_string(options.tiles));
+  check(std::isfinite(options.texels_per_unit) && options.texels_per_unit >= 0.0,
+        "texels_per_unit must be a finite number >= 0 (0: searched), got " + std::to_string(options.texels_per_unit));
   return options;
 }
 
@@ -437,84 +289,121 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
 
   std::vector<PreparedChart> prepared;
   for (size_t c = 0; c < charts.size(); ++c) {
-    PreparedChart chart = prepare_chart(charts[c], static_cast<int>(c), options);
+    PreparedChart chart =
+        prepare_chart(charts[c], static_cast<int>(c), options.chart_scale, options.rotation, options.angles);
     if (!chart.input_faces.empty()) prepared.push_back(std::move(chart));
   }
-  // Largest first by area, by longest side, by bounding rectangle; the index breaks ties so each
-  // order is total.
-  const std::function<double(const PreparedChart&)> sizes[] = {
-      [](const PreparedChart& c) { return c.area; }, [](const PreparedChart& c) { return c.extent.maxCoeff(); },
-      [](const PreparedChart& c) { return c.extent.prod(); }};
-  std::vector<std::vector<int>> orders;
-  for (int k = 0; k < options.orders; ++k) {
-    std::vector<int> order(prepared.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](int p, int q) { return sizes[k](prepared[p]) > sizes[k](prepared[q]); });
-    if (std::find(orders.begin(), orders.end(), order) == orders.end()) orders.push_back(std::move(order));
-  }
-
-  std::vector<int> variations;
-  const int turns = options.rotation == ChartRotation::None ? 1 : 4;
-  for (int mirrored = 0; mirrored <= (options.mirroring ? 1 : 0); ++mirrored)
-    for (int turn = 0; turn < turns; ++turn) variations.push_back(4 * mirrored + turn);
-
-  // The scale (cells per local unit) is searched so that the packed square M comes close to the
-  // canvas: then the final texture has `resolution` texels where the canvas had cells and every
-  // gutter is at least `gutter` texels wide.
-  double total_area = 0.0;
-  for (const PreparedChart& chart : prepared) total_area += chart.area;
+  const std::vector<std::vector<int>> orders = placement_orders(prepared, options.orders);
+  const bool fixed_density = options.texels_per_unit > 0.0;
+  const int max_tiles = options.tiles > 0 ? options.tiles : (fixed_density ? std::numeric_limits<int>::max() : 1);
+  // One searched square is stretched onto [0,1]^2; tiles (or a given density) keep cells = texels.
+  const bool single_square = max_tiles == 1 && !fixed_density;
   const double n = options.resolution;
-  double scale = total_area > 0.0 ? std::sqrt(0.5 * n * n / total_area) : 1.0;
-  // Thin charts have little area for their extent: start where the widest one fits the canvas.
-  for (const PreparedChart& chart : prepared)
-    if (chart.extent.maxCoeff() > 0.0) scale = std::min(scale, n / chart.extent.maxCoeff());
-  Attempt best;
-  double best_scale = 0.0, failed_scale = std::numeric_limits<double>::infinity();
-  int attempts = 0;
-  for (int round = 0; round < 60 && !prepared.empty(); ++round) {
-    ++attempts;
-    Attempt attempt = pack_at_scale(charts, prepared, orders, variations, scale, options);
-    progress.report("packing", std::min(1.0, attempts / 8.0));
-    if (attempt.fits) {
-      if (scale > best_scale) {
-        best_scale = scale;
-        best = std::move(attempt);
-      }
-    } else {
-      failed_scale = std::min(failed_scale, scale);
-    }
-    if (best.fits && (best.used >= 0.985 * n || failed_scale < best_scale * 1.01)) break;
-    if (best.fits && attempts >= 8) break;
-    if (!best.fits) {
-      scale *= 0.85;
-      if (scale * std::max(1e-300, std::sqrt(total_area)) < 1e-6)
-        throw InputError("grid packer: " + std::to_string(prepared.size()) + " charts do not fit a " +
-                         std::to_string(options.resolution) + "^2 canvas with a gutter of " +
-                         std::to_string(options.gutter) + " texels; raise the resolution");
-    } else {
-      const double grown = best_scale * n / std::max(1, best.used) * 0.995;
-      scale = std::isfinite(failed_scale) ? std::min(grown, 0.5 * (best_scale + failed_scale)) : grown;
-      if (scale <= best_scale) break;
-    }
+  double total_area = 0.0, widest = 0.0;
+  for (const PreparedChart& chart : prepared) {
+    total_area += chart.area;
+    widest = std::max(widest, chart.frames.front().extent.maxCoeff());
   }
-  if (!prepared.empty() && !best.fits)
-    throw InputError("grid packer: could not fit " + std::to_string(prepared.size()) +
-                     " charts at resolution " + std::to_string(options.resolution));
+
+  // The plans: the paper's rule with one base angle per chart first (today's layouts, so the
+  // others can only add denser ones), then each rule asked for with the extra angles. Extra angles
+  // are given to the charts holding at least 1 % of the area: small charts fill gaps in any turn,
+  // and each angle costs a full scan of the canvas.
+  const int turns = options.rotation == ChartRotation::None ? 1 : 4;
+  std::vector<SearchPlan> plans;
+  auto plan_for = [&](PlacementRule rule, int angles) {
+    SearchPlan plan;
+    plan.rule = rule;
+    plan.angles = angles;
+    plan.orders = orders.size();
+    for (const PreparedChart& chart : prepared) {
+      const int frames = chart.area >= 0.01 * total_area ? std::min<int>(angles, chart.frames.size()) : 1;
+      std::vector<int> variations;
+      for (int frame = 0; frame < frames; ++frame)
+        for (int mirrored = 0; mirrored <= (options.mirroring ? 1 : 0); ++mirrored)
+          for (int turn = 0; turn < turns; ++turn) variations.push_back(frame * kGridSymmetries + 4 * mirrored + turn);
+      plan.variations.push_back(std::move(variations));
+    }
+    return plan;
+  };
+  size_t faces = 0;
+  for (const PreparedChart& chart : prepared) faces += chart.input_faces.size();
+  const bool small = faces <= static_cast<size_t>(options.search_faces);
+  const bool all = options.placement == PlacementChoice::All;
+  if (all || options.placement == PlacementChoice::Corner) plans.push_back(plan_for(PlacementRule::Corner, 1));
+  if ((all && small) || options.placement == PlacementChoice::BottomLeft)
+    plans.push_back(plan_for(PlacementRule::BottomLeft, 1));
+  if ((all && small) || options.placement == PlacementChoice::Square) plans.push_back(plan_for(PlacementRule::Square, 1));
+  if (small && options.angles > 1 && options.rotation == ChartRotation::Free) {
+    const size_t single = plans.size();
+    for (size_t k = 0; k < single; ++k) plans.push_back(plan_for(plans[k].rule, options.angles));
+  }
+
+  const SearchInput input{charts, prepared, orders, options, max_tiles, single_square};
+  Attempt best;
+  int attempts = 0;
+  auto keep_denser = [&](Attempt attempt) {
+    if (attempt.better_than(best, single_square))
+      best = std::move(attempt);
+  };
+  if (fixed_density && !prepared.empty()) {
+    // A chart wider than a tile in every base angle fits no tile; found before rasterizing it.
+    for (const PreparedChart& chart : prepared) {
+      double narrowest = std::numeric_limits<double>::infinity();
+      for (const ChartFrame& frame : chart.frames) narrowest = std::min(narrowest, frame.extent.maxCoeff());
+      if (std::floor(narrowest * options.texels_per_unit) + 1 > n)
+        throw InputError("grid packer: at texels_per_unit " + std::to_string(options.texels_per_unit) + " chart " +
+                         std::to_string(chart.index) + " is wider than a " + std::to_string(options.resolution) +
+                         " texel tile; lower texels_per_unit or raise resolution");
+    }
+    for (size_t k = 0; k < plans.size(); ++k) {
+      ++attempts;
+      Attempt found = pack_at_scale(input, plans[k], options.texels_per_unit);
+      found.plan = static_cast<int>(k);
+      keep_denser(std::move(found));
+    }
+    if (!best.fits)
+      throw InputError("grid packer: at texels_per_unit " + std::to_string(options.texels_per_unit) +
+                       " the charts need more than " + std::to_string(options.tiles) +
+                       " tiles; lower texels_per_unit or raise resolution or tiles");
+  } else if (!prepared.empty()) {
+    const int tiles = std::min(max_tiles, 1000);
+    double scale = total_area > 0.0 ? std::sqrt(0.5 * tiles * n * n / total_area) : 1.0;
+    // Thin charts have little area for their extent: start where the widest one fits the canvas.
+    if (widest > 0.0) scale = std::min(scale, n / widest);
+    double first_largest = 0.0;
+    for (size_t k = 0; k < plans.size(); ++k) {
+      // Later plans start where the first one ended, which saves most of its search.
+      double largest = 0.0;
+      Attempt found = search_scale(input, plans[k], k == 0 ? scale : std::max(first_largest, 1e-300), k == 0 ? 8 : 3,
+                                   attempts, largest, progress);
+      found.plan = static_cast<int>(k);
+      keep_denser(std::move(found));
+      if (k == 0) first_largest = largest > 0.0 ? largest : scale;
+    }
+    if (!best.fits)
+      throw InputError("grid packer: could not fit " + std::to_string(prepared.size()) +
+                       " charts at resolution " + std::to_string(options.resolution));
+  }
 
   const double used = std::max(1, best.used);
+  const double divisor = single_square ? used : n;
   int mirrored = 0, turned = 0;
   std::vector<bool> placed(charts.size(), false);
   for (size_t i = 0; i < prepared.size(); ++i) {
     const PreparedChart& chart = prepared[i];
     const Placement& placement = best.placements[i];
-    mirrored += placement.variation >= 4;
-    turned += placement.variation % 4 != 0 || chart.rotated;
+    const int frame_index = placement.variation / kGridSymmetries;
+    const ChartFrame& frame = chart.frames[frame_index];
+    const int base_width = static_cast<int>(std::floor(frame.extent.x() * best.scale)) + 1;
+    const int base_height = static_cast<int>(std::floor(frame.extent.y() * best.scale)) + 1;
+    mirrored += placement.variation % kGridSymmetries >= 4;
+    turned += placement.variation % kGridSymmetries % 4 != 0 || frame_index != 0 || chart.rotated;
+    const Vec2 tile_lo(placement.tile, 0.0), tile_hi(placement.tile + 1.0, 1.0);
     for (Vec2& uv : charts[chart.index].uv) {
-      const Vec2 local = (chart.linear * uv - chart.origin) * best_scale;
-      const Vec2 cell =
-          transform_point(placement.variation, local, placement.base_width, placement.base_height);
-      uv = ((cell + Vec2(placement.a, placement.b)) / used).cwiseMax(0.0).cwiseMin(1.0);
+      const Vec2 local = (frame.linear * uv - frame.origin) * best.scale;
+      const Vec2 cell = transform_point(placement.variation, local, base_width, base_height);
+      uv = ((cell + Vec2(placement.a, placement.b)) / divisor + tile_lo).cwiseMax(tile_lo).cwiseMin(tile_hi);
     }
     placed[chart.index] = true;
   }
@@ -523,27 +412,42 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
     if (!placed[c]) std::fill(charts[c].uv.begin(), charts[c].uv.end(), Vec2::Zero());
 
   Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const ChartUV& chart : charts)
+  std::vector<double> tile_area(std::max(1, best.tiles), 0.0);
+  for (size_t i = 0; i < prepared.size(); ++i) {
+    const ChartUV& chart = charts[prepared[i].index];
+    tile_area[best.placements[i].tile] += input_uv_area({chart});
     for (int f = 0; f < chart.chart.mesh.num_faces(); ++f)
       if (!chart.chart.is_filler(f))
         for (int v : chart.chart.mesh.faces[f]) {
           lo = lo.cwiseMin(chart.uv[v]);
           hi = hi.cwiseMax(chart.uv[v]);
         }
+  }
   const double area = input_uv_area(charts);
+  const int tiles = std::max(1, best.tiles);
   const Vec2 box = prepared.empty() ? Vec2(1.0, 1.0) : Vec2(hi - lo);
   progress.report("packing", 1.0);
-  return {{"packer", "grid"},
-          {"charts", charts.size()},
-          {"resolution", options.resolution},
-          {"gutter", options.gutter},
-          {"used_cells", best.used},
-          {"scale_attempts", attempts},
-          {"efficiency", area},
-          {"efficiency_bounding_rectangle", box.prod() > 0.0 ? area / box.prod() : 0.0},
-          {"efficiency_uv_square", box.maxCoeff() > 0.0 ? area / (box.maxCoeff() * box.maxCoeff()) : 0.0},
-          {"mirrored_charts", mirrored},
-          {"rotated_charts", turned}};
+  const char* rule_names[] = {"corner", "bottom-left", "square"};
+  nlohmann::json report = {
+      {"packer", "grid"},
+      {"charts", charts.size()},
+      {"resolution", options.resolution},
+      {"gutter", options.gutter},
+      {"used_cells", best.used},
+      {"scale_attempts", attempts},
+      {"efficiency", area / tiles},
+      {"efficiency_bounding_rectangle", box.prod() > 0.0 ? area / box.prod() : 0.0},
+      {"efficiency_uv_square", box.maxCoeff() > 0.0 ? area / (box.maxCoeff() * box.maxCoeff()) : 0.0},
+      {"mirrored_charts", mirrored},
+      {"rotated_charts", turned},
+      {"tiles", tiles},
+      {"layout",
+       {{"rule", rule_names[static_cast<int>(plans[best.plan].rule)]},
+        {"angles", plans[best.plan].angles},
+        {"order", best.order}}},
+      {"texels_per_unit", best.scale * n / divisor}};
+  if (tiles > 1) report["efficiency_per_tile"] = tile_area;
+  return report;
 }
 
 }  // namespace fa

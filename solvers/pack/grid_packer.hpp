@@ -2,7 +2,9 @@
 // The packer of Zhang, Mischaikow & Turk 2005, §5: charts are rasterized conservatively onto a
 // grid at the texture resolution and placed largest first, each in the orientation and at the
 // position that keeps it closest to the lower-left corner (minimizing max(a + m, b + n)); one
-// uniform scale then maps the occupied M x M square onto [0,1]^2.
+// uniform scale then maps the occupied M x M square onto [0,1]^2. Beyond the paper: several
+// placement orders and base angles are tried and the densest square kept, and the atlas may
+// spill into further unit squares (UDIM tiles) at a searched or a given texel density.
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -11,21 +13,18 @@
 #include "core/chart.hpp"
 #include "core/options.hpp"
 #include "core/progress.hpp"
+#include "solvers/pack/chart_frame.hpp"
 #include "solvers/pack/packer.hpp"
 
 namespace fa {
 
-//! How a chart may be turned before it is placed.
-enum class ChartRotation {
-  Free,     //!< first turned so its minimum-area bounding rectangle is axis aligned, then 90° steps
-  Quarter,  //!< only multiples of 90° (the grid's own symmetries)
-  None,     //!< kept as the parameterizer laid it out
-};
-
-//! How the charts are scaled relative to each other before packing.
-enum class ChartScale {
-  Uniform,  //!< every chart's UV area is made equal to its 3D area: one texel density everywhere
-  Keep,     //!< the relative sizes the parameterizer produced are kept
+//! Which placement rules are searched. Each rule's layouts get a scale search of their own
+//! (a rule that packs tight at one scale may not fit at another) and the densest layout is kept.
+enum class PlacementChoice {
+  Corner,      //!< each chart closest to the lower-left corner, max(a + m, b + n) (the paper's)
+  BottomLeft,  //!< each chart's top edge lowest: rows filled across the canvas
+  Square,      //!< the square used so far filled from the bottom before it grows
+  All,         //!< the paper's rule first, then the other two (only the paper's on large inputs)
 };
 
 struct GridPackerOptions {
@@ -43,15 +42,41 @@ struct GridPackerOptions {
   //! (default 3): 1 = largest area first (the paper's), 2 adds longest side first, 3 adds largest
   //! bounding rectangle first. Greedy placement is sensitive to the order: one long chart placed
   //! early can leave a strip no later chart fills.
+  //! 4 and more add the area order with neighbours swapped by a fixed pseudo-random pattern
+  //! (each order is packed on its own canvas, in parallel).
   int orders = 3;
+  PlacementChoice placement = PlacementChoice::All;
+  //! Base angles per chart with rotation `free` (default 3): the minimum-area rectangle's, and
+  //! angles - 1 more splitting the quarter turn after it evenly, each then in the 4 (or 8) grid
+  //! variations. More angles let charts nest into each other's concavities. Only charts holding
+  //! at least 1 % of the area get them (small ones fill gaps in any turn); each rule is then
+  //! searched again with them.
+  int angles = 3;
+  //! Extra scales tried just below the largest that fits (default 0): the greedy layout changes
+  //! with the rasterization, and the densest of these layouts is kept.
+  int scale_probes = 0;
+  //! Above this many input faces (default 50000) only the paper's rule with one base angle is
+  //! searched: the other rules and angles cost about four times its work, mostly rasterization,
+  //! which would take a large mesh's packing well past a second.
+  int search_faces = 50000;
+  //! Texture tiles (UDIM style: tile k is [k, k+1] x [0, 1], each `resolution` texels wide). 0
+  //! (default): one tile, or as many as the charts need when `texels_per_unit` is set. T > 0:
+  //! at most T tiles; the texel density is the largest at which the charts fit, unless
+  //! `texels_per_unit` fixes it (then more than T needed is an error).
+  int tiles = 0;
+  //! Texels per unit of surface length (with chart_scale `uniform`; per unit of the
+  //! parameterizer's UV otherwise). 0 (default): searched so the atlas fills its tiles.
+  double texels_per_unit = 0.0;
 };
 
 //! Reads resolution, gutter, mirroring, rotation (free|quarter|none), chart_scale (uniform|keep),
-//! orders (1-3).
+//! orders (1-16), placement (corner|bottom-left|square|all), angles (1-8), scale_probes (0-16),
+//! search_faces (>= 0), tiles (0-1000), texels_per_unit (>= 0).
 //! \throw ConfigError for a value out of range.
 GridPackerOptions read_grid_packer_options(OptionReader& reader);
 
-//! Packs `charts` in place: afterwards every uv lies in [0,1]^2, the cells of different charts'
+//! Packs `charts` in place: afterwards every uv lies in [0,1]^2 (with several tiles, each chart in
+//! one [k, k+1] x [0,1]), the cells of different charts'
 //! input (non-filler) triangles are `gutter` texels apart at `resolution`, and each chart was
 //! moved by a similarity (reflections only when `mirroring`). A chart too large for the canvas is
 //! shrunk with all the others (never dropped). Deterministic for any number of threads.

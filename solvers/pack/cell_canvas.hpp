@@ -1,0 +1,79 @@
+#pragma once
+// The grid packer's raster side: a chart as rows of occupied cells (one mask per variation),
+// the canvas of one texture tile, and the search for the best free position of a mask on it.
+// The position test skips whole runs of occupied or too-short free cells, so a scan costs about
+// one probe per obstacle a row crosses rather than one per cell.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/mesh.hpp"
+
+namespace fa {
+
+//! Rows of occupied cells of a width x height grid as runs [lo, hi] per row.
+struct CellMask {
+  int width = 0;
+  int height = 0;
+  struct Run {
+    int row, lo, hi;
+  };
+  std::vector<Run> runs;
+};
+
+//! Turns of a chart on the grid: variation % 8 = 4 * mirrored + quarter turns (counter-clockwise,
+//! inside the box, which stays anchored at the origin); variation / 8 selects the chart's base
+//! frame (one per base angle the packer tries).
+constexpr int kGridSymmetries = 8;
+constexpr int kMaxVariations = 64;
+
+//! Maps a point of a width x height box by the grid symmetry variation % 8: first x -> width - x
+//! if mirrored, then the quarter turns.
+Vec2 transform_point(int variation, Vec2 p, int width, int height);
+
+//! The mask of `cells` (row-major, width x height) under the grid symmetry variation % 8.
+CellMask make_mask(const std::vector<std::uint8_t>& cells, int width, int height, int variation);
+
+//! One texture tile's cells: occupied ones (already grown by the gutter) and, per cell, the length
+//! of the run of equal cells that starts there going right (positive for free runs, negative for
+//! occupied ones), which lets a failed placement test jump past the obstacle at once.
+class Canvas {
+ public:
+  explicit Canvas(int size);
+  int size() const { return size_; }
+  int run_right(int x, int y) const { return run_right_[static_cast<size_t>(y) * size_ + x]; }
+  //! Marks the mask's cells at offset (a, b), grown by `gutter` cells in x and y.
+  void occupy(const CellMask& mask, int a, int b, int gutter);
+
+ private:
+  void update_row(int y);
+
+  int size_;
+  std::vector<std::uint8_t> occupied_;
+  std::vector<int> run_right_;
+};
+
+//! What a placement minimizes first.
+enum class PlacementRule {
+  Corner,      //!< max(a + m, b + n): the square from the origin the chart needs (the paper's)
+  BottomLeft,  //!< b + n, the chart's top edge: rows are filled across the whole canvas width
+  Square,      //!< max(M, a + m, b + n), M the square already used, then b + n: the used square is
+               //!< filled from the bottom before it grows
+};
+
+//! A position found for a chart: its variation and the offset (a, b) of its mask.
+struct CellPlacement {
+  int variation = 0, a = 0, b = 0;
+  int extent = 0;  //!< the rule's figure: max(a + m, b + n) or b + n
+};
+
+//! Among the allowed variations (indices into `masks`) and every position where a mask's cells are
+//! all free, the one ranked first by (the rule's figure, variation, b, a): with `Corner` the
+//! paper's criterion (closest to the lower-left corner), with a total order, so the winner does
+//! not depend on which thread finds what first. Nothing if no variation fits. Rows are searched
+//! in parallel. `floor` is M for the rule `Square`.
+std::optional<CellPlacement> best_placement(const Canvas& canvas, const std::vector<CellMask>& masks,
+                                            const std::vector<int>& variations, PlacementRule rule, int floor = 0);
+
+}  // namespace fa
