@@ -62,6 +62,14 @@ packer:
   rotation: free      # free (minimum-area rectangle, then 90 degree steps) | quarter | none
   chart_scale: uniform  # uniform (one texel density) | keep
   orders: 3           # placement orders tried (1: the paper's largest area first only)
+  # Not in the paper (issue 18): more layouts are searched and the densest kept; the paper's
+  # greedy layouts come first, so the atlas is never less dense than with `placement: corner,
+  # angles: 1` (docs/packing.md).
+  placement: all      # corner (the paper's) | bottom-left | square | all (each rule searched, densest kept)
+  angles: 3           # base angles per large chart (1: the minimum-area rectangle's only), then 90 degree steps
+  search_faces: 50000 # above this many input faces only corner with 1 angle (large meshes pack in ~1 s)
+  tiles: 0            # UDIM tiles [k, k+1] x [0, 1]: 0 = one (or as many as texels_per_unit needs), T = at most T
+  texels_per_unit: 0  # fixed texel density per unit of surface length (0: searched to fill the tiles)
 
 # What the pipeline measures and reports.
 quality:

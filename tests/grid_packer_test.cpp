@@ -114,20 +114,24 @@ TEST(GridPacker, GutterIsRespected) {
 }
 
 TEST(GridPacker, SameResultForOneAndTwoThreads) {
-  GridPackerOptions options;
-  options.resolution = 512;
-  std::vector<ChartUV> one, two;
-  {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
-    one = packed(fixtures::assorted_charts(25), options);
+  GridPackerOptions single, tiles;
+  single.resolution = 512;
+  tiles.resolution = 256;
+  tiles.tiles = 2;
+  for (const GridPackerOptions& options : {single, tiles}) {
+    std::vector<ChartUV> one, two;
+    {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+      one = packed(fixtures::assorted_charts(25), options);
+    }
+    {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+      two = packed(fixtures::assorted_charts(25), options);
+    }
+    ASSERT_EQ(one.size(), two.size());
+    for (size_t c = 0; c < one.size(); ++c)
+      for (size_t v = 0; v < one[c].uv.size(); ++v) ASSERT_EQ(one[c].uv[v], two[c].uv[v]) << c << " " << v;
   }
-  {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
-    two = packed(fixtures::assorted_charts(25), options);
-  }
-  ASSERT_EQ(one.size(), two.size());
-  for (size_t c = 0; c < one.size(); ++c)
-    for (size_t v = 0; v < one[c].uv.size(); ++v) ASSERT_EQ(one[c].uv[v], two[c].uv[v]) << c << " " << v;
 }
 
 // A 3 x 3 square cut into a 2 x 2 square, a 1 x 2 and a 2 x 1 rectangle and a unit square: the
@@ -452,23 +456,6 @@ TEST(GridPacker, TexelsPerUnitFixesTheDensityAndSpillsIntoFurtherTiles) {
   EXPECT_THROW(pack_charts_on_grid(charts, options, quiet), InputError);
 }
 
-TEST(GridPacker, TilesAreTheSameForOneAndTwoThreads) {
-  GridPackerOptions options;
-  options.resolution = 256;
-  options.tiles = 2;
-  std::vector<ChartUV> one, two;
-  {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
-    one = packed(fixtures::assorted_charts(20), options);
-  }
-  {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
-    two = packed(fixtures::assorted_charts(20), options);
-  }
-  for (size_t c = 0; c < one.size(); ++c)
-    for (size_t v = 0; v < one[c].uv.size(); ++v) ASSERT_EQ(one[c].uv[v], two[c].uv[v]) << c << " " << v;
-}
-
 TEST(GridPacker, BadInputIsAnError) {
   std::vector<ChartUV> none;
   Progress quiet;
@@ -494,7 +481,7 @@ TEST(GridPacker, RegisteredWithStrictOptions) {
                ConfigError);
   for (const char* bad : {"{name: grid, angles: 0}", "{name: grid, angles: 9}", "{name: grid, orders: 17}",
                           "{name: grid, tiles: -1}", "{name: grid, texels_per_unit: -2}",
-                          "{name: grid, placement: diagonal}", "{name: grid, scale_probes: 99}"})
+                          "{name: grid, placement: diagonal}"})
     EXPECT_THROW(PackerRegistry::instance().create(YAML::Load(bad), "packer"), ConfigError) << bad;
   EXPECT_EQ(PackerRegistry::instance()
                 .create(YAML::Load("{name: grid, placement: square, angles: 2, tiles: 4, texels_per_unit: 64}"), "packer")

@@ -191,13 +191,6 @@ Attempt search_scale(const SearchInput& input, const SearchPlan& plan, double sc
     }
   }
   largest_scale = largest.fits ? largest.scale : 0.0;
-  // The greedy layout changes with the rasterization: a slightly smaller scale can give a
-  // tighter square, so a few are tried and the densest layout kept.
-  for (int probe = 1; largest.fits && input.single_square && probe <= input.options.scale_probes; ++probe) {
-    ++attempts;
-    Attempt attempt = pack_at_scale(input, plan, largest_scale * (1.0 - 0.006 * probe));
-    if (attempt.better_than(best, true)) best = std::move(attempt);
-  }
   return best;
 }
 
@@ -245,7 +238,6 @@ GridPackerOptions read_grid_packer_options(OptionReader& reader) {
   reader.read("mirroring", options.mirroring);
   reader.read("orders", options.orders);
   reader.read("angles", options.angles);
-  reader.read("scale_probes", options.scale_probes);
   reader.read("search_faces", options.search_faces);
   reader.read("tiles", options.tiles);
   reader.read("texels_per_unit", options.texels_per_unit);
@@ -265,8 +257,6 @@ GridPackerOptions read_grid_packer_options(OptionReader& reader) {
         "gutter must be in [0, resolution / 4], got " + std::to_string(options.gutter));
   check(options.orders >= 1 && options.orders <= 16, "orders must be in [1, 16], got " + std::to_string(options.orders));
   check(options.angles >= 1 && options.angles <= 8, "angles must be in [1, 8], got " + std::to_string(options.angles));
-  check(options.scale_probes >= 0 && options.scale_probes <= 16,
-        "scale_probes must be in [0, 16], got " + std::to_string(options.scale_probes));
   check(options.search_faces >= 0, "search_faces must be >= 0, got " + std::to_string(options.search_faces));
   check(options.tiles >= 0 && options.tiles <= 1000, "tiles must be in [0, 1000], got " + std::to_string(options.tiles));
   check(std::isfinite(options.texels_per_unit) && options.texels_per_unit >= 0.0,

@@ -52,9 +52,6 @@ struct GridPackerOptions {
   //! at least 1 % of the area get them (small ones fill gaps in any turn); each rule is then
   //! searched again with them.
   int angles = 3;
-  //! Extra scales tried just below the largest that fits (default 0): the greedy layout changes
-  //! with the rasterization, and the densest of these layouts is kept.
-  int scale_probes = 0;
   //! Above this many input faces (default 50000) only the paper's rule with one base angle is
   //! searched: the other rules and angles cost about four times its work, mostly rasterization,
   //! which would take a large mesh's packing well past a second.
@@ -70,7 +67,7 @@ struct GridPackerOptions {
 };
 
 //! Reads resolution, gutter, mirroring, rotation (free|quarter|none), chart_scale (uniform|keep),
-//! orders (1-16), placement (corner|bottom-left|square|all), angles (1-8), scale_probes (0-16),
+//! orders (1-16), placement (corner|bottom-left|square|all), angles (1-8),
 //! search_faces (>= 0), tiles (0-1000), texels_per_unit (>= 0).
 //! \throw ConfigError for a value out of range.
 GridPackerOptions read_grid_packer_options(OptionReader& reader);
