@@ -173,8 +173,12 @@ Attempt search_scale(const SearchInput& input, const SearchPlan& plan, double sc
       largest = attempt;
     if (attempt.better_than(best, input.single_square))
       best = std::move(attempt);
-    // Nearly the whole canvas in use: a larger scale cannot fit.
-    const bool full = input.single_square && largest.width * static_cast<double>(largest.height) >= 0.97 * n * n;
+    // Nearly the whole canvas in use: a larger scale cannot fit. The paper's rule grows a square,
+    // so its side tells (as before issue 18, whose layouts the other plans must beat); the others
+    // fill the canvas's width first, so their box's area tells.
+    const bool corner = plan.rule == PlacementRule::Corner;
+    const double box = std::max(1.0, corner ? 1.0 * largest.used * largest.used : 1.0 * largest.width * largest.height);
+    const bool full = input.single_square && (corner ? largest.used >= 0.985 * n : box >= 0.97 * n * n);
     if (largest.fits && (full || failed_scale < largest.scale * 1.01 || round + 1 >= budget)) break;
     if (!largest.fits) {
       scale *= 0.85;
@@ -184,7 +188,6 @@ Attempt search_scale(const SearchInput& input, const SearchPlan& plan, double sc
                          std::to_string(input.options.gutter) + " texels; raise the resolution");
     } else {
       // Grow towards the scale at which the occupied box would fill the canvas.
-      const double box = std::max(1.0, largest.width * static_cast<double>(largest.height));
       const double grown = input.single_square ? largest.scale * n / std::sqrt(box) * 0.995 : largest.scale * 1.2;
       scale = std::isfinite(failed_scale) ? std::min(grown, 0.5 * (largest.scale + failed_scale)) : grown;
       if (scale <= largest.scale) break;
