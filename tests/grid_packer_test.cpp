@@ -1,11 +1,10 @@
 #include "solvers/pack/grid_packer.hpp"
 
 #include <gtest/gtest.h>
-
-#include <numbers>
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "apps/pipeline/builtin.hpp"
@@ -355,7 +354,8 @@ TEST(GridPacker, DefaultPacksAtLeastAsDenselyAsThePapersGreedy) {
     nlohmann::json before, after;
     packed(sets[i], paper, &before);
     const std::vector<ChartUV> result = packed(sets[i], now, &after);
-    const double old_efficiency = before["efficiency"].get<double>(), new_efficiency = after["efficiency"].get<double>();
+    const double old_efficiency = before["efficiency"].get<double>(),
+                 new_efficiency = after["efficiency"].get<double>();
     EXPECT_GE(new_efficiency, old_efficiency - 1e-12) << "set " << i;
     denser += new_efficiency > old_efficiency + 1e-3;
     gain += new_efficiency - old_efficiency;
@@ -428,7 +428,8 @@ TEST(GridPacker, TilesHoldEveryChartInsideOneTileApartFromTheOthers) {
 TEST(GridPacker, TexelsPerUnitFixesTheDensityAndSpillsIntoFurtherTiles) {
   // Unit squares at 100 texels per unit are 100 x 100 texels: 30 of them need 2 tiles of 256^2 ...
   std::vector<ChartUV> input;
-  for (int i = 0; i < 30; ++i) input.push_back(fixtures::flat_chart(shapes::grid(2, 2), 0.1 + 0.3 * i, 0.2 * i));
+  for (int i = 0; i < 30; ++i)
+    input.push_back(fixtures::flat_chart(shapes::grid(2, 2), 0.1 + 0.3 * i, 0.2 * i));
   GridPackerOptions options;
   options.resolution = 256;
   options.texels_per_unit = 100.0;
@@ -479,14 +480,16 @@ TEST(GridPacker, RegisteredWithStrictOptions) {
                ConfigError);
   EXPECT_THROW(PackerRegistry::instance().create(YAML::Load("{name: grid, resolution: 2}"), "packer"),
                ConfigError);
-  for (const char* bad : {"{name: grid, angles: 0}", "{name: grid, angles: 9}", "{name: grid, orders: 17}",
-                          "{name: grid, tiles: -1}", "{name: grid, texels_per_unit: -2}",
-                          "{name: grid, placement: diagonal}"})
+  for (const char* bad :
+       {"{name: grid, angles: 0}", "{name: grid, angles: 9}", "{name: grid, orders: 17}",
+        "{name: grid, tiles: -1}", "{name: grid, texels_per_unit: -2}", "{name: grid, placement: diagonal}"})
     EXPECT_THROW(PackerRegistry::instance().create(YAML::Load(bad), "packer"), ConfigError) << bad;
-  EXPECT_EQ(PackerRegistry::instance()
-                .create(YAML::Load("{name: grid, placement: square, angles: 2, tiles: 4, texels_per_unit: 64}"), "packer")
-                ->name(),
-            "grid");
+  EXPECT_EQ(
+      PackerRegistry::instance()
+          .create(YAML::Load("{name: grid, placement: square, angles: 2, tiles: 4, texels_per_unit: 64}"),
+                  "packer")
+          ->name(),
+      "grid");
 }
 
 }  // namespace

@@ -320,11 +320,11 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
   for (int f = 0; f < nf; ++f)
     if (atlas.face_chart[f] < 0) throw SolverError(path + ": face " + std::to_string(f) + " is in no chart");
   // A packer that spills into UDIM tiles reports how many: tile k is [k, k+1] x [0, 1].
-  const double tiles = report["packing"].value("tiles", 1);
+  const int tiles = report["packing"].value("tiles", 1);
+  const std::string square = tiles > 1 ? "[0," + std::to_string(tiles) + "] x [0,1]" : "[0,1]^2";
   for (const Vec2& p : atlas.uv)
     if (!p.allFinite() || p.minCoeff() < 0.0 || p.x() > tiles || p.y() > 1.0)
-      throw SolverError(path + ": the packer left a uv outside its " +
-                        (tiles > 1 ? "[0," + std::to_string(static_cast<int>(tiles)) + "] x [0,1]" : std::string("[0,1]^2")));
+      throw SolverError(path + ": the packer left a uv outside " + square);
 
   start = Clock::now();
   progress.report("measure", 0.0);

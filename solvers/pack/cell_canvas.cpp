@@ -36,10 +36,17 @@ CellMask make_mask(const std::vector<std::uint8_t>& cells, int width, int height
       const int x = mirrored ? width - 1 - x0 : x0;
       int tx = x, ty = y;
       switch (symmetry % 4) {
-        case 1: tx = height - 1 - y, ty = x; break;
-        case 2: tx = width - 1 - x, ty = height - 1 - y; break;
-        case 3: tx = y, ty = width - 1 - x; break;
-        default: break;
+        case 1:
+          tx = height - 1 - y, ty = x;
+          break;
+        case 2:
+          tx = width - 1 - x, ty = height - 1 - y;
+          break;
+        case 3:
+          tx = y, ty = width - 1 - x;
+          break;
+        default:
+          break;
       }
       turned[static_cast<size_t>(ty) * mask.width + tx] = 1;
     }
@@ -59,7 +66,9 @@ CellMask make_mask(const std::vector<std::uint8_t>& cells, int width, int height
 }
 
 Canvas::Canvas(int size)
-    : size_(size), occupied_(static_cast<size_t>(size) * size, 0), run_right_(static_cast<size_t>(size) * size) {
+    : size_(size),
+      occupied_(static_cast<size_t>(size) * size, 0),
+      run_right_(static_cast<size_t>(size) * size) {
   for (int y = 0; y < size; ++y) update_row(y);
 }
 
@@ -71,7 +80,8 @@ void Canvas::occupy(const CellMask& mask, int a, int b, int gutter) {
       std::fill(occupied_.begin() + static_cast<size_t>(y) * size_ + x0,
                 occupied_.begin() + static_cast<size_t>(y) * size_ + x1 + 1, 1);
   }
-  for (int y = std::max(0, b - gutter); y <= std::min(size_ - 1, b + mask.height - 1 + gutter); ++y) update_row(y);
+  for (int y = std::max(0, b - gutter); y <= std::min(size_ - 1, b + mask.height - 1 + gutter); ++y)
+    update_row(y);
 }
 
 void Canvas::update_row(int y) {
@@ -127,7 +137,8 @@ int test_position(const Canvas& canvas, const CellMask& mask, int a, int b, size
 }  // namespace
 
 std::optional<CellPlacement> best_placement(const Canvas& canvas, const std::vector<CellMask>& masks,
-                                            const std::vector<int>& variations, PlacementRule rule, int floor) {
+                                            const std::vector<int>& variations, PlacementRule rule,
+                                            int floor) {
   const std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
   std::atomic<std::uint64_t> best{none};
   const int size = canvas.size();
@@ -150,10 +161,10 @@ std::optional<CellPlacement> best_placement(const Canvas& canvas, const std::vec
             continue;
           }
           const int corner = std::max(a + mask.width, b + mask.height), top = b + mask.height;
-          const std::uint64_t key =
-              rule == PlacementRule::Corner       ? placement_key(corner, 0, variation, b, a)
-              : rule == PlacementRule::BottomLeft ? placement_key(top, 0, variation, b, a)
-                                                  : placement_key(std::max(floor, corner), top, variation, b, a);
+          const std::uint64_t key = rule == PlacementRule::Corner ? placement_key(corner, 0, variation, b, a)
+                                    : rule == PlacementRule::BottomLeft
+                                        ? placement_key(top, 0, variation, b, a)
+                                        : placement_key(std::max(floor, corner), top, variation, b, a);
           std::uint64_t seen = best.load(std::memory_order_relaxed);
           while (key < seen && !best.compare_exchange_weak(seen, key, std::memory_order_relaxed)) {
           }

@@ -74,6 +74,7 @@ struct CellPlacement {
 //! not depend on which thread finds what first. Nothing if no variation fits. Rows are searched
 //! in parallel. `floor` is M for the rule `Square`.
 std::optional<CellPlacement> best_placement(const Canvas& canvas, const std::vector<CellMask>& masks,
-                                            const std::vector<int>& variations, PlacementRule rule, int floor = 0);
+                                            const std::vector<int>& variations, PlacementRule rule,
+                                            int floor = 0);
 
 }  // namespace fa

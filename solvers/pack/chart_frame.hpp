@@ -33,10 +33,10 @@ struct ChartFrame {
 };
 
 struct PreparedChart {
-  int index = 0;                  //!< in the packer's input
+  int index = 0;                   //!< in the packer's input
   std::vector<ChartFrame> frames;  //!< one per base angle; frames[0] is the default turn
-  double area = 0.0;              //!< of the input triangles, in local units
-  bool rotated = false;           //!< frames[0] turns the chart
+  double area = 0.0;               //!< of the input triangles, in local units
+  bool rotated = false;            //!< frames[0] turns the chart
   std::vector<int> input_faces;
 };
 

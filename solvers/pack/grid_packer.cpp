@@ -38,9 +38,9 @@ std::vector<RasterizedChart> rasterize_charts(const std::vector<ChartUV>& charts
     raster.masks.resize(frames * kGridSymmetries);
     for (size_t f = 0; f < frames; ++f) {
       if (static_cast<size_t>(variations[i].back() / kGridSymmetries) < f) break;
-      const std::vector<std::uint8_t> cells = rasterize_frame(charts[prepared[i].index], prepared[i],
-                                                              prepared[i].frames[f], scale,
-                                                              raster.base_width[f], raster.base_height[f]);
+      const std::vector<std::uint8_t> cells =
+          rasterize_frame(charts[prepared[i].index], prepared[i], prepared[i].frames[f], scale,
+                          raster.base_width[f], raster.base_height[f]);
       for (int variation : variations[i])
         if (static_cast<size_t>(variation / kGridSymmetries) == f)
           raster.masks[variation] = make_mask(cells, raster.base_width[f], raster.base_height[f], variation);
@@ -55,8 +55,8 @@ struct Placement {
 
 struct Attempt {
   bool fits = false;
-  double scale = 0.0;  //!< cells per local unit
-  int tiles = 0;       //!< canvases used
+  double scale = 0.0;         //!< cells per local unit
+  int tiles = 0;              //!< canvases used
   int width = 0, height = 0;  //!< of the occupied cells' box (over all tiles)
   int used = 0;               //!< M = max(width, height): the side of the occupied square
   double cell_area = 0.0;
@@ -70,7 +70,8 @@ struct Attempt {
     if (!fits) return false;
     if (!other.fits) return true;
     if (single_square)
-      return cell_area / (std::max(1.0, 1.0 * used) * used) > other.cell_area / (std::max(1.0, 1.0 * other.used) * other.used);
+      return cell_area / (std::max(1.0, 1.0 * used) * used) >
+             other.cell_area / (std::max(1.0, 1.0 * other.used) * other.used);
     if (scale != other.scale) return scale > other.scale;
     return tiles != other.tiles ? tiles < other.tiles : used < other.used;
   }
@@ -79,8 +80,8 @@ struct Attempt {
 //! Places the charts in `order`, each on the first tile where it fits (a tile is opened when
 //! none does, up to `max_tiles`); fails when a chart fits no tile.
 Attempt pack_in_order(const std::vector<RasterizedChart>& rasters, const std::vector<int>& order,
-                      const std::vector<std::vector<int>>& variations, PlacementRule rule, const GridPackerOptions& options,
-                      int max_tiles) {
+                      const std::vector<std::vector<int>>& variations, PlacementRule rule,
+                      const GridPackerOptions& options, int max_tiles) {
   Attempt attempt;
   attempt.placements.resize(rasters.size());
   std::vector<Canvas> canvases;
@@ -115,8 +116,7 @@ Attempt pack_in_order(const std::vector<RasterizedChart>& rasters, const std::ve
 //! One way of searching layouts: a placement rule and, per prepared chart, the variations tried.
 struct SearchPlan {
   PlacementRule rule = PlacementRule::Corner;
-  int angles = 1;     //!< base angles of the large charts
-  size_t orders = 1;  //!< how many of the placement orders are tried
+  int angles = 1;  //!< base angles of the large charts
   std::vector<std::vector<int>> variations;
 };
 
@@ -133,12 +133,14 @@ struct SearchInput {
 //! The placement orders at one scale, each on its own canvases (in parallel); the densest
 //! layout wins, the earlier order on ties.
 Attempt pack_at_scale(const SearchInput& input, const SearchPlan& plan, double scale) {
-  const std::vector<RasterizedChart> rasters = rasterize_charts(input.charts, input.prepared, plan.variations, scale);
+  const std::vector<RasterizedChart> rasters =
+      rasterize_charts(input.charts, input.prepared, plan.variations, scale);
   double cell_area = 0.0;
   for (const PreparedChart& chart : input.prepared) cell_area += chart.area * scale * scale;
-  std::vector<Attempt> candidates(std::min(input.orders.size(), plan.orders));
+  std::vector<Attempt> candidates(input.orders.size());
   tbb::parallel_for(0, static_cast<int>(candidates.size()), [&](int k) {
-    candidates[k] = pack_in_order(rasters, input.orders[k], plan.variations, plan.rule, input.options, input.max_tiles);
+    candidates[k] =
+        pack_in_order(rasters, input.orders[k], plan.variations, plan.rule, input.options, input.max_tiles);
     candidates[k].scale = scale;
     candidates[k].cell_area = cell_area;
     candidates[k].order = k;
@@ -146,8 +148,7 @@ Attempt pack_at_scale(const SearchInput& input, const SearchPlan& plan, double s
   Attempt best;
   best.scale = scale;
   for (Attempt& candidate : candidates)
-    if (candidate.better_than(best, input.single_square))
-      best = std::move(candidate);
+    if (candidate.better_than(best, input.single_square)) best = std::move(candidate);
   return best;
 }
 
@@ -156,8 +157,8 @@ Attempt pack_at_scale(const SearchInput& input, const SearchPlan& plan, double s
 //! (then the final texture has `resolution` texels where the canvas had cells and every gutter
 //! is >= `gutter` texels), with several tiles the scale grows while all charts fit. Returns a
 //! layout that does not fit when none was found; `largest_scale` is the largest that fitted.
-Attempt search_scale(const SearchInput& input, const SearchPlan& plan, double scale, int budget, int& attempts,
-                     double& largest_scale, Progress& progress) {
+Attempt search_scale(const SearchInput& input, const SearchPlan& plan, double scale, int budget,
+                     int& attempts, double& largest_scale, Progress& progress) {
   const double n = input.options.resolution;
   double total_area = 0.0;
   for (const PreparedChart& chart : input.prepared) total_area += chart.area;
@@ -171,13 +172,13 @@ Attempt search_scale(const SearchInput& input, const SearchPlan& plan, double sc
       failed_scale = std::min(failed_scale, scale);
     else if (!largest.fits || attempt.scale > largest.scale)
       largest = attempt;
-    if (attempt.better_than(best, input.single_square))
-      best = std::move(attempt);
+    if (attempt.better_than(best, input.single_square)) best = std::move(attempt);
     // Nearly the whole canvas in use: a larger scale cannot fit. The paper's rule grows a square,
     // so its side tells (as before issue 18, whose layouts the other plans must beat); the others
     // fill the canvas's width first, so their box's area tells.
     const bool corner = plan.rule == PlacementRule::Corner;
-    const double box = std::max(1.0, corner ? 1.0 * largest.used * largest.used : 1.0 * largest.width * largest.height);
+    const double box =
+        std::max(1.0, corner ? 1.0 * largest.used * largest.used : 1.0 * largest.width * largest.height);
     const bool full = input.single_square && (corner ? largest.used >= 0.985 * n : box >= 0.97 * n * n);
     if (largest.fits && (full || failed_scale < largest.scale * 1.01 || round + 1 >= budget)) break;
     if (!largest.fits) {
@@ -188,7 +189,8 @@ Attempt search_scale(const SearchInput& input, const SearchPlan& plan, double sc
                          std::to_string(input.options.gutter) + " texels; raise the resolution");
     } else {
       // Grow towards the scale at which the occupied box would fill the canvas.
-      const double grown = input.single_square ? largest.scale * n / std::sqrt(box) * 0.995 : largest.scale * 1.2;
+      const double grown =
+          input.single_square ? largest.scale * n / std::sqrt(box) * 0.995 : largest.scale * 1.2;
       scale = std::isfinite(failed_scale) ? std::min(grown, 0.5 * (largest.scale + failed_scale)) : grown;
       if (scale <= largest.scale) break;
     }
@@ -209,8 +211,9 @@ std::vector<std::vector<int>> placement_orders(const std::vector<PreparedChart>&
   for (int k = 0; k < count; ++k) {
     std::vector<int> order(prepared.size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](int p, int q) { return sizes[std::min(k, 2)](prepared[p]) > sizes[std::min(k, 2)](prepared[q]); });
+    std::stable_sort(order.begin(), order.end(), [&](int p, int q) {
+      return sizes[std::min(k, 2)](prepared[p]) > sizes[std::min(k, 2)](prepared[q]);
+    });
     if (k >= 3) {
       std::mt19937 random(static_cast<unsigned>(k));
       for (size_t i = 0; i + 1 < order.size(); ++i)
@@ -244,11 +247,14 @@ GridPackerOptions read_grid_packer_options(OptionReader& reader) {
   reader.read("search_faces", options.search_faces);
   reader.read("tiles", options.tiles);
   reader.read("texels_per_unit", options.texels_per_unit);
-  reader.read_choice("rotation", options.rotation,
-                     {{"free", ChartRotation::Free}, {"quarter", ChartRotation::Quarter}, {"none", ChartRotation::None}});
+  reader.read_choice(
+      "rotation", options.rotation,
+      {{"free", ChartRotation::Free}, {"quarter", ChartRotation::Quarter}, {"none", ChartRotation::None}});
   reader.read_choice("placement", options.placement,
-                     {{"corner", PlacementChoice::Corner}, {"bottom-left", PlacementChoice::BottomLeft},
-                      {"square", PlacementChoice::Square}, {"all", PlacementChoice::All}});
+                     {{"corner", PlacementChoice::Corner},
+                      {"bottom-left", PlacementChoice::BottomLeft},
+                      {"square", PlacementChoice::Square},
+                      {"all", PlacementChoice::All}});
   reader.read_choice("chart_scale", options.chart_scale,
                      {{"uniform", ChartScale::Uniform}, {"keep", ChartScale::Keep}});
   auto check = [&](bool valid, const std::string& what) {
@@ -258,12 +264,16 @@ GridPackerOptions read_grid_packer_options(OptionReader& reader) {
         "resolution must be in [8, 16384], got " + std::to_string(options.resolution));
   check(options.gutter >= 0 && options.gutter * 4 <= options.resolution,
         "gutter must be in [0, resolution / 4], got " + std::to_string(options.gutter));
-  check(options.orders >= 1 && options.orders <= 16, "orders must be in [1, 16], got " + std::to_string(options.orders));
-  check(options.angles >= 1 && options.angles <= 8, "angles must be in [1, 8], got " + std::to_string(options.angles));
+  check(options.orders >= 1 && options.orders <= 16,
+        "orders must be in [1, 16], got " + std::to_string(options.orders));
+  check(options.angles >= 1 && options.angles <= 8,
+        "angles must be in [1, 8], got " + std::to_string(options.angles));
   check(options.search_faces >= 0, "search_faces must be >= 0, got " + std::to_string(options.search_faces));
-  check(options.tiles >= 0 && options.tiles <= 1000, "tiles must be in [0, 1000], got " + std::to_string(options.tiles));
+  check(options.tiles >= 0 && options.tiles <= 1000,
+        "tiles must be in [0, 1000], got " + std::to_string(options.tiles));
   check(std::isfinite(options.texels_per_unit) && options.texels_per_unit >= 0.0,
-        "texels_per_unit must be a finite number >= 0 (0: searched), got " + std::to_string(options.texels_per_unit));
+        "texels_per_unit must be a finite number >= 0 (0: searched), got " +
+            std::to_string(options.texels_per_unit));
   return options;
 }
 
@@ -288,7 +298,8 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
   }
   const std::vector<std::vector<int>> orders = placement_orders(prepared, options.orders);
   const bool fixed_density = options.texels_per_unit > 0.0;
-  const int max_tiles = options.tiles > 0 ? options.tiles : (fixed_density ? std::numeric_limits<int>::max() : 1);
+  const int max_tiles =
+      options.tiles > 0 ? options.tiles : (fixed_density ? std::numeric_limits<int>::max() : 1);
   // One searched square is stretched onto [0,1]^2; tiles (or a given density) keep cells = texels.
   const bool single_square = max_tiles == 1 && !fixed_density;
   const double n = options.resolution;
@@ -298,8 +309,8 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
     widest = std::max(widest, chart.frames.front().extent.maxCoeff());
   }
 
-  // The plans: the paper's rule with one base angle per chart first (today's layouts, so the
-  // others can only add denser ones), then each rule asked for with the extra angles. Extra angles
+  // The plans: the paper's rule with one base angle per chart first (the layouts before issue 18,
+  // so the others can only add denser ones), then each rule asked for with the extra angles. Extra angles
   // are given to the charts holding at least 1 % of the area: small charts fill gaps in any turn,
   // and each angle costs a full scan of the canvas.
   const int turns = options.rotation == ChartRotation::None ? 1 : 4;
@@ -308,13 +319,13 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
     SearchPlan plan;
     plan.rule = rule;
     plan.angles = angles;
-    plan.orders = orders.size();
     for (const PreparedChart& chart : prepared) {
       const int frames = chart.area >= 0.01 * total_area ? std::min<int>(angles, chart.frames.size()) : 1;
       std::vector<int> variations;
       for (int frame = 0; frame < frames; ++frame)
         for (int mirrored = 0; mirrored <= (options.mirroring ? 1 : 0); ++mirrored)
-          for (int turn = 0; turn < turns; ++turn) variations.push_back(frame * kGridSymmetries + 4 * mirrored + turn);
+          for (int turn = 0; turn < turns; ++turn)
+            variations.push_back(frame * kGridSymmetries + 4 * mirrored + turn);
       plan.variations.push_back(std::move(variations));
     }
     return plan;
@@ -323,10 +334,12 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
   for (const PreparedChart& chart : prepared) faces += chart.input_faces.size();
   const bool small = faces <= static_cast<size_t>(options.search_faces);
   const bool all = options.placement == PlacementChoice::All;
-  if (all || options.placement == PlacementChoice::Corner) plans.push_back(plan_for(PlacementRule::Corner, 1));
+  if (all || options.placement == PlacementChoice::Corner)
+    plans.push_back(plan_for(PlacementRule::Corner, 1));
   if ((all && small) || options.placement == PlacementChoice::BottomLeft)
     plans.push_back(plan_for(PlacementRule::BottomLeft, 1));
-  if ((all && small) || options.placement == PlacementChoice::Square) plans.push_back(plan_for(PlacementRule::Square, 1));
+  if ((all && small) || options.placement == PlacementChoice::Square)
+    plans.push_back(plan_for(PlacementRule::Square, 1));
   if (small && options.angles > 1 && options.rotation == ChartRotation::Free) {
     const size_t single = plans.size();
     for (size_t k = 0; k < single; ++k) plans.push_back(plan_for(plans[k].rule, options.angles));
@@ -336,19 +349,17 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
   Attempt best;
   int attempts = 0;
   auto keep_denser = [&](Attempt attempt) {
-    if (attempt.better_than(best, single_square))
-      best = std::move(attempt);
+    if (attempt.better_than(best, single_square)) best = std::move(attempt);
   };
   if (fixed_density && !prepared.empty()) {
-    // A chart wider than a tile in every base angle fits no tile; found before rasterizing it.
-    for (const PreparedChart& chart : prepared) {
-      double narrowest = std::numeric_limits<double>::infinity();
-      for (const ChartFrame& frame : chart.frames) narrowest = std::min(narrowest, frame.extent.maxCoeff());
-      if (std::floor(narrowest * options.texels_per_unit) + 1 > n)
-        throw InputError("grid packer: at texels_per_unit " + std::to_string(options.texels_per_unit) + " chart " +
-                         std::to_string(chart.index) + " is wider than a " + std::to_string(options.resolution) +
+    // A chart wider than a tile in its minimum-area rectangle's turn (the one every plan tries)
+    // would fit no tile; found before rasterizing it at that density.
+    for (const PreparedChart& chart : prepared)
+      if (std::floor(chart.frames.front().extent.maxCoeff() * options.texels_per_unit) + 1 > n)
+        throw InputError("grid packer: at texels_per_unit " + std::to_string(options.texels_per_unit) +
+                         " chart " + std::to_string(chart.index) + " is wider than a " +
+                         std::to_string(options.resolution) +
                          " texel tile; lower texels_per_unit or raise resolution");
-    }
     for (size_t k = 0; k < plans.size(); ++k) {
       ++attempts;
       Attempt found = pack_at_scale(input, plans[k], options.texels_per_unit);
@@ -368,8 +379,8 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
     for (size_t k = 0; k < plans.size(); ++k) {
       // Later plans start where the first one ended, which saves most of its search.
       double largest = 0.0;
-      Attempt found = search_scale(input, plans[k], k == 0 ? scale : std::max(first_largest, 1e-300), k == 0 ? 8 : 3,
-                                   attempts, largest, progress);
+      Attempt found = search_scale(input, plans[k], k == 0 ? scale : std::max(first_largest, 1e-300),
+                                   k == 0 ? 8 : 3, attempts, largest, progress);
       found.plan = static_cast<int>(k);
       keep_denser(std::move(found));
       if (k == 0) first_largest = largest > 0.0 ? largest : scale;
