@@ -1,7 +1,6 @@
 # Ablations of the paper's choices on the paper models: the Reeb-graph filter alpha, the feature
-# threshold, scaffold triangles on/off, fast marching against the heat method for AGD, every
-# optimizer, and the packer's layout search (the paper's greedy rule alone, against the default
-# search over three rules and three base angles). Each variant changes one thing against `paper`.
+# threshold, scaffold triangles on/off, fast marching against the heat method for AGD, and every
+# optimizer. Each variant changes one thing against `paper`.
 #   featureatlas bench configs/ablations.yaml --out ablations.jsonl
 #   featureatlas table ablations.jsonl            (layout summary: charts, stretch, packing, image error, time)
 name: ablations
@@ -27,6 +26,5 @@ variants:
   - {name: no-scaffold, set: {parameterizer.scaffold: false}}
   - {name: heat-agd, set: {segmenter.agd.solver: heat}}
   - sweep: {parameterizer.optimizer: [random-line-search, parallel-newton, ceres]}
-  - {name: papers-packing, set: {packer.placement: corner, packer.angles: 1}}
 seeds: [1]
 timeout: 1800
