@@ -53,8 +53,8 @@ struct GridPackerOptions {
   //! searched again with them.
   int angles = 3;
   //! Above this many input faces (default 50000) only the paper's rule with one base angle is
-  //! searched: the other rules and angles cost about four times its work, mostly rasterization,
-  //! which would take a large mesh's packing well past a second.
+  //! searched: the other rules and angles cost five to nine times its CPU time, which would take
+  //! a large mesh's packing well past a second (and gained nothing on the shared ones).
   int search_faces = 50000;
   //! Texture tiles (UDIM style: tile k is [k, k+1] x [0, 1], each `resolution` texels wide). 0
   //! (default): one tile, or as many as the charts need when `texels_per_unit` is set. T > 0:
