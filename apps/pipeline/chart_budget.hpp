@@ -26,6 +26,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/chart.hpp"
+#include "segmenters/seam_straightening.hpp"
 
 namespace fa {
 
@@ -50,6 +51,9 @@ struct ChartBudgetOptions {
   //! chains pieces into snakes: bunny at T = 0.3, N = 6 packs at 0.50 instead of 0.59 and its image
   //! RMS at 128 is 15 % higher (bench/RESULTS.md, "Budgets").
   double merge_shape_weight = 1.0;
+  //! The `seams` map of the segmenter section (read here as well as by the feature segmenter):
+  //! whether the border between the pieces of a split is straightened (default off).
+  SeamStraighteningOptions seams;
 
   bool active() const { return max_stretch > 0.0 || max_charts > 0; }
   nlohmann::json to_json() const;
@@ -63,7 +67,8 @@ struct SegmenterSection {
 
 //! Takes the budget keys out of a `segmenter` section (a name or a map): max_stretch (>= 0),
 //! max_charts (>= 0), stretch_metric, stretch_statistic (mean | p95), min_split_faces (>= 1),
-//! split_axes (1 .. 3).
+//! split_axes (1 .. 3), merge_shape_weight (>= 0); and the `seams` map, which stays in the section
+//! for the segmenter too.
 //! The section itself is left as it is. \throw ConfigError naming `segmenter.<key>` for a bad value.
 SegmenterSection read_segmenter_section(const YAML::Node& section);
 
