@@ -25,21 +25,10 @@
 #include "segmenters/segmenter.hpp"
 #include "solvers/unfold/parameterizer.hpp"
 #include "tests/scratch_dir_fixture.hpp"
+#include "tests/soup_of_mesh.hpp"
 
 namespace fa {
 namespace {
-
-PolygonSoup soup_of(const Mesh& mesh, const std::string& name) {
-  PolygonSoup soup;
-  soup.path = name;
-  soup.format = "obj";
-  soup.positions = mesh.positions;
-  for (size_t f = 0; f < mesh.faces.size(); ++f) {
-    soup.polygons.push_back({mesh.faces[f][0], mesh.faces[f][1], mesh.faces[f][2]});
-    soup.polygon_record.push_back(static_cast<int>(f));
-  }
-  return soup;
-}
 
 // The built-in configuration without the image error (not what is tested, and the slow part).
 UnwrapOptions options_with(std::vector<std::string> overrides) {

@@ -15,6 +15,7 @@
 #include "core/topology.hpp"
 #include "segmenters/crease_charts.hpp"
 #include "segmenters/feature_segmenter.hpp"
+#include "tests/soup_of_mesh.hpp"
 
 namespace fa {
 namespace {
@@ -90,23 +91,11 @@ TEST(CreaseCharts, CappedCylinderUnfoldsAsANet) {
   EXPECT_EQ(net->charts.size(), 2u);
 }
 
-PolygonSoup soup_of(const Mesh& mesh) {
-  PolygonSoup soup;
-  soup.path = "parts.obj";
-  soup.format = "obj";
-  soup.positions = mesh.positions;
-  for (size_t f = 0; f < mesh.faces.size(); ++f) {
-    soup.polygons.push_back({mesh.faces[f][0], mesh.faces[f][1], mesh.faces[f][2]});
-    soup.polygon_record.push_back(static_cast<int>(f));
-  }
-  return soup;
-}
-
 Atlas unwrap_parts(const Mesh& mesh, std::vector<std::string> overrides) {
   overrides.push_back("quality.image_error.enabled=false");
   Progress quiet;
-  return unwrap_soup(soup_of(mesh), make_unwrap_options({.yaml = {}, .file = {}, .overrides = overrides}, 1, false),
-                     quiet);
+  const UnwrapOptions options = make_unwrap_options({.yaml = {}, .file = {}, .overrides = overrides}, 1, false);
+  return unwrap_soup(soup_of(mesh, "parts.obj"), options, quiet);
 }
 
 TEST(CreaseCharts, AssemblyOfPartsUnfoldsWithoutStretch) {
