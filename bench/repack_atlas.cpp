@@ -16,15 +16,11 @@
 
 #include "apps/pipeline/builtin.hpp"
 #include "core/errors.hpp"
+#include "core/union_find.hpp"
 #include "solvers/pack/packer.hpp"
 
 namespace fa {
 namespace {
-
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
 
 std::vector<ChartUV> read_atlas_charts(const std::string& path) {
   std::ifstream in(path);
@@ -57,15 +53,14 @@ std::vector<ChartUV> read_atlas_charts(const std::string& path) {
       corners.push_back(face);
     }
   }
-  std::vector<int> parent(uvs.size());
-  std::iota(parent.begin(), parent.end(), 0);
+  UnionFind charts_of_uvs(static_cast<int>(uvs.size()));
   for (const auto& face : corners)
-    for (int k = 1; k < 3; ++k) parent[find_root(parent, face[k][1])] = find_root(parent, face[0][1]);
+    for (int k = 1; k < 3; ++k) charts_of_uvs.unite(face[k][1], face[0][1]);
   std::vector<int> chart_of(uvs.size(), -1), local(uvs.size(), -1);
   std::vector<Mesh> meshes;
   std::vector<std::vector<Vec2>> chart_uvs;
   for (const auto& face : corners) {
-    const int root = find_root(parent, face[0][1]);
+    const int root = charts_of_uvs.find(face[0][1]);
     if (chart_of[root] < 0) {
       chart_of[root] = static_cast<int>(meshes.size());
       meshes.emplace_back();

@@ -10,6 +10,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/convex_hull_2.h>
+#include <CGAL/Polygon_2_algorithms.h>
 
 #include "core/errors.hpp"
 #include "core/options.hpp"
@@ -35,17 +36,12 @@ double input_area(const Chart& chart) {
 // The chart's UV area (input faces) over the area of its UV convex hull: 1 for a convex chart,
 // small for a snake or a crescent, which waste the packer's rectangles around them.
 double hull_fill(const ChartUV& chart) {
-  using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_2;
-  std::vector<Point> points, hull;
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<Kernel::Point_2> points, hull;
   points.reserve(chart.uv.size());
   for (const Vec2& p : chart.uv) points.emplace_back(p.x(), p.y());
   CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));
-  double hull_area = 0.0;
-  for (size_t i = 0; i < hull.size(); ++i) {
-    const Point& a = hull[i];
-    const Point& b = hull[(i + 1) % hull.size()];
-    hull_area += 0.5 * (a.x() * b.y() - b.x() * a.y());
-  }
+  const double hull_area = hull.size() < 3 ? 0.0 : CGAL::polygon_area_2(hull.begin(), hull.end(), Kernel());
   double area = 0.0;
   for (int f = 0; f < chart.chart.mesh.num_faces(); ++f) {
     if (chart.chart.is_filler(f)) continue;
@@ -148,6 +144,12 @@ nlohmann::json merge_to_chart_budget(std::vector<UnfoldedChart>& charts, const C
     if (it == edge_keys.end()) it = edge_keys.emplace(chart.number, boundary_input_edge_keys(chart.uv.chart)).first;
     return it->second;
   };
+  std::map<int, double> fills;  // hull_fill by chart number
+  auto fill_of = [&](const UnfoldedChart& chart) {
+    auto it = fills.find(chart.number);
+    if (it == fills.end()) it = fills.emplace(chart.number, hull_fill(chart.uv)).first;
+    return it->second;
+  };
   auto neighbours = [&](const UnfoldedChart& a, const UnfoldedChart& b) {
     if (a.component != b.component) return false;
     const std::vector<std::uint64_t>& ka = keys_of(a);
@@ -192,7 +194,7 @@ nlohmann::json merge_to_chart_budget(std::vector<UnfoldedChart>& charts, const C
       candidate.increase = candidate.merged->stretch - before;
       if (options.merge_shape_weight > 0.0) {
         const double fill_before = area_a + area_b > 0.0
-                                       ? (area_a * hull_fill(a.uv) + area_b * hull_fill(b.uv)) / (area_a + area_b)
+                                       ? (area_a * fill_of(a) + area_b * fill_of(b)) / (area_a + area_b)
                                        : 0.0;
         candidate.increase += options.merge_shape_weight * (fill_before - hull_fill(candidate.merged->uv));
       }
@@ -221,6 +223,8 @@ nlohmann::json merge_to_chart_budget(std::vector<UnfoldedChart>& charts, const C
     });
     edge_keys.erase(gone_a);
     edge_keys.erase(gone_b);
+    fills.erase(gone_a);
+    fills.erase(gone_b);
   }
   return {{"merges", merges}, {"unions_unfolded", unions}};
 }
