@@ -348,6 +348,30 @@ TEST(CoarseToFine, ProjectedNewtonFromTheCoarseLevelIsFlipFreeNoWorseAndSooner) 
   }
 }
 
+TEST(CoarseToFine, ALargeChartTakesAtMostItsSweepsFromTheAffineStart) {
+  const Chart chart = wavy_patch_with_filled_hole(30);
+  UnfoldingDomain full = floater_domain(chart), large = full, below = full, default_options = full;
+  const OptimizationReport full_report = optimize(full, 1000);
+  ProjectedNewtonOptions options;
+  options.coarse_to_fine.min_triangles = 1000;
+  options.coarse_to_fine.large = {.min_triangles = 1000, .max_sweeps = 2, .outlier_rounds = 20};
+  Progress quiet;
+  const OptimizationReport report = ProjectedNewtonOptimizer(options).optimize(large, *green_lagrange(), 1, quiet);
+  EXPECT_TRUE(domain_is_embedded(large));
+  EXPECT_LE(report.sweeps, 2);
+  EXPECT_LT(report.sweeps, full_report.sweeps);
+  // The coarse optimum carried over affinely is already near the full chart's optimum (here 2.0 times it
+  // after 2 iterations, on a chart of 1800 triangles whose coarse level has 180).
+  EXPECT_LT(report.final_energy, 2.5 * full_report.final_energy);
+  EXPECT_LT(report.final_energy, 1e-2 * report.initial_energy);
+
+  // Below the size, the chart is optimized as before, to the same map.
+  options.coarse_to_fine.large.min_triangles = large.num_chart_triangles + 1;
+  ProjectedNewtonOptimizer(options).optimize(below, *green_lagrange(), 1, quiet);
+  optimize(default_options, 1000);
+  EXPECT_EQ(below.uv, default_options.uv);
+}
+
 TEST(CoarseToFine, UnknownCoarseLevelIsAConfigError) {
   register_solvers();
   EXPECT_THROW(OptimizerRegistry::instance().create(YAML::Load("{name: projected-newton, coarse_level: octree}"),
@@ -359,6 +383,11 @@ TEST(CoarseToFine, UnknownCoarseLevelIsAConfigError) {
   EXPECT_THROW(OptimizerRegistry::instance().create(
                    YAML::Load("{name: projected-newton, prolongation: barycentric}"), "optimizer"),
                ConfigError);
+  for (const char* bad : {"large_chart_triangles: -1", "large_chart_sweeps: -2", "large_chart_outlier_rounds: -1"})
+    EXPECT_THROW(OptimizerRegistry::instance().create(
+                     YAML::Load(std::string("{name: projected-newton, ") + bad + "}"), "optimizer"),
+                 ConfigError)
+        << bad;
   EXPECT_NO_THROW(OptimizerRegistry::instance().create(
       YAML::Load("{name: projected-newton, prolongation: mean-value}"), "optimizer"));
 }

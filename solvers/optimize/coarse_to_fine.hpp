@@ -66,6 +66,24 @@ enum class CoarseLevelKind {
   Delaunay,
 };
 
+//! Charts far larger than the paper's (a scan or a subdivided model at 425k–1.7M faces gives
+//! charts of 100k–560k triangles), where one global iteration factors a system of 200k–1.1M
+//! unknowns and the 90–150 iterations of a smaller chart would take many minutes: their coarse
+//! optimum is carried over by the affine prolongation (which keeps its quality), relaxed around
+//! its outlier triangles, and then improved by at most `max_sweeps` global iterations. Where
+//! untangle() cannot mend the affine map's flips, the chart starts from the mean-value
+//! prolongation and takes its full iterations, as below `min_triangles`.
+struct LargeChartOptions {
+  //! Charts with at least this many triangles (default 50000; 0 never). The shared meshes of up
+  //! to 106k faces have no chart this large (kitten_106k's largest has 35k), so their atlases are
+  //! those of the full iterations.
+  int min_triangles = 50000;
+  //! Global iterations on such a chart after the prolongation (default 5).
+  int max_sweeps = 5;
+  //! Rounds of relax_outlier_triangles after the prolongation's local sweeps (default 20).
+  int outlier_rounds = 20;
+};
+
 struct CoarseToFineOptions {
   //! Charts with at least this many triangles are first unfolded on a coarse level (default
   //! 4000; 0 never). Below it a chart's iterations cost a few milliseconds each.
@@ -99,6 +117,8 @@ struct CoarseToFineOptions {
   ProlongationKind prolongation = ProlongationKind::MeanValue;
   //! How the coarse level is built (option `coarse_level`: edge-collapse (default) | delaunay).
   CoarseLevelKind level = CoarseLevelKind::EdgeCollapse;
+  //! Options `large_chart_triangles`, `large_chart_sweeps`, `large_chart_outlier_rounds`.
+  LargeChartOptions large;
 };
 
 struct CoarseLevel {

@@ -58,6 +58,13 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
     throw ConfigError(options.where() + ": prolongation_outlier_factor must be > 1");
   if (coarse_to_fine.outliers.rounds < 0)
     throw ConfigError(options.where() + ": prolongation_outlier_rounds must be >= 0");
+  options.read("large_chart_triangles", coarse_to_fine.large.min_triangles);
+  options.read("large_chart_sweeps", coarse_to_fine.large.max_sweeps);
+  options.read("large_chart_outlier_rounds", coarse_to_fine.large.outlier_rounds);
+  if (coarse_to_fine.large.min_triangles < 0) throw ConfigError(options.where() + ": large_chart_triangles must be >= 0");
+  if (coarse_to_fine.large.max_sweeps < 0) throw ConfigError(options.where() + ": large_chart_sweeps must be >= 0");
+  if (coarse_to_fine.large.outlier_rounds < 0)
+    throw ConfigError(options.where() + ": large_chart_outlier_rounds must be >= 0");
   options.read("cut_step_retries", cut_step_retries);
   if (cut_step_retries < 0) throw ConfigError(options.where() + ": cut_step_retries must be >= 0");
   options.read_choice("prolongation", coarse_to_fine.prolongation,
@@ -138,15 +145,21 @@ void limit_vertex_steps(const UnfoldingDomain& domain, double fraction, std::vec
   }
 }
 
-void ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric,
-                                                       std::uint64_t seed, double& energy, Progress& progress) const {
+std::optional<ProlongationKind> ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain,
+                                                                                 const StretchMetric& metric,
+                                                                                 std::uint64_t seed, double& energy,
+                                                                                 Progress& progress) const {
   std::optional<CoarseLevel> coarse = make_coarse_level(domain, options_.coarse_to_fine);
-  if (!coarse) return;
+  if (!coarse) return std::nullopt;
   // The caller hears of every coarse sweep (and may cancel there), at the fine stage's start.
   Progress coarse_progress([&](std::string_view, double) { progress.report("projected-newton", 0.0); });
   optimize(coarse->domain, metric, seed, coarse_progress);
   const std::vector<Vec2> initial = domain.uv;
   CoarseToFineOptions prolongation = options_.coarse_to_fine;
+  if (is_large_chart(domain)) {
+    prolongation.prolongation = ProlongationKind::Affine;
+    prolongation.outliers.rounds = prolongation.large.outlier_rounds;
+  }
   progress.report("projected-newton", 0.0);
   bool better = prolong(*coarse, domain, metric, prolongation);
   if (!better && prolongation.prolongation == ProlongationKind::Affine) {
@@ -162,12 +175,12 @@ void ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, 
       if (prolongation.prolongation == ProlongationKind::MeanValue)
         relax_inside_by_arap(domain, objective, prolongation.arap_iterations, prolongation.repair_rings);
       ParallelNewtonOptions local;
-      for (int s = 0; s < options_.coarse_to_fine.local_sweeps; ++s) {
+      for (int s = 0; s < prolongation.local_sweeps; ++s) {
         progress.report("projected-newton", 0.0);
         parallel_newton_sweep(domain, objective, local);
         retriangulate_scaffold(domain);
       }
-      if (relax_outlier_triangles(domain, objective, options_.coarse_to_fine.outliers) > 0)
+      if (relax_outlier_triangles(domain, objective, prolongation.outliers) > 0)
         retriangulate_scaffold(domain);
       const double coarse_energy = objective.total();  // +inf if any triangle is flipped
       better = coarse_energy < energy;
@@ -179,7 +192,14 @@ void ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain, 
   if (!better) {
     domain.uv = initial;
     retriangulate_scaffold(domain);
+    return std::nullopt;
   }
+  return prolongation.prolongation;
+}
+
+bool ProjectedNewtonOptimizer::is_large_chart(const UnfoldingDomain& domain) const {
+  const LargeChartOptions& large = options_.coarse_to_fine.large;
+  return large.min_triangles > 0 && domain.num_chart_triangles >= large.min_triangles;
 }
 
 OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, const StretchMetric& metric,
@@ -357,9 +377,15 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
   const UnfoldingObjective objective(domain, metric);
   const double initial_energy = objective.total();
   double energy = initial_energy;
-  if (std::isfinite(energy)) start_from_coarse_level(domain, metric, seed, energy, progress);
+  std::optional<ProlongationKind> prolonged_by;
+  if (std::isfinite(energy)) prolonged_by = start_from_coarse_level(domain, metric, seed, energy, progress);
+  SweepOptions sweeps = options_.sweeps;
+  // Only from the affine prolongation, which keeps the coarse optimum's quality: the mean-value
+  // one, its fallback, starts too far away for a few iterations.
+  if (prolonged_by == ProlongationKind::Affine && is_large_chart(domain))
+    sweeps.max_sweeps = std::min(sweeps.max_sweeps, options_.coarse_to_fine.large.max_sweeps);
   OptimizationReport report =
-      run_sweeps(domain, metric, options_.sweeps, iteration, "projected-newton", progress, energy,
+      run_sweeps(domain, metric, sweeps, iteration, "projected-newton", progress, energy,
                  {[&] { return model_decrease_left; }, options_.cut_step_retries});
   report.initial_energy = initial_energy;
   return report;

@@ -22,6 +22,8 @@
 // themselves and start from its result (solvers/optimize/coarse_to_fine.hpp). Deterministic for any
 // thread count.
 
+#include <optional>
+
 #include "solvers/optimize/coarse_to_fine.hpp"
 #include "solvers/optimize/newton_system.hpp"
 #include "solvers/optimize/optimizer.hpp"
@@ -79,7 +81,10 @@ struct ProjectedNewtonOptions {
   //! `prolongation` (mean-value (default) | affine), `prolongation_repair_rings` (default 2),
   //! `prolongation_arap_iterations` (default 10; after the mean-value prolongation only),
   //! `prolongation_local_sweeps` (default 4), `prolongation_outlier_factor` (default 20) and
-  //! `prolongation_outlier_rounds` (default 0: off).
+  //! `prolongation_outlier_rounds` (default 0: off); for charts of at least
+  //! `large_chart_triangles` (default 50000; 0 never) the affine prolongation,
+  //! `large_chart_outlier_rounds` (default 20) and at most `large_chart_sweeps` (default 5)
+  //! iterations on the full chart (LargeChartOptions).
   CoarseToFineOptions coarse_to_fine;
   void read(OptionReader& options);
 };
@@ -94,10 +99,14 @@ class ProjectedNewtonOptimizer : public Optimizer {
  private:
   //! Replaces the domain's map by the coarse level's optimum carried over to it, when there is a
   //! coarse level and the result is flip-free, its boundary simple and its energy below `energy`
-  //! (the objective now; then set to the objective of the new map); otherwise leaves the domain as
-  //! it was. The coarse sweeps report to `progress` as fraction 0 of the stage.
-  void start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t seed,
-                               double& energy, Progress& progress) const;
+  //! (the objective now; then set to the objective of the new map), and returns the prolongation
+  //! that made it; otherwise leaves the domain as it was and returns nothing. The coarse sweeps
+  //! report to `progress` as fraction 0 of the stage.
+  std::optional<ProlongationKind> start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric,
+                                                          std::uint64_t seed, double& energy,
+                                                          Progress& progress) const;
+  //! Whether the chart is one of CoarseToFineOptions::large.
+  bool is_large_chart(const UnfoldingDomain& domain) const;
 
   ProjectedNewtonOptions options_;
 };
