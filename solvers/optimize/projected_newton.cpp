@@ -164,6 +164,7 @@ std::optional<ProlongationKind> ProjectedNewtonOptimizer::start_from_coarse_leve
   bool better = prolong(*coarse, domain, metric, prolongation);
   if (!better && prolongation.prolongation == ProlongationKind::Affine) {
     prolongation.prolongation = ProlongationKind::MeanValue;  // where untangle() could not mend the flips
+    prolongation.outliers = options_.coarse_to_fine.outliers;  // a large chart's too: as below its size
     domain.uv = initial;
     retriangulate_scaffold(domain);
     better = prolong(*coarse, domain, metric, prolongation);
