@@ -156,17 +156,27 @@ std::optional<ProlongationKind> ProjectedNewtonOptimizer::start_from_coarse_leve
   optimize(coarse->domain, metric, seed, coarse_progress);
   const std::vector<Vec2> initial = domain.uv;
   CoarseToFineOptions prolongation = options_.coarse_to_fine;
+  std::optional<UnfoldingDomain> before_affine;
   if (is_large_chart(domain)) {
     prolongation.prolongation = ProlongationKind::Affine;
     prolongation.outliers.rounds = prolongation.large.outlier_rounds;
+    // Its fallback below must start from this very domain, scaffold included, to give the chart
+    // the atlas it gets without the large charts' treatment: rebuilt at the same UVs, the scaffold
+    // can come out otherwise and send the iterations down another path (kitten ×4's chart 2
+    // ended 28 % higher).
+    before_affine = domain;
   }
   progress.report("projected-newton", 0.0);
   bool better = prolong(*coarse, domain, metric, prolongation);
   if (!better && prolongation.prolongation == ProlongationKind::Affine) {
     prolongation.prolongation = ProlongationKind::MeanValue;  // where untangle() could not mend the flips
     prolongation.outliers = options_.coarse_to_fine.outliers;  // a large chart's too: as below its size
-    domain.uv = initial;
-    retriangulate_scaffold(domain);
+    if (before_affine) {
+      domain = std::move(*before_affine);
+    } else {
+      domain.uv = initial;
+      retriangulate_scaffold(domain);
+    }
     better = prolong(*coarse, domain, metric, prolongation);
   }
   if (better) {
