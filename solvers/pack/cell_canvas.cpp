@@ -20,79 +20,109 @@ Vec2 transform_point(int variation, Vec2 p, int width, int height) {
   return p;
 }
 
-CellMask make_mask(const std::vector<std::uint8_t>& cells, int width, int height, int variation) {
-  CellMask mask;
-  const bool swapped = (variation % 4) % 2 == 1;
-  mask.width = swapped ? height : width;
-  mask.height = swapped ? width : height;
-  // Where transform_point takes the centre of cell (x, y), in integer arithmetic: a mask can have
-  // millions of cells.
-  const int symmetry = variation % kGridSymmetries;
-  const bool mirrored = symmetry >= 4;
-  std::vector<std::uint8_t> turned(static_cast<size_t>(mask.width) * mask.height, 0);
-  for (int y = 0; y < height; ++y)
-    for (int x0 = 0; x0 < width; ++x0) {
-      if (!cells[static_cast<size_t>(y) * width + x0]) continue;
-      const int x = mirrored ? width - 1 - x0 : x0;
-      int tx = x, ty = y;
-      switch (symmetry % 4) {
-        case 1:
-          tx = height - 1 - y, ty = x;
-          break;
-        case 2:
-          tx = width - 1 - x, ty = height - 1 - y;
-          break;
-        case 3:
-          tx = y, ty = width - 1 - x;
-          break;
-        default:
-          break;
-      }
-      turned[static_cast<size_t>(ty) * mask.width + tx] = 1;
-    }
-  for (int y = 0; y < mask.height; ++y) {
+namespace {
+
+//! Appends the runs of a mask whose row t is row (flip_rows ? rows - 1 - t : t) of the row-major
+//! rows x cols array `source`, read right to left when `reverse`.
+void append_runs(const std::vector<std::uint8_t>& source, int rows, int cols, bool flip_rows, bool reverse,
+                 CellMask& mask) {
+  for (int t = 0; t < rows; ++t) {
+    const std::uint8_t* row = source.data() + static_cast<size_t>(flip_rows ? rows - 1 - t : t) * cols;
+    auto at = [&](int x) { return row[reverse ? cols - 1 - x : x] != 0; };
     int x = 0;
-    while (x < mask.width) {
-      if (!turned[static_cast<size_t>(y) * mask.width + x]) {
+    while (x < cols) {
+      if (!at(x)) {
         ++x;
         continue;
       }
       const int lo = x;
-      while (x < mask.width && turned[static_cast<size_t>(y) * mask.width + x]) ++x;
-      mask.runs.push_back({y, lo, x - 1});
+      while (x < cols && at(x)) ++x;
+      mask.runs.push_back({t, lo, x - 1});
     }
   }
-  return mask;
+}
+
+}  // namespace
+
+std::vector<CellMask> make_masks(const std::vector<std::uint8_t>& cells, int width, int height,
+                                 const std::vector<int>& variations) {
+  // Each symmetry reads the cells (or their transpose, for odd quarter turns) row by row, with
+  // rows and columns flipped as transform_point moves the cells' centres: one sequential pass per
+  // mask instead of a scattered write per cell (a mask can have millions of cells).
+  std::vector<std::uint8_t> transposed;
+  std::vector<CellMask> masks;
+  masks.reserve(variations.size());
+  for (const int variation : variations) {
+    const int symmetry = variation % kGridSymmetries;
+    const bool mirrored = symmetry >= 4, odd = symmetry % 2 == 1;
+    if (odd && transposed.empty()) {
+      transposed.assign(cells.size(), 0);
+      for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+          transposed[static_cast<size_t>(x) * height + y] = cells[static_cast<size_t>(y) * width + x];
+    }
+    CellMask& mask = masks.emplace_back();
+    mask.width = odd ? height : width;
+    mask.height = odd ? width : height;
+    switch (symmetry % 4) {
+      case 0:
+        append_runs(cells, height, width, false, mirrored, mask);
+        break;
+      case 1:
+        append_runs(transposed, width, height, mirrored, true, mask);
+        break;
+      case 2:
+        append_runs(cells, height, width, true, !mirrored, mask);
+        break;
+      default:
+        append_runs(transposed, width, height, !mirrored, false, mask);
+        break;
+    }
+  }
+  return masks;
 }
 
 Canvas::Canvas(int size)
     : size_(size),
       occupied_(static_cast<size_t>(size) * size, 0),
       run_right_(static_cast<size_t>(size) * size) {
-  for (int y = 0; y < size; ++y) update_row(y);
+  // Every row of an empty canvas is one free run.
+  for (int x = 0; x < size; ++x) run_right_[x] = size - x;
+  for (int y = 1; y < size; ++y)
+    std::copy(run_right_.begin(), run_right_.begin() + size, run_right_.begin() + static_cast<size_t>(y) * size);
 }
 
 void Canvas::occupy(const CellMask& mask, int a, int b, int gutter) {
+  const int y_lo = std::max(0, b - gutter), y_hi = std::min(size_ - 1, b + mask.height - 1 + gutter);
+  if (y_hi < y_lo) return;
+  // Per canvas row, the span of cells this chart marks.
+  std::vector<int> span_lo(y_hi - y_lo + 1, size_), span_hi(y_hi - y_lo + 1, -1);
   for (const CellMask::Run& run : mask.runs) {
     const int y0 = std::max(0, b + run.row - gutter), y1 = std::min(size_ - 1, b + run.row + gutter);
     const int x0 = std::max(0, a + run.lo - gutter), x1 = std::min(size_ - 1, a + run.hi + gutter);
-    for (int y = y0; y <= y1; ++y)
+    if (x1 < x0) continue;
+    for (int y = y0; y <= y1; ++y) {
       std::fill(occupied_.begin() + static_cast<size_t>(y) * size_ + x0,
                 occupied_.begin() + static_cast<size_t>(y) * size_ + x1 + 1, 1);
+      span_lo[y - y_lo] = std::min(span_lo[y - y_lo], x0);
+      span_hi[y - y_lo] = std::max(span_hi[y - y_lo], x1);
+    }
   }
-  for (int y = std::max(0, b - gutter); y <= std::min(size_ - 1, b + mask.height - 1 + gutter); ++y)
-    update_row(y);
+  for (int y = y_lo; y <= y_hi; ++y)
+    if (span_hi[y - y_lo] >= 0) update_row(y, span_lo[y - y_lo], span_hi[y - y_lo]);
 }
 
-void Canvas::update_row(int y) {
-  int run = 0;
-  for (int x = size_ - 1; x >= 0; --x) {
-    const size_t i = static_cast<size_t>(y) * size_ + x;
-    if (occupied_[i])
-      run = run < 0 ? run - 1 : -1;
-    else
-      run = run > 0 ? run + 1 : 1;
-    run_right_[i] = run;
+void Canvas::update_row(int y, int x0, int x1) {
+  // A cell's run depends only on the cells from it rightwards: right of x1 nothing changed, and
+  // left of x0 the runs change only as far as the run that reaches x0 extends (the first
+  // unchanged value leaves every value left of it unchanged too).
+  int* runs = run_right_.data() + static_cast<size_t>(y) * size_;
+  const std::uint8_t* cells = occupied_.data() + static_cast<size_t>(y) * size_;
+  int run = x1 + 1 < size_ ? runs[x1 + 1] : 0;
+  for (int x = x1; x >= 0; --x) {
+    run = cells[x] ? (run < 0 ? run - 1 : -1) : (run > 0 ? run + 1 : 1);
+    if (x < x0 && runs[x] == run) break;
+    runs[x] = run;
   }
 }
 

@@ -32,8 +32,10 @@ constexpr int kMaxVariations = 64;
 //! if mirrored, then the quarter turns.
 Vec2 transform_point(int variation, Vec2 p, int width, int height);
 
-//! The mask of `cells` (row-major, width x height) under the grid symmetry variation % 8.
-CellMask make_mask(const std::vector<std::uint8_t>& cells, int width, int height, int variation);
+//! The masks of `cells` (row-major, width x height) under the grid symmetries variation % 8 of
+//! `variations`, in that order.
+std::vector<CellMask> make_masks(const std::vector<std::uint8_t>& cells, int width, int height,
+                                 const std::vector<int>& variations);
 
 //! One texture tile's cells: occupied ones (already grown by the gutter) and, per cell, the length
 //! of the run of equal cells that starts there going right (positive for free runs, negative for
@@ -47,7 +49,8 @@ class Canvas {
   void occupy(const CellMask& mask, int a, int b, int gutter);
 
  private:
-  void update_row(int y);
+  //! Recomputes the runs of row y after cells x0..x1 of it changed.
+  void update_row(int y, int x0, int x1);
 
   int size_;
   std::vector<std::uint8_t> occupied_;

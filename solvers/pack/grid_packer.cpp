@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <random>
 
@@ -24,30 +25,53 @@ double signed_area(const Vec2& a, const Vec2& b, const Vec2& c) {
 struct RasterizedChart {
   std::vector<int> base_width, base_height;
   std::vector<CellMask> masks;
+  std::vector<bool> frame_done;
 };
 
-std::vector<RasterizedChart> rasterize_charts(const std::vector<ChartUV>& charts,
-                                              const std::vector<PreparedChart>& prepared,
-                                              const std::vector<std::vector<int>>& variations, double scale) {
-  std::vector<RasterizedChart> rasters(prepared.size());
-  tbb::parallel_for(0, static_cast<int>(prepared.size()), [&](int i) {
-    RasterizedChart& raster = rasters[i];
-    const size_t frames = prepared[i].frames.size();
-    raster.base_width.resize(frames);
-    raster.base_height.resize(frames);
-    raster.masks.resize(frames * kGridSymmetries);
-    for (size_t f = 0; f < frames; ++f) {
-      if (static_cast<size_t>(variations[i].back() / kGridSymmetries) < f) break;
-      const std::vector<std::uint8_t> cells =
-          rasterize_frame(charts[prepared[i].index], prepared[i], prepared[i].frames[f], scale,
-                          raster.base_width[f], raster.base_height[f]);
-      for (int variation : variations[i])
-        if (static_cast<size_t>(variation / kGridSymmetries) == f)
-          raster.masks[variation] = make_mask(cells, raster.base_width[f], raster.base_height[f], variation);
-    }
-  });
-  return rasters;
-}
+//! The charts rasterized at each scale searched so far. The plans revisit scales (every plan after
+//! the first starts where the first ended) and share base frames (frame 0 is in every plan), so
+//! each frame of each chart is rasterized once per scale, with all its allowed symmetries.
+class RasterCache {
+ public:
+  RasterCache(const std::vector<ChartUV>& charts, const std::vector<PreparedChart>& prepared,
+              std::vector<int> symmetries)
+      : charts_(charts), prepared_(prepared), symmetries_(std::move(symmetries)) {}
+
+  //! The rasters at `scale` with (at least) the masks of `variations` per prepared chart.
+  const std::vector<RasterizedChart>& at(double scale, const std::vector<std::vector<int>>& variations) {
+    std::vector<RasterizedChart>& rasters = rasters_[scale];
+    if (rasters.empty()) rasters.resize(prepared_.size());
+    tbb::parallel_for(0, static_cast<int>(prepared_.size()), [&](int i) {
+      RasterizedChart& raster = rasters[i];
+      const size_t frames = prepared_[i].frames.size();
+      if (raster.frame_done.empty()) {
+        raster.base_width.resize(frames);
+        raster.base_height.resize(frames);
+        raster.masks.resize(frames * kGridSymmetries);
+        raster.frame_done.resize(frames, false);
+      }
+      const size_t needed = std::min<size_t>(frames, variations[i].back() / kGridSymmetries + 1);
+      for (size_t f = 0; f < needed; ++f) {
+        if (raster.frame_done[f]) continue;
+        const std::vector<std::uint8_t> cells =
+            rasterize_frame(charts_[prepared_[i].index], prepared_[i], prepared_[i].frames[f], scale,
+                            raster.base_width[f], raster.base_height[f]);
+        std::vector<CellMask> masks =
+            make_masks(cells, raster.base_width[f], raster.base_height[f], symmetries_);
+        for (size_t k = 0; k < symmetries_.size(); ++k)
+          raster.masks[f * kGridSymmetries + symmetries_[k]] = std::move(masks[k]);
+        raster.frame_done[f] = true;
+      }
+    });
+    return rasters;
+  }
+
+ private:
+  const std::vector<ChartUV>& charts_;
+  const std::vector<PreparedChart>& prepared_;
+  std::vector<int> symmetries_;  //!< the grid symmetries (variation % 8) allowed
+  std::map<double, std::vector<RasterizedChart>> rasters_;
+};
 
 struct Placement {
   int tile = 0, variation = 0, a = 0, b = 0;
@@ -128,13 +152,13 @@ struct SearchInput {
   const GridPackerOptions& options;
   int max_tiles;
   bool single_square;
+  RasterCache& rasters;
 };
 
 //! The placement orders at one scale, each on its own canvases (in parallel); the densest
 //! layout wins, the earlier order on ties.
 Attempt pack_at_scale(const SearchInput& input, const SearchPlan& plan, double scale) {
-  const std::vector<RasterizedChart> rasters =
-      rasterize_charts(input.charts, input.prepared, plan.variations, scale);
+  const std::vector<RasterizedChart>& rasters = input.rasters.at(scale, plan.variations);
   double cell_area = 0.0;
   for (const PreparedChart& chart : input.prepared) cell_area += chart.area * scale * scale;
   std::vector<Attempt> candidates(input.orders.size());
@@ -314,6 +338,9 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
   // are given to the charts holding at least 1 % of the area: small charts fill gaps in any turn,
   // and each angle costs a full scan of the canvas.
   const int turns = options.rotation == ChartRotation::None ? 1 : 4;
+  std::vector<int> symmetries;  // the grid symmetries allowed (variation % 8)
+  for (int mirrored = 0; mirrored <= (options.mirroring ? 1 : 0); ++mirrored)
+    for (int turn = 0; turn < turns; ++turn) symmetries.push_back(4 * mirrored + turn);
   std::vector<SearchPlan> plans;
   auto plan_for = [&](PlacementRule rule, int angles) {
     SearchPlan plan;
@@ -323,9 +350,7 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
       const int frames = chart.area >= 0.01 * total_area ? std::min<int>(angles, chart.frames.size()) : 1;
       std::vector<int> variations;
       for (int frame = 0; frame < frames; ++frame)
-        for (int mirrored = 0; mirrored <= (options.mirroring ? 1 : 0); ++mirrored)
-          for (int turn = 0; turn < turns; ++turn)
-            variations.push_back(frame * kGridSymmetries + 4 * mirrored + turn);
+        for (const int symmetry : symmetries) variations.push_back(frame * kGridSymmetries + symmetry);
       plan.variations.push_back(std::move(variations));
     }
     return plan;
@@ -345,7 +370,8 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
     for (size_t k = 0; k < single; ++k) plans.push_back(plan_for(plans[k].rule, options.angles));
   }
 
-  const SearchInput input{charts, prepared, orders, options, max_tiles, single_square};
+  RasterCache rasters(charts, prepared, symmetries);
+  const SearchInput input{charts, prepared, orders, options, max_tiles, single_square, rasters};
   Attempt best;
   int attempts = 0;
   auto keep_denser = [&](Attempt attempt) {
