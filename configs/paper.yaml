@@ -77,6 +77,7 @@ packer:
   search_faces: 50000 # above this many input faces only corner with 1 angle (large meshes pack in ~1 s)
   tiles: 0            # UDIM tiles [k, k+1] x [0, 1]: 0 = one (or as many as texels_per_unit needs), T = at most T
   texels_per_unit: 0  # fixed texel density per unit of surface length (0: searched to fill the tiles)
+  aspect: 1           # texture width / height (resolution is the longer side); not 1: a non-square atlas
 
 # What the pipeline measures and reports.
 quality:

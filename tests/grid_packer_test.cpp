@@ -113,11 +113,13 @@ TEST(GridPacker, GutterIsRespected) {
 }
 
 TEST(GridPacker, SameResultForOneAndTwoThreads) {
-  GridPackerOptions single, tiles;
+  GridPackerOptions single, tiles, wide;
   single.resolution = 512;
   tiles.resolution = 256;
   tiles.tiles = 2;
-  for (const GridPackerOptions& options : {single, tiles}) {
+  wide.resolution = 256;
+  wide.aspect = 2.0;
+  for (const GridPackerOptions& options : {single, tiles, wide}) {
     std::vector<ChartUV> one, two;
     {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
@@ -457,6 +459,53 @@ TEST(GridPacker, TexelsPerUnitFixesTheDensityAndSpillsIntoFurtherTiles) {
   EXPECT_THROW(pack_charts_on_grid(charts, options, quiet), InputError);
 }
 
+//! The charts with v scaled by height / width: a texture of that shape laid out in a square's
+//! units (u in [0,1], v in [0, height / width]), so pixels are square texels again.
+std::vector<ChartUV> in_texel_shape(std::vector<ChartUV> charts, const std::array<int, 2>& texture) {
+  for (ChartUV& chart : charts)
+    for (Vec2& uv : chart.uv) uv.y() *= 1.0 * texture[1] / texture[0];
+  return charts;
+}
+
+TEST(GridPacker, AspectPacksIntoATextureOfThatShape) {
+  // One 4 x 1 strip: a square holds it at most at 2 * 4 / (4 + 1)^2 = 0.32 of its area (along
+  // the diagonal); a 4:1 texture nearly fills up with it.
+  const std::vector<ChartUV> strip = {fixtures::flat_chart(shapes::grid(8, 2, 4.0, 1.0), 1.0, 0.4)};
+  GridPackerOptions square, wide;
+  wide.aspect = 4.0;
+  nlohmann::json in_square, in_wide;
+  packed(strip, square, &in_square);
+  const std::vector<ChartUV> wide_strip = packed(strip, wide, &in_wide);
+  EXPECT_LE(in_square["efficiency"].get<double>(), 0.32);
+  EXPECT_GT(in_wide["efficiency"].get<double>(), 0.97);
+  EXPECT_EQ(in_wide["texture_size"], nlohmann::json::array({1024, 256}));
+  EXPECT_FALSE(in_square.contains("texture_size"));
+  // In texels the strip keeps its shape: 4 times as wide as tall (u spans 4 times the texels v does).
+  Vec2 lo = wide_strip[0].uv[0], hi = lo;
+  for (const Vec2& uv : wide_strip[0].uv) lo = lo.cwiseMin(uv), hi = hi.cwiseMax(uv);
+  EXPECT_NEAR((hi.x() - lo.x()) * 1024 / ((hi.y() - lo.y()) * 256), 4.0, 0.05);
+
+  // Assorted charts on a wide and on a tall texture: inside [0,1]^2, apart by the gutter in texels.
+  for (double aspect : {2.0, 0.5}) {
+    GridPackerOptions options;
+    options.resolution = 256;
+    options.aspect = aspect;
+    const std::array<int, 2> texture = texture_size(options);
+    EXPECT_EQ(std::max(texture[0], texture[1]), 256);
+    EXPECT_EQ(std::min(texture[0], texture[1]), 128);
+    nlohmann::json report;
+    const std::vector<ChartUV> result = packed(fixtures::assorted_charts(20, 3), options, &report);
+    for (const ChartUV& chart : result)
+      for (const Vec2& uv : chart.uv) ASSERT_TRUE(uv.minCoeff() >= 0.0 && uv.maxCoeff() <= 1.0);
+    EXPECT_NEAR(input_uv_area(result), report["efficiency"].get<double>(), 1e-12);
+    EXPECT_GT(report["efficiency"].get<double>(), 0.4);
+    // A texel is 8 pixels at 2048 over the longer side: a gutter of 2 texels survives growing by 7.
+    const std::vector<ChartUV> texels = in_texel_shape(result, texture);
+    EXPECT_EQ(shared_pixels(texels, 2048, -1), 0) << aspect;
+    EXPECT_EQ(shared_pixels(texels, 2048, 7), 0) << aspect;
+  }
+}
+
 TEST(GridPacker, BadInputIsAnError) {
   std::vector<ChartUV> none;
   Progress quiet;
@@ -482,7 +531,9 @@ TEST(GridPacker, RegisteredWithStrictOptions) {
                ConfigError);
   for (const char* bad :
        {"{name: grid, angles: 0}", "{name: grid, angles: 9}", "{name: grid, orders: 17}",
-        "{name: grid, tiles: -1}", "{name: grid, texels_per_unit: -2}", "{name: grid, placement: diagonal}"})
+        "{name: grid, tiles: -1}", "{name: grid, texels_per_unit: -2}", "{name: grid, placement: diagonal}",
+        "{name: grid, aspect: 0}", "{name: grid, aspect: 17}", "{name: grid, resolution: 64, aspect: 16}",
+        "{name: grid, resolution: 64, gutter: 10, aspect: 2}"})
     EXPECT_THROW(PackerRegistry::instance().create(YAML::Load(bad), "packer"), ConfigError) << bad;
   EXPECT_EQ(
       PackerRegistry::instance()

@@ -326,15 +326,25 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
     if (!p.allFinite() || p.minCoeff() < 0.0 || p.x() > tiles || p.y() > 1.0)
       throw SolverError(path + ": the packer left a uv outside " + square);
 
+  // A texture that is not square (packer aspect) has its charts stretched in uv by its aspect; they
+  // are measured as laid out in texels, scaled so that the longer side is the unit square's.
+  Atlas texel_shaped;
+  if (report["packing"].contains("texture_size")) {
+    const double width = report["packing"]["texture_size"][0], height = report["packing"]["texture_size"][1];
+    texel_shaped = atlas;
+    for (Vec2& p : texel_shaped.uv) p = Vec2(p.x() * width, p.y() * height) / std::max(width, height);
+  }
+  const Atlas& measured = report["packing"].contains("texture_size") ? texel_shaped : atlas;
   start = Clock::now();
   progress.report("measure", 0.0);
-  report["stretch"] = measure_stretch(atlas.mesh, atlas.uv, atlas.uv_faces, atlas.face_chart, quality.stretch).to_json();
+  report["stretch"] =
+      measure_stretch(measured.mesh, measured.uv, measured.uv_faces, measured.face_chart, quality.stretch).to_json();
   report["seams"] = measure_seams(atlas.mesh, atlas.uv_faces).to_json();
   progress.report("measure", 1.0);
   stages["measure"] = seconds_since(start);
   if (quality.image.enabled) {
     start = Clock::now();
-    report["image_error"] = measure_image_quality(atlas, quality.image, options.seed, progress);
+    report["image_error"] = measure_image_quality(measured, quality.image, options.seed, progress);
     stages["image_error"] = seconds_since(start);
   }
   // Measured without them, the faces validation set aside go back in: every input face in the

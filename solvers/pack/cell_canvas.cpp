@@ -82,28 +82,33 @@ std::vector<CellMask> make_masks(const std::vector<std::uint8_t>& cells, int wid
   return masks;
 }
 
-Canvas::Canvas(int size)
-    : size_(size),
-      occupied_(static_cast<size_t>(size) * size, 0),
-      run_right_(static_cast<size_t>(size) * size) {
+Canvas::Canvas(int width, int height)
+    : width_(width),
+      height_(height),
+      occupied_(static_cast<size_t>(width) * height, 0),
+      run_right_(static_cast<size_t>(width) * height) {
   // Every row of an empty canvas is one free run.
-  for (int x = 0; x < size; ++x) run_right_[x] = size - x;
-  for (int y = 1; y < size; ++y)
-    std::copy(run_right_.begin(), run_right_.begin() + size, run_right_.begin() + static_cast<size_t>(y) * size);
+  for (int x = 0; x < width; ++x) run_right_[x] = width - x;
+  for (int y = 1; y < height; ++y)
+    std::copy(run_right_.begin(), run_right_.begin() + width, run_right_.begin() + static_cast<size_t>(y) * width);
+}
+
+int Canvas::rows_as_columns(int rows) const {
+  return static_cast<int>((static_cast<std::int64_t>(rows) * width_ + height_ - 1) / height_);
 }
 
 void Canvas::occupy(const CellMask& mask, int a, int b, int gutter) {
-  const int y_lo = std::max(0, b - gutter), y_hi = std::min(size_ - 1, b + mask.height - 1 + gutter);
+  const int y_lo = std::max(0, b - gutter), y_hi = std::min(height_ - 1, b + mask.height - 1 + gutter);
   if (y_hi < y_lo) return;
   // Per canvas row, the span of cells this chart marks.
-  std::vector<int> span_lo(y_hi - y_lo + 1, size_), span_hi(y_hi - y_lo + 1, -1);
+  std::vector<int> span_lo(y_hi - y_lo + 1, width_), span_hi(y_hi - y_lo + 1, -1);
   for (const CellMask::Run& run : mask.runs) {
-    const int y0 = std::max(0, b + run.row - gutter), y1 = std::min(size_ - 1, b + run.row + gutter);
-    const int x0 = std::max(0, a + run.lo - gutter), x1 = std::min(size_ - 1, a + run.hi + gutter);
+    const int y0 = std::max(0, b + run.row - gutter), y1 = std::min(height_ - 1, b + run.row + gutter);
+    const int x0 = std::max(0, a + run.lo - gutter), x1 = std::min(width_ - 1, a + run.hi + gutter);
     if (x1 < x0) continue;
     for (int y = y0; y <= y1; ++y) {
-      std::fill(occupied_.begin() + static_cast<size_t>(y) * size_ + x0,
-                occupied_.begin() + static_cast<size_t>(y) * size_ + x1 + 1, 1);
+      std::fill(occupied_.begin() + static_cast<size_t>(y) * width_ + x0,
+                occupied_.begin() + static_cast<size_t>(y) * width_ + x1 + 1, 1);
       span_lo[y - y_lo] = std::min(span_lo[y - y_lo], x0);
       span_hi[y - y_lo] = std::max(span_hi[y - y_lo], x1);
     }
@@ -116,9 +121,9 @@ void Canvas::update_row(int y, int x0, int x1) {
   // A cell's run depends only on the cells from it rightwards: right of x1 nothing changed, and
   // left of x0 the runs change only as far as the run that reaches x0 extends (the first
   // unchanged value leaves every value left of it unchanged too).
-  int* runs = run_right_.data() + static_cast<size_t>(y) * size_;
-  const std::uint8_t* cells = occupied_.data() + static_cast<size_t>(y) * size_;
-  int run = x1 + 1 < size_ ? runs[x1 + 1] : 0;
+  int* runs = run_right_.data() + static_cast<size_t>(y) * width_;
+  const std::uint8_t* cells = occupied_.data() + static_cast<size_t>(y) * width_;
+  int run = x1 + 1 < width_ ? runs[x1 + 1] : 0;
   for (int x = x1; x >= 0; --x) {
     run = cells[x] ? (run < 0 ? run - 1 : -1) : (run > 0 ? run + 1 : 1);
     if (x < x0 && runs[x] == run) break;
@@ -171,18 +176,20 @@ std::optional<CellPlacement> best_placement(const Canvas& canvas, const std::vec
                                             int floor) {
   const std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
   std::atomic<std::uint64_t> best{none};
-  const int size = canvas.size();
+  const int width = canvas.width(), height = canvas.height();
   tbb::parallel_for(0, static_cast<int>(variations.size()), [&](int vi) {
     const int variation = variations[vi];
     const CellMask& mask = masks[variation];
-    if (mask.width > size || mask.height > size || mask.runs.empty()) return;
-    tbb::parallel_for(tbb::blocked_range<int>(0, size - mask.height + 1, 16), [&](const auto& rows) {
+    if (mask.width > width || mask.height > height || mask.runs.empty()) return;
+    tbb::parallel_for(tbb::blocked_range<int>(0, height - mask.height + 1, 16), [&](const auto& rows) {
       size_t hint = 0;
       for (int b = rows.begin(); b != rows.end(); ++b) {
         const std::uint64_t current = best.load(std::memory_order_relaxed);
-        const int bound = current == none ? size : key_extent(current);
-        if (b + mask.height > bound) break;
-        const int a_max = (rule == PlacementRule::BottomLeft ? size : std::min(size, bound)) - mask.width;
+        const int top = b + mask.height, tall = canvas.rows_as_columns(top);
+        if (current != none && (rule == PlacementRule::BottomLeft ? top : tall) > key_extent(current)) break;
+        const int a_max =
+            (rule == PlacementRule::BottomLeft || current == none ? width : std::min(width, key_extent(current))) -
+            mask.width;
         int a = 0;
         while (a <= a_max) {
           const int next = test_position(canvas, mask, a, b, hint);
@@ -190,7 +197,7 @@ std::optional<CellPlacement> best_placement(const Canvas& canvas, const std::vec
             a = next;
             continue;
           }
-          const int corner = std::max(a + mask.width, b + mask.height), top = b + mask.height;
+          const int corner = std::max(a + mask.width, tall);
           const std::uint64_t key = rule == PlacementRule::Corner ? placement_key(corner, 0, variation, b, a)
                                     : rule == PlacementRule::BottomLeft
                                         ? placement_key(top, 0, variation, b, a)

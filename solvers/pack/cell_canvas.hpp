@@ -37,14 +37,20 @@ Vec2 transform_point(int variation, Vec2 p, int width, int height);
 std::vector<CellMask> make_masks(const std::vector<std::uint8_t>& cells, int width, int height,
                                  const std::vector<int>& variations);
 
-//! One texture tile's cells: occupied ones (already grown by the gutter) and, per cell, the length
-//! of the run of equal cells that starts there going right (positive for free runs, negative for
-//! occupied ones), which lets a failed placement test jump past the obstacle at once.
+//! One texture tile's cells (width x height): occupied ones (already grown by the gutter) and, per
+//! cell, the length of the run of equal cells that starts there going right (positive for free
+//! runs, negative for occupied ones), which lets a failed placement test jump past the obstacle at
+//! once.
 class Canvas {
  public:
-  explicit Canvas(int size);
-  int size() const { return size_; }
-  int run_right(int x, int y) const { return run_right_[static_cast<size_t>(y) * size_ + x]; }
+  Canvas(int width, int height);
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int run_right(int x, int y) const { return run_right_[static_cast<size_t>(y) * width_ + x]; }
+  //! `rows` measured in columns at the canvas's aspect, rounded up: ceil(rows * width / height),
+  //! so that a corner of the canvas's shape compares its two sides as one figure (rows on a
+  //! square canvas).
+  int rows_as_columns(int rows) const;
   //! Marks the mask's cells at offset (a, b), grown by `gutter` cells in x and y.
   void occupy(const CellMask& mask, int a, int b, int gutter);
 
@@ -52,14 +58,15 @@ class Canvas {
   //! Recomputes the runs of row y after cells x0..x1 of it changed.
   void update_row(int y, int x0, int x1);
 
-  int size_;
+  int width_, height_;
   std::vector<std::uint8_t> occupied_;
   std::vector<int> run_right_;
 };
 
 //! What a placement minimizes first.
 enum class PlacementRule {
-  Corner,      //!< max(a + m, b + n): the square from the origin the chart needs (the paper's)
+  Corner,      //!< max(a + m, b + n): the square from the origin the chart needs (the paper's); on
+               //!< a canvas of another shape b + n is measured in columns (Canvas::rows_as_columns)
   BottomLeft,  //!< b + n, the chart's top edge: rows are filled across the whole canvas width
   Square,      //!< max(M, a + m, b + n), M the square already used, then b + n: the used square is
                //!< filled from the bottom before it grows
@@ -68,7 +75,7 @@ enum class PlacementRule {
 //! A position found for a chart: its variation and the offset (a, b) of its mask.
 struct CellPlacement {
   int variation = 0, a = 0, b = 0;
-  int extent = 0;  //!< the rule's figure: max(a + m, b + n) or b + n
+  int extent = 0;  //!< the rule's figure: max(a + m, b + n) (in columns) or b + n
 };
 
 //! Among the allowed variations (indices into `masks`) and every position where a mask's cells are

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -82,7 +83,8 @@ struct Attempt {
   double scale = 0.0;         //!< cells per local unit
   int tiles = 0;              //!< canvases used
   int width = 0, height = 0;  //!< of the occupied cells' box (over all tiles)
-  int used = 0;               //!< M = max(width, height): the side of the occupied square
+  int used = 0;               //!< M = max(width, height in columns): the occupied canvas-shaped box's width
+  double used_rows = 0.0;     //!< that box's height (M on a square canvas)
   double cell_area = 0.0;
   int plan = 0, order = 0;            //!< which search plan and placement order made it
   std::vector<Placement> placements;  //!< per prepared chart
@@ -94,8 +96,8 @@ struct Attempt {
     if (!fits) return false;
     if (!other.fits) return true;
     if (single_square)
-      return cell_area / (std::max(1.0, 1.0 * used) * used) >
-             other.cell_area / (std::max(1.0, 1.0 * other.used) * other.used);
+      return cell_area / (std::max(1.0, 1.0 * used) * used_rows) >
+             other.cell_area / (std::max(1.0, 1.0 * other.used) * other.used_rows);
     if (scale != other.scale) return scale > other.scale;
     return tiles != other.tiles ? tiles < other.tiles : used < other.used;
   }
@@ -106,6 +108,7 @@ struct Attempt {
 Attempt pack_in_order(const std::vector<RasterizedChart>& rasters, const std::vector<int>& order,
                       const std::vector<std::vector<int>>& variations, PlacementRule rule,
                       const GridPackerOptions& options, int max_tiles) {
+  const std::array<int, 2> texture = texture_size(options);
   Attempt attempt;
   attempt.placements.resize(rasters.size());
   std::vector<Canvas> canvases;
@@ -117,7 +120,7 @@ Attempt pack_in_order(const std::vector<RasterizedChart>& rasters, const std::ve
       const bool fresh = tile == static_cast<int>(canvases.size());
       if (fresh) {
         if (tile == max_tiles) return attempt;
-        canvases.emplace_back(options.resolution);
+        canvases.emplace_back(texture[0], texture[1]);
       }
       found = best_placement(canvases[tile], raster.masks, variations[i], rule, attempt.used);
       if (!found && fresh) return attempt;  // a chart that does not fit an empty tile fits none
@@ -130,7 +133,8 @@ Attempt pack_in_order(const std::vector<RasterizedChart>& rasters, const std::ve
     canvases[placement.tile].occupy(mask, found->a, found->b, options.gutter);
     attempt.width = std::max(attempt.width, found->a + mask.width);
     attempt.height = std::max(attempt.height, found->b + mask.height);
-    attempt.used = std::max(attempt.width, attempt.height);
+    attempt.used = std::max(attempt.width, canvases.front().rows_as_columns(attempt.height));
+    attempt.used_rows = 1.0 * attempt.used * texture[1] / texture[0];
     attempt.tiles = std::max(attempt.tiles, placement.tile + 1);
   }
   attempt.fits = true;
@@ -183,7 +187,8 @@ Attempt pack_at_scale(const SearchInput& input, const SearchPlan& plan, double s
 //! layout that does not fit when none was found; `largest_scale` is the largest that fitted.
 Attempt search_scale(const SearchInput& input, const SearchPlan& plan, double scale, int budget,
                      int& attempts, double& largest_scale, Progress& progress) {
-  const double n = input.options.resolution;
+  const std::array<int, 2> texture = texture_size(input.options);
+  const double canvas_area = 1.0 * texture[0] * texture[1], n = std::sqrt(canvas_area);
   double total_area = 0.0;
   for (const PreparedChart& chart : input.prepared) total_area += chart.area;
   Attempt best, largest;  // the densest layout, and the one at the largest scale that fits
@@ -202,14 +207,16 @@ Attempt search_scale(const SearchInput& input, const SearchPlan& plan, double sc
     // fill the canvas's width first, so their box's area tells.
     const bool corner = plan.rule == PlacementRule::Corner;
     const double box =
-        std::max(1.0, corner ? 1.0 * largest.used * largest.used : 1.0 * largest.width * largest.height);
-    const bool full = input.single_square && (corner ? largest.used >= 0.985 * n : box >= 0.97 * n * n);
+        std::max(1.0, corner ? largest.used * largest.used_rows : 1.0 * largest.width * largest.height);
+    const bool full =
+        input.single_square && (corner ? largest.used >= 0.985 * texture[0] : box >= 0.97 * canvas_area);
     if (largest.fits && (full || failed_scale < largest.scale * 1.01 || round + 1 >= budget)) break;
     if (!largest.fits) {
       scale *= 0.85;
       if (scale * std::max(1e-300, std::sqrt(total_area)) < 1e-6)
         throw InputError("grid packer: " + std::to_string(input.prepared.size()) + " charts do not fit a " +
-                         std::to_string(input.options.resolution) + "^2 canvas with a gutter of " +
+                         std::to_string(texture[0]) + " x " + std::to_string(texture[1]) +
+                         " canvas with a gutter of " +
                          std::to_string(input.options.gutter) + " texels; raise the resolution");
     } else {
       // Grow towards the scale at which the occupied box would fill the canvas.
@@ -261,6 +268,12 @@ double input_uv_area(const std::vector<ChartUV>& charts) {
   return area;
 }
 
+std::array<int, 2> texture_size(const GridPackerOptions& options) {
+  const int shorter = static_cast<int>(std::lround(options.resolution / std::max(options.aspect, 1.0 / options.aspect)));
+  return options.aspect >= 1.0 ? std::array<int, 2>{options.resolution, shorter}
+                               : std::array<int, 2>{shorter, options.resolution};
+}
+
 GridPackerOptions read_grid_packer_options(OptionReader& reader) {
   GridPackerOptions options;
   reader.read("resolution", options.resolution);
@@ -271,6 +284,7 @@ GridPackerOptions read_grid_packer_options(OptionReader& reader) {
   reader.read("search_faces", options.search_faces);
   reader.read("tiles", options.tiles);
   reader.read("texels_per_unit", options.texels_per_unit);
+  reader.read("aspect", options.aspect);
   reader.read_choice(
       "rotation", options.rotation,
       {{"free", ChartRotation::Free}, {"quarter", ChartRotation::Quarter}, {"none", ChartRotation::None}});
@@ -286,8 +300,14 @@ GridPackerOptions read_grid_packer_options(OptionReader& reader) {
   };
   check(options.resolution >= 8 && options.resolution <= 16384,
         "resolution must be in [8, 16384], got " + std::to_string(options.resolution));
-  check(options.gutter >= 0 && options.gutter * 4 <= options.resolution,
-        "gutter must be in [0, resolution / 4], got " + std::to_string(options.gutter));
+  check(std::isfinite(options.aspect) && options.aspect >= 1.0 / 16 && options.aspect <= 16.0,
+        "aspect (texture width / height) must be in [1/16, 16], got " + std::to_string(options.aspect));
+  const std::array<int, 2> texture = texture_size(options);
+  const int shorter = std::min(texture[0], texture[1]);
+  check(shorter >= 8, "the texture's shorter side (resolution / aspect) must be >= 8 texels, got " +
+                          std::to_string(shorter));
+  check(options.gutter >= 0 && options.gutter * 4 <= shorter,
+        "gutter must be in [0, shorter texture side / 4], got " + std::to_string(options.gutter));
   check(options.orders >= 1 && options.orders <= 16,
         "orders must be in [1, 16], got " + std::to_string(options.orders));
   check(options.angles >= 1 && options.angles <= 8,
@@ -326,7 +346,9 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
       options.tiles > 0 ? options.tiles : (fixed_density ? std::numeric_limits<int>::max() : 1);
   // One searched square is stretched onto [0,1]^2; tiles (or a given density) keep cells = texels.
   const bool single_square = max_tiles == 1 && !fixed_density;
-  const double n = options.resolution;
+  const std::array<int, 2> texture = texture_size(options);
+  const double n = std::sqrt(1.0 * texture[0] * texture[1]);
+  const int longer = std::max(texture[0], texture[1]), shorter = std::min(texture[0], texture[1]);
   double total_area = 0.0, widest = 0.0;
   for (const PreparedChart& chart : prepared) {
     total_area += chart.area;
@@ -381,10 +403,11 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
     // A chart wider than a tile in its minimum-area rectangle's turn (the one every plan tries)
     // would fit no tile; found before rasterizing it at that density.
     for (const PreparedChart& chart : prepared)
-      if (std::floor(chart.frames.front().extent.maxCoeff() * options.texels_per_unit) + 1 > n)
+      if (std::floor(chart.frames.front().extent.maxCoeff() * options.texels_per_unit) + 1 > longer ||
+          std::floor(chart.frames.front().extent.minCoeff() * options.texels_per_unit) + 1 > shorter)
         throw InputError("grid packer: at texels_per_unit " + std::to_string(options.texels_per_unit) +
                          " chart " + std::to_string(chart.index) + " is wider than a " +
-                         std::to_string(options.resolution) +
+                         std::to_string(texture[0]) + " x " + std::to_string(texture[1]) +
                          " texel tile; lower texels_per_unit or raise resolution");
     for (size_t k = 0; k < plans.size(); ++k) {
       ++attempts;
@@ -400,7 +423,7 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
     const int tiles = std::min(max_tiles, 1000);
     double scale = total_area > 0.0 ? std::sqrt(0.5 * tiles * n * n / total_area) : 1.0;
     // Thin charts have little area for their extent: start where the widest one fits the canvas.
-    if (widest > 0.0) scale = std::min(scale, n / widest);
+    if (widest > 0.0) scale = std::min(scale, longer / widest);
     double first_largest = 0.0;
     for (size_t k = 0; k < plans.size(); ++k) {
       // Later plans start where the first one ended, which saves most of its search.
@@ -413,11 +436,13 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
     }
     if (!best.fits)
       throw InputError("grid packer: could not fit " + std::to_string(prepared.size()) +
-                       " charts at resolution " + std::to_string(options.resolution));
+                       " charts on a " + std::to_string(texture[0]) + " x " + std::to_string(texture[1]) +
+                       " texture");
   }
 
-  const double used = std::max(1, best.used);
-  const double divisor = single_square ? used : n;
+  // One searched box is stretched onto [0,1]^2, keeping the texture's shape; tiles keep cells = texels.
+  const Vec2 divisor = single_square ? Vec2(std::max(1.0, 1.0 * best.used), std::max(1.0, best.used_rows))
+                                     : Vec2(1.0 * texture[0], 1.0 * texture[1]);
   int mirrored = 0, turned = 0;
   std::vector<bool> placed(charts.size(), false);
   for (size_t i = 0; i < prepared.size(); ++i) {
@@ -433,7 +458,9 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
     for (Vec2& uv : charts[chart.index].uv) {
       const Vec2 local = (frame.linear * uv - frame.origin) * best.scale;
       const Vec2 cell = transform_point(placement.variation, local, base_width, base_height);
-      uv = ((cell + Vec2(placement.a, placement.b)) / divisor + tile_lo).cwiseMax(tile_lo).cwiseMin(tile_hi);
+      uv = ((cell + Vec2(placement.a, placement.b)).cwiseQuotient(divisor) + tile_lo)
+               .cwiseMax(tile_lo)
+               .cwiseMin(tile_hi);
     }
     placed[chart.index] = true;
   }
@@ -475,8 +502,9 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
        {{"rule", rule_names[static_cast<int>(plans[best.plan].rule)]},
         {"angles", plans[best.plan].angles},
         {"order", best.order}}},
-      {"texels_per_unit", best.scale * n / divisor}};
+      {"texels_per_unit", best.scale * texture[0] / divisor.x()}};
   if (tiles > 1) report["efficiency_per_tile"] = tile_area;
+  if (texture[0] != texture[1]) report["texture_size"] = texture;
   return report;
 }
 

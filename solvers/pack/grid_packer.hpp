@@ -6,6 +6,7 @@
 // placement orders and base angles are tried and the densest square kept, and the atlas may
 // spill into further unit squares (UDIM tiles) at a searched or a given texel density.
 
+#include <array>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -28,8 +29,15 @@ enum class PlacementChoice {
 };
 
 struct GridPackerOptions {
-  //! Texels per side of the texture the atlas is packed for; the canvas has this many cells.
+  //! Texels per side of the texture the atlas is packed for (its longer side when `aspect` is not
+  //! 1); the canvas has this many cells.
   int resolution = 1024;
+  //! Width / height of the texture (default 1: square). With aspect A >= 1 the texture is
+  //! resolution x round(resolution / A) texels (A < 1: round(resolution * A) x resolution), the
+  //! charts are packed into a box of that shape, and [0,1]^2 maps onto the whole texture: in uv a
+  //! chart is then stretched by A along u, in texels it keeps its shape. For a long chart (an
+  //! unrolled strip) or a texture format that is not square.
+  double aspect = 1.0;
   //! Empty texels between any two charts at `resolution` (in x and in y), so that bilinear and
   //! mipmapped lookups do not bleed from one chart into its neighbour.
   int gutter = 2;
@@ -68,7 +76,8 @@ struct GridPackerOptions {
 
 //! Reads resolution, gutter, mirroring, rotation (free|quarter|none), chart_scale (uniform|keep),
 //! orders (1-16), placement (corner|bottom-left|square|all), angles (1-8),
-//! search_faces (>= 0), tiles (0-1000), texels_per_unit (>= 0).
+//! search_faces (>= 0), tiles (0-1000), texels_per_unit (>= 0), aspect ([1/16, 16], the shorter
+//! side >= 8 texels and >= 4 gutters).
 //! \throw ConfigError for a value out of range.
 GridPackerOptions read_grid_packer_options(OptionReader& reader);
 
@@ -97,6 +106,9 @@ class GridPacker : public Packer {
  private:
   GridPackerOptions options_;
 };
+
+//! The texture's width and height in texels: `resolution` on the longer side, `aspect` = width / height.
+std::array<int, 2> texture_size(const GridPackerOptions& options);
 
 //! Σ |area| of the input (non-filler) uv triangles of all charts.
 double input_uv_area(const std::vector<ChartUV>& charts);
