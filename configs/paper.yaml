@@ -73,7 +73,7 @@ packer:
   # greedy layouts come first, so the atlas is never less dense than with `placement: corner,
   # angles: 1` (docs/packing.md).
   placement: all      # corner (the paper's) | bottom-left | square | all (each rule searched, densest kept)
-  angles: 3           # base angles per large chart (1: the minimum-area rectangle's only), then 90 degree steps
+  angles: 3           # base angles per large chart (1: the minimum-area rectangle's only), then 90 degree steps; 2-7: also the turn to the smallest bounding square
   search_faces: 50000 # above this many input faces only corner with 1 angle (large meshes pack in ~1 s)
   tiles: 0            # UDIM tiles [k, k+1] x [0, 1]: 0 = one (or as many as texels_per_unit needs), T = at most T
   texels_per_unit: 0  # fixed texel density per unit of surface length (0: searched to fill the tiles)

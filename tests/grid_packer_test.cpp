@@ -477,6 +477,9 @@ TEST(GridPacker, AspectPacksIntoATextureOfThatShape) {
   packed(strip, square, &in_square);
   const std::vector<ChartUV> wide_strip = packed(strip, wide, &in_wide);
   EXPECT_LE(in_square["efficiency"].get<double>(), 0.32);
+  // The square-turn plan lays it about the diagonal (along a side it would be 0.25).
+  EXPECT_GT(in_square["efficiency"].get<double>(), 0.29);
+  EXPECT_TRUE(in_square["layout"]["square_turn"].get<bool>());
   EXPECT_GT(in_wide["efficiency"].get<double>(), 0.97);
   EXPECT_EQ(in_wide["texture_size"], nlohmann::json::array({1024, 256}));
   EXPECT_FALSE(in_square.contains("texture_size"));

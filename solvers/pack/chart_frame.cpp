@@ -12,6 +12,9 @@
 namespace fa {
 namespace {
 
+//! Turns closer than this (radians, about 1 degree) to a base angle add no frame of their own.
+constexpr double kSameTurn = 0.0175;
+
 double signed_area(const Vec2& a, const Vec2& b, const Vec2& c) {
   return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
 }
@@ -64,6 +67,27 @@ Eigen::Matrix2d minimum_rectangle_rotation(const std::vector<Vec2>& hull) {
   return best;
 }
 
+//! The turn in [0, pi/2) after `aligned` that gives the hull the smallest bounding box of the
+//! shape aspect : 1 (sampled every half degree): on a square, a long strip about the diagonal,
+//! where a square holds it at nearly twice the density of the strip laid along a side.
+double minimum_box_turn(const std::vector<Vec2>& hull, const Eigen::Matrix2d& aligned, double aspect) {
+  constexpr int kSamples = 180;
+  double best_turn = 0.0, best_side = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < kSamples; ++k) {
+    const double turn = 0.5 * std::numbers::pi * k / kSamples;
+    const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(turn).toRotationMatrix() * aligned;
+    Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (const Vec2& p : hull) {
+      const Vec2 q = rotation * p;
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    const double side = std::max(hi.x() - lo.x(), aspect * (hi.y() - lo.y()));
+    if (side < best_side * (1.0 - 1e-9)) best_side = side, best_turn = turn;
+  }
+  return best_turn;
+}
+
 // Length of the boundary of `faces`.
 double boundary_length(const Mesh& mesh, const std::vector<int>& faces) {
   Mesh part;
@@ -94,7 +118,7 @@ ChartFrame make_frame(const Eigen::Matrix2d& linear, const std::vector<Vec2>& po
 }  // namespace
 
 PreparedChart prepare_chart(const ChartUV& chart, int index, ChartScale chart_scale, ChartRotation rotation,
-                            int angles) {
+                            int angles, double aspect) {
   PreparedChart prepared;
   prepared.index = index;
   const Mesh& mesh = chart.chart.mesh;
@@ -130,12 +154,22 @@ PreparedChart prepare_chart(const ChartUV& chart, int index, ChartScale chart_sc
     prepared.frames.push_back(make_frame(scale * Eigen::Matrix2d::Identity(), points));
     return prepared;
   }
-  const Eigen::Matrix2d aligned = minimum_rectangle_rotation(convex_hull(points));
+  const std::vector<Vec2> hull = convex_hull(points);
+  const Eigen::Matrix2d aligned = minimum_rectangle_rotation(hull);
   prepared.rotated = !aligned.isIdentity();
   prepared.frames.push_back(make_frame(scale * aligned, points));
   for (int k = 1; k < angles; ++k) {
     const Eigen::Matrix2d turn = Eigen::Rotation2Dd(0.5 * std::numbers::pi * k / angles).toRotationMatrix();
     prepared.frames.push_back(make_frame(scale * (turn * aligned), points));
+  }
+  if (angles > 1 && angles < kMaxBaseAngles) {
+    const double turn = minimum_box_turn(hull, aligned, aspect);
+    const double step = 0.5 * std::numbers::pi / angles;
+    const double offset = std::remainder(turn, step);
+    if (std::abs(offset) > kSameTurn) {
+      prepared.square_frame = static_cast<int>(prepared.frames.size());
+      prepared.frames.push_back(make_frame(scale * (Eigen::Rotation2Dd(turn).toRotationMatrix() * aligned), points));
+    }
   }
   return prepared;
 }

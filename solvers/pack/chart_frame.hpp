@@ -37,13 +37,19 @@ struct PreparedChart {
   std::vector<ChartFrame> frames;  //!< one per base angle; frames[0] is the default turn
   double area = 0.0;               //!< of the input triangles, in local units
   bool rotated = false;            //!< frames[0] turns the chart
+  int square_frame = -1;           //!< the frame turned to the smallest bounding square (box), if any
   std::vector<int> input_faces;
 };
 
+//! Most base frames a chart gets (variation / 8 indexes them, cell_canvas's kMaxVariations).
+constexpr int kMaxBaseAngles = 8;
+
 //! Sets `chart` up with `angles` base frames (1 without rotation: Quarter and None keep the
-//! parameterizer's turn). A chart without input faces gets no frame.
+//! parameterizer's turn), and with 1 < angles < kMaxBaseAngles one more, turned to the smallest
+//! bounding box of the texture's shape (`aspect` = width / height; a square for 1), unless that
+//! is within a degree of one of them (`square_frame`). A chart without input faces gets no frame.
 PreparedChart prepare_chart(const ChartUV& chart, int index, ChartScale chart_scale, ChartRotation rotation,
-                            int angles);
+                            int angles, double aspect);
 
 //! The cells (row-major, width x height) that the input triangles of `chart` touch in `frame` at
 //! `scale` cells per local unit (conservative rasterization).

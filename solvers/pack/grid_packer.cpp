@@ -145,6 +145,7 @@ Attempt pack_in_order(const std::vector<RasterizedChart>& rasters, const std::ve
 struct SearchPlan {
   PlacementRule rule = PlacementRule::Corner;
   int angles = 1;  //!< base angles of the large charts
+  bool square_turn = false;  //!< the large charts also turned to their smallest bounding square
   std::vector<std::vector<int>> variations;
 };
 
@@ -334,10 +335,12 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
         throw InputError("grid packer: chart " + std::to_string(c) + " has a non-finite uv");
   }
 
+  const std::array<int, 2> texture = texture_size(options);
   std::vector<PreparedChart> prepared;
   for (size_t c = 0; c < charts.size(); ++c) {
     PreparedChart chart =
-        prepare_chart(charts[c], static_cast<int>(c), options.chart_scale, options.rotation, options.angles);
+        prepare_chart(charts[c], static_cast<int>(c), options.chart_scale, options.rotation, options.angles,
+                      1.0 * texture[0] / texture[1]);
     if (!chart.input_faces.empty()) prepared.push_back(std::move(chart));
   }
   const std::vector<std::vector<int>> orders = placement_orders(prepared, options.orders);
@@ -346,7 +349,6 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
       options.tiles > 0 ? options.tiles : (fixed_density ? std::numeric_limits<int>::max() : 1);
   // One searched square is stretched onto [0,1]^2; tiles (or a given density) keep cells = texels.
   const bool single_square = max_tiles == 1 && !fixed_density;
-  const std::array<int, 2> texture = texture_size(options);
   const double n = std::sqrt(1.0 * texture[0] * texture[1]);
   const int longer = std::max(texture[0], texture[1]), shorter = std::min(texture[0], texture[1]);
   double total_area = 0.0, widest = 0.0;
@@ -364,14 +366,20 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
   for (int mirrored = 0; mirrored <= (options.mirroring ? 1 : 0); ++mirrored)
     for (int turn = 0; turn < turns; ++turn) symmetries.push_back(4 * mirrored + turn);
   std::vector<SearchPlan> plans;
-  auto plan_for = [&](PlacementRule rule, int angles) {
+  auto plan_for = [&](PlacementRule rule, int angles, bool square_turn = false) {
     SearchPlan plan;
     plan.rule = rule;
     plan.angles = angles;
+    plan.square_turn = square_turn;
     for (const PreparedChart& chart : prepared) {
-      const int frames = chart.area >= 0.01 * total_area ? std::min<int>(angles, chart.frames.size()) : 1;
+      std::vector<int> frames = {0};
+      if (chart.area >= 0.01 * total_area) {
+        for (int frame = 1; frame < std::min<int>(angles, chart.frames.size()); ++frame)
+          if (frame != chart.square_frame) frames.push_back(frame);
+        if (square_turn && chart.square_frame > 0) frames.push_back(chart.square_frame);
+      }
       std::vector<int> variations;
-      for (int frame = 0; frame < frames; ++frame)
+      for (const int frame : frames)
         for (const int symmetry : symmetries) variations.push_back(frame * kGridSymmetries + symmetry);
       plan.variations.push_back(std::move(variations));
     }
@@ -390,6 +398,12 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
   if (small && options.angles > 1 && options.rotation == ChartRotation::Free) {
     const size_t single = plans.size();
     for (size_t k = 0; k < single; ++k) plans.push_back(plan_for(plans[k].rule, options.angles));
+    // The paper's rule once more with the large charts also turned to their smallest bounding
+    // square: a long chart fits a square best about the diagonal. (On the shared meshes' charts
+    // this one plan gained nearly as much as the same with every rule: mean efficiency 0.647 vs
+    // 0.648 over 65 atlases, from 0.625.)
+    if (all || options.placement == PlacementChoice::Corner)
+      plans.push_back(plan_for(PlacementRule::Corner, 1, true));
   }
 
   RasterCache rasters(charts, prepared, symmetries);
@@ -501,6 +515,7 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
       {"layout",
        {{"rule", rule_names[static_cast<int>(plans[best.plan].rule)]},
         {"angles", plans[best.plan].angles},
+        {"square_turn", plans[best.plan].square_turn},
         {"order", best.order}}},
       {"texels_per_unit", best.scale * texture[0] / divisor.x()}};
   if (tiles > 1) report["efficiency_per_tile"] = tile_area;

@@ -58,7 +58,9 @@ struct GridPackerOptions {
   //! angles - 1 more splitting the quarter turn after it evenly, each then in the 4 (or 8) grid
   //! variations. More angles let charts nest into each other's concavities. Only charts holding
   //! at least 1 % of the area get them (small ones fill gaps in any turn); each rule is then
-  //! searched again with them.
+  //! searched again with them. With 1 < angles < 8 the paper's rule is searched once more with
+  //! those charts also offered the turn that gives them the smallest bounding square (a long
+  //! chart along the diagonal).
   int angles = 3;
   //! Above this many input faces (default 50000) only the paper's rule with one base angle is
   //! searched: the other rules and angles cost five to nine times its CPU time, which would take
