@@ -22,60 +22,82 @@ Vec2 transform_point(int variation, Vec2 p, int width, int height) {
 
 namespace {
 
-//! Appends the runs of a mask whose row t is row (flip_rows ? rows - 1 - t : t) of the row-major
-//! rows x cols array `source`, read right to left when `reverse`.
-void append_runs(const std::vector<std::uint8_t>& source, int rows, int cols, bool flip_rows, bool reverse,
-                 CellMask& mask) {
-  for (int t = 0; t < rows; ++t) {
-    const std::uint8_t* row = source.data() + static_cast<size_t>(flip_rows ? rows - 1 - t : t) * cols;
-    auto at = [&](int x) { return row[reverse ? cols - 1 - x : x] != 0; };
+//! The runs of the row-major rows x cols array `source`, row by row, left to right.
+CellMask run_encode(const std::vector<std::uint8_t>& source, int rows, int cols) {
+  CellMask mask;
+  mask.width = cols;
+  mask.height = rows;
+  for (int y = 0; y < rows; ++y) {
+    const std::uint8_t* row = source.data() + static_cast<size_t>(y) * cols;
     int x = 0;
     while (x < cols) {
-      if (!at(x)) {
+      if (!row[x]) {
         ++x;
         continue;
       }
       const int lo = x;
-      while (x < cols && at(x)) ++x;
-      mask.runs.push_back({t, lo, x - 1});
+      while (x < cols && row[x]) ++x;
+      mask.runs.push_back({y, lo, x - 1});
     }
   }
+  return mask;
+}
+
+//! `mask` with its rows in reverse order when `flip_rows` and each row read right to left when
+//! `reverse`, runs again row by row, left to right: O(runs).
+CellMask flipped(const CellMask& mask, bool flip_rows, bool reverse) {
+  std::vector<size_t> row_start(static_cast<size_t>(mask.height) + 1, 0);
+  for (const CellMask::Run& run : mask.runs) ++row_start[run.row + 1];
+  for (int y = 0; y < mask.height; ++y) row_start[y + 1] += row_start[y];
+  CellMask out;
+  out.width = mask.width;
+  out.height = mask.height;
+  out.runs.reserve(mask.runs.size());
+  for (int t = 0; t < mask.height; ++t) {
+    const int y = flip_rows ? mask.height - 1 - t : t;
+    const size_t begin = row_start[y], end = row_start[y + 1];
+    for (size_t k = 0; k < end - begin; ++k) {
+      const CellMask::Run& run = mask.runs[reverse ? end - 1 - k : begin + k];
+      out.runs.push_back(reverse ? CellMask::Run{t, mask.width - 1 - run.hi, mask.width - 1 - run.lo}
+                                 : CellMask::Run{t, run.lo, run.hi});
+    }
+  }
+  return out;
 }
 
 }  // namespace
 
 std::vector<CellMask> make_masks(const std::vector<std::uint8_t>& cells, int width, int height,
                                  const std::vector<int>& variations) {
-  // Each symmetry reads the cells (or their transpose, for odd quarter turns) row by row, with
-  // rows and columns flipped as transform_point moves the cells' centres: one sequential pass per
-  // mask instead of a scattered write per cell (a mask can have millions of cells).
-  std::vector<std::uint8_t> transposed;
+  // Each symmetry is the runs of the cells (or of their transpose, for odd quarter turns) with
+  // rows and columns flipped as transform_point moves the cells' centres, so only those two are
+  // read cell by cell (a mask can have millions of cells); the flips cost one pass over the runs.
+  CellMask straight, transposed;
   std::vector<CellMask> masks;
   masks.reserve(variations.size());
   for (const int variation : variations) {
     const int symmetry = variation % kGridSymmetries;
     const bool mirrored = symmetry >= 4, odd = symmetry % 2 == 1;
-    if (odd && transposed.empty()) {
-      transposed.assign(cells.size(), 0);
+    if (!odd && straight.width == 0) straight = run_encode(cells, height, width);
+    if (odd && transposed.width == 0) {
+      std::vector<std::uint8_t> turned(cells.size(), 0);
       for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
-          transposed[static_cast<size_t>(x) * height + y] = cells[static_cast<size_t>(y) * width + x];
+          turned[static_cast<size_t>(x) * height + y] = cells[static_cast<size_t>(y) * width + x];
+      transposed = run_encode(turned, width, height);
     }
-    CellMask& mask = masks.emplace_back();
-    mask.width = odd ? height : width;
-    mask.height = odd ? width : height;
     switch (symmetry % 4) {
       case 0:
-        append_runs(cells, height, width, false, mirrored, mask);
+        masks.push_back(flipped(straight, false, mirrored));
         break;
       case 1:
-        append_runs(transposed, width, height, mirrored, true, mask);
+        masks.push_back(flipped(transposed, mirrored, true));
         break;
       case 2:
-        append_runs(cells, height, width, true, !mirrored, mask);
+        masks.push_back(flipped(straight, true, !mirrored));
         break;
       default:
-        append_runs(transposed, width, height, !mirrored, false, mask);
+        masks.push_back(flipped(transposed, !mirrored, false));
         break;
     }
   }

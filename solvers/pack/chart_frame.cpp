@@ -133,6 +133,7 @@ PreparedChart prepare_chart(const ChartUV& chart, int index, ChartScale chart_sc
     for (int v : face) points.push_back(chart.uv[v]);
   }
   if (points.empty()) return prepared;
+  prepared.outline = chart_outline(chart, prepared.input_faces);
   double scale = 1.0;
   if (chart_scale == ChartScale::Uniform && uv_area > 0.0 && surface > 0.0) {
     scale = std::sqrt(surface / uv_area);
@@ -180,6 +181,12 @@ std::vector<std::uint8_t> rasterize_frame(const ChartUV& chart, const PreparedCh
   height = static_cast<int>(std::floor(frame.extent.y() * scale)) + 1;
   std::vector<std::uint8_t> cells(static_cast<size_t>(width) * height, 0);
   auto local = [&](int v) { return Vec2((frame.linear * chart.uv[v] - frame.origin) * scale); };
+  if (prepared.outline.oriented) {
+    std::vector<Vec2> points(chart.uv.size());
+    for (size_t v = 0; v < points.size(); ++v) points[v] = local(static_cast<int>(v));
+    rasterize_outline(prepared.outline, chart.chart.mesh, points, width, height, cells);
+    return cells;
+  }
   for (int f : prepared.input_faces) {
     const Face& face = chart.chart.mesh.faces[f];
     rasterize_conservative(local(face[0]), local(face[1]), local(face[2]), width, height,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/chart.hpp"
+#include "solvers/pack/chart_outline.hpp"
 
 namespace fa {
 
@@ -39,6 +40,7 @@ struct PreparedChart {
   bool rotated = false;            //!< frames[0] turns the chart
   int square_frame = -1;           //!< the frame turned to the smallest bounding square (box), if any
   std::vector<int> input_faces;
+  ChartOutline outline;  //!< of the input faces, for rasterizing them at each scale
 };
 
 //! Most base frames a chart gets (variation / 8 indexes them, cell_canvas's kMaxVariations).
@@ -52,7 +54,7 @@ PreparedChart prepare_chart(const ChartUV& chart, int index, ChartScale chart_sc
                             int angles, double aspect);
 
 //! The cells (row-major, width x height) that the input triangles of `chart` touch in `frame` at
-//! `scale` cells per local unit (conservative rasterization).
+//! `scale` cells per local unit (conservative rasterization; from the outline when it is oriented).
 std::vector<std::uint8_t> rasterize_frame(const ChartUV& chart, const PreparedChart& prepared,
                                           const ChartFrame& frame, double scale, int& width, int& height);
 

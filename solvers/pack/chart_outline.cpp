@@ -1,0 +1,93 @@
+#include "solvers/pack/chart_outline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "core/triangle_raster.hpp"
+
+namespace fa {
+
+ChartOutline chart_outline(const ChartUV& chart, const std::vector<int>& input_faces) {
+  ChartOutline outline;
+  const Mesh& mesh = chart.chart.mesh;
+  // Each edge as (smaller vertex, larger vertex, +1 when run from the smaller one), summed after
+  // sorting, so the chain does not depend on hashing.
+  std::vector<std::tuple<int, int, int>> directed;
+  directed.reserve(3 * input_faces.size());
+  bool positive = false, negative = false;
+  for (const int f : input_faces) {
+    const Face& face = mesh.faces[f];
+    const Vec2 &a = chart.uv[face[0]], &b = chart.uv[face[1]], &c = chart.uv[face[2]];
+    const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (area2 == 0.0) {
+      outline.degenerate_faces.push_back(f);
+      continue;
+    }
+    (area2 > 0.0 ? positive : negative) = true;
+    for (int k = 0; k < 3; ++k) {
+      const int u = face[k], v = face[(k + 1) % 3];
+      directed.emplace_back(std::min(u, v), std::max(u, v), u < v ? 1 : -1);
+    }
+  }
+  outline.oriented = !(positive && negative);
+  if (!outline.oriented) return outline;
+  std::sort(directed.begin(), directed.end());
+  for (size_t i = 0; i < directed.size();) {
+    const auto [lo, hi, ignored] = directed[i];
+    int sum = 0;
+    for (; i < directed.size() && std::get<0>(directed[i]) == lo && std::get<1>(directed[i]) == hi; ++i)
+      sum += std::get<2>(directed[i]);
+    if (sum > 0) outline.edges.push_back({lo, hi, sum});
+    if (sum < 0) outline.edges.push_back({hi, lo, -sum});
+  }
+  return outline;
+}
+
+void rasterize_outline(const ChartOutline& outline, const Mesh& mesh, const std::vector<Vec2>& points, int width,
+                       int height, std::vector<std::uint8_t>& cells) {
+  auto mark = [&](int x, int y) { cells[static_cast<size_t>(y) * width + x] = 1; };
+  for (const int f : outline.degenerate_faces) {
+    const Face& face = mesh.faces[f];
+    rasterize_conservative(points[face[0]], points[face[1]], points[face[2]], width, height, mark);
+  }
+  // Where the outline crosses each row's centre line y + 0.5 (half-open in y, so a vertex on the
+  // line is counted once), with the signed multiplicity of the crossing edge.
+  struct Crossing {
+    int row;
+    double x;
+    int winding;
+    bool operator<(const Crossing& other) const { return row != other.row ? row < other.row : x < other.x; }
+  };
+  std::vector<Crossing> crossings;
+  for (const ChartOutline::Edge& edge : outline.edges) {
+    const Vec2 &p = points[edge.from], &q = points[edge.to];
+    rasterize_conservative(p, q, q, width, height, mark);
+    const double low = std::min(p.y(), q.y()), high = std::max(p.y(), q.y());
+    const int first = std::max(0, static_cast<int>(std::ceil(low - 0.5)));
+    const int last = std::min(height - 1, static_cast<int>(std::ceil(high - 0.5)) - 1);
+    const int winding = q.y() > p.y() ? edge.multiplicity : -edge.multiplicity;
+    for (int y = first; y <= last; ++y) {
+      const double centre = y + 0.5;
+      if (!((p.y() <= centre) != (q.y() <= centre))) continue;
+      crossings.push_back({y, p.x() + (centre - p.y()) * (q.x() - p.x()) / (q.y() - p.y()), winding});
+    }
+  }
+  std::sort(crossings.begin(), crossings.end());
+  for (size_t i = 0; i + 1 < crossings.size(); ++i) {
+    int winding = 0;
+    const int row = crossings[i].row;
+    for (; i + 1 < crossings.size() && crossings[i + 1].row == row; ++i) {
+      winding += crossings[i].winding;
+      if (winding == 0) continue;
+      // Cells whose centre lies between this crossing and the next are inside.
+      const int x0 = std::max(0, static_cast<int>(std::ceil(crossings[i].x - 0.5)));
+      const int x1 = std::min(width - 1, static_cast<int>(std::floor(crossings[i + 1].x - 0.5)));
+      if (x0 <= x1)
+        std::fill(cells.begin() + static_cast<size_t>(row) * width + x0,
+                  cells.begin() + static_cast<size_t>(row) * width + x1 + 1, 1);
+    }
+  }
+}
+
+}  // namespace fa
