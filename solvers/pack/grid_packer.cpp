@@ -92,12 +92,13 @@ struct Attempt {
   //! of chart area to the M x M square (the packing efficiency once M is stretched onto [0,1]^2);
   //! with tiles, whose cells stay texels, the larger scale (more texels per unit of surface),
   //! then fewer tiles, then the smaller occupied square.
-  bool better_than(const Attempt& other, bool single_square) const {
+  //! In a single square, `margin` is the relative gain in density required.
+  bool better_than(const Attempt& other, bool single_square, double margin = 0.0) const {
     if (!fits) return false;
     if (!other.fits) return true;
     if (single_square)
       return cell_area / (std::max(1.0, 1.0 * used) * used_rows) >
-             other.cell_area / (std::max(1.0, 1.0 * other.used) * other.used_rows);
+             (1.0 + margin) * other.cell_area / (std::max(1.0, 1.0 * other.used) * other.used_rows);
     if (scale != other.scale) return scale > other.scale;
     return tiles != other.tiles ? tiles < other.tiles : used < other.used;
   }
@@ -410,8 +411,13 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
   const SearchInput input{charts, prepared, orders, options, max_tiles, single_square, rasters};
   Attempt best;
   int attempts = 0;
+  // Another plan's layout replaces the paper's (plan 0) only when denser by more than kPaperMargin:
+  // a smaller gain is the greedy search's noise, and it would trade the paper's layout for another
+  // at no gain in texels (on triple_vierbein a 0.04 % denser layout had 18 % more image error at 256).
+  constexpr double kPaperMargin = 0.005;
   auto keep_denser = [&](Attempt attempt) {
-    if (attempt.better_than(best, single_square)) best = std::move(attempt);
+    if (attempt.better_than(best, single_square, best.fits && best.plan == 0 ? kPaperMargin : 0.0))
+      best = std::move(attempt);
   };
   if (fixed_density && !prepared.empty()) {
     // A chart wider than a tile in its minimum-area rectangle's turn (the one every plan tries)
