@@ -8,12 +8,12 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <map>
 #include <numeric>
 #include <random>
 
 #include "core/errors.hpp"
 #include "solvers/pack/cell_canvas.hpp"
+#include "solvers/pack/raster_cache.hpp"
 
 namespace fa {
 namespace {
@@ -21,58 +21,6 @@ namespace {
 double signed_area(const Vec2& a, const Vec2& b, const Vec2& c) {
   return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
 }
-
-//! A chart rasterized at one scale: per base frame its cell box, per variation its mask.
-struct RasterizedChart {
-  std::vector<int> base_width, base_height;
-  std::vector<CellMask> masks;
-  std::vector<bool> frame_done;
-};
-
-//! The charts rasterized at each scale searched so far. The plans revisit scales (every plan after
-//! the first starts where the first ended) and share base frames (frame 0 is in every plan), so
-//! each frame of each chart is rasterized once per scale, with all its allowed symmetries.
-class RasterCache {
- public:
-  RasterCache(const std::vector<ChartUV>& charts, const std::vector<PreparedChart>& prepared,
-              std::vector<int> symmetries)
-      : charts_(charts), prepared_(prepared), symmetries_(std::move(symmetries)) {}
-
-  //! The rasters at `scale` with (at least) the masks of `variations` per prepared chart.
-  const std::vector<RasterizedChart>& at(double scale, const std::vector<std::vector<int>>& variations) {
-    std::vector<RasterizedChart>& rasters = rasters_[scale];
-    if (rasters.empty()) rasters.resize(prepared_.size());
-    tbb::parallel_for(0, static_cast<int>(prepared_.size()), [&](int i) {
-      RasterizedChart& raster = rasters[i];
-      const size_t frames = prepared_[i].frames.size();
-      if (raster.frame_done.empty()) {
-        raster.base_width.resize(frames);
-        raster.base_height.resize(frames);
-        raster.masks.resize(frames * kGridSymmetries);
-        raster.frame_done.resize(frames, false);
-      }
-      const size_t needed = std::min<size_t>(frames, variations[i].back() / kGridSymmetries + 1);
-      for (size_t f = 0; f < needed; ++f) {
-        if (raster.frame_done[f]) continue;
-        const std::vector<std::uint8_t> cells =
-            rasterize_frame(charts_[prepared_[i].index], prepared_[i], prepared_[i].frames[f], scale,
-                            raster.base_width[f], raster.base_height[f]);
-        std::vector<CellMask> masks =
-            make_masks(cells, raster.base_width[f], raster.base_height[f], symmetries_);
-        for (size_t k = 0; k < symmetries_.size(); ++k)
-          raster.masks[f * kGridSymmetries + symmetries_[k]] = std::move(masks[k]);
-        raster.frame_done[f] = true;
-      }
-    });
-    return rasters;
-  }
-
- private:
-  const std::vector<ChartUV>& charts_;
-  const std::vector<PreparedChart>& prepared_;
-  std::vector<int> symmetries_;  //!< the grid symmetries (variation % 8) allowed
-  std::map<double, std::vector<RasterizedChart>> rasters_;
-};
 
 struct Placement {
   int tile = 0, variation = 0, a = 0, b = 0;
