@@ -20,79 +20,136 @@ Vec2 transform_point(int variation, Vec2 p, int width, int height) {
   return p;
 }
 
-CellMask make_mask(const std::vector<std::uint8_t>& cells, int width, int height, int variation) {
+namespace {
+
+//! The runs of the row-major rows x cols array `source`, row by row, left to right.
+CellMask run_encode(const std::vector<std::uint8_t>& source, int rows, int cols) {
   CellMask mask;
-  const bool swapped = (variation % 4) % 2 == 1;
-  mask.width = swapped ? height : width;
-  mask.height = swapped ? width : height;
-  // Where transform_point takes the centre of cell (x, y), in integer arithmetic: a mask can have
-  // millions of cells.
-  const int symmetry = variation % kGridSymmetries;
-  const bool mirrored = symmetry >= 4;
-  std::vector<std::uint8_t> turned(static_cast<size_t>(mask.width) * mask.height, 0);
-  for (int y = 0; y < height; ++y)
-    for (int x0 = 0; x0 < width; ++x0) {
-      if (!cells[static_cast<size_t>(y) * width + x0]) continue;
-      const int x = mirrored ? width - 1 - x0 : x0;
-      int tx = x, ty = y;
-      switch (symmetry % 4) {
-        case 1:
-          tx = height - 1 - y, ty = x;
-          break;
-        case 2:
-          tx = width - 1 - x, ty = height - 1 - y;
-          break;
-        case 3:
-          tx = y, ty = width - 1 - x;
-          break;
-        default:
-          break;
-      }
-      turned[static_cast<size_t>(ty) * mask.width + tx] = 1;
-    }
-  for (int y = 0; y < mask.height; ++y) {
+  mask.width = cols;
+  mask.height = rows;
+  for (int y = 0; y < rows; ++y) {
+    const std::uint8_t* row = source.data() + static_cast<size_t>(y) * cols;
     int x = 0;
-    while (x < mask.width) {
-      if (!turned[static_cast<size_t>(y) * mask.width + x]) {
+    while (x < cols) {
+      if (!row[x]) {
         ++x;
         continue;
       }
       const int lo = x;
-      while (x < mask.width && turned[static_cast<size_t>(y) * mask.width + x]) ++x;
+      while (x < cols && row[x]) ++x;
       mask.runs.push_back({y, lo, x - 1});
     }
   }
   return mask;
 }
 
-Canvas::Canvas(int size)
-    : size_(size),
-      occupied_(static_cast<size_t>(size) * size, 0),
-      run_right_(static_cast<size_t>(size) * size) {
-  for (int y = 0; y < size; ++y) update_row(y);
+//! `mask` with its rows in reverse order when `flip_rows` and each row read right to left when
+//! `reverse`, runs again row by row, left to right: O(runs).
+CellMask flipped(const CellMask& mask, bool flip_rows, bool reverse) {
+  std::vector<size_t> row_start(static_cast<size_t>(mask.height) + 1, 0);
+  for (const CellMask::Run& run : mask.runs) ++row_start[run.row + 1];
+  for (int y = 0; y < mask.height; ++y) row_start[y + 1] += row_start[y];
+  CellMask out;
+  out.width = mask.width;
+  out.height = mask.height;
+  out.runs.reserve(mask.runs.size());
+  for (int t = 0; t < mask.height; ++t) {
+    const int y = flip_rows ? mask.height - 1 - t : t;
+    const size_t begin = row_start[y], end = row_start[y + 1];
+    for (size_t k = 0; k < end - begin; ++k) {
+      const CellMask::Run& run = mask.runs[reverse ? end - 1 - k : begin + k];
+      out.runs.push_back(reverse ? CellMask::Run{t, mask.width - 1 - run.hi, mask.width - 1 - run.lo}
+                                 : CellMask::Run{t, run.lo, run.hi});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<CellMask> make_masks(const std::vector<std::uint8_t>& cells, int width, int height,
+                                 const std::vector<int>& variations) {
+  // Each symmetry is the runs of the cells (or of their transpose, for odd quarter turns) with
+  // rows and columns flipped as transform_point moves the cells' centres, so only those two are
+  // read cell by cell (a mask can have millions of cells); the flips cost one pass over the runs.
+  CellMask straight, transposed;
+  std::vector<CellMask> masks;
+  masks.reserve(variations.size());
+  for (const int variation : variations) {
+    const int symmetry = variation % kGridSymmetries;
+    const bool mirrored = symmetry >= 4, odd = symmetry % 2 == 1;
+    if (!odd && straight.width == 0) straight = run_encode(cells, height, width);
+    if (odd && transposed.width == 0) {
+      std::vector<std::uint8_t> turned(cells.size(), 0);
+      for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+          turned[static_cast<size_t>(x) * height + y] = cells[static_cast<size_t>(y) * width + x];
+      transposed = run_encode(turned, width, height);
+    }
+    switch (symmetry % 4) {
+      case 0:
+        masks.push_back(flipped(straight, false, mirrored));
+        break;
+      case 1:
+        masks.push_back(flipped(transposed, mirrored, true));
+        break;
+      case 2:
+        masks.push_back(flipped(straight, true, !mirrored));
+        break;
+      default:
+        masks.push_back(flipped(transposed, !mirrored, false));
+        break;
+    }
+  }
+  return masks;
+}
+
+Canvas::Canvas(int width, int height)
+    : width_(width),
+      height_(height),
+      occupied_(static_cast<size_t>(width) * height, 0),
+      run_right_(static_cast<size_t>(width) * height) {
+  // Every row of an empty canvas is one free run.
+  for (int x = 0; x < width; ++x) run_right_[x] = width - x;
+  for (int y = 1; y < height; ++y)
+    std::copy(run_right_.begin(), run_right_.begin() + width, run_right_.begin() + static_cast<size_t>(y) * width);
+}
+
+int Canvas::rows_as_columns(int rows) const {
+  return static_cast<int>((static_cast<std::int64_t>(rows) * width_ + height_ - 1) / height_);
 }
 
 void Canvas::occupy(const CellMask& mask, int a, int b, int gutter) {
+  const int y_lo = std::max(0, b - gutter), y_hi = std::min(height_ - 1, b + mask.height - 1 + gutter);
+  if (y_hi < y_lo) return;
+  // Per canvas row, the span of cells this chart marks.
+  std::vector<int> span_lo(y_hi - y_lo + 1, width_), span_hi(y_hi - y_lo + 1, -1);
   for (const CellMask::Run& run : mask.runs) {
-    const int y0 = std::max(0, b + run.row - gutter), y1 = std::min(size_ - 1, b + run.row + gutter);
-    const int x0 = std::max(0, a + run.lo - gutter), x1 = std::min(size_ - 1, a + run.hi + gutter);
-    for (int y = y0; y <= y1; ++y)
-      std::fill(occupied_.begin() + static_cast<size_t>(y) * size_ + x0,
-                occupied_.begin() + static_cast<size_t>(y) * size_ + x1 + 1, 1);
+    const int y0 = std::max(0, b + run.row - gutter), y1 = std::min(height_ - 1, b + run.row + gutter);
+    const int x0 = std::max(0, a + run.lo - gutter), x1 = std::min(width_ - 1, a + run.hi + gutter);
+    if (x1 < x0) continue;
+    for (int y = y0; y <= y1; ++y) {
+      std::fill(occupied_.begin() + static_cast<size_t>(y) * width_ + x0,
+                occupied_.begin() + static_cast<size_t>(y) * width_ + x1 + 1, 1);
+      span_lo[y - y_lo] = std::min(span_lo[y - y_lo], x0);
+      span_hi[y - y_lo] = std::max(span_hi[y - y_lo], x1);
+    }
   }
-  for (int y = std::max(0, b - gutter); y <= std::min(size_ - 1, b + mask.height - 1 + gutter); ++y)
-    update_row(y);
+  for (int y = y_lo; y <= y_hi; ++y)
+    if (span_hi[y - y_lo] >= 0) update_row(y, span_lo[y - y_lo], span_hi[y - y_lo]);
 }
 
-void Canvas::update_row(int y) {
-  int run = 0;
-  for (int x = size_ - 1; x >= 0; --x) {
-    const size_t i = static_cast<size_t>(y) * size_ + x;
-    if (occupied_[i])
-      run = run < 0 ? run - 1 : -1;
-    else
-      run = run > 0 ? run + 1 : 1;
-    run_right_[i] = run;
+void Canvas::update_row(int y, int x0, int x1) {
+  // A cell's run depends only on the cells from it rightwards: right of x1 nothing changed, and
+  // left of x0 the runs change only as far as the run that reaches x0 extends (the first
+  // unchanged value leaves every value left of it unchanged too).
+  int* runs = run_right_.data() + static_cast<size_t>(y) * width_;
+  const std::uint8_t* cells = occupied_.data() + static_cast<size_t>(y) * width_;
+  int run = x1 + 1 < width_ ? runs[x1 + 1] : 0;
+  for (int x = x1; x >= 0; --x) {
+    run = cells[x] ? (run < 0 ? run - 1 : -1) : (run > 0 ? run + 1 : 1);
+    if (x < x0 && runs[x] == run) break;
+    runs[x] = run;
   }
 }
 
@@ -141,18 +198,20 @@ std::optional<CellPlacement> best_placement(const Canvas& canvas, const std::vec
                                             int floor) {
   const std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
   std::atomic<std::uint64_t> best{none};
-  const int size = canvas.size();
+  const int width = canvas.width(), height = canvas.height();
   tbb::parallel_for(0, static_cast<int>(variations.size()), [&](int vi) {
     const int variation = variations[vi];
     const CellMask& mask = masks[variation];
-    if (mask.width > size || mask.height > size || mask.runs.empty()) return;
-    tbb::parallel_for(tbb::blocked_range<int>(0, size - mask.height + 1, 16), [&](const auto& rows) {
+    if (mask.width > width || mask.height > height || mask.runs.empty()) return;
+    tbb::parallel_for(tbb::blocked_range<int>(0, height - mask.height + 1, 16), [&](const auto& rows) {
       size_t hint = 0;
       for (int b = rows.begin(); b != rows.end(); ++b) {
         const std::uint64_t current = best.load(std::memory_order_relaxed);
-        const int bound = current == none ? size : key_extent(current);
-        if (b + mask.height > bound) break;
-        const int a_max = (rule == PlacementRule::BottomLeft ? size : std::min(size, bound)) - mask.width;
+        const int top = b + mask.height, tall = canvas.rows_as_columns(top);
+        if (current != none && (rule == PlacementRule::BottomLeft ? top : tall) > key_extent(current)) break;
+        const int a_max =
+            (rule == PlacementRule::BottomLeft || current == none ? width : std::min(width, key_extent(current))) -
+            mask.width;
         int a = 0;
         while (a <= a_max) {
           const int next = test_position(canvas, mask, a, b, hint);
@@ -160,7 +219,7 @@ std::optional<CellPlacement> best_placement(const Canvas& canvas, const std::vec
             a = next;
             continue;
           }
-          const int corner = std::max(a + mask.width, b + mask.height), top = b + mask.height;
+          const int corner = std::max(a + mask.width, tall);
           const std::uint64_t key = rule == PlacementRule::Corner ? placement_key(corner, 0, variation, b, a)
                                     : rule == PlacementRule::BottomLeft
                                         ? placement_key(top, 0, variation, b, a)

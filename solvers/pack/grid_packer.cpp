@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -12,41 +13,13 @@
 
 #include "core/errors.hpp"
 #include "solvers/pack/cell_canvas.hpp"
+#include "solvers/pack/raster_cache.hpp"
 
 namespace fa {
 namespace {
 
 double signed_area(const Vec2& a, const Vec2& b, const Vec2& c) {
   return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
-}
-
-//! A chart rasterized at one scale: per base frame its cell box, per variation its mask.
-struct RasterizedChart {
-  std::vector<int> base_width, base_height;
-  std::vector<CellMask> masks;
-};
-
-std::vector<RasterizedChart> rasterize_charts(const std::vector<ChartUV>& charts,
-                                              const std::vector<PreparedChart>& prepared,
-                                              const std::vector<std::vector<int>>& variations, double scale) {
-  std::vector<RasterizedChart> rasters(prepared.size());
-  tbb::parallel_for(0, static_cast<int>(prepared.size()), [&](int i) {
-    RasterizedChart& raster = rasters[i];
-    const size_t frames = prepared[i].frames.size();
-    raster.base_width.resize(frames);
-    raster.base_height.resize(frames);
-    raster.masks.resize(frames * kGridSymmetries);
-    for (size_t f = 0; f < frames; ++f) {
-      if (static_cast<size_t>(variations[i].back() / kGridSymmetries) < f) break;
-      const std::vector<std::uint8_t> cells =
-          rasterize_frame(charts[prepared[i].index], prepared[i], prepared[i].frames[f], scale,
-                          raster.base_width[f], raster.base_height[f]);
-      for (int variation : variations[i])
-        if (static_cast<size_t>(variation / kGridSymmetries) == f)
-          raster.masks[variation] = make_mask(cells, raster.base_width[f], raster.base_height[f], variation);
-    }
-  });
-  return rasters;
 }
 
 struct Placement {
@@ -58,7 +31,8 @@ struct Attempt {
   double scale = 0.0;         //!< cells per local unit
   int tiles = 0;              //!< canvases used
   int width = 0, height = 0;  //!< of the occupied cells' box (over all tiles)
-  int used = 0;               //!< M = max(width, height): the side of the occupied square
+  int used = 0;               //!< M = max(width, height in columns): the occupied canvas-shaped box's width
+  double used_rows = 0.0;     //!< that box's height (M on a square canvas)
   double cell_area = 0.0;
   int plan = 0, order = 0;            //!< which search plan and placement order made it
   std::vector<Placement> placements;  //!< per prepared chart
@@ -66,12 +40,13 @@ struct Attempt {
   //! of chart area to the M x M square (the packing efficiency once M is stretched onto [0,1]^2);
   //! with tiles, whose cells stay texels, the larger scale (more texels per unit of surface),
   //! then fewer tiles, then the smaller occupied square.
-  bool better_than(const Attempt& other, bool single_square) const {
+  //! In a single square, `margin` is the relative gain in density required.
+  bool better_than(const Attempt& other, bool single_square, double margin = 0.0) const {
     if (!fits) return false;
     if (!other.fits) return true;
     if (single_square)
-      return cell_area / (std::max(1.0, 1.0 * used) * used) >
-             other.cell_area / (std::max(1.0, 1.0 * other.used) * other.used);
+      return cell_area / (std::max(1.0, 1.0 * used) * used_rows) >
+             (1.0 + margin) * other.cell_area / (std::max(1.0, 1.0 * other.used) * other.used_rows);
     if (scale != other.scale) return scale > other.scale;
     return tiles != other.tiles ? tiles < other.tiles : used < other.used;
   }
@@ -82,6 +57,7 @@ struct Attempt {
 Attempt pack_in_order(const std::vector<RasterizedChart>& rasters, const std::vector<int>& order,
                       const std::vector<std::vector<int>>& variations, PlacementRule rule,
                       const GridPackerOptions& options, int max_tiles) {
+  const std::array<int, 2> texture = texture_size(options);
   Attempt attempt;
   attempt.placements.resize(rasters.size());
   std::vector<Canvas> canvases;
@@ -93,7 +69,7 @@ Attempt pack_in_order(const std::vector<RasterizedChart>& rasters, const std::ve
       const bool fresh = tile == static_cast<int>(canvases.size());
       if (fresh) {
         if (tile == max_tiles) return attempt;
-        canvases.emplace_back(options.resolution);
+        canvases.emplace_back(texture[0], texture[1]);
       }
       found = best_placement(canvases[tile], raster.masks, variations[i], rule, attempt.used);
       if (!found && fresh) return attempt;  // a chart that does not fit an empty tile fits none
@@ -106,7 +82,8 @@ Attempt pack_in_order(const std::vector<RasterizedChart>& rasters, const std::ve
     canvases[placement.tile].occupy(mask, found->a, found->b, options.gutter);
     attempt.width = std::max(attempt.width, found->a + mask.width);
     attempt.height = std::max(attempt.height, found->b + mask.height);
-    attempt.used = std::max(attempt.width, attempt.height);
+    attempt.used = std::max(attempt.width, canvases.front().rows_as_columns(attempt.height));
+    attempt.used_rows = 1.0 * attempt.used * texture[1] / texture[0];
     attempt.tiles = std::max(attempt.tiles, placement.tile + 1);
   }
   attempt.fits = true;
@@ -117,6 +94,7 @@ Attempt pack_in_order(const std::vector<RasterizedChart>& rasters, const std::ve
 struct SearchPlan {
   PlacementRule rule = PlacementRule::Corner;
   int angles = 1;  //!< base angles of the large charts
+  bool square_turn = false;  //!< the large charts also turned to their smallest bounding square
   std::vector<std::vector<int>> variations;
 };
 
@@ -128,13 +106,13 @@ struct SearchInput {
   const GridPackerOptions& options;
   int max_tiles;
   bool single_square;
+  RasterCache& rasters;
 };
 
 //! The placement orders at one scale, each on its own canvases (in parallel); the densest
 //! layout wins, the earlier order on ties.
 Attempt pack_at_scale(const SearchInput& input, const SearchPlan& plan, double scale) {
-  const std::vector<RasterizedChart> rasters =
-      rasterize_charts(input.charts, input.prepared, plan.variations, scale);
+  const std::vector<RasterizedChart>& rasters = input.rasters.at(scale, plan.variations);
   double cell_area = 0.0;
   for (const PreparedChart& chart : input.prepared) cell_area += chart.area * scale * scale;
   std::vector<Attempt> candidates(input.orders.size());
@@ -159,7 +137,8 @@ Attempt pack_at_scale(const SearchInput& input, const SearchPlan& plan, double s
 //! layout that does not fit when none was found; `largest_scale` is the largest that fitted.
 Attempt search_scale(const SearchInput& input, const SearchPlan& plan, double scale, int budget,
                      int& attempts, double& largest_scale, Progress& progress) {
-  const double n = input.options.resolution;
+  const std::array<int, 2> texture = texture_size(input.options);
+  const double canvas_area = 1.0 * texture[0] * texture[1], n = std::sqrt(canvas_area);
   double total_area = 0.0;
   for (const PreparedChart& chart : input.prepared) total_area += chart.area;
   Attempt best, largest;  // the densest layout, and the one at the largest scale that fits
@@ -178,14 +157,16 @@ Attempt search_scale(const SearchInput& input, const SearchPlan& plan, double sc
     // fill the canvas's width first, so their box's area tells.
     const bool corner = plan.rule == PlacementRule::Corner;
     const double box =
-        std::max(1.0, corner ? 1.0 * largest.used * largest.used : 1.0 * largest.width * largest.height);
-    const bool full = input.single_square && (corner ? largest.used >= 0.985 * n : box >= 0.97 * n * n);
+        std::max(1.0, corner ? largest.used * largest.used_rows : 1.0 * largest.width * largest.height);
+    const bool full =
+        input.single_square && (corner ? largest.used >= 0.985 * texture[0] : box >= 0.97 * canvas_area);
     if (largest.fits && (full || failed_scale < largest.scale * 1.01 || round + 1 >= budget)) break;
     if (!largest.fits) {
       scale *= 0.85;
       if (scale * std::max(1e-300, std::sqrt(total_area)) < 1e-6)
         throw InputError("grid packer: " + std::to_string(input.prepared.size()) + " charts do not fit a " +
-                         std::to_string(input.options.resolution) + "^2 canvas with a gutter of " +
+                         std::to_string(texture[0]) + " x " + std::to_string(texture[1]) +
+                         " canvas with a gutter of " +
                          std::to_string(input.options.gutter) + " texels; raise the resolution");
     } else {
       // Grow towards the scale at which the occupied box would fill the canvas.
@@ -237,6 +218,12 @@ double input_uv_area(const std::vector<ChartUV>& charts) {
   return area;
 }
 
+std::array<int, 2> texture_size(const GridPackerOptions& options) {
+  const int shorter = static_cast<int>(std::lround(options.resolution / std::max(options.aspect, 1.0 / options.aspect)));
+  return options.aspect >= 1.0 ? std::array<int, 2>{options.resolution, shorter}
+                               : std::array<int, 2>{shorter, options.resolution};
+}
+
 GridPackerOptions read_grid_packer_options(OptionReader& reader) {
   GridPackerOptions options;
   reader.read("resolution", options.resolution);
@@ -247,6 +234,7 @@ GridPackerOptions read_grid_packer_options(OptionReader& reader) {
   reader.read("search_faces", options.search_faces);
   reader.read("tiles", options.tiles);
   reader.read("texels_per_unit", options.texels_per_unit);
+  reader.read("aspect", options.aspect);
   reader.read_choice(
       "rotation", options.rotation,
       {{"free", ChartRotation::Free}, {"quarter", ChartRotation::Quarter}, {"none", ChartRotation::None}});
@@ -262,8 +250,14 @@ GridPackerOptions read_grid_packer_options(OptionReader& reader) {
   };
   check(options.resolution >= 8 && options.resolution <= 16384,
         "resolution must be in [8, 16384], got " + std::to_string(options.resolution));
-  check(options.gutter >= 0 && options.gutter * 4 <= options.resolution,
-        "gutter must be in [0, resolution / 4], got " + std::to_string(options.gutter));
+  check(std::isfinite(options.aspect) && options.aspect >= 1.0 / 16 && options.aspect <= 16.0,
+        "aspect (texture width / height) must be in [1/16, 16], got " + std::to_string(options.aspect));
+  const std::array<int, 2> texture = texture_size(options);
+  const int shorter = std::min(texture[0], texture[1]);
+  check(shorter >= 8, "the texture's shorter side (resolution / aspect) must be >= 8 texels, got " +
+                          std::to_string(shorter));
+  check(options.gutter >= 0 && options.gutter * 4 <= shorter,
+        "gutter must be in [0, shorter texture side / 4], got " + std::to_string(options.gutter));
   check(options.orders >= 1 && options.orders <= 16,
         "orders must be in [1, 16], got " + std::to_string(options.orders));
   check(options.angles >= 1 && options.angles <= 8,
@@ -290,10 +284,12 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
         throw InputError("grid packer: chart " + std::to_string(c) + " has a non-finite uv");
   }
 
+  const std::array<int, 2> texture = texture_size(options);
   std::vector<PreparedChart> prepared;
   for (size_t c = 0; c < charts.size(); ++c) {
     PreparedChart chart =
-        prepare_chart(charts[c], static_cast<int>(c), options.chart_scale, options.rotation, options.angles);
+        prepare_chart(charts[c], static_cast<int>(c), options.chart_scale, options.rotation, options.angles,
+                      1.0 * texture[0] / texture[1]);
     if (!chart.input_faces.empty()) prepared.push_back(std::move(chart));
   }
   const std::vector<std::vector<int>> orders = placement_orders(prepared, options.orders);
@@ -302,7 +298,8 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
       options.tiles > 0 ? options.tiles : (fixed_density ? std::numeric_limits<int>::max() : 1);
   // One searched square is stretched onto [0,1]^2; tiles (or a given density) keep cells = texels.
   const bool single_square = max_tiles == 1 && !fixed_density;
-  const double n = options.resolution;
+  const double n = std::sqrt(1.0 * texture[0] * texture[1]);
+  const int longer = std::max(texture[0], texture[1]), shorter = std::min(texture[0], texture[1]);
   double total_area = 0.0, widest = 0.0;
   for (const PreparedChart& chart : prepared) {
     total_area += chart.area;
@@ -314,18 +311,25 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
   // are given to the charts holding at least 1 % of the area: small charts fill gaps in any turn,
   // and each angle costs a full scan of the canvas.
   const int turns = options.rotation == ChartRotation::None ? 1 : 4;
+  std::vector<int> symmetries;  // the grid symmetries allowed (variation % 8)
+  for (int mirrored = 0; mirrored <= (options.mirroring ? 1 : 0); ++mirrored)
+    for (int turn = 0; turn < turns; ++turn) symmetries.push_back(4 * mirrored + turn);
   std::vector<SearchPlan> plans;
-  auto plan_for = [&](PlacementRule rule, int angles) {
+  auto plan_for = [&](PlacementRule rule, int angles, bool square_turn = false) {
     SearchPlan plan;
     plan.rule = rule;
     plan.angles = angles;
+    plan.square_turn = square_turn;
     for (const PreparedChart& chart : prepared) {
-      const int frames = chart.area >= 0.01 * total_area ? std::min<int>(angles, chart.frames.size()) : 1;
+      std::vector<int> frames = {0};
+      if (chart.area >= 0.01 * total_area) {
+        for (int frame = 1; frame < std::min<int>(angles, chart.frames.size()); ++frame)
+          if (frame != chart.square_frame) frames.push_back(frame);
+        if (square_turn && chart.square_frame > 0) frames.push_back(chart.square_frame);
+      }
       std::vector<int> variations;
-      for (int frame = 0; frame < frames; ++frame)
-        for (int mirrored = 0; mirrored <= (options.mirroring ? 1 : 0); ++mirrored)
-          for (int turn = 0; turn < turns; ++turn)
-            variations.push_back(frame * kGridSymmetries + 4 * mirrored + turn);
+      for (const int frame : frames)
+        for (const int symmetry : symmetries) variations.push_back(frame * kGridSymmetries + symmetry);
       plan.variations.push_back(std::move(variations));
     }
     return plan;
@@ -343,22 +347,35 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
   if (small && options.angles > 1 && options.rotation == ChartRotation::Free) {
     const size_t single = plans.size();
     for (size_t k = 0; k < single; ++k) plans.push_back(plan_for(plans[k].rule, options.angles));
+    // The paper's rule once more with the large charts also turned to their smallest bounding
+    // square: a long chart fits a square best about the diagonal. (On the shared meshes' charts
+    // this one plan gained nearly as much as the same with every rule: mean efficiency 0.647 vs
+    // 0.648 over 65 atlases, from 0.625.)
+    if (all || options.placement == PlacementChoice::Corner)
+      plans.push_back(plan_for(PlacementRule::Corner, 1, true));
   }
 
-  const SearchInput input{charts, prepared, orders, options, max_tiles, single_square};
+  RasterCache rasters(charts, prepared, symmetries);
+  const SearchInput input{charts, prepared, orders, options, max_tiles, single_square, rasters};
   Attempt best;
   int attempts = 0;
+  // Another plan's layout replaces the paper's (plan 0) only when denser by more than kPaperMargin:
+  // a smaller gain is the greedy search's noise, and it would trade the paper's layout for another
+  // at no gain in texels (on triple_vierbein a 0.04 % denser layout had 18 % more image error at 256).
+  constexpr double kPaperMargin = 0.005;
   auto keep_denser = [&](Attempt attempt) {
-    if (attempt.better_than(best, single_square)) best = std::move(attempt);
+    if (attempt.better_than(best, single_square, best.fits && best.plan == 0 ? kPaperMargin : 0.0))
+      best = std::move(attempt);
   };
   if (fixed_density && !prepared.empty()) {
     // A chart wider than a tile in its minimum-area rectangle's turn (the one every plan tries)
     // would fit no tile; found before rasterizing it at that density.
     for (const PreparedChart& chart : prepared)
-      if (std::floor(chart.frames.front().extent.maxCoeff() * options.texels_per_unit) + 1 > n)
+      if (std::floor(chart.frames.front().extent.maxCoeff() * options.texels_per_unit) + 1 > longer ||
+          std::floor(chart.frames.front().extent.minCoeff() * options.texels_per_unit) + 1 > shorter)
         throw InputError("grid packer: at texels_per_unit " + std::to_string(options.texels_per_unit) +
                          " chart " + std::to_string(chart.index) + " is wider than a " +
-                         std::to_string(options.resolution) +
+                         std::to_string(texture[0]) + " x " + std::to_string(texture[1]) +
                          " texel tile; lower texels_per_unit or raise resolution");
     for (size_t k = 0; k < plans.size(); ++k) {
       ++attempts;
@@ -374,7 +391,7 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
     const int tiles = std::min(max_tiles, 1000);
     double scale = total_area > 0.0 ? std::sqrt(0.5 * tiles * n * n / total_area) : 1.0;
     // Thin charts have little area for their extent: start where the widest one fits the canvas.
-    if (widest > 0.0) scale = std::min(scale, n / widest);
+    if (widest > 0.0) scale = std::min(scale, longer / widest);
     double first_largest = 0.0;
     for (size_t k = 0; k < plans.size(); ++k) {
       // Later plans start where the first one ended, which saves most of its search.
@@ -387,11 +404,13 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
     }
     if (!best.fits)
       throw InputError("grid packer: could not fit " + std::to_string(prepared.size()) +
-                       " charts at resolution " + std::to_string(options.resolution));
+                       " charts on a " + std::to_string(texture[0]) + " x " + std::to_string(texture[1]) +
+                       " texture");
   }
 
-  const double used = std::max(1, best.used);
-  const double divisor = single_square ? used : n;
+  // One searched box is stretched onto [0,1]^2, keeping the texture's shape; tiles keep cells = texels.
+  const Vec2 divisor = single_square ? Vec2(std::max(1.0, 1.0 * best.used), std::max(1.0, best.used_rows))
+                                     : Vec2(1.0 * texture[0], 1.0 * texture[1]);
   int mirrored = 0, turned = 0;
   std::vector<bool> placed(charts.size(), false);
   for (size_t i = 0; i < prepared.size(); ++i) {
@@ -407,7 +426,9 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
     for (Vec2& uv : charts[chart.index].uv) {
       const Vec2 local = (frame.linear * uv - frame.origin) * best.scale;
       const Vec2 cell = transform_point(placement.variation, local, base_width, base_height);
-      uv = ((cell + Vec2(placement.a, placement.b)) / divisor + tile_lo).cwiseMax(tile_lo).cwiseMin(tile_hi);
+      uv = ((cell + Vec2(placement.a, placement.b)).cwiseQuotient(divisor) + tile_lo)
+               .cwiseMax(tile_lo)
+               .cwiseMin(tile_hi);
     }
     placed[chart.index] = true;
   }
@@ -448,9 +469,11 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
       {"layout",
        {{"rule", rule_names[static_cast<int>(plans[best.plan].rule)]},
         {"angles", plans[best.plan].angles},
+        {"square_turn", plans[best.plan].square_turn},
         {"order", best.order}}},
-      {"texels_per_unit", best.scale * n / divisor}};
+      {"texels_per_unit", best.scale * texture[0] / divisor.x()}};
   if (tiles > 1) report["efficiency_per_tile"] = tile_area;
+  if (texture[0] != texture[1]) report["texture_size"] = texture;
   return report;
 }
 
