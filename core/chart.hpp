@@ -43,6 +43,10 @@ Chart make_chart(TrackedMesh mesh, std::string profile, int region);
 struct Segmentation {
   std::vector<Chart> charts;
   std::vector<std::array<int, 2>> cut_edges;  //!< vertex pairs of the segmented mesh
+  //! A distortion budget the segmenter asks for these charts (apps/pipeline/chart_budget.hpp: a
+  //! chart above it is split once unfolded; the smaller of this and `segmenter.max_stretch` holds
+  //! where both are set). 0: none (the feature segmenter sets it for man-made components).
+  double max_stretch = 0.0;
   nlohmann::json diagnostics = nlohmann::json::object();  //!< counts, warnings, per-stage figures
 };
 

@@ -9,12 +9,19 @@
 #include "core/errors.hpp"
 #include "core/topology.hpp"
 #include "core/tracked_submesh.hpp"
+#include "segmenters/crease_profile.hpp"
 #include "segmenters/disk_cut.hpp"
 
 namespace fa {
 namespace {
 
 double cos_degrees(double degrees) { return std::cos(degrees * std::numbers::pi / 180.0); }
+
+// Twice the area times the unit normal of face f.
+Vec3 area_normal(const Mesh& mesh, int f) {
+  const Face& face = mesh.faces[f];
+  return (mesh.positions[face[1]] - mesh.positions[face[0]]).cross(mesh.positions[face[2]] - mesh.positions[face[0]]);
+}
 
 // Per face its region, grown from the largest faces first across edges that are not sharp, each
 // region within its cone. Faces without a normal (zero area) go to a region next to them.
@@ -23,9 +30,7 @@ std::vector<int> grow_regions(const Mesh& mesh, const Topology& topology, const 
   std::vector<Vec3> normal(n);
   std::vector<double> area(n);
   for (int f = 0; f < n; ++f) {
-    const Face& face = mesh.faces[f];
-    const Vec3 cross = (mesh.positions[face[1]] - mesh.positions[face[0]])
-                           .cross(mesh.positions[face[2]] - mesh.positions[face[0]]);
+    const Vec3 cross = area_normal(mesh, f);
     area[f] = cross.norm();
     normal[f] = area[f] > 0.0 ? Vec3(cross / area[f]) : Vec3::Zero();
   }
@@ -73,21 +78,11 @@ std::vector<int> grow_regions(const Mesh& mesh, const Topology& topology, const 
 // The largest |2π − Σ 3D corner angles| over the inner (not boundary) vertices of `mesh`.
 double angle_defect_at_inner_vertices(const Mesh& mesh) {
   const Topology topology = build_topology(mesh);
-  std::vector<double> angle(mesh.positions.size(), 0.0);
-  for (const Face& face : mesh.faces)
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 a = mesh.positions[face[(k + 1) % 3]] - mesh.positions[face[k]];
-      const Vec3 b = mesh.positions[face[(k + 2) % 3]] - mesh.positions[face[k]];
-      const double norms = a.norm() * b.norm();
-      if (norms > 0.0) angle[face[k]] += std::acos(std::clamp(a.dot(b) / norms, -1.0, 1.0));
-    }
-  std::vector<char> on_boundary(mesh.positions.size(), 0);
-  for (int e = 0; e < topology.num_edges(); ++e)
-    if (topology.is_boundary_edge(e)) on_boundary[topology.edges[e][0]] = on_boundary[topology.edges[e][1]] = 1;
+  const std::vector<double> defect = vertex_angle_defects(mesh);
+  const std::vector<char> on_boundary = boundary_vertices(topology);
   double worst = 0.0;
   for (int v = 0; v < static_cast<int>(mesh.positions.size()); ++v)
-    if (!on_boundary[v] && topology.vertex_faces.row_size(v) > 0)
-      worst = std::max(worst, std::abs(2.0 * std::numbers::pi - angle[v]));
+    if (!on_boundary[v] && topology.vertex_faces.row_size(v) > 0) worst = std::max(worst, std::abs(defect[v]));
   return worst;
 }
 
@@ -130,7 +125,84 @@ void merge_developable_regions(const Mesh& mesh, const Topology& topology, const
       if (merged) break;
     }
   }
-  // Labels 0 .. count-1 again, in order of first face.
+}
+
+// The smallest cosine between a face's normal and the faces' area-weighted mean normal: the
+// faces' normal cone.
+double normal_cone_cosine(const Mesh& mesh, std::span<const int> faces) {
+  Vec3 sum = Vec3::Zero();
+  for (int f : faces) sum += area_normal(mesh, f);
+  if (!(sum.norm() > 0.0)) return -1.0;
+  const Vec3 axis = sum.normalized();
+  double worst = 1.0;
+  for (int f : faces) {
+    const Vec3 n = area_normal(mesh, f);
+    if (n.norm() > 0.0) worst = std::min(worst, axis.dot(n.normalized()));
+  }
+  return worst;
+}
+
+// Regions under `small_region_share` of the component's area, smallest first, join the neighbour
+// they share the longest border with among those where the union keeps the larger region's Euler
+// characteristic (a disk stays a disk, a plate with holes keeps its holes) and all its normals
+// within `merge_cone_degrees` of their mean: a height field over that plane, which unfolds without
+// folding and with little stretch. Fillets, chamfers and the slivers that a coarse tessellation
+// leaves between creases cost a chart and a seam each otherwise.
+void merge_small_regions(const Mesh& mesh, const Topology& topology, const CreaseChartOptions& options,
+                         std::vector<int>& label) {
+  const double cone = cos_degrees(options.merge_cone_degrees);
+  double total = 0.0;
+  for (int f = 0; f < mesh.num_faces(); ++f) total += face_area(mesh, f);
+  std::vector<char> stuck;
+  for (bool merged = true; merged;) {
+    merged = false;
+    const int regions = *std::max_element(label.begin(), label.end()) + 1;
+    stuck.resize(regions, 0);
+    std::vector<double> area(regions, 0.0);
+    std::vector<std::vector<int>> faces(regions);
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+      area[label[f]] += face_area(mesh, f);
+      faces[label[f]].push_back(f);
+    }
+    std::vector<int> order;
+    for (int r = 0; r < regions; ++r)
+      if (!faces[r].empty() && !stuck[r] && area[r] < options.small_region_share * total) order.push_back(r);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return area[a] < area[b]; });
+    for (int r : order) {
+      std::vector<std::pair<double, int>> border;  // (minus shared length, neighbour)
+      for (int f : faces[r])
+        for (int k = 0; k < 3; ++k) {
+          const int g = topology.face_neighbors[f][k];
+          if (g < 0 || label[g] == r) continue;
+          const auto& [a, b] = topology.edges[topology.face_edges[f][k]];
+          border.push_back({-(mesh.positions[a] - mesh.positions[b]).norm(), label[g]});
+        }
+      std::sort(border.begin(), border.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+      std::vector<std::pair<double, int>> shared;
+      for (const auto& [length, q] : border)
+        if (!shared.empty() && shared.back().second == q) shared.back().first += length;
+        else shared.push_back({length, q});
+      std::stable_sort(shared.begin(), shared.end());
+      for (const auto& [length, q] : shared) {
+        std::vector<int> both = faces[q];
+        both.insert(both.end(), faces[r].begin(), faces[r].end());
+        if (normal_cone_cosine(mesh, both) < cone) continue;
+        const int larger = area[q] >= area[r] ? q : r;
+        if (euler_characteristic(extract_submesh(mesh, both).mesh) <
+            euler_characteristic(extract_submesh(mesh, faces[larger]).mesh))
+          continue;
+        for (int f : faces[r]) label[f] = q;
+        merged = true;
+        break;
+      }
+      if (merged) break;
+      stuck[r] = 1;
+    }
+  }
+}
+
+// Labels 0 .. count-1 again, in order of first face.
+void renumber_regions(std::vector<int>& label) {
   std::vector<int> renumber(*std::max_element(label.begin(), label.end()) + 1, -1);
   int count = 0;
   for (int& l : label) {
@@ -146,6 +218,10 @@ std::optional<Segmentation> segment_by_creases(const Mesh& component, const Crea
   std::vector<int> label = grow_regions(component, topology, options);
   const int grown = *std::max_element(label.begin(), label.end()) + 1;
   if (options.developable_degrees > 0.0) merge_developable_regions(component, topology, options, label);
+  renumber_regions(label);
+  const int developable = *std::max_element(label.begin(), label.end()) + 1;
+  if (options.small_region_share > 0.0) merge_small_regions(component, topology, options, label);
+  renumber_regions(label);
   const int regions = *std::max_element(label.begin(), label.end()) + 1;
 
   std::vector<std::array<int, 2>> cut;
@@ -184,7 +260,8 @@ std::optional<Segmentation> segment_by_creases(const Mesh& component, const Crea
   }
   segmentation.cut_edges = std::move(cut);
   segmentation.diagnostics = {{"crease_regions", grown},
-                              {"developable_unions", regions},
+                              {"developable_unions", developable},
+                              {"after_small_regions_merged", regions},
                               {"crease_regions_cut_to_disks", regions_cut},
                               {"charts", segmentation.charts.size()}};
   return segmentation;

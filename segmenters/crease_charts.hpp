@@ -27,6 +27,12 @@ struct CreaseChartOptions {
   //! 360° of surface angle within this many degrees (default 1; 0 never): such a union unfolds
   //! without stretch, so the join saves a chart and its seam for nothing.
   double developable_degrees = 1.0;
+  //! Regions under this share of the component's area are then joined to a neighbour (default
+  //! 0.02; 0 never) ...
+  double small_region_share = 0.02;
+  //! ... where the union keeps the larger region's Euler characteristic and all its normals stay
+  //! within this many degrees of their mean (default 60).
+  double merge_cone_degrees = 60.0;
 };
 
 //! The charts of `component` (connected, oriented, manifold), grown region by region from the

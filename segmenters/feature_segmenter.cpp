@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <string>
 
 #include "core/close_boundaries.hpp"
@@ -45,6 +46,16 @@ FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
   reader.read("crease_degrees", options.creases.crease_degrees);
   reader.read("cone_degrees", options.creases.cone_degrees);
   reader.read("developable_degrees", options.creases.developable_degrees);
+  reader.read("small_region_share", options.creases.small_region_share);
+  reader.read("merge_cone_degrees", options.creases.merge_cone_degrees);
+  reader.read_choice("man_made_charts", options.man_made_charts,
+                     {{"split", FeatureSegmenterOptions::ManMadeCharts::Split},
+                      {"creases", FeatureSegmenterOptions::ManMadeCharts::Creases},
+                      {"paper", FeatureSegmenterOptions::ManMadeCharts::Paper}});
+  reader.read("man_made_max_stretch", options.man_made_max_stretch);
+  reader.read("man_made_flat_share", options.man_made.min_flat_share);
+  reader.read("man_made_sharp_share", options.man_made.min_sharp_share);
+  reader.read("coplanar_degrees", options.man_made.flat_degrees);
   reader.read("min_chart_faces", options.min_chart_faces);
 
   OptionReader agd(reader.child("agd"), reader.where() + ".agd");
@@ -63,12 +74,25 @@ FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
   options.seams = SeamStraighteningOptions::read(reader);
 
   for (const auto& [key, degrees] : {std::pair{"crease_degrees", options.creases.crease_degrees},
-                                     std::pair{"cone_degrees", options.creases.cone_degrees}})
+                                     std::pair{"cone_degrees", options.creases.cone_degrees},
+                                     std::pair{"merge_cone_degrees", options.creases.merge_cone_degrees}})
     if (!(degrees > 0.0 && degrees <= 180.0))
       throw ConfigError(reader.where() + ": " + key + " must be in (0, 180] degrees; got " + std::to_string(degrees));
   if (!(options.creases.developable_degrees >= 0.0 && options.creases.developable_degrees <= 180.0))
     throw ConfigError(reader.where() + ": developable_degrees must be in [0, 180]; got " +
                       std::to_string(options.creases.developable_degrees));
+  for (const auto& [key, share] : {std::pair{"small_region_share", options.creases.small_region_share},
+                                    std::pair{"man_made_flat_share", options.man_made.min_flat_share},
+                                    std::pair{"man_made_sharp_share", options.man_made.min_sharp_share}})
+    if (!(share >= 0.0 && share <= 1.0))
+      throw ConfigError(reader.where() + ": " + key + " must be in [0, 1]; got " + std::to_string(share));
+  if (!(options.man_made.flat_degrees >= 0.0 && options.man_made.flat_degrees <= 180.0))
+    throw ConfigError(reader.where() + ": coplanar_degrees must be in [0, 180]; got " +
+                      std::to_string(options.man_made.flat_degrees));
+  if (!(options.man_made_max_stretch >= 0.0) || !std::isfinite(options.man_made_max_stretch))
+    throw ConfigError(reader.where() + ": man_made_max_stretch must be a number >= 0 (0: no budget); got " +
+                      std::to_string(options.man_made_max_stretch));
+  options.man_made.crease_degrees = options.creases.crease_degrees;
   if (features.threshold <= 1.0) throw ConfigError(reader.where() + ": feature_threshold must be > 1");
   if (features.region.bands < 3) throw ConfigError(reader.where() + ": bands must be >= 3");
   if (features.region.smoothing_passes < 0) throw ConfigError(reader.where() + ": gaussian_passes must be >= 0");
@@ -129,6 +153,29 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
     diagnostics["charts"] = segmentation.charts.size();
     diagnostics["seconds"] = seconds_since(start);
     return segmentation;
+  }
+
+  if (options.man_made_charts != FeatureSegmenterOptions::ManMadeCharts::Paper) {
+    const CreaseProfile profile = measure_crease_profile(component, build_topology(component), options.man_made);
+    diagnostics["crease_profile"] = {{"flat_share", profile.flat_share},
+                                     {"sharp_share", profile.sharp_share},
+                                     {"man_made", profile.man_made}};
+    if (profile.man_made && options.man_made_charts == FeatureSegmenterOptions::ManMadeCharts::Creases) {
+      progress.report("crease charts", 0.0);
+      if (std::optional<Segmentation> by_creases = segment_by_creases(component, options.creases)) {
+        diagnostics["crease_charts"] = std::move(by_creases->diagnostics);
+        diagnostics["man_made_charts"] = "creases";
+        diagnostics["charts"] = by_creases->charts.size();
+        diagnostics["seconds"] = seconds_since(start);
+        by_creases->diagnostics = std::move(diagnostics);
+        return std::move(*by_creases);
+      }
+    }
+    // The paper's charts from here; a man-made component's with their distortion budget.
+    if (profile.man_made) {
+      segmentation.max_stretch = options.man_made_max_stretch;
+      diagnostics["man_made_charts"] = "split";
+    }
   }
 
   TrackedMesh surface = TrackedMesh::from_input(component);

@@ -12,6 +12,7 @@
 #include "core/options.hpp"
 #include "core/progress.hpp"
 #include "segmenters/crease_charts.hpp"
+#include "segmenters/crease_profile.hpp"
 #include "segmenters/feature_identification.hpp"
 #include "segmenters/patch_creation.hpp"
 #include "segmenters/seam_straightening.hpp"
@@ -35,6 +36,19 @@ struct FeatureSegmenterOptions {
   enum class SmallComponents { Creases, DiskCut };
   SmallComponents small_components = SmallComponents::Creases;
   CreaseChartOptions creases;
+  //! Larger components that look man-made (measure_crease_profile: options `man_made_flat_share`,
+  //! `man_made_sharp_share`, `coplanar_degrees`) get, by default (`split`), the paper's charts with
+  //! a distortion budget of `man_made_max_stretch` (Segmentation::max_stretch: the pipeline splits
+  //! every chart above it once unfolded, apps/pipeline/chart_budget.hpp); or with `creases` the
+  //! crease charts of segment_by_creases (the paper's where a region cannot be made a disk); or
+  //! with `paper` the paper's charts as any other component. The diagnostics give both shares and
+  //! the choice. bench/RESULTS.md, "Man-made models", has the measurements behind the defaults.
+  enum class ManMadeCharts { Split, Creases, Paper };
+  ManMadeCharts man_made_charts = ManMadeCharts::Split;
+  //! The distortion budget (GL mean E of a chart, as `segmenter.max_stretch`) of a man-made
+  //! component's charts with `man_made_charts: split` (default 0.15).
+  double man_made_max_stretch = 0.15;
+  CreaseProfileOptions man_made;
   //! Charts with fewer input faces are glued to a neighbouring chart when the union stays a disk
   //! (merge_small_charts): the pieces of one or two triangles that filler trimming splits off. 0 or
   //! 1 keeps every chart.
@@ -46,7 +60,10 @@ struct FeatureSegmenterOptions {
   //! Reads the YAML `segmenter` section: feature_threshold, bands, gaussian_passes, epsilon,
   //! smoothing_rounds, min_jump, first_peak, max_feature_area, min_feature_area, min_faces, max_features,
   //! min_piece_samples, recut_features, alpha, baseball, min_component_faces, small_components
-  //! (creases | disk-cut), crease_degrees, cone_degrees, developable_degrees, min_chart_faces,
+  //! (creases | disk-cut), crease_degrees, cone_degrees, developable_degrees, small_region_share,
+  //! merge_cone_degrees, man_made_charts
+  //! (split | creases | paper), man_made_max_stretch, man_made_flat_share, man_made_sharp_share,
+  //! coplanar_degrees, min_chart_faces,
   //! agd: {n, sources, solver}, filler: {subdivisions, smoothing_iterations},
   //! seams: {straighten, band_rings, rounds}.
   static FeatureSegmenterOptions read(OptionReader& reader);

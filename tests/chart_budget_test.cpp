@@ -256,6 +256,24 @@ TEST(ChartBudgetOptions, BadBudgetsNameTheirKey) {
   EXPECT_DOUBLE_EQ(section.segmenter["alpha"].as<double>(), 1.2);
 }
 
+// A chart's own budget (the segmenter's, for man-made components) and the user's T: the smaller
+// holds where both are set, either alone where one is, and none turns the budget on by itself.
+TEST(ChartBudgetOptions, ChartsOwnBudgetAndTheUsersTheSmallerHolds) {
+  UnfoldedChart chart;
+  ChartBudgetOptions options;
+  EXPECT_EQ(chart_max_stretch(chart, options), 0.0);
+  EXPECT_FALSE(chart_budget_applies({chart}, options));
+  chart.max_stretch = 0.15;
+  EXPECT_DOUBLE_EQ(chart_max_stretch(chart, options), 0.15);
+  EXPECT_TRUE(chart_budget_applies({chart}, options));
+  options.max_stretch = 0.3;
+  EXPECT_DOUBLE_EQ(chart_max_stretch(chart, options), 0.15);
+  options.max_stretch = 0.1;
+  EXPECT_DOUBLE_EQ(chart_max_stretch(chart, options), 0.1);
+  chart.max_stretch = 0.0;
+  EXPECT_DOUBLE_EQ(chart_max_stretch(chart, options), 0.1);
+}
+
 // A configuration without a segmenter section hands over the node yaml-cpp gives for a missing
 // key: a ConfigError of the registry, not yaml-cpp's InvalidNode (found by fuzz_configuration).
 TEST(ChartBudgetOptions, MissingSegmenterSectionIsAConfigError) {

@@ -62,6 +62,10 @@ double mean_stretch(std::span<const UnfoldedChart> pieces) {
   return area > 0.0 ? weighted / area : 0.0;
 }
 
+bool any_own_budget(const std::vector<UnfoldedChart>& charts) {
+  return std::any_of(charts.begin(), charts.end(), [](const UnfoldedChart& c) { return c.max_stretch > 0.0; });
+}
+
 // Splits every chart above the distortion budget until none is left to split; returns the number
 // of rounds, charts split and charts left above it because no split was possible.
 nlohmann::json split_over_budget(std::vector<UnfoldedChart>& charts, const ChartBudgetOptions& options,
@@ -73,7 +77,8 @@ nlohmann::json split_over_budget(std::vector<UnfoldedChart>& charts, const Chart
     std::vector<std::vector<std::vector<Chart>>> tries(charts.size());
     std::vector<UnfoldRequest> requests;
     for (size_t c = 0; c < charts.size(); ++c) {
-      if (settled[c] || charts[c].stretch <= options.max_stretch) continue;
+      const double budget = chart_max_stretch(charts[c], options);
+      if (settled[c] || !(budget > 0.0) || charts[c].stretch <= budget) continue;
       if (charts[c].uv.chart.num_input_faces() < options.min_split_faces) {
         settled[c] = 1;
         continue;
@@ -112,6 +117,7 @@ nlohmann::json split_over_budget(std::vector<UnfoldedChart>& charts, const Chart
       ++split;
       for (UnfoldedChart& piece : best) {
         piece.origin = "split";
+        piece.max_stretch = charts[c].max_stretch;
         next.push_back(std::move(piece));
         next_settled.push_back(0);
       }
@@ -120,7 +126,10 @@ nlohmann::json split_over_budget(std::vector<UnfoldedChart>& charts, const Chart
     settled = std::move(next_settled);
   }
   int above = 0;
-  for (const UnfoldedChart& chart : charts) above += chart.stretch > options.max_stretch ? 1 : 0;
+  for (const UnfoldedChart& chart : charts) {
+    const double budget = chart_max_stretch(chart, options);
+    above += budget > 0.0 && chart.stretch > budget ? 1 : 0;
+  }
   return {{"split_rounds", rounds}, {"charts_split", split}, {"charts_above_max_stretch", above}};
 }
 
@@ -294,12 +303,21 @@ double chart_stretch(const ChartUV& chart, const ChartBudgetOptions& options) {
   return options.statistic == StretchStatistic::Mean ? stats.metrics.front().mean : stats.metrics.front().p95;
 }
 
+double chart_max_stretch(const UnfoldedChart& chart, const ChartBudgetOptions& options) {
+  if (chart.max_stretch > 0.0 && options.max_stretch > 0.0) return std::min(chart.max_stretch, options.max_stretch);
+  return std::max(chart.max_stretch, options.max_stretch);
+}
+
+bool chart_budget_applies(const std::vector<UnfoldedChart>& charts, const ChartBudgetOptions& options) {
+  return options.active() || any_own_budget(charts);
+}
+
 nlohmann::json apply_chart_budget(std::vector<UnfoldedChart>& charts, const ChartBudgetOptions& options,
                                   const UnfoldBatch& unfold, int& next_number) {
   const auto start = std::chrono::steady_clock::now();
   nlohmann::json report = options.to_json();
   report["charts_before"] = charts.size();
-  if (options.max_stretch > 0.0) report.update(split_over_budget(charts, options, unfold, next_number));
+  if (options.max_stretch > 0.0 || any_own_budget(charts)) report.update(split_over_budget(charts, options, unfold, next_number));
   if (options.max_charts > 0) report.update(merge_to_chart_budget(charts, options, unfold, next_number));
   report["charts_after"] = charts.size();
   report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

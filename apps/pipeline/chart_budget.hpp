@@ -89,6 +89,9 @@ struct UnfoldedChart {
   std::string failure;      //!< the parameterizer's error; empty when it succeeded
   std::string origin = "segmenter";  //!< "segmenter", "split" (a piece) or "merged" (a union)
   double stretch = 0.0;     //!< chart_stretch() under the budget's metric and statistic
+  //! The segmenter's distortion budget for this chart (Segmentation::max_stretch; pieces of a split
+  //! keep it); 0: only `max_stretch` of the options.
+  double max_stretch = 0.0;
 };
 
 //! Unfolds the requested charts (results in request order, whatever the number of threads).
@@ -97,6 +100,14 @@ using UnfoldBatch = std::function<std::vector<UnfoldedChart>(const std::vector<U
 //! The stretch of one unfolded chart by `options.metric` and `options.statistic` over its input
 //! triangles, with its own ρ (eq. 16); 0 for a chart without measurable triangles.
 double chart_stretch(const ChartUV& chart, const ChartBudgetOptions& options);
+
+//! The distortion budget that holds for `chart`: the smaller of its own and the options' where
+//! both are set, else whichever is (0: none).
+double chart_max_stretch(const UnfoldedChart& chart, const ChartBudgetOptions& options);
+
+//! Whether apply_chart_budget has anything to do for `charts`: a budget in `options`, or a chart
+//! with its own distortion budget.
+bool chart_budget_applies(const std::vector<UnfoldedChart>& charts, const ChartBudgetOptions& options);
 
 //! Applies the budgets of `options` to `charts` (every chart unfolded without failure, stretch
 //! filled in): splits, then merges, as the file comment says. Pieces take their parent's place in

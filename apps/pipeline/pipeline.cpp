@@ -145,6 +145,7 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
   for (int f = 0; f < input.mesh.num_faces(); ++f) component_faces[components.face_component[f]].push_back(f);
   std::vector<Chart> charts;
   std::vector<int> chart_component;
+  std::vector<double> component_max_stretch(components.count, 0.0);  // the segmenter's budgets
   // Component vertex (face) → vertex (face) of input.mesh, for the charts' tracking.
   std::vector<std::vector<int>> component_vertex_source(components.count), component_face_source(components.count);
   nlohmann::json segmentation_report = nlohmann::json::array();
@@ -160,6 +161,7 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
       throw TopologyError(path + ": component " + std::to_string(c) + ": " + e.what());
     }
     if (segmentation_report.size() < 100) segmentation_report.push_back(segmentation.diagnostics);
+    component_max_stretch[c] = segmentation.max_stretch;
     for (Chart& chart : segmentation.charts) {
       chart_component.push_back(c);
       charts.push_back(std::move(chart));
@@ -233,10 +235,13 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
   }
   for (const UnfoldedChart& chart : unfolded)
     if (!chart.failure.empty()) throw SolverError(chart.failure);
-  for (UnfoldedChart& chart : unfolded) chart.stretch = chart_stretch(chart.uv, budget);
+  for (UnfoldedChart& chart : unfolded) {
+    chart.stretch = chart_stretch(chart.uv, budget);
+    chart.max_stretch = component_max_stretch[chart.component];
+  }
   charts.clear();  // each ChartUV has its chart
   stages["parameterize"] = seconds_since(start);
-  if (budget.active()) {
+  if (chart_budget_applies(unfolded, budget)) {
     start = Clock::now();
     int next_number = static_cast<int>(unfolded.size());
     report["chart_budget"] = apply_chart_budget(
