@@ -23,6 +23,17 @@ segmenter:
   crease_degrees: 40      # dihedral angle of a crease
   cone_degrees: 60        # a crease region's normal cone
   developable_degrees: 1  # regions join where the union unfolds without stretch (0: never)
+  small_region_share: 0.02  # smaller crease regions join a neighbour (0: never) ...
+  merge_cone_degrees: 60  # ... where the union's normals stay within this cone of their mean
+  # Man-made components (not in the paper; docs/unfolding.md, "Man-made components"): a component
+  # with man_made_flat_share of its area in faces with a coplanar neighbour (coplanar_degrees) and
+  # man_made_sharp_share of its edges sharper than crease_degrees gets the paper's charts split
+  # above man_made_max_stretch (split), crease charts (creases), or nothing else (paper).
+  man_made_charts: split  # split | creases | paper
+  man_made_max_stretch: 0.15  # GL mean E per chart of a man-made component (0: no budget)
+  man_made_flat_share: 0.6
+  man_made_sharp_share: 0.01
+  coplanar_degrees: 0.5
   # Not in the paper (see segmenters/separating_region.hpp and feature_identification.hpp):
   min_jump: 0.001         # least A''(m) / max A for a junction; 0 accepts any positive peak
   first_peak: true        # the A'' peak nearest the tip; false: the paper's global maximum

@@ -75,6 +75,20 @@ std::vector<int> grow_regions(const Mesh& mesh, const Topology& topology, const 
   return label;
 }
 
+// Per region label 0 .. regions-1 its faces (ascending) and area.
+struct RegionFaces {
+  std::vector<std::vector<int>> faces;
+  std::vector<double> area;
+};
+RegionFaces region_faces(const Mesh& mesh, const std::vector<int>& label, int regions) {
+  RegionFaces table{std::vector<std::vector<int>>(regions), std::vector<double>(regions, 0.0)};
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    table.area[label[f]] += face_area(mesh, f);
+    table.faces[label[f]].push_back(f);
+  }
+  return table;
+}
+
 // The largest |2π − Σ 3D corner angles| over the inner (not boundary) vertices of `mesh`.
 double angle_defect_at_inner_vertices(const Mesh& mesh) {
   const Topology topology = build_topology(mesh);
@@ -96,12 +110,9 @@ void merge_developable_regions(const Mesh& mesh, const Topology& topology, const
   for (bool merged = true; merged;) {
     merged = false;
     const int regions = *std::max_element(label.begin(), label.end()) + 1;
-    std::vector<double> area(regions, 0.0);
-    std::vector<std::vector<int>> faces(regions);
-    for (int f = 0; f < mesh.num_faces(); ++f) {
-      area[label[f]] += face_area(mesh, f);
-      faces[label[f]].push_back(f);
-    }
+    const RegionFaces table = region_faces(mesh, label, regions);
+    const std::vector<double>& area = table.area;
+    const std::vector<std::vector<int>>& faces = table.faces;
     std::vector<int> order(regions);
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return area[a] > area[b]; });
@@ -158,12 +169,9 @@ void merge_small_regions(const Mesh& mesh, const Topology& topology, const Creas
     merged = false;
     const int regions = *std::max_element(label.begin(), label.end()) + 1;
     stuck.resize(regions, 0);
-    std::vector<double> area(regions, 0.0);
-    std::vector<std::vector<int>> faces(regions);
-    for (int f = 0; f < mesh.num_faces(); ++f) {
-      area[label[f]] += face_area(mesh, f);
-      faces[label[f]].push_back(f);
-    }
+    const RegionFaces table = region_faces(mesh, label, regions);
+    const std::vector<double>& area = table.area;
+    const std::vector<std::vector<int>>& faces = table.faces;
     std::vector<int> order;
     for (int r = 0; r < regions; ++r)
       if (!faces[r].empty() && !stuck[r] && area[r] < options.small_region_share * total) order.push_back(r);
@@ -229,10 +237,8 @@ std::optional<Segmentation> segment_by_creases(const Mesh& component, const Crea
     const std::span<const int> faces = topology.edge_faces.row(e);
     if (faces.size() == 2 && label[faces[0]] != label[faces[1]]) cut.push_back(topology.edges[e]);
   }
-  std::vector<std::vector<int>> region_faces(regions);
-  for (int f = 0; f < component.num_faces(); ++f) region_faces[label[f]].push_back(f);
   int regions_cut = 0;
-  for (const std::vector<int>& faces : region_faces) {
+  for (const std::vector<int>& faces : region_faces(component, label, regions).faces) {
     const Submesh region = extract_submesh(component, faces);
     if (is_topological_disk(region.mesh)) continue;
     try {

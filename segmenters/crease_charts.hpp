@@ -6,7 +6,10 @@
 // into regions across edges that are not sharp, each region's normals within a cone of its first
 // face's; neighbouring regions are joined where the union still unfolds without stretch, and
 // every region is cut into a disk where it is not one. A box gives two strips of three faces, a
-// capped cylinder its caps and its side.
+// capped cylinder its caps and its side. Regions under a small share of the area (fillets,
+// chamfers, the slivers of a coarse tessellation) then join a neighbour within a normal cone. The
+// feature segmenter uses it for large man-made components too with `man_made_charts: creases`
+// (segmenters/crease_profile.hpp).
 
 #include <optional>
 
