@@ -78,8 +78,11 @@ TEST_F(ChartBudget, ChartAboveTheBudgetIsSplitUntilEveryChartMeetsIt) {
 
 TEST_F(ChartBudget, BudgetNothingExceedsGivesTodaysAtlasByteForByte) {
   const Mesh shape = shapes::sphere_with_four_arms({.face_subdivisions = 8, .arm_width = 2}).mesh;
-  const Atlas today = unwrap_mesh(shape, {});
-  const Atlas budgeted = unwrap_mesh(shape, {"segmenter.max_stretch=1000", "segmenter.max_charts=1000"});
+  // The shape is boxes (flat faces, right-angled creases): man-made, with a budget of its own
+  // unless it is left to the paper's charts, as here, to see the user's budget alone.
+  const Atlas today = unwrap_mesh(shape, {"segmenter.man_made_charts=paper"});
+  const Atlas budgeted = unwrap_mesh(
+      shape, {"segmenter.man_made_charts=paper", "segmenter.max_stretch=1000", "segmenter.max_charts=1000"});
   EXPECT_FALSE(today.report.contains("chart_budget"));
   EXPECT_EQ(budgeted.report["chart_budget"]["charts_split"], 0);
   EXPECT_EQ(budgeted.report["chart_budget"]["merges"], 0);

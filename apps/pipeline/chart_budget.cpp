@@ -197,6 +197,7 @@ nlohmann::json merge_to_chart_budget(std::vector<UnfoldedChart>& charts, const C
       MergeCandidate& candidate = candidates[pending[k]];
       candidate.merged = std::move(unfolded[k]);
       candidate.merged->origin = "merged";
+      candidate.merged->max_stretch = a.max_stretch;  // neighbours are of one component: the same budget
       candidate.merged->stretch = chart_stretch(candidate.merged->uv, options);
       const double area_a = input_area(a.uv.chart), area_b = input_area(b.uv.chart);
       const double before = area_a + area_b > 0.0 ? (area_a * a.stretch + area_b * b.stretch) / (area_a + area_b) : 0.0;
@@ -216,7 +217,8 @@ nlohmann::json merge_to_chart_budget(std::vector<UnfoldedChart>& charts, const C
       for (size_t b = a + 1; b < charts.size(); ++b) {
         const auto it = candidates.find({charts[a].number, charts[b].number});
         if (it == candidates.end() || !it->second.merged) continue;
-        if (options.max_stretch > 0.0 && it->second.merged->stretch > options.max_stretch) continue;
+        const double budget = chart_max_stretch(*it->second.merged, options);
+        if (budget > 0.0 && it->second.merged->stretch > budget) continue;
         if (best && it->second.increase >= best->increase) continue;
         best = &it->second, best_a = a, best_b = b;
       }

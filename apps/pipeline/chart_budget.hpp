@@ -12,6 +12,9 @@
 //    glue_neighbour_charts) raises the stretch least, and loses least convexity (weighted by
 //    `merge_shape_weight`), are replaced by that union, unfolded; a union above T, when T is
 //    given, is never taken.
+//  - A segmenter may ask for a distortion budget of its own for a component's charts
+//    (Segmentation::max_stretch: the feature segmenter does for man-made components); it works as
+//    T for those charts, the smaller of the two holding where both are set.
 // Both sit between unfolding and packing, so they work with any segmenter and parameterizer; the
 // segmenter knows nothing of them. Off (the defaults), the pipeline is the paper's, byte for byte.
 // Cost: every split unfolds its pieces once; the chart budget unfolds the union of every
