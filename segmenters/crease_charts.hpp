@@ -6,7 +6,10 @@
 // into regions across edges that are not sharp, each region's normals within a cone of its first
 // face's; neighbouring regions are joined where the union still unfolds without stretch, and
 // every region is cut into a disk where it is not one. A box gives two strips of three faces, a
-// capped cylinder its caps and its side.
+// capped cylinder its caps and its side. Regions under a small share of the area (fillets,
+// chamfers, the slivers of a coarse tessellation) then join a neighbour within a normal cone. The
+// feature segmenter uses it for large man-made components too with `man_made_charts: creases`
+// (segmenters/crease_profile.hpp).
 
 #include <optional>
 
@@ -27,6 +30,12 @@ struct CreaseChartOptions {
   //! 360° of surface angle within this many degrees (default 1; 0 never): such a union unfolds
   //! without stretch, so the join saves a chart and its seam for nothing.
   double developable_degrees = 1.0;
+  //! Regions under this share of the component's area are then joined to a neighbour (default
+  //! 0.02; 0 never) ...
+  double small_region_share = 0.02;
+  //! ... where the union keeps the larger region's Euler characteristic and all its normals stay
+  //! within this many degrees of their mean (default 60).
+  double merge_cone_degrees = 60.0;
 };
 
 //! The charts of `component` (connected, oriented, manifold), grown region by region from the

@@ -78,8 +78,11 @@ TEST_F(ChartBudget, ChartAboveTheBudgetIsSplitUntilEveryChartMeetsIt) {
 
 TEST_F(ChartBudget, BudgetNothingExceedsGivesTodaysAtlasByteForByte) {
   const Mesh shape = shapes::sphere_with_four_arms({.face_subdivisions = 8, .arm_width = 2}).mesh;
-  const Atlas today = unwrap_mesh(shape, {});
-  const Atlas budgeted = unwrap_mesh(shape, {"segmenter.max_stretch=1000", "segmenter.max_charts=1000"});
+  // The shape is boxes (flat faces, right-angled creases): man-made, with a budget of its own
+  // unless it is left to the paper's charts, as here, to see the user's budget alone.
+  const Atlas today = unwrap_mesh(shape, {"segmenter.man_made_charts=paper"});
+  const Atlas budgeted = unwrap_mesh(
+      shape, {"segmenter.man_made_charts=paper", "segmenter.max_stretch=1000", "segmenter.max_charts=1000"});
   EXPECT_FALSE(today.report.contains("chart_budget"));
   EXPECT_EQ(budgeted.report["chart_budget"]["charts_split"], 0);
   EXPECT_EQ(budgeted.report["chart_budget"]["merges"], 0);
@@ -254,6 +257,24 @@ TEST(ChartBudgetOptions, BadBudgetsNameTheirKey) {
   EXPECT_EQ(section.budget.statistic, StretchStatistic::P95);
   EXPECT_FALSE(section.segmenter["max_stretch"]);
   EXPECT_DOUBLE_EQ(section.segmenter["alpha"].as<double>(), 1.2);
+}
+
+// A chart's own budget (the segmenter's, for man-made components) and the user's T: the smaller
+// holds where both are set, either alone where one is, and none turns the budget on by itself.
+TEST(ChartBudgetOptions, ChartsOwnBudgetAndTheUsersTheSmallerHolds) {
+  UnfoldedChart chart;
+  ChartBudgetOptions options;
+  EXPECT_EQ(chart_max_stretch(chart, options), 0.0);
+  EXPECT_FALSE(chart_budget_applies({chart}, options));
+  chart.max_stretch = 0.15;
+  EXPECT_DOUBLE_EQ(chart_max_stretch(chart, options), 0.15);
+  EXPECT_TRUE(chart_budget_applies({chart}, options));
+  options.max_stretch = 0.3;
+  EXPECT_DOUBLE_EQ(chart_max_stretch(chart, options), 0.15);
+  options.max_stretch = 0.1;
+  EXPECT_DOUBLE_EQ(chart_max_stretch(chart, options), 0.1);
+  chart.max_stretch = 0.0;
+  EXPECT_DOUBLE_EQ(chart_max_stretch(chart, options), 0.1);
 }
 
 // A configuration without a segmenter section hands over the node yaml-cpp gives for a missing
