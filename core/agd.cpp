@@ -68,7 +68,7 @@ void normalize_agd(std::vector<double>& agd, std::span<const int> vertices) {
 
 std::vector<double> average_geodesic_distance(const Mesh& mesh, const AgdOptions& options,
                                               const Progress& progress) {
-  const auto solver = make_geodesic_solver(mesh, options.backend);
+  const auto solver = make_distance_field_solver(mesh, options.backend, options.proxy);
   return average_geodesic_distance(mesh, *solver, options, progress);
 }
 

@@ -14,6 +14,7 @@
 #include "core/geodesic_solver.hpp"
 #include "core/mesh.hpp"
 #include "core/progress.hpp"
+#include "core/proxy_geodesics.hpp"
 #include "core/topology.hpp"
 
 namespace fa {
@@ -42,6 +43,9 @@ struct AgdOptions {
   GeodesicBackend backend = GeodesicBackend::FastMarching;
   AgdStart start = AgdStart::FirstVertex;
   std::uint64_t seed = 1;  //!< picks the first source when start is Seeded
+  //! Not in the paper: large surfaces take their distance fields from a decimated proxy
+  //! (core/proxy_geodesics.hpp; from 60k faces, proxy of 50k).
+  ProxyGeodesicsOptions proxy;
 };
 
 //! \throw ConfigError for n not in {0, 1, 2} or sources < 0.
@@ -81,7 +85,7 @@ void normalize_agd(std::vector<double>& agd, std::span<const int> vertices);
 std::vector<double> average_geodesic_distance(const Mesh& mesh, const AgdOptions& options = {},
                                               const Progress& progress = {});
 
-//! The same on a solver already built for `mesh` (options.backend is then ignored).
+//! The same on a solver already built for `mesh` (options.backend and options.proxy are then ignored).
 std::vector<double> average_geodesic_distance(const Mesh& mesh, const GeodesicSolver& solver,
                                               const AgdOptions& options, const Progress& progress = {});
 

@@ -165,7 +165,8 @@ SeparatingCycleSearch find_separating_cycle(const Mesh& mesh, const Topology& to
 std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureIdentificationOptions& options,
                                              FeatureIdentificationReport& report, const Progress& progress) {
   if (surface.mesh.num_faces() == 0) throw TopologyError("feature identification: the surface has no faces");
-  const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(surface.mesh, options.agd.backend);
+  const std::unique_ptr<GeodesicSolver> solver =
+      make_distance_field_solver(surface.mesh, options.agd.backend, options.agd.proxy);
   const PieceAgd samples(surface, *solver, options.agd);
   return identify_features(std::move(surface), samples, options, report, progress);
 }

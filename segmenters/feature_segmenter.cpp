@@ -54,6 +54,13 @@ FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
   agd.read("solver", solver);
   options.agd.backend = parse_geodesic_backend(solver);
   agd.read_choice("start", options.agd.start, {{"first-vertex", AgdStart::FirstVertex}, {"seeded", AgdStart::Seeded}});
+  agd.read("proxy_min_faces", options.agd.proxy.min_faces);
+  agd.read("proxy_faces", options.agd.proxy.faces);
+  try {
+    check_proxy_geodesics_options(options.agd.proxy);
+  } catch (const ConfigError& error) {
+    throw ConfigError(reader.where() + ".agd: " + error.what());
+  }
   if (reader.child("agd")) agd.finish();
 
   OptionReader filler(reader.child("filler"), reader.where() + ".filler");
@@ -170,7 +177,8 @@ Segmentation segment_by_features(const Mesh& component, const FeatureSegmenterOp
     diagnostics["seconds_reeb_graph"] = genus_report.reeb_graph_seconds;  // part of genus reduction
   }
   auto stage = std::chrono::steady_clock::now();
-  const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(surface.mesh, options.agd.backend);
+  const std::unique_ptr<GeodesicSolver> solver =
+      make_distance_field_solver(surface.mesh, options.agd.backend, options.agd.proxy);
   const PieceAgd samples(surface, *solver, options.agd, progress);
   diagnostics["seconds_agd"] = agd_seconds + seconds_since(stage);
 

@@ -47,7 +47,7 @@ struct FeatureSegmenterOptions {
   //! smoothing_rounds, min_jump, first_peak, max_feature_area, min_feature_area, min_faces, max_features,
   //! min_piece_samples, recut_features, alpha, baseball, min_component_faces, small_components
   //! (creases | disk-cut), crease_degrees, cone_degrees, developable_degrees, min_chart_faces,
-  //! agd: {n, sources, solver}, filler: {subdivisions, smoothing_iterations},
+  //! agd: {n, sources, solver, start, proxy_min_faces, proxy_faces}, filler: {subdivisions, smoothing_iterations},
   //! seams: {straighten, band_rings, rounds}.
   static FeatureSegmenterOptions read(OptionReader& reader);
 };

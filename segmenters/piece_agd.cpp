@@ -40,15 +40,19 @@ PieceAgd::PieceAgd(const TrackedMesh& surface, const GeodesicSolver& solver, con
   cell_.assign(nv, -1);
   for (size_t i = 0; i < component.size(); ++i) cell_[component[i]] = chosen.cell[i];
   num_samples_ = static_cast<int>(samples.size());
-  const long long stored = static_cast<long long>(num_samples_) * nv;
+  const auto* proxy = dynamic_cast<const ProxyGeodesicSolver*>(&solver);
+  const int field_vertices = proxy ? proxy->proxy().mesh.num_vertices() : nv;
+  const long long stored = static_cast<long long>(num_samples_) * field_vertices;
   if (stored > kMaxStoredDistances)
-    throw ConfigError("AGD of pieces: " + std::to_string(num_samples_) + " sources x " + std::to_string(nv) +
-                      " vertices is too many distances to store; use fewer AGD sources");
+    throw ConfigError("AGD of pieces: " + std::to_string(num_samples_) + " sources x " +
+                      std::to_string(field_vertices) + " vertices is too many distances to store; use fewer AGD sources");
   distances_.assign(static_cast<size_t>(stored), 0.0f);
+  if (proxy) carriers_ = proxy->proxy().carriers;
   tbb::parallel_for(0, num_samples_, [&](int k) {
     const int source[] = {samples[k]};
-    const std::vector<double> field = solver.distances(source);
-    for (int v = 0; v < nv; ++v) distances_[static_cast<size_t>(v) * num_samples_ + k] = static_cast<float>(field[v]);
+    const std::vector<double> field = proxy ? proxy->proxy_distances(source) : solver.distances(source);
+    for (int v = 0; v < field_vertices; ++v)
+      distances_[static_cast<size_t>(v) * num_samples_ + k] = static_cast<float>(field[v]);
   });
   progress.report("average geodesic distance", 1.0);
 
@@ -166,10 +170,21 @@ std::vector<double> PieceAgd::evaluate(const Mesh& mesh, const std::vector<int>&
   tbb::parallel_for(tbb::blocked_range<int>(0, nv), [&](const tbb::blocked_range<int>& range) {
     for (int v = range.begin(); v < range.end(); ++v) {
       if (base[v] < 0) continue;
-      const float* d = &distances_[static_cast<size_t>(base[v]) * k_count];
       double sum = 0.0;
-      for (int k = 0; k < k_count; ++k)
-        if (cell_area[k] > 0.0) sum = add_agd_term(sum, cell_area[k], d[k], exponent);
+      if (carriers_.empty()) {
+        const float* d = &distances_[static_cast<size_t>(base[v]) * k_count];
+        for (int k = 0; k < k_count; ++k)
+          if (cell_area[k] > 0.0) sum = add_agd_term(sum, cell_area[k], d[k], exponent);
+      } else {
+        const ProxyCarrier& carrier = carriers_[base[v]];
+        const float* d[3];
+        for (int j = 0; j < 3; ++j) d[j] = &distances_[static_cast<size_t>(carrier.corner[j]) * k_count];
+        for (int k = 0; k < k_count; ++k)
+          if (cell_area[k] > 0.0) {
+            const double g = carrier.weight[0] * d[0][k] + carrier.weight[1] * d[1][k] + carrier.weight[2] * d[2][k];
+            sum = add_agd_term(sum, cell_area[k], g, exponent);
+          }
+      }
       agd[v] = agd_from_sum(sum, total_area, exponent);
     }
   });

@@ -8,6 +8,8 @@
 // K multiply-adds per vertex instead of K fast marches. Vertices the cuts and fillings created
 // (no input vertex) take the harmonic interpolation of the values around them, as the fillers are
 // smooth caps over the holes; their area counts for the cell of the nearest input vertex.
+// With a ProxyGeodesicSolver the K fields are kept on the proxy's vertices and interpolated at each
+// sampled vertex from its carrier triangle, so the memory is K floats per proxy vertex.
 
 #include <vector>
 
@@ -15,6 +17,7 @@
 #include "core/chart.hpp"
 #include "core/geodesic_solver.hpp"
 #include "core/progress.hpp"
+#include "core/proxy_geodesics.hpp"
 
 namespace fa {
 
@@ -24,7 +27,8 @@ class PieceAgd {
   //! name the input faces and vertices that later pieces refer to) as average_geodesic_distance
   //! does: options.sources farthest-point samples from the vertex options.start names, every
   //! vertex when 0 or more than #V. Stores the
-  //! K x #V distances as floats (4 K bytes per vertex). `solver` is built for surface.mesh.
+  //! K x #V distances as floats (4 K bytes per vertex; per proxy vertex when `solver` is a
+  //! ProxyGeodesicSolver). `solver` is built for surface.mesh.
   //! \throw ConfigError for n not in {0, 1, 2}, sources < 0, or more than 2^28 stored distances;
   //! InputError for a surface without faces.
   PieceAgd(const TrackedMesh& surface, const GeodesicSolver& solver, const AgdOptions& options,
@@ -58,7 +62,9 @@ class PieceAgd {
   std::vector<int> base_face_of_input_;  //!< input face -> the sampled-surface face, or -1
   std::vector<int> base_vertex_source_;  //!< vertex_source of the sampled surface
   std::vector<int> cell_;           //!< sampled-surface vertex -> its sample cell, -1 if unreachable
-  std::vector<float> distances_;    //!< [v * K + k]: distance from sample k to sampled vertex v
+  //! [v * K + k]: distance from sample k to sampled vertex v, or to proxy vertex v with a proxy
+  std::vector<float> distances_;
+  std::vector<ProxyCarrier> carriers_;  //!< sampled vertex -> proxy triangle; empty without a proxy
 };
 
 }  // namespace fa

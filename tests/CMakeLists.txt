@@ -2,14 +2,14 @@ include(GoogleTest)
 
 # Suites that take more than a few seconds in a Release build (the shared meshes, whole atlases of
 # the bunny, the workflow tools): every other suite is labelled `quick`.
-set(slow_suites agd_test degenerate_charts_test feature_segmenter_meshes_test featureatlas_api_test
+set(slow_suites agd_test decimated_proxy_test degenerate_charts_test feature_segmenter_meshes_test featureatlas_api_test
     genus_reduction_test grid_packer_test projected_newton_test reeb_graph_test restore_faces_test
     scaffold_contact_test shared_meshes_test snakemake_workflow_test stop_cli_test unfolding_shared_test
     seam_straightening_test unfolding_test unwrap_cli_test)
 # Suites with multi-threaded tests (label `threads`): results for one and two threads, calls on
 # several threads at once. Those tests have Thread or Concurrent in their names, which is how
 # scripts/sanitize.sh thread picks them out of these suites for ThreadSanitizer.
-set(thread_suites agd_test arap_test chart_budget_test coarse_to_fine_test featureatlas_api_test grid_packer_test
+set(thread_suites agd_test arap_test chart_budget_test coarse_to_fine_test decimated_proxy_test featureatlas_api_test grid_packer_test
     image_error_test newton_system_test projected_newton_test seam_straightening_test serial_openmp_test
     unfolding_shared_test unfolding_test unwrap_cli_test)
 # Quick suites that CI runs again under ASan + UBSan (label `sanitize`, scripts/sanitize.sh address):
