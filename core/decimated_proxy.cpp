@@ -40,7 +40,7 @@ struct Quadric {
 // one that is no longer legal makes its vertex look for the next legal one.
 class Collapser {
  public:
-  explicit Collapser(const Mesh& mesh) : mesh_(mesh), faces_(mesh.faces), alive_(mesh.faces.size(), 1),
+  Collapser(const Mesh& mesh, const Topology& topology) : mesh_(mesh), faces_(mesh.faces), alive_(mesh.faces.size(), 1),
                                           vertex_faces_(mesh.positions.size()), quadrics_(mesh.positions.size()),
                                           stamp_(mesh.positions.size(), 0), into_(mesh.positions.size(), -1),
                                           queued_to_(mesh.positions.size(), -1),
@@ -55,7 +55,6 @@ class Collapser {
       for (int v : face) quadrics_[v].add_plane(n, -n.dot(mesh.positions[face[0]]), 0.5 * norm);
     }
     // Boundary vertices stay, so the proxy keeps the outline of an open surface.
-    const Topology topology = build_topology(mesh);
     for (int e = 0; e < topology.num_edges(); ++e)
       if (topology.is_boundary_edge(e)) fixed_[topology.edges[e][0]] = fixed_[topology.edges[e][1]] = 1;
     for (int v = 0; v < mesh.num_vertices(); ++v) push_best(v);
@@ -265,16 +264,20 @@ int ProxyCarrier::nearest() const {
 }
 
 DecimatedProxy decimate_proxy(const Mesh& mesh, int target_faces) {
+  return decimate_proxy(mesh, build_topology(mesh), target_faces);
+}
+
+DecimatedProxy decimate_proxy(const Mesh& mesh, const Topology& topology, int target_faces) {
   if (target_faces < 4) throw InputError("proxy decimation: target_faces must be >= 4, got " + std::to_string(target_faces));
   if (mesh.num_faces() <= target_faces) return identity_proxy(mesh);
   // OpenMesh would give a non-manifold face fresh vertices and change the surface: check first.
-  const ManifoldDefects defects = find_manifold_defects(mesh, build_topology(mesh));
+  const ManifoldDefects defects = find_manifold_defects(mesh, topology);
   if (!defects.oriented_manifold())
     throw InputError("proxy decimation needs an oriented manifold; vertex " +
                      std::to_string(defects.first_bad_vertex) + " is at a defect");
 
   const int nv = mesh.num_vertices();
-  Collapser collapser(mesh);
+  Collapser collapser(mesh, topology);
   collapser.run(target_faces);
   const std::vector<int>& into = collapser.into();
 
@@ -301,7 +304,7 @@ DecimatedProxy decimate_proxy(const Mesh& mesh, int target_faces) {
     end[u] = last;
   }
 
-  const Topology topology = build_topology(proxy.mesh);
+  const Topology proxy_topology = build_topology(proxy.mesh);
   std::vector<char> used(nv, 0);
   for (const Face& face : mesh.faces)
     for (int v : face) used[v] = 1;
@@ -311,12 +314,12 @@ DecimatedProxy decimate_proxy(const Mesh& mesh, int target_faces) {
       if (!used[v]) continue;
       const int p = proxy_index[end[v]];
       ProxyCarrier& carrier = proxy.carriers[v];
-      if (end[v] == v || topology.vertex_faces.row_size(p) == 0) {
+      if (end[v] == v || proxy_topology.vertex_faces.row_size(p) == 0) {
         carrier = {{p, p, p}, {1.0f, 0.0f, 0.0f}};
         continue;
       }
       double best = std::numeric_limits<double>::infinity();
-      for (int f : topology.vertex_faces.row(p)) {
+      for (int f : proxy_topology.vertex_faces.row(p)) {
         const Face& face = proxy.mesh.faces[f];
         const std::array<double, 3> w = nearest_on_triangle(mesh.positions[v], proxy.mesh.positions[face[0]],
                                                             proxy.mesh.positions[face[1]], proxy.mesh.positions[face[2]]);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/mesh.hpp"
+#include "core/topology.hpp"
 
 namespace fa {
 
@@ -34,5 +35,7 @@ struct DecimatedProxy {
 //! priority order). A mesh with no more faces than the target is returned as it is, every vertex
 //! its own carrier. \throw InputError if `mesh` is not an oriented manifold or target_faces < 4.
 DecimatedProxy decimate_proxy(const Mesh& mesh, int target_faces);
+//! The same where the mesh's connectivity is built already.
+DecimatedProxy decimate_proxy(const Mesh& mesh, const Topology& topology, int target_faces);
 
 }  // namespace fa

@@ -19,7 +19,11 @@ void check_proxy_geodesics_options(const ProxyGeodesicsOptions& options) {
 
 ProxyGeodesicSolver::ProxyGeodesicSolver(const Mesh& mesh, const ProxyGeodesicsOptions& options,
                                          GeodesicBackend backend)
-    : proxy_(decimate_proxy(mesh, options.faces)),
+    : ProxyGeodesicSolver(mesh, build_topology(mesh), options, backend) {}
+
+ProxyGeodesicSolver::ProxyGeodesicSolver(const Mesh& mesh, const Topology& topology,
+                                         const ProxyGeodesicsOptions& options, GeodesicBackend backend)
+    : proxy_(decimate_proxy(mesh, topology, options.faces)),
       coarse_(make_geodesic_solver(proxy_.mesh, backend)),
       isolated_(mesh.positions.size(), 0) {
   for (size_t v = 0; v < isolated_.size(); ++v) isolated_[v] = proxy_.carriers[v].corner[0] < 0 ? 1 : 0;
@@ -56,9 +60,12 @@ std::vector<double> ProxyGeodesicSolver::distances(std::span<const int> sources)
 std::unique_ptr<GeodesicSolver> make_distance_field_solver(const Mesh& mesh, GeodesicBackend backend,
                                                            const ProxyGeodesicsOptions& proxy) {
   check_proxy_geodesics_options(proxy);
-  if (proxy.min_faces > 0 && mesh.num_faces() >= proxy.min_faces && mesh.num_faces() > proxy.faces &&
-      find_manifold_defects(mesh, build_topology(mesh)).oriented_manifold())
-    return std::make_unique<ProxyGeodesicSolver>(mesh, proxy, backend);
+  if (proxy.min_faces > 0 && mesh.num_faces() >= proxy.min_faces && mesh.num_faces() > proxy.faces) {
+    const Topology topology = build_topology(mesh);
+    if (find_manifold_defects(mesh, topology).oriented_manifold())
+      return std::make_unique<ProxyGeodesicSolver>(mesh, topology, proxy, backend);
+    return make_geodesic_solver(mesh, topology, backend);
+  }
   return make_geodesic_solver(mesh, backend);
 }
 

@@ -32,6 +32,9 @@ class ProxyGeodesicSolver : public GeodesicSolver {
   //! Decimates `mesh` (an oriented manifold) to options.faces faces and builds `backend`'s solver
   //! on the proxy. \throw InputError as decimate_proxy.
   ProxyGeodesicSolver(const Mesh& mesh, const ProxyGeodesicsOptions& options, GeodesicBackend backend);
+  //! The same where the mesh's connectivity is built already.
+  ProxyGeodesicSolver(const Mesh& mesh, const Topology& topology, const ProxyGeodesicsOptions& options,
+                      GeodesicBackend backend);
 
   //! The interpolated proxy distances (#V of the fine mesh), 0 at the sources themselves.
   std::vector<double> distances(std::span<const int> sources) const override;
