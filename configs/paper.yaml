@@ -41,6 +41,10 @@ segmenter:
     solver: fast-marching
     start: first-vertex   # not in the paper: where farthest-point sampling starts; seeded: the
                           # run's seed picks the vertex (docs/experiments.md, "Seeds")
+    proxy_min_faces: 60000  # not in the paper: surfaces with this many faces take AGD and its
+                          # distance fields from a decimated proxy (docs/unfolding.md, "Large
+                          # surfaces"); 0: never. The paper's models (<= 20k) are below it.
+    proxy_faces: 50000    # not in the paper: faces of that proxy
   filler:
     subdivisions: 2       # filler fans subdivided twice
     smoothing_iterations: 20

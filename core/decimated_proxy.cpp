@@ -245,7 +245,8 @@ std::array<double, 3> nearest_on_triangle(const Vec3& p, const Vec3& a, const Ve
 
 // Every vertex its own carrier (a mesh already at or below the target).
 DecimatedProxy identity_proxy(const Mesh& mesh) {
-  DecimatedProxy proxy{mesh, std::vector<ProxyCarrier>(mesh.positions.size())};
+  DecimatedProxy proxy{mesh, std::vector<ProxyCarrier>(mesh.positions.size()), std::vector<int>(mesh.positions.size())};
+  for (int v = 0; v < mesh.num_vertices(); ++v) proxy.fine_vertex[v] = v;
   std::vector<char> used(mesh.positions.size(), 0);
   for (const Face& face : mesh.faces)
     for (int v : face) used[v] = 1;
@@ -289,6 +290,7 @@ DecimatedProxy decimate_proxy(const Mesh& mesh, const Topology& topology, int ta
     if (into[v] < 0) {
       proxy_index[v] = proxy.mesh.num_vertices();
       proxy.mesh.positions.push_back(mesh.positions[v]);
+      proxy.fine_vertex.push_back(v);
     }
   for (int f = 0; f < mesh.num_faces(); ++f)
     if (collapser.alive(f)) {

@@ -28,6 +28,7 @@ struct ProxyCarrier {
 struct DecimatedProxy {
   Mesh mesh;                           //!< the proxy: the surviving vertices (input order) and their faces
   std::vector<ProxyCarrier> carriers;  //!< #V of the fine mesh
+  std::vector<int> fine_vertex;        //!< #V of the proxy: the fine vertex each one is
 };
 
 //! Decimates `mesh` (an oriented manifold, closed or with boundary) to about `target_faces` faces
