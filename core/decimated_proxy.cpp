@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <limits>
-#include <queue>
+#include <bit>
+#include <cstdint>
 #include <string>
 
 #include <tbb/blocked_range.h>
@@ -40,11 +41,11 @@ struct Quadric {
 // one that is no longer legal makes its vertex look for the next legal one.
 class Collapser {
  public:
-  Collapser(const Mesh& mesh, const Topology& topology) : mesh_(mesh), faces_(mesh.faces), alive_(mesh.faces.size(), 1),
+  Collapser(const Mesh& mesh, std::vector<char> fixed) : mesh_(mesh), faces_(mesh.faces), alive_(mesh.faces.size(), 1),
                                           vertex_faces_(mesh.positions.size()), quadrics_(mesh.positions.size()),
                                           stamp_(mesh.positions.size(), 0), into_(mesh.positions.size(), -1),
                                           queued_to_(mesh.positions.size(), -1),
-                                          queued_cost_(mesh.positions.size(), 0.0), fixed_(mesh.positions.size(), 0) {
+                                          queued_cost_(mesh.positions.size(), 0.0), fixed_(std::move(fixed)) {
     for (int f = 0; f < static_cast<int>(faces_.size()); ++f) {
       const Face& face = faces_[f];
       const Vec3 cross = (mesh.positions[face[1]] - mesh.positions[face[0]]).cross(mesh.positions[face[2]] - mesh.positions[face[0]]);
@@ -54,9 +55,6 @@ class Collapser {
       const Vec3 n = cross / norm;
       for (int v : face) quadrics_[v].add_plane(n, -n.dot(mesh.positions[face[0]]), 0.5 * norm);
     }
-    // Boundary vertices stay, so the proxy keeps the outline of an open surface.
-    for (int e = 0; e < topology.num_edges(); ++e)
-      if (topology.is_boundary_edge(e)) fixed_[topology.edges[e][0]] = fixed_[topology.edges[e][1]] = 1;
     for (int v = 0; v < mesh.num_vertices(); ++v) push_best(v);
   }
 
@@ -64,8 +62,7 @@ class Collapser {
   void run(int target_faces) {
     int faces = static_cast<int>(faces_.size());
     while (faces > target_faces && !heap_.empty()) {
-      const Candidate top = heap_.top();
-      heap_.pop();
+      const Candidate top = heap_.pop();
       if (top.stamp != stamp_[top.from] || into_[top.from] >= 0) continue;
       queued_to_[top.from] = -1;
       if (!legal(top.from, top.to)) {
@@ -84,13 +81,38 @@ class Collapser {
 
  private:
   struct Candidate {
-    double cost;
     int from, to, stamp;
-    bool operator<(const Candidate& other) const {  // the heap's top is the cheapest, then lowest ids
-      if (cost != other.cost) return cost > other.cost;
-      if (from != other.from) return from > other.from;
-      return to > other.to;
+  };
+
+  // A bucket queue over the cost's float bits (sign off, 8 exponent and 4 mantissa bits: buckets
+  // 2^(1/16) apart, monotone in the cost): O(1) per push and pop where a binary heap of millions of
+  // stale entries spent most of the decimation in cache misses. Within a bucket the latest comes
+  // first; the order is the same on every run.
+  class BucketQueue {
+   public:
+    void push(double cost, const Candidate& candidate) {
+      const int b = bucket(cost);
+      buckets_[b].push_back(candidate);
+      lowest_ = std::min(lowest_, b);
+      ++size_;
     }
+    bool empty() const { return size_ == 0; }
+    Candidate pop() {
+      while (buckets_[lowest_].empty()) ++lowest_;
+      const Candidate top = buckets_[lowest_].back();
+      buckets_[lowest_].pop_back();
+      --size_;
+      return top;
+    }
+
+   private:
+    static int bucket(double cost) {
+      const float value = static_cast<float>(std::min(cost, 1e38));
+      return static_cast<int>(std::bit_cast<std::uint32_t>(value) >> 19);  // cost >= 0: sign bit 0
+    }
+    std::vector<std::vector<Candidate>> buckets_ = std::vector<std::vector<Candidate>>(1 << 12);
+    int lowest_ = 1 << 12;
+    size_t size_ = 0;
   };
 
   void compact(int v) {
@@ -135,7 +157,7 @@ class Collapser {
     ++stamp_[from];
     queued_to_[from] = to;
     queued_cost_[from] = cost;
-    if (to >= 0) heap_.push({cost, from, to, stamp_[from]});
+    if (to >= 0) heap_.push(cost, {from, to, stamp_[from]});
   }
 
   // The link condition (the two ends share exactly the two vertices opposite the edge) and no
@@ -207,7 +229,7 @@ class Collapser {
   std::vector<int> queued_to_;       //!< the collapse queued for each vertex (-1: none)
   std::vector<double> queued_cost_;
   std::vector<char> fixed_;
-  std::priority_queue<Candidate> heap_;
+  BucketQueue heap_;
   std::vector<int> ring_, other_ring_, update_, blocked_;
 };
 
@@ -255,6 +277,9 @@ DecimatedProxy identity_proxy(const Mesh& mesh) {
   return proxy;
 }
 
+//! decimate_proxy on a mesh already in breadth-first order, with its boundary vertices `fixed`.
+DecimatedProxy decimate_in_order(const Mesh& mesh, std::vector<char> fixed, int target_faces);
+
 }  // namespace
 
 int ProxyCarrier::nearest() const {
@@ -277,12 +302,46 @@ DecimatedProxy decimate_proxy(const Mesh& mesh, const Topology& topology, int ta
     throw InputError("proxy decimation needs an oriented manifold; vertex " +
                      std::to_string(defects.first_bad_vertex) + " is at a defect");
 
+  // The collapses walk rings: in breadth-first order (from the first vertex of each component) a
+  // ring is near in memory, where a Loop-subdivided mesh lists its edge vertices after all the
+  // others. Boundary vertices stay, so the proxy keeps the outline of an open surface.
   const int nv = mesh.num_vertices();
-  Collapser collapser(mesh, topology);
+  std::vector<int> order, rank(nv, -1);
+  order.reserve(nv);
+  for (int root = 0; root < nv; ++root) {
+    if (rank[root] >= 0) continue;
+    rank[root] = static_cast<int>(order.size());
+    order.push_back(root);
+    for (size_t next = order.size() - 1; next < order.size(); ++next)
+      for (int w : topology.vertex_neighbors.row(order[next]))
+        if (rank[w] < 0) rank[w] = static_cast<int>(order.size()), order.push_back(w);
+  }
+  Mesh local;
+  local.positions.reserve(nv);
+  for (int v : order) local.positions.push_back(mesh.positions[v]);
+  local.faces.reserve(mesh.faces.size());
+  for (const Face& face : mesh.faces) local.faces.push_back({rank[face[0]], rank[face[1]], rank[face[2]]});
+  std::vector<char> fixed(nv, 0);
+  for (int e = 0; e < topology.num_edges(); ++e)
+    if (topology.is_boundary_edge(e)) fixed[rank[topology.edges[e][0]]] = fixed[rank[topology.edges[e][1]]] = 1;
+
+  DecimatedProxy proxy = decimate_in_order(local, std::move(fixed), target_faces);
+  for (int& v : proxy.fine_vertex) v = order[v];
+  std::vector<ProxyCarrier> carriers(nv);
+  for (int v = 0; v < nv; ++v) carriers[v] = proxy.carriers[rank[v]];
+  proxy.carriers = std::move(carriers);
+  return proxy;
+}
+
+namespace {
+
+DecimatedProxy decimate_in_order(const Mesh& mesh, std::vector<char> fixed, int target_faces) {
+  const int nv = mesh.num_vertices();
+  Collapser collapser(mesh, std::move(fixed));
   collapser.run(target_faces);
   const std::vector<int>& into = collapser.into();
 
-  // The proxy keeps the surviving vertices in input order; a removed vertex follows its collapses
+  // The proxy keeps the surviving vertices in order; a removed vertex follows its collapses
   // (each into a vertex removed later or surviving) to the one it ended in.
   DecimatedProxy proxy;
   std::vector<int> proxy_index(nv, -1);
@@ -338,4 +397,5 @@ DecimatedProxy decimate_proxy(const Mesh& mesh, const Topology& topology, int ta
   return proxy;
 }
 
+}  // namespace
 }  // namespace fa

@@ -26,7 +26,7 @@ struct ProxyCarrier {
 };
 
 struct DecimatedProxy {
-  Mesh mesh;                           //!< the proxy: the surviving vertices (input order) and their faces
+  Mesh mesh;                           //!< the proxy: the surviving vertices and their faces
   std::vector<ProxyCarrier> carriers;  //!< #V of the fine mesh
   std::vector<int> fine_vertex;        //!< #V of the proxy: the fine vertex each one is
 };

@@ -11,6 +11,18 @@
 #include "core/topology.hpp"
 
 namespace fa {
+namespace {
+
+// The value at a fine vertex of a field on the proxy's vertices (corners of zero weight left out,
+// so that an unreachable one does not make the sum NaN).
+double carried(const ProxyCarrier& carrier, const std::vector<double>& coarse) {
+  double value = 0.0;
+  for (int j = 0; j < 3; ++j)
+    if (carrier.weight[j] > 0.0f) value += carrier.weight[j] * coarse[carrier.corner[j]];
+  return value;
+}
+
+}  // namespace
 
 void check_proxy_geodesics_options(const ProxyGeodesicsOptions& options) {
   if (options.min_faces < 0) throw ConfigError("proxy min_faces must be >= 0, got " + std::to_string(options.min_faces));
@@ -26,47 +38,7 @@ ProxyGeodesicSolver::ProxyGeodesicSolver(const Mesh& mesh, const Topology& topol
     : proxy_(decimate_proxy(mesh, topology, options.faces)),
       coarse_(make_geodesic_solver(proxy_.mesh, backend)),
       isolated_(mesh.positions.size(), 0) {
-  const int nv = static_cast<int>(isolated_.size());
-  const int np = proxy_.mesh.num_vertices();
-  users_.offsets.assign(np + 1, 0);
-  for (int v = 0; v < nv; ++v) {
-    const ProxyCarrier& carrier = proxy_.carriers[v];
-    isolated_[v] = carrier.corner[0] < 0 ? 1 : 0;
-    for (int j = 0; j < 3; ++j)
-      if (carrier.weight[j] > 0.0f) ++users_.offsets[carrier.corner[j] + 1];
-  }
-  for (int p = 0; p < np; ++p) users_.offsets[p + 1] += users_.offsets[p];
-  users_.list.resize(users_.offsets[np]);
-  std::vector<int> fill(users_.offsets.begin(), users_.offsets.end() - 1);
-  for (int v = 0; v < nv; ++v)
-    for (int j = 0; j < 3; ++j)
-      if (proxy_.carriers[v].weight[j] > 0.0f) users_.list[fill[proxy_.carriers[v].corner[j]]++] = v;
-}
-
-void ProxyGeodesicSolver::lower_distances(int source, std::vector<double>& nearest,
-                                          std::vector<int>& nearest_source) const {
-  const int sources[] = {source};
-  check_geodesic_sources(sources, isolated_);
-  const int np = proxy_.mesh.num_vertices();
-  std::vector<double> coarse(np);
-  for (int p = 0; p < np; ++p) coarse[p] = nearest[proxy_.fine_vertex[p]];
-  const std::vector<double> before = coarse;
-  std::vector<int> coarse_source(np, -1);  // the proxy's own record, not needed here
-  coarse_->lower_distances(proxy_.carriers[source].nearest(), coarse, coarse_source);
-  for (int p = 0; p < np; ++p) {
-    if (!(coarse[p] < before[p])) continue;
-    for (int v : users_.row(p)) {
-      const ProxyCarrier& carrier = proxy_.carriers[v];
-      double value = 0.0;
-      for (int j = 0; j < 3; ++j)
-        if (carrier.weight[j] > 0.0f) value += carrier.weight[j] * coarse[carrier.corner[j]];
-      if (value < nearest[v]) nearest[v] = value;
-      const int corner = carrier.nearest();
-      if (coarse[corner] < before[corner]) nearest_source[v] = source;
-    }
-  }
-  nearest[source] = 0.0;
-  nearest_source[source] = source;
+  for (size_t v = 0; v < isolated_.size(); ++v) isolated_[v] = proxy_.carriers[v].corner[0] < 0 ? 1 : 0;
 }
 
 std::vector<double> ProxyGeodesicSolver::proxy_distances(std::span<const int> sources) const {
@@ -86,11 +58,7 @@ std::vector<double> ProxyGeodesicSolver::distances(std::span<const int> sources)
   tbb::parallel_for(tbb::blocked_range<int>(0, nv), [&](const tbb::blocked_range<int>& range) {
     for (int v = range.begin(); v < range.end(); ++v) {
       const ProxyCarrier& carrier = proxy_.carriers[v];
-      if (carrier.corner[0] < 0) continue;
-      double value = 0.0;
-      for (int j = 0; j < 3; ++j)
-        if (carrier.weight[j] > 0.0f) value += carrier.weight[j] * coarse[carrier.corner[j]];
-      fine[v] = value;
+      if (carrier.corner[0] >= 0) fine[v] = carried(carrier, coarse);
     }
   });
   for (int s : sources) fine[s] = 0.0;

@@ -38,11 +38,6 @@ class ProxyGeodesicSolver : public GeodesicSolver {
 
   //! The interpolated proxy distances (#V of the fine mesh), 0 at the sources themselves.
   std::vector<double> distances(std::span<const int> sources) const override;
-  //! Farthest-point sampling's step on the proxy: marches only where the new source is nearer
-  //! (at the proxy vertices, which are fine vertices and hold their proxy values in `nearest`)
-  //! and sets every fine vertex with a lowered corner to the interpolation of the lowered field,
-  //! and to the new source where its nearest corner was lowered.
-  void lower_distances(int source, std::vector<double>& nearest, std::vector<int>& nearest_source) const override;
   int num_vertices() const override { return static_cast<int>(isolated_.size()); }
 
   //! Distances on the proxy's vertices from the proxy vertices standing for the fine `sources`.
@@ -53,7 +48,6 @@ class ProxyGeodesicSolver : public GeodesicSolver {
   DecimatedProxy proxy_;
   std::unique_ptr<GeodesicSolver> coarse_;
   std::vector<char> isolated_;  //!< #V of the fine mesh
-  Csr users_;                   //!< proxy vertex -> the fine vertices it carries with positive weight
 };
 
 //! The solver AGD runs on: a ProxyGeodesicSolver when `mesh` has at least proxy.min_faces faces

@@ -103,30 +103,6 @@ TEST(ProxyGeodesics, DistancesOnASphereAreGreatCircles) {
   EXPECT_LT(sum / sphere.num_vertices() / std::numbers::pi, 0.01);
 }
 
-TEST(ProxyGeodesics, FarthestPointStepsKeepTheProxyValuesAtProxyVertices) {
-  const Mesh sphere = shapes::icosphere(4);
-  const ProxyGeodesicSolver solver(sphere, {.min_faces = 1, .faces = 1000}, GeodesicBackend::FastMarching);
-  std::vector<double> nearest(sphere.num_vertices(), kUnreachable);
-  std::vector<int> nearest_source(sphere.num_vertices(), -1);
-  for (int source : {0, 1000, 2000}) solver.lower_distances(source, nearest, nearest_source);
-  // Each proxy vertex holds the minimum over the sources of the proxy's own distances (within the
-  // 1 % by which a march stopped at the earlier sources' fronts differs from a full one); every
-  // vertex has a source and is no farther from it than the full field says.
-  std::vector<double> minimum(solver.proxy().mesh.num_vertices(), kUnreachable);
-  for (int source : {0, 1000, 2000}) {
-    const int one[] = {source};
-    const std::vector<double> coarse = solver.proxy_distances(one);
-    for (size_t p = 0; p < minimum.size(); ++p) minimum[p] = std::min(minimum[p], coarse[p]);
-  }
-  for (size_t p = 0; p < minimum.size(); ++p)
-    EXPECT_NEAR(nearest[solver.proxy().fine_vertex[p]], minimum[p], 0.01 * minimum[p] + 1e-12);
-  for (int v = 0; v < sphere.num_vertices(); ++v) {
-    ASSERT_GE(nearest_source[v], 0);
-    const int one[] = {nearest_source[v]};
-    EXPECT_LE(nearest[v], 1.01 * solver.distances(one)[v] + 1e-12) << "vertex " << v;
-  }
-}
-
 // Each input face in exactly one chart, every chart a disk; returns the chart count.
 int check_segmentation(const Mesh& mesh, const Segmentation& segmentation) {
   std::vector<int> seen(mesh.num_faces(), 0);
