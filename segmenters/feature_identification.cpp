@@ -223,7 +223,11 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const PieceAgd
       continue;
     }
     const Topology& topology = topology_of_piece();
-    const std::vector<int> tips = agd_local_maxima(topology, agd, options.threshold);
+    std::vector<int> tips = agd_local_maxima(topology, agd, options.threshold);
+    if (!solver) {  // AGD from the samples (not the piece's own): only their field's own vertices
+      const std::vector<char> candidates = samples.tip_candidates(piece.surface);
+      std::erase_if(tips, [&](int tip) { return !candidates[tip]; });
+    }
     if (tips.empty()) {
       done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});
       continue;

@@ -47,7 +47,11 @@ PieceAgd::PieceAgd(const TrackedMesh& surface, const GeodesicSolver& solver, con
     throw ConfigError("AGD of pieces: " + std::to_string(num_samples_) + " sources x " +
                       std::to_string(field_vertices) + " vertices is too many distances to store; use fewer AGD sources");
   distances_.assign(static_cast<size_t>(stored), 0.0f);
-  if (proxy) carriers_ = proxy->proxy().carriers;
+  if (proxy) {
+    carriers_ = proxy->proxy().carriers;
+    proxy_vertex_.assign(nv, 0);
+    for (int v : proxy->proxy().fine_vertex) proxy_vertex_[v] = 1;
+  }
   tbb::parallel_for(0, num_samples_, [&](int k) {
     const int source[] = {samples[k]};
     const std::vector<double> field = proxy ? proxy->proxy_distances(source) : solver.distances(source);
@@ -70,6 +74,14 @@ std::vector<double> PieceAgd::piece_agd(const TrackedMesh& piece, int min_cells)
   const std::vector<int> base = base_vertices(piece);
   if (cells_met(base) < std::max(min_cells, 1)) return {};
   return evaluate(piece.mesh, base);
+}
+
+std::vector<char> PieceAgd::tip_candidates(const TrackedMesh& piece) const {
+  if (proxy_vertex_.empty()) return std::vector<char>(piece.mesh.num_vertices(), 1);
+  const std::vector<int> base = base_vertices(piece);
+  std::vector<char> candidates(base.size(), 0);
+  for (size_t v = 0; v < base.size(); ++v) candidates[v] = base[v] >= 0 && proxy_vertex_[base[v]];
+  return candidates;
 }
 
 int PieceAgd::cells_on(const TrackedMesh& piece) const { return cells_met(base_vertices(piece)); }

@@ -42,6 +42,13 @@ class PieceAgd {
   //! quadrature: the caller then samples the piece itself).
   std::vector<double> piece_agd(const TrackedMesh& piece, int min_cells = 1) const;
 
+  //! Whether each vertex of `piece` may be a feature tip: with a proxy only the proxy's own
+  //! vertices, as AGD carried into a proxy triangle is a convex function of the position there
+  //! (a sum of squares of linear ones) whose maxima are its corners, and the other maxima the fine
+  //! mesh shows are where neighbouring vertices were carried onto different triangles. Every
+  //! vertex without a proxy.
+  std::vector<char> tip_candidates(const TrackedMesh& piece) const;
+
   //! How many sample cells meet `piece` (cells of the vertices of its input faces): the
   //! quadrature's resolution.
   int cells_on(const TrackedMesh& piece) const;
@@ -65,6 +72,7 @@ class PieceAgd {
   //! [v * K + k]: distance from sample k to sampled vertex v, or to proxy vertex v with a proxy
   std::vector<float> distances_;
   std::vector<ProxyCarrier> carriers_;  //!< sampled vertex -> proxy triangle; empty without a proxy
+  std::vector<char> proxy_vertex_;      //!< sampled vertex is a vertex of the proxy; empty without one
 };
 
 }  // namespace fa
