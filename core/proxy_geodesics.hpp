@@ -2,10 +2,11 @@
 // Geodesic distances of a large surface from a decimated proxy (core/decimated_proxy.hpp): each
 // query marches on the proxy from the proxy vertices that stand for the sources and interpolates
 // the result at every fine vertex from its carrier triangle. AGD, farthest-point sampling and the
-// distance fields that PieceAgd keeps are global, smooth quantities whose error from the coarser
-// surface (about one proxy edge, before AGD's normalization) is far below the feature threshold's
-// margin, while one march costs O(#proxy F log #proxy F) + O(#V) instead of O(#V log #V). Everything
-// that cuts or grows regions still works on the fine mesh.
+// distance fields that PieceAgd keeps are global, smooth quantities; the proxy's distances are off
+// by less than one proxy edge (the source moved to a proxy vertex; on a sphere under 1 % of the half
+// circumference on average, tests/decimated_proxy_test.cpp), while one march costs
+// O(#proxy F log #proxy F) + O(#V) instead of O(#V log #V). Everything that cuts or grows regions
+// still works on the fine mesh.
 
 #include <memory>
 #include <span>
