@@ -296,7 +296,7 @@ DecimatedProxy decimate_proxy(const Mesh& mesh, int target_faces) {
 DecimatedProxy decimate_proxy(const Mesh& mesh, const Topology& topology, int target_faces) {
   if (target_faces < 4) throw InputError("proxy decimation: target_faces must be >= 4, got " + std::to_string(target_faces));
   if (mesh.num_faces() <= target_faces) return identity_proxy(mesh);
-  // OpenMesh would give a non-manifold face fresh vertices and change the surface: check first.
+  // Rings and the link condition mean nothing at a non-manifold edge or vertex: check first.
   const ManifoldDefects defects = find_manifold_defects(mesh, topology);
   if (!defects.oriented_manifold())
     throw InputError("proxy decimation needs an oriented manifold; vertex " +

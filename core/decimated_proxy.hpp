@@ -1,7 +1,8 @@
 #pragma once
 // A coarse stand-in for a large surface, for the quantities that are global and smooth (geodesic
 // distance fields, AGD): the mesh decimated by quadric-error half-edge collapses (Garland & Heckbert
-// 1997, OpenMesh's Decimater with ModQuadricT and a normal-flip guard), and every fine vertex
+// 1997; the link condition kept, no face turned over; on flat arrays, as OpenMesh's Decimater took
+// about 25 us per collapse here, bench/README.md session 12), and every fine vertex
 // carried onto one proxy triangle by barycentric weights. A collapse keeps the surviving vertex
 // where it is, so each removed vertex is followed along its chain of collapses to the proxy vertex
 // it ended in and projected onto the nearest triangle around that vertex: a field on the proxy
