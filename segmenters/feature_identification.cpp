@@ -165,7 +165,8 @@ SeparatingCycleSearch find_separating_cycle(const Mesh& mesh, const Topology& to
 std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureIdentificationOptions& options,
                                              FeatureIdentificationReport& report, const Progress& progress) {
   if (surface.mesh.num_faces() == 0) throw TopologyError("feature identification: the surface has no faces");
-  const std::unique_ptr<GeodesicSolver> solver = make_geodesic_solver(surface.mesh, options.agd.backend);
+  const std::unique_ptr<GeodesicSolver> solver =
+      make_distance_field_solver(surface.mesh, options.agd.backend, options.agd.proxy);
   const PieceAgd samples(surface, *solver, options.agd);
   return identify_features(std::move(surface), samples, options, report, progress);
 }
@@ -222,7 +223,11 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const PieceAgd
       continue;
     }
     const Topology& topology = topology_of_piece();
-    const std::vector<int> tips = agd_local_maxima(topology, agd, options.threshold);
+    std::vector<int> tips = agd_local_maxima(topology, agd, options.threshold);
+    if (!solver) {  // AGD from the samples (not the piece's own): only their field's own vertices
+      const std::vector<char> candidates = samples.tip_candidates(piece.surface);
+      std::erase_if(tips, [&](int tip) { return !candidates[tip]; });
+    }
     if (tips.empty()) {
       done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});
       continue;

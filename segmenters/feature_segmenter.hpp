@@ -64,7 +64,7 @@ struct FeatureSegmenterOptions {
   //! merge_cone_degrees, man_made_charts
   //! (split | creases | paper), man_made_max_stretch, man_made_flat_share, man_made_sharp_share,
   //! coplanar_degrees, min_chart_faces,
-  //! agd: {n, sources, solver}, filler: {subdivisions, smoothing_iterations},
+  //! agd: {n, sources, solver, start, proxy_min_faces, proxy_faces}, filler: {subdivisions, smoothing_iterations},
   //! seams: {straighten, band_rings, rounds}.
   static FeatureSegmenterOptions read(OptionReader& reader);
 };
