@@ -45,7 +45,7 @@ struct AgdOptions {
   std::uint64_t seed = 1;  //!< picks the first source when start is Seeded
   //! Not in the paper: large surfaces take their distance fields from a decimated proxy
   //! (core/proxy_geodesics.hpp; from 200k faces, proxy of 50k).
-  ProxyGeodesicsOptions proxy;
+  ProxyGeodesicsOptions proxy = {};
 };
 
 //! \throw ConfigError for n not in {0, 1, 2} or sources < 0.

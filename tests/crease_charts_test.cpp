@@ -51,8 +51,11 @@ void expect_developable(const Chart& chart) {
   const Topology topology = build_topology(chart.mesh);
   const std::vector<double> defect = vertex_angle_defects(chart.mesh);
   const std::vector<char> on_boundary = boundary_vertices(topology);
-  for (size_t v = 0; v < defect.size(); ++v)
-    if (!on_boundary[v]) EXPECT_NEAR(defect[v], 0.0, 1e-9) << "vertex " << v;
+  for (size_t v = 0; v < defect.size(); ++v) {
+    if (!on_boundary[v]) {
+      EXPECT_NEAR(defect[v], 0.0, 1e-9) << "vertex " << v;
+    }
+  }
 }
 
 // An L-shaped profile (the square [0, 2]² less [1, 2]²) extruded from z = 0 to 1: six side walls,
