@@ -306,16 +306,8 @@ DecimatedProxy decimate_proxy(const Mesh& mesh, const Topology& topology, int ta
   // ring is near in memory, where a Loop-subdivided mesh lists its edge vertices after all the
   // others. Boundary vertices stay, so the proxy keeps the outline of an open surface.
   const int nv = mesh.num_vertices();
-  std::vector<int> order, rank(nv, -1);
-  order.reserve(nv);
-  for (int root = 0; root < nv; ++root) {
-    if (rank[root] >= 0) continue;
-    rank[root] = static_cast<int>(order.size());
-    order.push_back(root);
-    for (size_t next = order.size() - 1; next < order.size(); ++next)
-      for (int w : topology.vertex_neighbors.row(order[next]))
-        if (rank[w] < 0) rank[w] = static_cast<int>(order.size()), order.push_back(w);
-  }
+  std::vector<int> order, rank;
+  breadth_first_vertex_order(topology, nv, order, rank);
   Mesh local;
   local.positions.reserve(nv);
   for (int v : order) local.positions.push_back(mesh.positions[v]);

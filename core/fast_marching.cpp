@@ -252,20 +252,7 @@ FastMarchingSolver::FastMarchingSolver(const Mesh& mesh, const Topology& topolog
   };
   // The march works on vertices renumbered in breadth-first order, so that the lists and states
   // it touches one after the other lie close in memory (input meshes often come in no useful order).
-  internal_index_.assign(num_vertices, -1);
-  vertex_order_.clear();
-  vertex_order_.reserve(num_vertices);
-  for (int seed = 0; seed < num_vertices; ++seed) {
-    if (internal_index_[seed] >= 0) continue;
-    internal_index_[seed] = static_cast<int>(vertex_order_.size());
-    vertex_order_.push_back(seed);
-    for (size_t next = vertex_order_.size() - 1; next < vertex_order_.size(); ++next)
-      for (const int u : topology.vertex_neighbors.row(vertex_order_[next]))
-        if (internal_index_[u] < 0) {
-          internal_index_[u] = static_cast<int>(vertex_order_.size());
-          vertex_order_.push_back(u);
-        }
-  }
+  breadth_first_vertex_order(topology, num_vertices, vertex_order_, internal_index_);
   const std::vector<int>& rank = internal_index_;
   propagation_offsets_.assign(num_vertices + 1, 0);
   for_each_triangle([&](int, int p, int q, const Vec2&, const Vec2&) {

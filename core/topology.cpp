@@ -257,4 +257,22 @@ Submesh extract_submesh(const Mesh& mesh, std::span<const int> faces) {
   return sub;
 }
 
+void breadth_first_vertex_order(const Topology& topology, int num_vertices, std::vector<int>& order,
+                                std::vector<int>& rank) {
+  rank.assign(num_vertices, -1);
+  order.clear();
+  order.reserve(num_vertices);
+  for (int root = 0; root < num_vertices; ++root) {
+    if (rank[root] >= 0) continue;
+    rank[root] = static_cast<int>(order.size());
+    order.push_back(root);
+    for (size_t next = order.size() - 1; next < order.size(); ++next)
+      for (const int w : topology.vertex_neighbors.row(order[next]))
+        if (rank[w] < 0) {
+          rank[w] = static_cast<int>(order.size());
+          order.push_back(w);
+        }
+  }
+}
+
 }  // namespace fa

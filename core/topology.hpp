@@ -47,6 +47,12 @@ struct Topology {
 //! Builds all connectivity of `mesh`. O(F log) time.
 Topology build_topology(const Mesh& mesh);
 
+//! The vertices in breadth-first order over vertex_neighbors, each component from its lowest
+//! vertex (`order`: position → vertex; `rank`: vertex → position). Work that walks rings in that
+//! order touches memory close together, whatever order the input lists its vertices in.
+void breadth_first_vertex_order(const Topology& topology, int num_vertices, std::vector<int>& order,
+                                std::vector<int>& rank);
+
 //! The boundary as closed loops of vertex indices, each loop following the orientation of its
 //! faces (a face's boundary edge a→b gives a then b). A vertex where two loops touch appears in
 //! both. Non-manifold edges are not boundary edges.
