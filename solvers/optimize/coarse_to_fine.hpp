@@ -71,8 +71,9 @@ enum class CoarseLevelKind {
 //! unknowns and the 90–150 iterations of a smaller chart would take many minutes: their coarse
 //! optimum is carried over by the affine prolongation (which keeps its quality), relaxed around
 //! its outlier triangles, and then improved by at most `max_sweeps` global iterations. Where
-//! untangle() cannot mend the affine map's flips, the chart starts from the mean-value
-//! prolongation and takes its full iterations, as below `min_triangles`.
+//! neither untangle() nor untangle_patches() can mend the affine map's flips, the chart starts
+//! from the mean-value prolongation and takes its full iterations, as below `min_triangles`; so it
+//! does where the affine start is far above the coarse optimum (`max_start_ratio`).
 struct LargeChartOptions {
   //! Charts with at least this many triangles (default 50000; 0 never). The shared meshes of up
   //! to 106k faces have no chart this large (kitten_106k's largest has 35k), so their atlases are
@@ -82,6 +83,12 @@ struct LargeChartOptions {
   int max_sweeps = 5;
   //! Rounds of relax_outlier_triangles after the prolongation's local sweeps (default 20).
   int outlier_rounds = 20;
+  //! The iterations are capped only when the start's energy is at most this many times the
+  //! coarse optimum's (default 2). The affine map can be strained far from its folds: kitten x4's
+  //! chart 2 started at 666 times its coarse optimum, 5 iterations left it at 97 times the energy
+  //! full iterations reach, and kitten x16's 408k-triangle chart ended at 20 times; the charts
+  //! whose start keeps the coarse optimum's quality start at 0.78-0.92 times it.
+  double max_start_ratio = 2.0;
 };
 
 struct CoarseToFineOptions {
@@ -117,7 +124,8 @@ struct CoarseToFineOptions {
   ProlongationKind prolongation = ProlongationKind::MeanValue;
   //! How the coarse level is built (option `coarse_level`: edge-collapse (default) | delaunay).
   CoarseLevelKind level = CoarseLevelKind::EdgeCollapse;
-  //! Options `large_chart_triangles`, `large_chart_sweeps`, `large_chart_outlier_rounds`.
+  //! Options `large_chart_triangles`, `large_chart_sweeps`, `large_chart_outlier_rounds`,
+  //! `large_chart_start_ratio`.
   LargeChartOptions large;
 };
 

@@ -61,6 +61,9 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   options.read("large_chart_triangles", coarse_to_fine.large.min_triangles);
   options.read("large_chart_sweeps", coarse_to_fine.large.max_sweeps);
   options.read("large_chart_outlier_rounds", coarse_to_fine.large.outlier_rounds);
+  options.read("large_chart_start_ratio", coarse_to_fine.large.max_start_ratio);
+  if (!(coarse_to_fine.large.max_start_ratio >= 1.0))
+    throw ConfigError(options.where() + ": large_chart_start_ratio must be >= 1");
   if (coarse_to_fine.large.min_triangles < 0) throw ConfigError(options.where() + ": large_chart_triangles must be >= 0");
   if (coarse_to_fine.large.max_sweeps < 0) throw ConfigError(options.where() + ": large_chart_sweeps must be >= 0");
   if (coarse_to_fine.large.outlier_rounds < 0)
@@ -145,15 +148,14 @@ void limit_vertex_steps(const UnfoldingDomain& domain, double fraction, std::vec
   }
 }
 
-std::optional<ProlongationKind> ProjectedNewtonOptimizer::start_from_coarse_level(UnfoldingDomain& domain,
-                                                                                 const StretchMetric& metric,
-                                                                                 std::uint64_t seed, double& energy,
-                                                                                 Progress& progress) const {
+std::optional<ProjectedNewtonOptimizer::CoarseStart> ProjectedNewtonOptimizer::start_from_coarse_level(
+    UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t seed, double& energy,
+    Progress& progress) const {
   std::optional<CoarseLevel> coarse = make_coarse_level(domain, options_.coarse_to_fine);
   if (!coarse) return std::nullopt;
   // The caller hears of every coarse sweep (and may cancel there), at the fine stage's start.
   Progress coarse_progress([&](std::string_view, double) { progress.report("projected-newton", 0.0); });
-  optimize(coarse->domain, metric, seed, coarse_progress);
+  const double coarse_optimum = optimize(coarse->domain, metric, seed, coarse_progress).final_energy;
   const std::vector<Vec2> initial = domain.uv;
   CoarseToFineOptions prolongation = options_.coarse_to_fine;
   std::optional<UnfoldingDomain> before_affine;
@@ -205,7 +207,7 @@ std::optional<ProlongationKind> ProjectedNewtonOptimizer::start_from_coarse_leve
     retriangulate_scaffold(domain);
     return std::nullopt;
   }
-  return prolongation.prolongation;
+  return CoarseStart{prolongation.prolongation, coarse_optimum};
 }
 
 bool ProjectedNewtonOptimizer::is_large_chart(const UnfoldingDomain& domain) const {
@@ -388,13 +390,16 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
   const UnfoldingObjective objective(domain, metric);
   const double initial_energy = objective.total();
   double energy = initial_energy;
-  std::optional<ProlongationKind> prolonged_by;
-  if (std::isfinite(energy)) prolonged_by = start_from_coarse_level(domain, metric, seed, energy, progress);
+  std::optional<CoarseStart> prolonged;
+  if (std::isfinite(energy)) prolonged = start_from_coarse_level(domain, metric, seed, energy, progress);
   SweepOptions sweeps = options_.sweeps;
-  // Only from the affine prolongation, which keeps the coarse optimum's quality: the mean-value
-  // one, its fallback, starts too far away for a few iterations.
-  if (prolonged_by == ProlongationKind::Affine && is_large_chart(domain))
-    sweeps.max_sweeps = std::min(sweeps.max_sweeps, options_.coarse_to_fine.large.max_sweeps);
+  // Only where the start kept the coarse optimum's quality: the mean-value prolongation, the
+  // affine one's fallback, starts too far away for a few iterations, and so does an affine map
+  // strained away from its folds.
+  const LargeChartOptions& large = options_.coarse_to_fine.large;
+  if (prolonged && prolonged->kind == ProlongationKind::Affine && is_large_chart(domain) &&
+      energy <= large.max_start_ratio * prolonged->coarse_optimum)
+    sweeps.max_sweeps = std::min(sweeps.max_sweeps, large.max_sweeps);
   OptimizationReport report =
       run_sweeps(domain, metric, sweeps, iteration, "projected-newton", progress, energy,
                  {[&] { return model_decrease_left; }, options_.cut_step_retries});

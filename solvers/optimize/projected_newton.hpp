@@ -84,7 +84,8 @@ struct ProjectedNewtonOptions {
   //! `prolongation_outlier_rounds` (default 0: off); for charts of at least
   //! `large_chart_triangles` (default 50000; 0 never) the affine prolongation,
   //! `large_chart_outlier_rounds` (default 20) and at most `large_chart_sweeps` (default 5)
-  //! iterations on the full chart (LargeChartOptions).
+  //! iterations on the full chart when it starts within `large_chart_start_ratio` (default 2)
+  //! times the coarse optimum's energy (LargeChartOptions).
   CoarseToFineOptions coarse_to_fine;
   void read(OptionReader& options);
 };
@@ -97,12 +98,17 @@ class ProjectedNewtonOptimizer : public Optimizer {
                               Progress& progress) const override;
 
  private:
+  //! How a chart's start was carried over from its coarse level.
+  struct CoarseStart {
+    ProlongationKind kind;  //!< the prolongation that made it
+    double coarse_optimum;  //!< the coarse level's objective at its optimum
+  };
   //! Replaces the domain's map by the coarse level's optimum carried over to it, when there is a
   //! coarse level and the result is flip-free, its boundary simple and its energy below `energy`
-  //! (the objective now; then set to the objective of the new map), and returns the prolongation
-  //! that made it; otherwise leaves the domain as it was and returns nothing. The coarse sweeps
-  //! report to `progress` as fraction 0 of the stage.
-  std::optional<ProlongationKind> start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric,
+  //! (the objective now; then set to the objective of the new map), and says how; otherwise
+  //! leaves the domain as it was and returns nothing. The coarse sweeps report to `progress` as
+  //! fraction 0 of the stage.
+  std::optional<CoarseStart> start_from_coarse_level(UnfoldingDomain& domain, const StretchMetric& metric,
                                                           std::uint64_t seed, double& energy,
                                                           Progress& progress) const;
   //! Whether the chart is one of CoarseToFineOptions::large.

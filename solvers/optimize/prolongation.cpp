@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "solvers/optimize/patch_untangling.hpp"
 #include "solvers/unfold/arap.hpp"
 #include "solvers/unfold/floater.hpp"
 
@@ -423,8 +424,11 @@ bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, const StretchMetr
   } catch (const SolverError&) {
     return false;
   }
-  const bool mended = options.prolongation == ProlongationKind::Affine ? untangle(fine, metric, kUntangleRounds)
-                                                                       : repair_flips(fine, options.repair_rings);
+  // Where untangle() leaves folds whose corners all have empty kernels, a patch around them moves
+  // at once (solvers/optimize/patch_untangling.hpp).
+  const bool mended = options.prolongation == ProlongationKind::Affine
+                          ? untangle(fine, metric, kUntangleRounds) || untangle_patches(fine)
+                          : repair_flips(fine, options.repair_rings);
   if (!mended) return false;
   retriangulate_scaffold(fine);
   return true;
