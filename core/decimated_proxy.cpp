@@ -233,36 +233,34 @@ class Collapser {
   std::vector<int> ring_, other_ring_, update_, blocked_;
 };
 
-// The point of triangle (a, b, c) nearest to p, as barycentric weights (Ericson, Real-Time
-// Collision Detection §5.1.5: the Voronoi regions of the corners, edges and face in turn).
+// The point of triangle (a, b, c) nearest to p, as barycentric weights: p's projection onto the
+// triangle's plane where it falls inside the triangle, otherwise the nearest of the three edges'
+// nearest points (also for a degenerate triangle, which has no plane).
 std::array<double, 3> nearest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return {1.0, 0.0, 0.0};
-  const Vec3 bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3) return {0.0, 1.0, 0.0};
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
-    const double t = d1 / (d1 - d3);
-    return {1.0 - t, t, 0.0};
+  const Vec3 u = b - a, v = c - a, w = p - a;
+  const double uu = u.dot(u), uv = u.dot(v), vv = v.dot(v), wu = w.dot(u), wv = w.dot(v);
+  const double gram = uu * vv - uv * uv;  // |u × v|²
+  if (gram > 1e-12 * uu * vv) {
+    const double s = (vv * wu - uv * wv) / gram, t = (uu * wv - uv * wu) / gram;
+    if (s >= 0.0 && t >= 0.0 && s + t <= 1.0) return {1.0 - s - t, s, t};
   }
-  const Vec3 cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6) return {0.0, 0.0, 1.0};
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
-    const double t = d2 / (d2 - d6);
-    return {1.0 - t, 0.0, t};
+  const Vec3* corners[3] = {&a, &b, &c};
+  std::array<double, 3> nearest = {1.0, 0.0, 0.0};
+  double least = w.squaredNorm();
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    const Vec3 edge = *corners[j] - *corners[i];
+    const double length = edge.squaredNorm();
+    const double t = length > 0.0 ? std::clamp((p - *corners[i]).dot(edge) / length, 0.0, 1.0) : 0.0;
+    const double squared = (*corners[i] + t * edge - p).squaredNorm();
+    if (squared < least) {
+      least = squared;
+      nearest = {0.0, 0.0, 0.0};
+      nearest[i] = 1.0 - t;
+      nearest[j] = t;
+    }
   }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
-    const double t = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return {0.0, 1.0 - t, t};
-  }
-  const double sum = va + vb + vc;
-  if (!(sum > 0.0)) return {1.0, 0.0, 0.0};  // a degenerate triangle: its first corner
-  return {va / sum, vb / sum, vc / sum};
+  return nearest;
 }
 
 // Every vertex its own carrier (a mesh already at or below the target).
