@@ -10,11 +10,6 @@
 namespace fa {
 namespace {
 
-UVTriangle uv_triangle(const UnfoldingDomain& domain, int t) {
-  const Face& f = domain.triangles[t];
-  return {domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]};
-}
-
 bool is_inner_chart_vertex(const UnfoldingDomain& domain, int v) {
   if (!domain.movable[v] || v >= domain.num_chart_vertices || domain.vertex_triangles.row_size(v) == 0) return false;
   for (int t : domain.vertex_triangles.row(v))

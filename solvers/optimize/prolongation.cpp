@@ -77,11 +77,6 @@ bool solve_weighted_combinations(std::vector<Vec2>& uv, const std::vector<int>& 
   });
 }
 
-UVTriangle uv_triangle(const UnfoldingDomain& domain, int t) {
-  const Face& f = domain.triangles[t];
-  return {domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]};
-}
-
 // The point at t of the centripetal Catmull-Rom segment from p[1] to p[2] (Barry and Goldman's
 // evaluation): a curve through the sampled boundary vertices that bends with the polygon they
 // form and, unlike other parametrizations of Catmull-Rom, neither cusps nor crosses itself within

@@ -48,6 +48,11 @@ bool is_well_oriented(const UVTriangle& uv) {
          CGAL::LEFT_TURN;
 }
 
+UVTriangle uv_triangle(const UnfoldingDomain& domain, int t) {
+  const Face& f = domain.triangles[t];
+  return {domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]};
+}
+
 bool is_robustly_oriented(const UVTriangle& uv) {
   if (!is_well_oriented(uv)) return false;
   double longest = 0.0, magnitude = 0.0;

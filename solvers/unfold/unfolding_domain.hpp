@@ -100,6 +100,9 @@ bool is_well_oriented(const UVTriangle& uv);
 //! edge and its coordinates' magnitude.
 bool is_robustly_oriented(const UVTriangle& uv);
 
+//! Triangle t of the domain at its current UVs.
+UVTriangle uv_triangle(const UnfoldingDomain& domain, int t);
+
 //! True when every triangle (chart or scaffold) is_well_oriented and all UVs are finite.
 bool domain_is_embedded(const UnfoldingDomain& domain);
 
