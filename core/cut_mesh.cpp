@@ -34,8 +34,12 @@ std::vector<std::array<int, 2>> sequence_edges(const TrackedMesh& mesh, std::spa
 }  // namespace
 
 CutResult cut_along_edges(const TrackedMesh& input, std::span<const std::array<int, 2>> cut_edges) {
+  return cut_along_edges(input, build_topology(input.mesh), cut_edges);
+}
+
+CutResult cut_along_edges(const TrackedMesh& input, const Topology& topo,
+                          std::span<const std::array<int, 2>> cut_edges) {
   const Mesh& mesh = input.mesh;
-  const Topology topo = build_topology(mesh);
   std::vector<char> is_cut(topo.num_edges(), 0);
   std::vector<char> touched(mesh.num_vertices(), 0);
   for (const auto& [a, b] : cut_edges) {
@@ -94,6 +98,11 @@ CutResult cut_along_edges(const TrackedMesh& input, std::span<const std::array<i
 CutResult cut_along_cycle(const TrackedMesh& mesh, std::span<const int> cycle) {
   const auto edges = sequence_edges(mesh, cycle, true, "cut cycle");
   return cut_along_edges(mesh, edges);
+}
+
+CutResult cut_along_cycle(const TrackedMesh& mesh, const Topology& topology, std::span<const int> cycle) {
+  const auto edges = sequence_edges(mesh, cycle, true, "cut cycle");
+  return cut_along_edges(mesh, topology, edges);
 }
 
 CutResult cut_along_path(const TrackedMesh& mesh, std::span<const int> path) {

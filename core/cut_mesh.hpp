@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/chart.hpp"
+#include "core/topology.hpp"
 
 namespace fa {
 
@@ -20,10 +21,16 @@ struct CutResult {
 //! Cuts along the listed undirected edges (vertex pairs, each an edge of the mesh).
 //! \throw InputError when a pair is not an edge; TopologyError when a cut edge is non-manifold.
 CutResult cut_along_edges(const TrackedMesh& mesh, std::span<const std::array<int, 2>> edges);
+//! The same with `topology` = build_topology(mesh.mesh), for callers that hold it already (the
+//! segmenters cut surfaces of 10^4-10^5 faces many times; each rebuild is a pass over all of them).
+CutResult cut_along_edges(const TrackedMesh& mesh, const Topology& topology,
+                          std::span<const std::array<int, 2>> edges);
 
 //! Cuts along a simple closed cycle of vertices (consecutive ones adjacent, the last adjacent to
 //! the first, no vertex twice). \throw InputError when the cycle is not a simple edge cycle.
 CutResult cut_along_cycle(const TrackedMesh& mesh, std::span<const int> cycle);
+//! The same with `topology` = build_topology(mesh.mesh).
+CutResult cut_along_cycle(const TrackedMesh& mesh, const Topology& topology, std::span<const int> cycle);
 
 //! Cuts along a simple open edge path (no vertex twice). Interior endpoints are not duplicated.
 //! \throw InputError when the path is not a simple edge path.

@@ -425,12 +425,16 @@ void embed_arc_paths(const Mesh& mesh, const Topology& topo, ReebGraph& graph) {
 }  // namespace
 
 ReebGraph build_reeb_graph(const Mesh& mesh, std::span<const double> values, const ReebGraphOptions& options) {
+  return build_reeb_graph(mesh, build_topology(mesh), values, options);
+}
+
+ReebGraph build_reeb_graph(const Mesh& mesh, const Topology& topo, std::span<const double> values,
+                           const ReebGraphOptions& options) {
   if (static_cast<int>(values.size()) != mesh.num_vertices())
     throw InputError("Reeb graph: " + std::to_string(values.size()) + " values for " +
                      std::to_string(mesh.num_vertices()) + " vertices");
   for (double v : values)
     if (!std::isfinite(v)) throw InputError("Reeb graph: the function has a non-finite value");
-  const Topology topo = build_topology(mesh);
   const ComponentLabels components = connected_components(mesh);
   std::vector<int> component_faces(components.count, 0);
   for (int c : components.face_component) ++component_faces[c];
@@ -466,7 +470,7 @@ ReebGraph build_reeb_graph(const Mesh& mesh, std::span<const double> values, con
     };
     if (s < 0 || key(f) < key(s)) s = f;
   }
-  const std::vector<ComponentInfo> info = component_info(mesh);
+  const std::vector<ComponentInfo> info = component_info(mesh, topo, components);
   for (int c = 0; c < components.count; ++c) {
     const int added = growth.grow(start[c], c, component_faces[c]);
     const std::string name = component_name(c, component_faces[c]);

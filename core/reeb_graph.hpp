@@ -81,5 +81,9 @@ struct ReebGraph {
 //! \throw InputError when values has the wrong size or is not finite; TopologyError naming the
 //! component when it is not a closed oriented manifold, or when its loops come out inconsistent.
 ReebGraph build_reeb_graph(const Mesh& mesh, std::span<const double> values, const ReebGraphOptions& options = {});
+//! The same with `topology` = build_topology(mesh), for callers that hold it (genus reduction
+//! builds one graph per handle).
+ReebGraph build_reeb_graph(const Mesh& mesh, const Topology& topology, std::span<const double> values,
+                           const ReebGraphOptions& options = {});
 
 }  // namespace fa

@@ -172,18 +172,18 @@ ComponentLabels connected_components(const Mesh& mesh) {
 }
 
 std::vector<ComponentInfo> component_info(const Mesh& mesh) {
-  const ComponentLabels labels = connected_components(mesh);
-  std::vector<std::vector<int>> faces_of(labels.count);
-  for (int f = 0; f < mesh.num_faces(); ++f) faces_of[labels.face_component[f]].push_back(f);
+  return component_info(mesh, build_topology(mesh), connected_components(mesh));
+}
+
+std::vector<ComponentInfo> component_info(const Mesh& mesh, const Topology& topology, const ComponentLabels& labels) {
   std::vector<ComponentInfo> info(labels.count);
-  for (int c = 0; c < labels.count; ++c) {
-    const Submesh sub = extract_submesh(mesh, faces_of[c]);
-    const Topology topo = build_topology(sub.mesh);
-    ComponentInfo& ci = info[c];
-    ci.vertices = sub.mesh.num_vertices();
-    ci.edges = topo.num_edges();
-    ci.faces = sub.mesh.num_faces();
-    ci.boundary_loops = static_cast<int>(boundary_loops(sub.mesh, topo).size());
+  for (int f = 0; f < mesh.num_faces(); ++f) ++info[labels.face_component[f]].faces;
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    if (topology.vertex_faces.row_size(v) > 0) ++info[labels.face_component[topology.vertex_faces.row(v)[0]]].vertices;
+  for (int e = 0; e < topology.num_edges(); ++e) ++info[labels.face_component[topology.edge_faces.row(e)[0]]].edges;
+  for (const std::vector<int>& loop : boundary_loops(mesh, topology))
+    ++info[labels.face_component[topology.vertex_faces.row(loop.front())[0]]].boundary_loops;
+  for (ComponentInfo& ci : info) {
     ci.euler_characteristic = ci.vertices - ci.edges + ci.faces;
     ci.genus = (2 - ci.euler_characteristic - ci.boundary_loops) / 2;
   }

@@ -78,6 +78,11 @@ struct ComponentInfo {
 };
 //! One entry per component of connected_components(mesh), in label order.
 std::vector<ComponentInfo> component_info(const Mesh& mesh);
+//! The same from `topology` = build_topology(mesh) and `labels` = connected_components(mesh),
+//! which callers that hold them pass instead of having them rebuilt: every edge, referenced vertex
+//! and boundary loop lies in one component, so counting them per label gives each component's
+//! figures. O(#V + #F).
+std::vector<ComponentInfo> component_info(const Mesh& mesh, const Topology& topology, const ComponentLabels& labels);
 
 //! V - E + F over the referenced vertices of the whole mesh.
 int euler_characteristic(const Mesh& mesh);

@@ -279,7 +279,7 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const PieceAgd
         continue;
       }
       // Cutting keeps the faces and their order, so the sides are the same face lists.
-      const CutResult cut = cut_along_cycle(piece.surface, search.gamma);
+      const CutResult cut = cut_along_cycle(piece.surface, topology, search.gamma);
       std::array<TrackedMesh, 2> parts{extract_tracked_submesh(cut.mesh, faces[0]),
                                        extract_tracked_submesh(cut.mesh, faces[1])};
       for (TrackedMesh& part : parts) close_boundaries(part, options.filling);

@@ -200,7 +200,7 @@ FrontCycle cycle_from_fronts(const Mesh& mesh, const Topology& topo, const Compo
                              const std::vector<int>& rho, int source_face) {
   FrontCycle result;
   // Geodesic distance from p (the function the paper also uses for feature identification).
-  const std::vector<double> from_p = fast_marching_distances(mesh, mesh.faces[source_face]);
+  const std::vector<double> from_p = FastMarchingSolver(mesh, topo).distances(mesh.faces[source_face]);
   const auto key = [&](int f) {
     const Face& t = mesh.faces[f];
     return (from_p[t[0]] + from_p[t[1]] + from_p[t[2]]) / 3.0;
@@ -412,7 +412,11 @@ TrackedMesh reduce_genus(TrackedMesh mesh, const std::vector<double>& input_valu
   GenusReductionReport local_report;
   GenusReductionReport& out = report ? *report : local_report;
   out = {};
-  std::vector<ComponentInfo> info = component_info(mesh.mesh);
+  // The topology and components of the current surface, rebuilt once after each cut and shared by
+  // the Reeb graph, the cycle search, the cut and the genus check.
+  Topology topo = build_topology(mesh.mesh);
+  ComponentLabels labels = connected_components(mesh.mesh);
+  std::vector<ComponentInfo> info = component_info(mesh.mesh, topo, labels);
   for (const ComponentInfo& c : info) out.initial_genus.push_back(c.genus);
   int total_genus = 0;
   for (const ComponentInfo& c : info) total_genus += c.genus;
@@ -427,10 +431,8 @@ TrackedMesh reduce_genus(TrackedMesh mesh, const std::vector<double>& input_valu
       if (info[c].genus > 0) component = c;
     if (component < 0) throw TopologyError("genus reduction: the genus dropped by more than one per cut");
 
-    const Topology topo = build_topology(mesh.mesh);
-    const ComponentLabels labels = connected_components(mesh.mesh);
     const auto reeb_start = std::chrono::steady_clock::now();
-    const ReebGraph graph = build_reeb_graph(mesh.mesh, values, reeb);
+    const ReebGraph graph = build_reeb_graph(mesh.mesh, topo, values, reeb);
     out.reeb_graph_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - reeb_start).count();
     const HandleCycle handle = handle_cycle(mesh.mesh, topo, labels, graph, component, options.shorten_at_meeting_point);
 
@@ -451,7 +453,7 @@ TrackedMesh reduce_genus(TrackedMesh mesh, const std::vector<double>& input_valu
     record.basis_from_reeb_graph = handle.basis_from_reeb_graph;
     record.shortened = handle.shortened;
 
-    CutResult cut_result = cut_along_cycle(mesh, handle.gamma);
+    CutResult cut_result = cut_along_cycle(mesh, topo, handle.gamma);
     std::vector<double> cut_values(cut_result.parent_vertex.size());
     for (size_t v = 0; v < cut_values.size(); ++v) cut_values[v] = values[cut_result.parent_vertex[v]];
     mesh = std::move(cut_result.mesh);
@@ -462,7 +464,9 @@ TrackedMesh reduce_genus(TrackedMesh mesh, const std::vector<double>& input_valu
                           std::to_string(holes.size()) + " holes instead of 2");
     for (const std::vector<int>& loop : holes) fill_with_values(mesh, values, loop, options.filling);
 
-    const std::vector<ComponentInfo> after = component_info(mesh.mesh);
+    topo = build_topology(mesh.mesh);
+    labels = connected_components(mesh.mesh);
+    const std::vector<ComponentInfo> after = component_info(mesh.mesh, topo, labels);
     if (after.size() != info.size() || after[component].genus != info[component].genus - 1)
       throw TopologyError("genus reduction: " + component_name(component) + ": a cut did not remove exactly one handle");
     info = after;
