@@ -5,6 +5,9 @@
 #include <deque>
 #include <optional>
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include "core/close_boundaries.hpp"
 #include "core/cut_mesh.hpp"
 #include "core/errors.hpp"
@@ -33,6 +36,16 @@ bool is_simple_cycle(const Topology& topology, const std::vector<int>& cycle) {
     if (topology.find_edge(cycle[i], cycle[(i + 1) % cycle.size()]) < 0) return false;
   return true;
 }
+
+// What examining one tip gave: a cut (its cycle and the faces of both sides) or why not.
+struct TipOutcome {
+  enum class Kind { NoJump, NoCycle, NotSeparating, TooLarge, TooSmall, Cut };
+  Kind kind = Kind::NoJump;
+  std::string failure;  // the search's reason, for NoCycle
+  int smoothing_skipped = 0;
+  std::vector<int> gamma;
+  std::array<std::vector<int>, 2> faces;  // [0] the feature (tip side), [1] the rest
+};
 
 }  // namespace
 
@@ -162,6 +175,51 @@ SeparatingCycleSearch find_separating_cycle(const Mesh& mesh, const Topology& to
   return search;
 }
 
+namespace {
+
+// The distance field from `tip`, its separating cycle and the two sides the cycle would cut the
+// piece into; reads the piece only, so several tips can be examined at once.
+TipOutcome examine_tip(const Mesh& mesh, const Topology& topology, const GeodesicSolver& solver,
+                       const std::vector<double>& agd, int tip, double total_area, double whole_area,
+                       const FeatureIdentificationOptions& options) {
+  TipOutcome outcome;
+  const std::vector<double> distance = solver.distances(std::vector<int>{tip});
+  SeparatingCycleSearch search = find_separating_cycle(mesh, topology, agd, distance, tip, options);
+  outcome.smoothing_skipped = search.smoothing_skipped;
+  if (search.failure == "no jump") return outcome;
+  if (!search.failure.empty()) {
+    outcome.kind = TipOutcome::Kind::NoCycle;
+    outcome.failure = std::move(search.failure);
+    return outcome;
+  }
+  // The sides of gamma, before cutting: the faces reached from the tip without crossing it
+  // (the tip is not on gamma) and the rest, which must be connected as well.
+  const std::vector<char> gamma_edges = cycle_edge_flags(topology, search.gamma);
+  std::array<std::vector<int>, 2>& faces = outcome.faces;
+  faces[0] = grow_faces(topology, topology.vertex_faces.row(tip)[0], gamma_edges);
+  std::vector<char> feature_side(mesh.num_faces(), 0);
+  double feature_area = 0.0;
+  for (int f : faces[0]) {
+    feature_side[f] = 1;
+    feature_area += face_area(mesh, f);
+  }
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    if (!feature_side[f]) faces[1].push_back(f);
+  if (faces[1].empty() || grow_faces(topology, faces[1][0], gamma_edges).size() != faces[1].size())
+    outcome.kind = TipOutcome::Kind::NotSeparating;
+  else if (feature_area > options.max_feature_area * total_area)
+    outcome.kind = TipOutcome::Kind::TooLarge;
+  else if (static_cast<int>(std::min(faces[0].size(), faces[1].size())) < options.min_faces ||
+           feature_area < options.min_feature_area * whole_area)
+    outcome.kind = TipOutcome::Kind::TooSmall;
+  else
+    outcome.kind = TipOutcome::Kind::Cut;
+  outcome.gamma = std::move(search.gamma);
+  return outcome;
+}
+
+}  // namespace
+
 std::vector<FeatureRegion> identify_features(TrackedMesh surface, const FeatureIdentificationOptions& options,
                                              FeatureIdentificationReport& report, const Progress& progress) {
   if (surface.mesh.num_faces() == 0) throw TopologyError("feature identification: the surface has no faces");
@@ -235,59 +293,55 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const PieceAgd
     if (!solver) solver = make_geodesic_solver(mesh, topology, options.agd.backend);
     const double total_area = surface_area(mesh);
     bool was_cut = false;
-    for (int tip : tips) {
-      ++report.tips_examined;
-      const std::vector<double> distance = solver->distances(std::vector<int>{tip});
-      const SeparatingCycleSearch search = find_separating_cycle(mesh, topology, agd, distance, tip, options);
-      report.smoothing_skipped += search.smoothing_skipped;
-      if (search.failure == "no jump") {
-        ++report.rejected_no_jump;
-        continue;
+    // Tips are tried in order until one gives a cut. The first alone (it mostly gives the cut),
+    // then, once one was rejected, as many at once as there are threads; the outcomes are taken in
+    // order, so the cut, the counts and the warnings are those of one tip after the other whatever
+    // the thread count, and a batch's examinations after its cut are wasted.
+    const size_t threads = static_cast<size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
+    for (size_t first = 0, batch = 1; first < tips.size() && !was_cut; first += batch, batch = threads) {
+      std::vector<TipOutcome> outcomes(std::min(batch, tips.size() - first));
+      tbb::parallel_for(size_t{0}, outcomes.size(), [&](size_t i) {
+        outcomes[i] = examine_tip(mesh, topology, *solver, agd, tips[first + i], total_area, whole_area, options);
+      });
+      for (size_t i = 0; i < outcomes.size() && !was_cut; ++i) {
+        const int tip = tips[first + i];
+        TipOutcome& outcome = outcomes[i];
+        ++report.tips_examined;
+        report.smoothing_skipped += outcome.smoothing_skipped;
+        switch (outcome.kind) {
+          case TipOutcome::Kind::NoJump:
+            ++report.rejected_no_jump;
+            break;
+          case TipOutcome::Kind::NoCycle:
+            ++report.no_cycle;
+            report.warnings.push_back("tip at input vertex " + std::to_string(piece.surface.vertex_source[tip]) +
+                                      " (AGD " + std::to_string(agd[tip]) + ") left uncut: " + outcome.failure);
+            break;
+          case TipOutcome::Kind::NotSeparating:
+            ++report.no_cycle;
+            report.warnings.push_back("tip at input vertex " + std::to_string(piece.surface.vertex_source[tip]) +
+                                      " left uncut: its cycle does not separate the surface in two");
+            break;
+          case TipOutcome::Kind::TooLarge:
+            ++report.rejected_too_large;
+            break;
+          case TipOutcome::Kind::TooSmall:
+            ++report.rejected_too_small;
+            break;
+          case TipOutcome::Kind::Cut: {
+            // Cutting keeps the faces and their order, so the sides are the same face lists.
+            const CutResult cut = cut_along_cycle(piece.surface, topology, outcome.gamma);
+            std::array<TrackedMesh, 2> parts{extract_tracked_submesh(cut.mesh, outcome.faces[0]),
+                                             extract_tracked_submesh(cut.mesh, outcome.faces[1])};
+            for (TrackedMesh& part : parts) close_boundaries(part, options.filling);
+            ++report.cuts;
+            work.push_back({std::move(parts[1]), piece.tip_source, piece.cut_off});
+            work.push_back({std::move(parts[0]), piece.surface.vertex_source[tip], true});
+            was_cut = true;
+            break;
+          }
+        }
       }
-      if (!search.failure.empty()) {
-        ++report.no_cycle;
-        report.warnings.push_back("tip at input vertex " + std::to_string(piece.surface.vertex_source[tip]) +
-                                  " (AGD " + std::to_string(agd[tip]) + ") left uncut: " + search.failure);
-        continue;
-      }
-      // The sides of gamma, before cutting: the faces reached from the tip without crossing it
-      // (the tip is not on gamma) and the rest, which must be connected as well.
-      const std::vector<char> gamma_edges = cycle_edge_flags(topology, search.gamma);
-      std::array<std::vector<int>, 2> faces;  // [0] the feature (tip side), [1] the rest
-      faces[0] = grow_faces(topology, topology.vertex_faces.row(tip)[0], gamma_edges);
-      std::vector<char> feature_side(mesh.num_faces(), 0);
-      double feature_area = 0.0;
-      for (int f : faces[0]) {
-        feature_side[f] = 1;
-        feature_area += face_area(mesh, f);
-      }
-      for (int f = 0; f < mesh.num_faces(); ++f)
-        if (!feature_side[f]) faces[1].push_back(f);
-      if (faces[1].empty() || grow_faces(topology, faces[1][0], gamma_edges).size() != faces[1].size()) {
-        ++report.no_cycle;
-        report.warnings.push_back("tip at input vertex " + std::to_string(piece.surface.vertex_source[tip]) +
-                                  " left uncut: its cycle does not separate the surface in two");
-        continue;
-      }
-      if (feature_area > options.max_feature_area * total_area) {
-        ++report.rejected_too_large;
-        continue;
-      }
-      if (static_cast<int>(std::min(faces[0].size(), faces[1].size())) < options.min_faces ||
-          feature_area < options.min_feature_area * whole_area) {
-        ++report.rejected_too_small;
-        continue;
-      }
-      // Cutting keeps the faces and their order, so the sides are the same face lists.
-      const CutResult cut = cut_along_cycle(piece.surface, topology, search.gamma);
-      std::array<TrackedMesh, 2> parts{extract_tracked_submesh(cut.mesh, faces[0]),
-                                       extract_tracked_submesh(cut.mesh, faces[1])};
-      for (TrackedMesh& part : parts) close_boundaries(part, options.filling);
-      ++report.cuts;
-      work.push_back({std::move(parts[1]), piece.tip_source, piece.cut_off});
-      work.push_back({std::move(parts[0]), piece.surface.vertex_source[tip], true});
-      was_cut = true;
-      break;
     }
     if (!was_cut) done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});
   }
