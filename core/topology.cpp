@@ -8,15 +8,18 @@
 namespace fa {
 namespace {
 
-// Builds a CSR from (row, item) pairs; items within a row keep their insertion order.
-Csr make_csr(int rows, const std::vector<std::pair<int, int>>& pairs) {
+// A CSR from `emit_all(emit)`, which calls emit(row, item) for every item and is run twice: once
+// to count the rows, once to place the items, so no list of pairs is ever stored. Items within a
+// row keep the order they were emitted in.
+template <class EmitAll>
+Csr make_csr(int rows, const EmitAll& emit_all) {
   Csr csr;
   csr.offsets.assign(rows + 1, 0);
-  for (const auto& [row, item] : pairs) ++csr.offsets[row + 1];
+  emit_all([&](int row, int) { ++csr.offsets[row + 1]; });
   std::partial_sum(csr.offsets.begin(), csr.offsets.end(), csr.offsets.begin());
-  csr.list.resize(pairs.size());
+  csr.list.resize(csr.offsets.back());
   std::vector<int> fill(csr.offsets.begin(), csr.offsets.end() - 1);
-  for (const auto& [row, item] : pairs) csr.list[fill[row]++] = item;
+  emit_all([&](int row, int item) { csr.list[fill[row]++] = item; });
   return csr;
 }
 
@@ -35,42 +38,44 @@ Topology build_topology(const Mesh& mesh) {
   const int nf = mesh.num_faces();
 
   // Every face corner gives a directed half-edge; sorting the undirected keys groups equal edges.
+  // Ordered by (lo, hi, face, corner): a counting sort by lo keeps the (face, corner) order they
+  // are made in, and the short run of each lo is then sorted stably by hi (insertion sort).
+  // Linear time, where a comparison sort of all half-edges was most of the cost of building the
+  // topology.
   struct HalfEdge {
     int lo, hi, face, corner;
   };
-  std::vector<HalfEdge> half_edges;
-  half_edges.reserve(3 * static_cast<size_t>(nf));
-  for (int f = 0; f < nf; ++f) {
-    for (int k = 0; k < 3; ++k) {
-      const int a = mesh.faces[f][k];
-      const int b = mesh.faces[f][(k + 1) % 3];
-      half_edges.push_back({std::min(a, b), std::max(a, b), f, k});
-    }
-  }
-  // Ordered by (lo, hi, face, corner): a counting sort by lo keeps the (face, corner) order they
-  // were made in, and the short run of each lo is then sorted stably by hi (insertion sort). Linear time, where a
-  // comparison sort of all half-edges was most of the cost of building the topology.
+  std::vector<HalfEdge> half_edges(3 * static_cast<size_t>(nf));
   {
     std::vector<int> start(nv + 1, 0);
-    for (const HalfEdge& h : half_edges) ++start[h.lo + 1];
+    for (const Face& face : mesh.faces)
+      for (int k = 0; k < 3; ++k) ++start[std::min(face[k], face[(k + 1) % 3]) + 1];
     std::partial_sum(start.begin(), start.end(), start.begin());
-    std::vector<HalfEdge> by_lo(half_edges.size());
     std::vector<int> fill(start.begin(), start.end() - 1);
-    for (const HalfEdge& h : half_edges) by_lo[fill[h.lo]++] = h;
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int a = mesh.faces[f][k];
+        const int b = mesh.faces[f][(k + 1) % 3];
+        const int lo = std::min(a, b);
+        half_edges[fill[lo]++] = {lo, std::max(a, b), f, k};
+      }
     for (int v = 0; v < nv; ++v)  // insertion sort: stable, and the runs are a few elements long
       for (int i = start[v] + 1; i < start[v + 1]; ++i) {
-        const HalfEdge h = by_lo[i];
+        const HalfEdge h = half_edges[i];
         int j = i;
-        for (; j > start[v] && by_lo[j - 1].hi > h.hi; --j) by_lo[j] = by_lo[j - 1];
-        by_lo[j] = h;
+        for (; j > start[v] && half_edges[j - 1].hi > h.hi; --j) half_edges[j] = half_edges[j - 1];
+        half_edges[j] = h;
       }
-    half_edges = std::move(by_lo);
   }
 
   topo.face_edges.assign(nf, {-1, -1, -1});
   topo.face_neighbors.assign(nf, {-1, -1, -1});
-  std::vector<std::pair<int, int>> edge_face_pairs;
-  edge_face_pairs.reserve(half_edges.size());
+  // Edges come out in (lo, hi) order and each edge's faces in half-edge order, so edge_faces is
+  // written row after row.
+  topo.edges.reserve(half_edges.size() / 2 + 1);
+  topo.edge_faces.offsets.reserve(half_edges.size() / 2 + 2);
+  topo.edge_faces.offsets.push_back(0);
+  topo.edge_faces.list.reserve(half_edges.size());
   for (size_t i = 0; i < half_edges.size();) {
     size_t j = i;
     while (j < half_edges.size() && half_edges[j].lo == half_edges[i].lo &&
@@ -80,8 +85,9 @@ Topology build_topology(const Mesh& mesh) {
     topo.edges.push_back({half_edges[i].lo, half_edges[i].hi});
     for (size_t k = i; k < j; ++k) {
       topo.face_edges[half_edges[k].face][half_edges[k].corner] = e;
-      edge_face_pairs.emplace_back(e, half_edges[k].face);
+      topo.edge_faces.list.push_back(half_edges[k].face);
     }
+    topo.edge_faces.offsets.push_back(static_cast<int>(topo.edge_faces.list.size()));
     if (j - i == 2) {
       const HalfEdge& x = half_edges[i];
       const HalfEdge& y = half_edges[i + 1];
@@ -91,33 +97,26 @@ Topology build_topology(const Mesh& mesh) {
     i = j;
   }
   const int ne = topo.num_edges();
-  topo.edge_faces = make_csr(ne, edge_face_pairs);
 
-  std::vector<std::pair<int, int>> vertex_face_pairs;
-  vertex_face_pairs.reserve(3 * static_cast<size_t>(nf));
-  for (int f = 0; f < nf; ++f)
-    for (int v : mesh.faces[f]) vertex_face_pairs.emplace_back(v, f);
-  topo.vertex_faces = make_csr(nv, vertex_face_pairs);
+  topo.vertex_faces = make_csr(nv, [&](auto&& emit) {
+    for (int f = 0; f < nf; ++f)
+      for (int v : mesh.faces[f]) emit(v, f);
+  });
 
-  // Edges are sorted by (lo, hi), so pushing (lo→hi) then (hi→lo) in edge order and sorting per
-  // row keeps neighbours ascending together with their edge ids.
-  std::vector<std::pair<int, int>> neighbor_pairs, edge_pairs;
-  neighbor_pairs.reserve(2 * static_cast<size_t>(ne));
-  for (int e = 0; e < ne; ++e) {
-    neighbor_pairs.emplace_back(topo.edges[e][0], e);
-    neighbor_pairs.emplace_back(topo.edges[e][1], e);
-  }
-  topo.vertex_edges = make_csr(nv, neighbor_pairs);
+  // Listing every edge under both ends in edge order sorts each row by neighbour: the edges with v
+  // as their higher end (neighbours below v, ascending) all precede those with v as their lower
+  // end (neighbours above v, ascending), as edges are sorted by (lo, hi).
+  topo.vertex_edges = make_csr(nv, [&](auto&& emit) {
+    for (int e = 0; e < ne; ++e) {
+      emit(topo.edges[e][0], e);
+      emit(topo.edges[e][1], e);
+    }
+  });
   topo.vertex_neighbors.offsets = topo.vertex_edges.offsets;
   topo.vertex_neighbors.list.resize(topo.vertex_edges.list.size());
-  for (int v = 0; v < nv; ++v) {
-    const int begin = topo.vertex_edges.offsets[v];
-    const int end = topo.vertex_edges.offsets[v + 1];
-    std::sort(topo.vertex_edges.list.begin() + begin, topo.vertex_edges.list.begin() + end,
-              [&](int e1, int e2) { return topo.other_vertex(e1, v) < topo.other_vertex(e2, v); });
-    for (int i = begin; i < end; ++i)
+  for (int v = 0; v < nv; ++v)
+    for (int i = topo.vertex_edges.offsets[v]; i < topo.vertex_edges.offsets[v + 1]; ++i)
       topo.vertex_neighbors.list[i] = topo.other_vertex(topo.vertex_edges.list[i], v);
-  }
   return topo;
 }
 
@@ -128,9 +127,9 @@ std::vector<std::vector<int>> boundary_loops(const Mesh& mesh, const Topology& t
     for (int k = 0; k < 3; ++k)
       if (topo.is_boundary_edge(topo.face_edges[f][k]))
         starts.emplace_back(mesh.faces[f][k], mesh.faces[f][(k + 1) % 3]);
-  std::vector<std::pair<int, int>> by_start;
-  for (size_t i = 0; i < starts.size(); ++i) by_start.emplace_back(starts[i].first, static_cast<int>(i));
-  const Csr outgoing = make_csr(mesh.num_vertices(), by_start);
+  const Csr outgoing = make_csr(mesh.num_vertices(), [&](auto&& emit) {
+    for (size_t i = 0; i < starts.size(); ++i) emit(starts[i].first, static_cast<int>(i));
+  });
 
   std::vector<char> used(starts.size(), 0);
   std::vector<std::vector<int>> loops;

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <numbers>
 
 #include "core/shapes.hpp"
@@ -98,6 +100,124 @@ TEST(Topology, ComponentsAndSubmeshes) {
   EXPECT_EQ(euler_characteristic(sub.mesh), 2);
   for (int v = 0; v < sub.mesh.num_vertices(); ++v)
     EXPECT_EQ(sub.mesh.positions[v], two.positions[sub.vertex_source[v]]);
+}
+
+// Meshes that exercise every branch of build_topology: two components, a non-manifold edge of
+// three faces, a face with a repeated corner, an isolated vertex, a boundary.
+std::vector<std::pair<const char*, Mesh>> messy_meshes() {
+  std::vector<std::pair<const char*, Mesh>> meshes = {
+      {"torus", shapes::torus(2.0, 0.5, 12, 8)}, {"grid", shapes::grid(6, 4)}, {"cylinder", shapes::open_cylinder(1.0, 2.0, 9, 3)}};
+  Mesh messy = shapes::icosphere(1);
+  const Mesh grid = shapes::grid(3, 3);
+  const int offset = messy.num_vertices();
+  for (const Vec3& p : grid.positions) messy.positions.push_back(p + Vec3(4, 0, 0));
+  for (const Face& t : grid.faces) messy.faces.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  const int fin = messy.num_vertices();
+  messy.positions.push_back(Vec3(0, 0, 3));
+  messy.positions.push_back(Vec3(9, 9, 9));  // isolated
+  messy.faces.push_back({messy.faces[0][0], messy.faces[0][1], fin});  // a third face on an edge
+  messy.faces.push_back({offset, offset, offset + 1});                  // a repeated corner
+  meshes.emplace_back("messy", std::move(messy));
+  return meshes;
+}
+
+// The topology as the definition reads: every half-edge sorted by (lo, hi, face, corner) with a
+// comparison sort, and every vertex's neighbours sorted afterwards.
+Topology reference_topology(const Mesh& mesh) {
+  std::vector<std::array<int, 4>> half;  // lo, hi, face, corner
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
+      half.push_back({std::min(a, b), std::max(a, b), f, k});
+    }
+  std::sort(half.begin(), half.end());
+  Topology topo;
+  topo.face_edges.assign(mesh.num_faces(), {-1, -1, -1});
+  topo.face_neighbors.assign(mesh.num_faces(), {-1, -1, -1});
+  std::vector<std::vector<int>> edge_faces, vertex_faces(mesh.num_vertices()), vertex_edges(mesh.num_vertices());
+  for (size_t i = 0; i < half.size();) {
+    size_t j = i;
+    while (j < half.size() && half[j][0] == half[i][0] && half[j][1] == half[i][1]) ++j;
+    const int e = topo.num_edges();
+    topo.edges.push_back({half[i][0], half[i][1]});
+    edge_faces.emplace_back();
+    for (size_t k = i; k < j; ++k) {
+      topo.face_edges[half[k][2]][half[k][3]] = e;
+      edge_faces.back().push_back(half[k][2]);
+    }
+    if (j - i == 2) {
+      topo.face_neighbors[half[i][2]][half[i][3]] = half[i + 1][2];
+      topo.face_neighbors[half[i + 1][2]][half[i + 1][3]] = half[i][2];
+    }
+    vertex_edges[half[i][0]].push_back(e);
+    vertex_edges[half[i][1]].push_back(e);
+    i = j;
+  }
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int v : mesh.faces[f]) vertex_faces[v].push_back(f);
+  const auto to_csr = [](const std::vector<std::vector<int>>& rows) {
+    Csr csr;
+    csr.offsets.push_back(0);
+    for (const std::vector<int>& row : rows) {
+      csr.list.insert(csr.list.end(), row.begin(), row.end());
+      csr.offsets.push_back(static_cast<int>(csr.list.size()));
+    }
+    return csr;
+  };
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    std::stable_sort(vertex_edges[v].begin(), vertex_edges[v].end(),
+                     [&](int a, int b) { return topo.other_vertex(a, v) < topo.other_vertex(b, v); });
+  std::vector<std::vector<int>> neighbors(mesh.num_vertices());
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    for (int e : vertex_edges[v]) neighbors[v].push_back(topo.other_vertex(e, v));
+  topo.edge_faces = to_csr(edge_faces);
+  topo.vertex_faces = to_csr(vertex_faces);
+  topo.vertex_edges = to_csr(vertex_edges);
+  topo.vertex_neighbors = to_csr(neighbors);
+  return topo;
+}
+
+void expect_same_csr(const Csr& a, const Csr& b) {
+  EXPECT_EQ(a.offsets, b.offsets);
+  EXPECT_EQ(a.list, b.list);
+}
+
+// build_topology fills its CSRs in emission order and relies on that order being sorted already.
+TEST(Topology, BuildTopologyMatchesTheSortedDefinition) {
+  for (const auto& [name, mesh] : messy_meshes()) {
+    SCOPED_TRACE(name);
+    const Topology topo = build_topology(mesh), expected = reference_topology(mesh);
+    EXPECT_EQ(topo.edges, expected.edges);
+    EXPECT_EQ(topo.face_edges, expected.face_edges);
+    EXPECT_EQ(topo.face_neighbors, expected.face_neighbors);
+    expect_same_csr(topo.edge_faces, expected.edge_faces);
+    expect_same_csr(topo.vertex_faces, expected.vertex_faces);
+    expect_same_csr(topo.vertex_edges, expected.vertex_edges);
+    expect_same_csr(topo.vertex_neighbors, expected.vertex_neighbors);
+  }
+}
+
+// component_info counts per label on the whole mesh's topology; the figures must be those of each
+// component extracted and built on its own.
+TEST(Topology, ComponentInfoMatchesExtractedComponents) {
+  for (const auto& [name, mesh] : messy_meshes()) {
+    SCOPED_TRACE(name);
+    const ComponentLabels labels = connected_components(mesh);
+    const std::vector<ComponentInfo> info = component_info(mesh);
+    ASSERT_EQ(static_cast<int>(info.size()), labels.count);
+    for (int c = 0; c < labels.count; ++c) {
+      std::vector<int> faces;
+      for (int f = 0; f < mesh.num_faces(); ++f)
+        if (labels.face_component[f] == c) faces.push_back(f);
+      const Submesh sub = extract_submesh(mesh, faces);
+      const Topology topo = build_topology(sub.mesh);
+      EXPECT_EQ(info[c].vertices, sub.mesh.num_vertices());
+      EXPECT_EQ(info[c].edges, topo.num_edges());
+      EXPECT_EQ(info[c].faces, sub.mesh.num_faces());
+      EXPECT_EQ(info[c].boundary_loops, static_cast<int>(boundary_loops(sub.mesh, topo).size()));
+      EXPECT_EQ(info[c].euler_characteristic, sub.mesh.num_vertices() - topo.num_edges() + sub.mesh.num_faces());
+    }
+  }
 }
 
 }  // namespace
