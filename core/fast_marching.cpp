@@ -109,8 +109,13 @@ Propagation make_propagation(int target, int other, const Vec2& known_pos, const
   const double sin_angle = std::abs(known_pos.x() * other_pos.y() - known_pos.y() * other_pos.x());
   const double scale = p.length_known * length_other;
   if (scale <= 0.0 || sin_angle <= 1e-12 * scale) return p;  // degenerate: edges only
-  p.other_x = length_other * cos_angle / scale;
-  p.other_y = length_other * sin_angle / scale;
+  const double other_x = length_other * cos_angle / scale;
+  const double other_y = length_other * sin_angle / scale;
+  const double ab_x = other_x - p.length_known, ab_y = other_y;
+  p.edge_length = std::sqrt(ab_x * ab_x + ab_y * ab_y);
+  // The edge direction is ab / d and the normal away from the origin is (ab_y, -ab_x) / d.
+  p.target_along = -p.length_known * ab_x / p.edge_length;
+  p.target_across = -p.length_known * ab_y / p.edge_length;
   return p;
 }
 
@@ -118,19 +123,15 @@ Propagation make_propagation(int target, int other, const Vec2& known_pos, const
 // the known vertex a and tb from the other vertex b, on the far side of edge ab; infinity if there
 // is no such source or its ray to the origin misses the edge (then the edges give the value).
 double planar_update(double ta, double tb, const Propagation& u) {
-  if (u.other_y <= 0.0) return kUnreachable;
-  const double ab_x = u.other_x - u.length_known, ab_y = u.other_y;
-  const double d = std::sqrt(ab_x * ab_x + ab_y * ab_y);
+  const double d = u.edge_length;
+  if (d <= 0.0) return kUnreachable;
   // Source S in the frame of edge ab: (x along ab from a, h away from the origin).
   const double x = ((ta - tb) * (ta + tb) + d * d) / (2.0 * d);
   const double h_squared = (ta - x) * (ta + x);
   // A source on the edge itself (ta + tb = d) must not be lost to rounding.
   if (h_squared < -kSegmentSlack * (ta * ta + d * d)) return kUnreachable;
   const double h = std::sqrt(std::max(0.0, h_squared));
-  // The origin in the same frame: a is at (length_known, 0), the edge direction is ab / d and the
-  // normal away from the origin is (ab_y, -ab_x) / d.
-  const double origin_x = -u.length_known * ab_x / d;
-  const double origin_h = -u.length_known * ab_y / d;  // < 0
+  const double origin_x = u.target_along, origin_h = u.target_across;
   const double t = h / (h - origin_h);
   const double crossing = x + t * (origin_x - x);
   if (crossing < -kSegmentSlack * d || crossing > (1.0 + kSegmentSlack) * d) return kUnreachable;

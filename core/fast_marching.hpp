@@ -41,10 +41,16 @@ class FastMarchingSolver : public GeodesicSolver {
   //! (possibly virtual) triangle (target, known, other), laid out in the plane with target at the
   //! origin, known at (length_known, 0) and other above the x axis. Each triangle is stored twice,
   //! once under each of its two known vertices, so accepting a vertex touches only its own list.
+  //! The planar update needs the triangle only as the length of the edge known-other and the
+  //! target's coordinates in that edge's frame, so those are what is stored (a square root and two
+  //! divisions per update fewer).
   struct Propagation {
     int target = -1, other = -1;
     double length_known = 0.0;
-    double other_x = 0.0, other_y = 0.0;  //!< other_y = 0 for a degenerate triangle (edges only)
+    double edge_length = 0.0;  //!< |known other|; 0 for a degenerate triangle (edges only)
+    //! The target in the frame of edge known→other: along it from known, and (< 0) across it
+    //! away from the side where the virtual source lies.
+    double target_along = 0.0, target_across = 0.0;
   };
 
 
