@@ -6,6 +6,7 @@
 #include <optional>
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
 #include "core/close_boundaries.hpp"
@@ -253,17 +254,26 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const PieceAgd
     progress.report("feature identification",
                     static_cast<double>(done.size()) / static_cast<double>(done.size() + work.size() + 1));
     const Mesh& mesh = piece.surface.mesh;
-    // Built on first use: the fallback solver and the tip search need it, a finished piece does not.
-    std::optional<Topology> built_topology;
-    const auto topology_of_piece = [&]() -> const Topology& {
-      if (!built_topology) built_topology = build_topology(mesh);
-      return *built_topology;
-    };
+    // A piece whose tips will be searched needs its topology and a solver whatever its AGD is, so
+    // they are built while the AGD is evaluated; the others build them only for the fallback AGD.
+    const bool searched = (!piece.cut_off || options.recut_features) && report.cuts < options.max_features;
+    std::optional<Topology> topology_of_piece;
     std::unique_ptr<GeodesicSolver> solver;
-    std::vector<double> agd =
-        samples.piece_agd(piece.surface, std::min(options.min_piece_samples, samples.num_samples()));
-    if (agd.empty()) {
-      solver = make_geodesic_solver(mesh, topology_of_piece(), options.agd.backend);
+    const auto make_solver = [&] {
+      topology_of_piece = build_topology(mesh);
+      solver = make_geodesic_solver(mesh, *topology_of_piece, options.agd.backend);
+    };
+    std::vector<double> agd;
+    const auto sample = [&] {
+      agd = samples.piece_agd(piece.surface, std::min(options.min_piece_samples, samples.num_samples()));
+    };
+    if (searched)
+      tbb::parallel_invoke(sample, make_solver);
+    else
+      sample();
+    const bool own_agd = agd.empty();
+    if (own_agd) {
+      if (!solver) make_solver();
       AgdOptions own = options.agd;
       own.sources = options.min_piece_samples;
       agd = average_geodesic_distance(mesh, *solver, own);
@@ -280,9 +290,9 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const PieceAgd
       done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});
       continue;
     }
-    const Topology& topology = topology_of_piece();
+    const Topology& topology = *topology_of_piece;
     std::vector<int> tips = agd_local_maxima(topology, agd, options.threshold);
-    if (!solver) {  // AGD from the samples (not the piece's own): only their field's own vertices
+    if (!own_agd) {  // AGD from the samples (not the piece's own): only their field's own vertices
       const std::vector<char> candidates = samples.tip_candidates(piece.surface);
       std::erase_if(tips, [&](int tip) { return !candidates[tip]; });
     }
@@ -290,7 +300,6 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const PieceAgd
       done.push_back({std::move(piece.surface), std::move(agd), piece.tip_source});
       continue;
     }
-    if (!solver) solver = make_geodesic_solver(mesh, topology, options.agd.backend);
     const double total_area = surface_area(mesh);
     bool was_cut = false;
     // Tips are tried in order until one gives a cut. The first alone (it mostly gives the cut),

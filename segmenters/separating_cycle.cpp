@@ -153,7 +153,11 @@ std::vector<int> grow_faces(const Topology& topology, int seed_face, const std::
       }
     }
   }
-  std::sort(faces.begin(), faces.end());
+  // Ascending: read off the flags (a pass over #F bytes, which allocating them cost already)
+  // rather than sorting the list.
+  size_t next = 0;
+  for (int f = 0; f < static_cast<int>(visited.size()); ++f)
+    if (visited[f]) faces[next++] = f;
   return faces;
 }
 
