@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <string>
 #include <unordered_map>
+
+#include <tbb/parallel_invoke.h>
 
 #include "core/close_boundaries.hpp"
 #include "core/cut_mesh.hpp"
@@ -197,10 +200,10 @@ struct FrontCycle {
 // increasing geodesic distance from the triangle `source_face` until the fronts meet at r, then
 // the shortest paths from r back to ρ inside each side's region.
 FrontCycle cycle_from_fronts(const Mesh& mesh, const Topology& topo, const ComponentLabels& labels, int component,
-                             const std::vector<int>& rho, int source_face) {
+                             const FastMarchingSolver& geodesics, const std::vector<int>& rho, int source_face) {
   FrontCycle result;
   // Geodesic distance from p (the function the paper also uses for feature identification).
-  const std::vector<double> from_p = FastMarchingSolver(mesh, topo).distances(mesh.faces[source_face]);
+  const std::vector<double> from_p = geodesics.distances(mesh.faces[source_face]);
   const auto key = [&](int f) {
     const Face& t = mesh.faces[f];
     return (from_p[t[0]] + from_p[t[1]] + from_p[t[2]]) / 3.0;
@@ -330,7 +333,7 @@ struct HandleCycle {
 // triangle instead. Then γ from the fronts, or ρ itself when they give none; with `shorten`, the
 // shortest nonseparating loop through the meeting point r instead when that is shorter.
 HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const ComponentLabels& labels,
-                         const ReebGraph& graph, int component, bool shorten) {
+                         const ReebGraph& graph, const FastMarchingSolver& geodesics, int component, bool shorten) {
   HandleCycle result;
   int first_q = -1, first_p = -1;
   for (int q = 0; q < static_cast<int>(graph.nodes.size()) && result.rho.empty(); ++q) {
@@ -354,7 +357,7 @@ HandleCycle handle_cycle(const Mesh& mesh, const Topology& topo, const Component
                           ": neither the Reeb graph nor the tree-cotree loops give a nonseparating cycle");
   }
   tighten(mesh, topo, result.rho);
-  FrontCycle fronts = cycle_from_fronts(mesh, topo, labels, component, result.rho, result.p_face);
+  FrontCycle fronts = cycle_from_fronts(mesh, topo, labels, component, geodesics, result.rho, result.p_face);
   result.gamma = fronts.gamma.empty() ? result.rho : std::move(fronts.gamma);
   result.r_vertex = fronts.r_vertex;
   if (shorten && result.r_vertex >= 0) {
@@ -431,10 +434,19 @@ TrackedMesh reduce_genus(TrackedMesh mesh, const std::vector<double>& input_valu
       if (info[c].genus > 0) component = c;
     if (component < 0) throw TopologyError("genus reduction: the genus dropped by more than one per cut");
 
-    const auto reeb_start = std::chrono::steady_clock::now();
-    const ReebGraph graph = build_reeb_graph(mesh.mesh, topo, values, reeb);
-    out.reeb_graph_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - reeb_start).count();
-    const HandleCycle handle = handle_cycle(mesh.mesh, topo, labels, graph, component, options.shorten_at_meeting_point);
+    // The fronts' distances from p need a solver, which does not depend on the Reeb graph: it is
+    // built meanwhile.
+    ReebGraph graph;
+    std::optional<FastMarchingSolver> geodesics;
+    tbb::parallel_invoke(
+        [&] {
+          const auto reeb_start = std::chrono::steady_clock::now();
+          graph = build_reeb_graph(mesh.mesh, topo, values, reeb);
+          out.reeb_graph_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - reeb_start).count();
+        },
+        [&] { geodesics.emplace(mesh.mesh, topo); });
+    const HandleCycle handle =
+        handle_cycle(mesh.mesh, topo, labels, graph, *geodesics, component, options.shorten_at_meeting_point);
 
     GenusCut record;
     record.component = component;
