@@ -8,7 +8,11 @@
 namespace fa {
 
 std::vector<FilledHole> close_boundaries(TrackedMesh& mesh, const HoleFillingOptions& options) {
-  const std::vector<std::vector<int>> loops = boundary_loops(mesh.mesh, build_topology(mesh.mesh));
+  return close_boundaries(mesh, boundary_loops(mesh.mesh, build_topology(mesh.mesh)), options);
+}
+
+std::vector<FilledHole> close_boundaries(TrackedMesh& mesh, const std::vector<std::vector<int>>& loops,
+                                         const HoleFillingOptions& options) {
   std::vector<int> passes(mesh.mesh.num_vertices(), 0);
   for (const std::vector<int>& loop : loops)
     for (int v : loop)

@@ -105,6 +105,15 @@ CutResult cut_along_cycle(const TrackedMesh& mesh, const Topology& topology, std
   return cut_along_edges(mesh, topology, edges);
 }
 
+std::vector<std::vector<int>> cut_side_boundary_loops(const Mesh& side, std::span<const int> side_faces,
+                                                      const Topology& topology, const std::vector<char>& cut_edges) {
+  std::vector<std::array<int, 2>> half_edges;
+  for (size_t f = 0; f < side_faces.size(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (cut_edges[topology.face_edges[side_faces[f]][k]]) half_edges.push_back({side.faces[f][k], side.faces[f][(k + 1) % 3]});
+  return chain_boundary_loops(side.num_vertices(), half_edges);
+}
+
 CutResult cut_along_path(const TrackedMesh& mesh, std::span<const int> path) {
   const auto edges = sequence_edges(mesh, path, false, "cut path");
   return cut_along_edges(mesh, edges);

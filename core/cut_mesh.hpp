@@ -32,6 +32,15 @@ CutResult cut_along_cycle(const TrackedMesh& mesh, std::span<const int> cycle);
 //! The same with `topology` = build_topology(mesh.mesh).
 CutResult cut_along_cycle(const TrackedMesh& mesh, const Topology& topology, std::span<const int> cycle);
 
+//! The boundary loops, as boundary_loops() gives them, of `side` = extract_tracked_submesh(cut,
+//! side_faces), where `cut` is a closed manifold surface cut along the edges flagged in
+//! `cut_edges` (#E of `topology`, the surface's topology before the cut) and side_faces are
+//! surface faces. Without building the side's topology: on a closed manifold the side's boundary
+//! half-edges are exactly its faces' corners on cut edges (feature identification cuts a body of
+//! 10^5 faces in two some 50 times).
+std::vector<std::vector<int>> cut_side_boundary_loops(const Mesh& side, std::span<const int> side_faces,
+                                                      const Topology& topology, const std::vector<char>& cut_edges);
+
 //! Cuts along a simple open edge path (no vertex twice). Interior endpoints are not duplicated.
 //! \throw InputError when the path is not a simple edge path.
 CutResult cut_along_path(const TrackedMesh& mesh, std::span<const int> path);

@@ -121,16 +121,18 @@ Topology build_topology(const Mesh& mesh) {
 }
 
 std::vector<std::vector<int>> boundary_loops(const Mesh& mesh, const Topology& topo) {
-  // Directed boundary half-edges a→b, indexed by their start vertex.
-  std::vector<std::pair<int, int>> starts;
+  // Directed boundary half-edges a→b, in face and corner order.
+  std::vector<std::array<int, 2>> starts;
   for (int f = 0; f < mesh.num_faces(); ++f)
     for (int k = 0; k < 3; ++k)
-      if (topo.is_boundary_edge(topo.face_edges[f][k]))
-        starts.emplace_back(mesh.faces[f][k], mesh.faces[f][(k + 1) % 3]);
-  const Csr outgoing = make_csr(mesh.num_vertices(), [&](auto&& emit) {
-    for (size_t i = 0; i < starts.size(); ++i) emit(starts[i].first, static_cast<int>(i));
-  });
+      if (topo.is_boundary_edge(topo.face_edges[f][k])) starts.push_back({mesh.faces[f][k], mesh.faces[f][(k + 1) % 3]});
+  return chain_boundary_loops(mesh.num_vertices(), starts);
+}
 
+std::vector<std::vector<int>> chain_boundary_loops(int num_vertices, std::span<const std::array<int, 2>> starts) {
+  const Csr outgoing = make_csr(num_vertices, [&](auto&& emit) {
+    for (size_t i = 0; i < starts.size(); ++i) emit(starts[i][0], static_cast<int>(i));
+  });
   std::vector<char> used(starts.size(), 0);
   std::vector<std::vector<int>> loops;
   for (size_t first = 0; first < starts.size(); ++first) {
@@ -139,8 +141,8 @@ std::vector<std::vector<int>> boundary_loops(const Mesh& mesh, const Topology& t
     int current = static_cast<int>(first);
     while (current >= 0 && !used[current]) {
       used[current] = 1;
-      loop.push_back(starts[current].first);
-      const int next_vertex = starts[current].second;
+      loop.push_back(starts[current][0]);
+      const int next_vertex = starts[current][1];
       current = -1;
       for (int candidate : outgoing.row(next_vertex))
         if (!used[candidate]) {

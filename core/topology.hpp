@@ -57,6 +57,10 @@ void breadth_first_vertex_order(const Topology& topology, int num_vertices, std:
 //! faces (a face's boundary edge a→b gives a then b). A vertex where two loops touch appears in
 //! both. Non-manifold edges are not boundary edges.
 std::vector<std::vector<int>> boundary_loops(const Mesh& mesh, const Topology& topology);
+//! The loops boundary_loops() makes of the boundary half-edges `half_edges` (a→b each, listed by
+//! face and then corner) of a mesh with `num_vertices` vertices, for callers that know them
+//! without a topology.
+std::vector<std::vector<int>> chain_boundary_loops(int num_vertices, std::span<const std::array<int, 2>> half_edges);
 
 //! Faces connected through shared vertices get the same label 0..count-1; labels are numbered in
 //! order of their lowest face index.

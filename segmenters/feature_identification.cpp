@@ -45,6 +45,7 @@ struct TipOutcome {
   std::string failure;  // the search's reason, for NoCycle
   int smoothing_skipped = 0;
   std::vector<int> gamma;
+  std::vector<char> gamma_edges;          // #E of the piece: the edges of gamma
   std::array<std::vector<int>, 2> faces;  // [0] the feature (tip side), [1] the rest
 };
 
@@ -195,7 +196,8 @@ TipOutcome examine_tip(const Mesh& mesh, const Topology& topology, const Geodesi
   }
   // The sides of gamma, before cutting: the faces reached from the tip without crossing it
   // (the tip is not on gamma) and the rest, which must be connected as well.
-  const std::vector<char> gamma_edges = cycle_edge_flags(topology, search.gamma);
+  outcome.gamma_edges = cycle_edge_flags(topology, search.gamma);
+  const std::vector<char>& gamma_edges = outcome.gamma_edges;
   std::array<std::vector<int>, 2>& faces = outcome.faces;
   faces[0] = grow_faces(topology, topology.vertex_faces.row(tip)[0], gamma_edges);
   std::vector<char> feature_side(mesh.num_faces(), 0);
@@ -342,7 +344,10 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const PieceAgd
             const CutResult cut = cut_along_cycle(piece.surface, topology, outcome.gamma);
             std::array<TrackedMesh, 2> parts{extract_tracked_submesh(cut.mesh, outcome.faces[0]),
                                              extract_tracked_submesh(cut.mesh, outcome.faces[1])};
-            for (TrackedMesh& part : parts) close_boundaries(part, options.filling);
+            for (int i = 0; i < 2; ++i)
+              close_boundaries(
+                  parts[i], cut_side_boundary_loops(parts[i].mesh, outcome.faces[i], topology, outcome.gamma_edges),
+                  options.filling);
             ++report.cuts;
             work.push_back({std::move(parts[1]), piece.tip_source, piece.cut_off});
             work.push_back({std::move(parts[0]), piece.surface.vertex_source[tip], true});

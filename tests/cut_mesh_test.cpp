@@ -7,6 +7,7 @@
 #include "core/manifold_check.hpp"
 #include "core/shapes.hpp"
 #include "core/topology.hpp"
+#include "core/tracked_submesh.hpp"
 
 namespace fa {
 namespace {
@@ -54,6 +55,33 @@ TEST(CutMesh, TorusMeridianGivesACylinder) {
   EXPECT_EQ(disk_info[0].euler_characteristic, 1);
   EXPECT_EQ(disk_info[0].boundary_loops, 1);
   EXPECT_TRUE(find_manifold_defects(disk.mesh.mesh, build_topology(disk.mesh.mesh)).oriented_manifold());
+}
+
+// The loops read off the cut edges must be those the side's own topology gives: a torus cut along
+// one meridian (one side, two loops) and along two (two tubes, two loops each).
+TEST(CutMesh, SideBoundaryLoopsMatchTheRebuiltSides) {
+  const int around = 12, tube = 6;
+  const Mesh torus = shapes::torus(2.0, 0.5, around, tube);
+  const Topology topology = build_topology(torus);
+  for (const std::vector<int>& at : {std::vector<int>{0}, std::vector<int>{0, around / 2}}) {
+    std::vector<std::array<int, 2>> edges;
+    for (int i : at)
+      for (int t = 0; t < tube; ++t) edges.push_back({i * tube + t, i * tube + (t + 1) % tube});
+    std::vector<char> flags(topology.num_edges(), 0);
+    for (const auto& [a, b] : edges) flags[topology.find_edge(a, b)] = 1;
+    const CutResult cut = cut_along_edges(TrackedMesh::from_input(torus), topology, edges);
+    const ComponentLabels labels = connected_components(cut.mesh.mesh);
+    ASSERT_EQ(labels.count, static_cast<int>(at.size()));
+    for (int c = 0; c < labels.count; ++c) {
+      std::vector<int> faces;
+      for (int f = 0; f < torus.num_faces(); ++f)
+        if (labels.face_component[f] == c) faces.push_back(f);
+      const TrackedMesh side = extract_tracked_submesh(cut.mesh, faces);
+      const auto expected = boundary_loops(side.mesh, build_topology(side.mesh));
+      EXPECT_EQ(expected.size(), 2u);
+      EXPECT_EQ(cut_side_boundary_loops(side.mesh, faces, topology, flags), expected);
+    }
+  }
 }
 
 TEST(CutMesh, InteriorSlitKeepsItsEndpoints) {
