@@ -34,8 +34,12 @@ std::vector<std::array<int, 2>> sequence_edges(const TrackedMesh& mesh, std::spa
 }  // namespace
 
 CutResult cut_along_edges(const TrackedMesh& input, std::span<const std::array<int, 2>> cut_edges) {
+  return cut_along_edges(input, build_topology(input.mesh), cut_edges);
+}
+
+CutResult cut_along_edges(const TrackedMesh& input, const Topology& topo,
+                          std::span<const std::array<int, 2>> cut_edges) {
   const Mesh& mesh = input.mesh;
-  const Topology topo = build_topology(mesh);
   std::vector<char> is_cut(topo.num_edges(), 0);
   std::vector<char> touched(mesh.num_vertices(), 0);
   for (const auto& [a, b] : cut_edges) {
@@ -94,6 +98,20 @@ CutResult cut_along_edges(const TrackedMesh& input, std::span<const std::array<i
 CutResult cut_along_cycle(const TrackedMesh& mesh, std::span<const int> cycle) {
   const auto edges = sequence_edges(mesh, cycle, true, "cut cycle");
   return cut_along_edges(mesh, edges);
+}
+
+CutResult cut_along_cycle(const TrackedMesh& mesh, const Topology& topology, std::span<const int> cycle) {
+  const auto edges = sequence_edges(mesh, cycle, true, "cut cycle");
+  return cut_along_edges(mesh, topology, edges);
+}
+
+std::vector<std::vector<int>> cut_side_boundary_loops(const Mesh& side, std::span<const int> side_faces,
+                                                      const Topology& topology, const std::vector<char>& cut_edges) {
+  std::vector<std::array<int, 2>> half_edges;
+  for (size_t f = 0; f < side_faces.size(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (cut_edges[topology.face_edges[side_faces[f]][k]]) half_edges.push_back({side.faces[f][k], side.faces[f][(k + 1) % 3]});
+  return chain_boundary_loops(side.num_vertices(), half_edges);
 }
 
 CutResult cut_along_path(const TrackedMesh& mesh, std::span<const int> path) {
