@@ -4,9 +4,12 @@
 // ATLAS.obj is what `featureatlas unwrap` writes (v, vt, f v/vt); a chart is a set of faces
 // connected through shared vt indices, its 3D surface the faces' positions. The packer normalizes
 // every chart's scale and turn anyway, so where the atlas had placed a chart does not matter.
-// Prints, per file, the packer's figures and its wall time.
+// Prints, per file, the packer's figures, its wall time and a hash of the packed uvs (uv_hash:
+// equal for two builds that lay the charts out alike).
 
 #include <chrono>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <numeric>
@@ -88,6 +91,22 @@ std::vector<ChartUV> read_atlas_charts(const std::string& path) {
 }
 
 }  // namespace
+
+//! FNV-1a over the bytes of every packed uv, so that two builds' layouts compare in one figure.
+std::string uv_hash(const std::vector<ChartUV>& charts) {
+  std::uint64_t hash = 1469598103934665603ull;
+  for (const ChartUV& chart : charts)
+    for (const Vec2& uv : chart.uv)
+      for (const double value : {uv.x(), uv.y()}) {
+        unsigned char bytes[sizeof(double)];
+        std::memcpy(bytes, &value, sizeof(double));
+        for (const unsigned char byte : bytes) hash = (hash ^ byte) * 1099511628211ull;
+      }
+  std::ostringstream text;
+  text << std::hex << hash;
+  return text.str();
+}
+
 }  // namespace fa
 
 int main(int argc, char** argv) {
@@ -105,6 +124,7 @@ int main(int argc, char** argv) {
       const auto start = std::chrono::steady_clock::now();
       nlohmann::json figures = packer->pack(charts, quiet);
       figures["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      figures["uv_hash"] = fa::uv_hash(charts);
       std::cout << argv[i] << " " << figures.dump() << "\n";
     }
   } catch (const std::exception& error) {

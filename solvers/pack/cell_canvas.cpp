@@ -180,12 +180,14 @@ int test_position(const Canvas& canvas, const CellMask& mask, int a, int b, size
   for (size_t step = 0; step < count; ++step) {
     const size_t r = (hint + step) % count;
     const CellMask::Run& run = mask.runs[r];
-    const int cells = canvas.run_right(a + run.lo, b + run.row);
+    const int x = a + run.lo, y = b + run.row;
+    const int cells = canvas.run_right(x, y);
     if (cells < run.hi - run.lo + 1) {
       hint = r;
       // Inside an occupied run, skip to its end; a free run that is too short can only be used
       // by starting past the obstacle that ends it.
-      return cells < 0 ? a - cells : a + cells + 1;
+      if (cells < 0) return a - cells;
+      return x + cells < canvas.width() ? a + cells - canvas.run_right(x + cells, y) : a + cells + 1;
     }
   }
   return -1;
@@ -195,7 +197,7 @@ int test_position(const Canvas& canvas, const CellMask& mask, int a, int b, size
 
 std::optional<CellPlacement> best_placement(const Canvas& canvas, const std::vector<CellMask>& masks,
                                             const std::vector<int>& variations, PlacementRule rule,
-                                            int floor) {
+                                            int floor, int limit) {
   const std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
   std::atomic<std::uint64_t> best{none};
   const int width = canvas.width(), height = canvas.height();
@@ -206,12 +208,23 @@ std::optional<CellPlacement> best_placement(const Canvas& canvas, const std::vec
     tbb::parallel_for(tbb::blocked_range<int>(0, height - mask.height + 1, 16), [&](const auto& rows) {
       size_t hint = 0;
       for (int b = rows.begin(); b != rows.end(); ++b) {
-        const std::uint64_t current = best.load(std::memory_order_relaxed);
         const int top = b + mask.height, tall = canvas.rows_as_columns(top);
-        if (current != none && (rule == PlacementRule::BottomLeft ? top : tall) > key_extent(current)) break;
-        const int a_max =
-            (rule == PlacementRule::BottomLeft || current == none ? width : std::min(width, key_extent(current))) -
-            mask.width;
+        auto key_at = [&](int a) {
+          const int corner = std::max(a + mask.width, tall);
+          return rule == PlacementRule::Corner       ? placement_key(corner, 0, variation, b, a)
+                 : rule == PlacementRule::BottomLeft ? placement_key(top, 0, variation, b, a)
+                                                     : placement_key(std::max(floor, corner), top, variation, b, a);
+        };
+        // Every key of this row is at least the one at a = 0, and that bound grows with b: once
+        // it is not below the best key found, no row above can hold a better position.
+        const std::uint64_t current = best.load(std::memory_order_relaxed);
+        if (tall >= limit || (current != none && key_at(0) >= current)) break;
+        int a_max = width - mask.width;
+        if (rule != PlacementRule::BottomLeft) {
+          // The rule's figure is at least a + m: positions past the best figure or the limit lose.
+          a_max = std::min(a_max, limit - 1 - mask.width);
+          if (current != none) a_max = std::min(a_max, key_extent(current) - mask.width);
+        }
         int a = 0;
         while (a <= a_max) {
           const int next = test_position(canvas, mask, a, b, hint);
@@ -219,11 +232,7 @@ std::optional<CellPlacement> best_placement(const Canvas& canvas, const std::vec
             a = next;
             continue;
           }
-          const int corner = std::max(a + mask.width, tall);
-          const std::uint64_t key = rule == PlacementRule::Corner ? placement_key(corner, 0, variation, b, a)
-                                    : rule == PlacementRule::BottomLeft
-                                        ? placement_key(top, 0, variation, b, a)
-                                        : placement_key(std::max(floor, corner), top, variation, b, a);
+          const std::uint64_t key = key_at(a);
           std::uint64_t seen = best.load(std::memory_order_relaxed);
           while (key < seen && !best.compare_exchange_weak(seen, key, std::memory_order_relaxed)) {
           }

@@ -5,6 +5,7 @@
 // one probe per obstacle a row crosses rather than one per cell.
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -83,8 +84,11 @@ struct CellPlacement {
 //! paper's criterion (closest to the lower-left corner), with a total order, so the winner does
 //! not depend on which thread finds what first. Nothing if no variation fits. Rows are searched
 //! in parallel. `floor` is M for the rule `Square`.
+//! `limit` is for a caller that discards a layout whose used square M reaches it: when the
+//! winner's max(a + m, b + n in columns) would be `limit` or more, nothing may be returned (the
+//! search then stops early); whatever is returned is the winner.
 std::optional<CellPlacement> best_placement(const Canvas& canvas, const std::vector<CellMask>& masks,
                                             const std::vector<int>& variations, PlacementRule rule,
-                                            int floor = 0);
+                                            int floor = 0, int limit = std::numeric_limits<int>::max());
 
 }  // namespace fa

@@ -53,10 +53,11 @@ struct Attempt {
 };
 
 //! Places the charts in `order`, each on the first tile where it fits (a tile is opened when
-//! none does, up to `max_tiles`); fails when a chart fits no tile.
+//! none does, up to `max_tiles`); fails when a chart fits no tile, and (with one tile) gives up
+//! as soon as the used square M reaches `limit`: that layout would lose to one already found.
 Attempt pack_in_order(const std::vector<RasterizedChart>& rasters, const std::vector<int>& order,
                       const std::vector<std::vector<int>>& variations, PlacementRule rule,
-                      const GridPackerOptions& options, int max_tiles) {
+                      const GridPackerOptions& options, int max_tiles, int limit) {
   const std::array<int, 2> texture = texture_size(options);
   Attempt attempt;
   attempt.placements.resize(rasters.size());
@@ -71,7 +72,7 @@ Attempt pack_in_order(const std::vector<RasterizedChart>& rasters, const std::ve
         if (tile == max_tiles) return attempt;
         canvases.emplace_back(texture[0], texture[1]);
       }
-      found = best_placement(canvases[tile], raster.masks, variations[i], rule, attempt.used);
+      found = best_placement(canvases[tile], raster.masks, variations[i], rule, attempt.used, limit);
       if (!found && fresh) return attempt;  // a chart that does not fit an empty tile fits none
       placement.tile = tile;
     }
@@ -85,6 +86,7 @@ Attempt pack_in_order(const std::vector<RasterizedChart>& rasters, const std::ve
     attempt.used = std::max(attempt.width, canvases.front().rows_as_columns(attempt.height));
     attempt.used_rows = 1.0 * attempt.used * texture[1] / texture[0];
     attempt.tiles = std::max(attempt.tiles, placement.tile + 1);
+    if (attempt.used >= limit) return attempt;
   }
   attempt.fits = true;
   return attempt;
@@ -109,24 +111,25 @@ struct SearchInput {
   RasterCache& rasters;
 };
 
-//! The placement orders at one scale, each on its own canvases (in parallel); the densest
-//! layout wins, the earlier order on ties.
+//! The placement orders at one scale; the densest layout wins, the earlier order on ties. In one
+//! square all orders have the same chart area, so the smallest M wins and an order is given up
+//! once its M reaches the best one's so far (M only grows as charts are added).
 Attempt pack_at_scale(const SearchInput& input, const SearchPlan& plan, double scale) {
   const std::vector<RasterizedChart>& rasters = input.rasters.at(scale, plan.variations);
   double cell_area = 0.0;
   for (const PreparedChart& chart : input.prepared) cell_area += chart.area * scale * scale;
-  std::vector<Attempt> candidates(input.orders.size());
-  tbb::parallel_for(0, static_cast<int>(candidates.size()), [&](int k) {
-    candidates[k] =
-        pack_in_order(rasters, input.orders[k], plan.variations, plan.rule, input.options, input.max_tiles);
-    candidates[k].scale = scale;
-    candidates[k].cell_area = cell_area;
-    candidates[k].order = k;
-  });
   Attempt best;
   best.scale = scale;
-  for (Attempt& candidate : candidates)
+  for (size_t k = 0; k < input.orders.size(); ++k) {
+    const int limit =
+        input.single_square && best.fits ? best.used : std::numeric_limits<int>::max();
+    Attempt candidate =
+        pack_in_order(rasters, input.orders[k], plan.variations, plan.rule, input.options, input.max_tiles, limit);
+    candidate.scale = scale;
+    candidate.cell_area = cell_area;
+    candidate.order = static_cast<int>(k);
     if (candidate.better_than(best, input.single_square)) best = std::move(candidate);
+  }
   return best;
 }
 
