@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace fa {
@@ -22,25 +23,75 @@ Vec2 transform_point(int variation, Vec2 p, int width, int height) {
 
 namespace {
 
-//! The runs of the row-major rows x cols array `source`, row by row, left to right.
+//! The runs of the row-major rows x cols array `source` of 0 and 1, row by row, left to right.
 CellMask run_encode(const std::vector<std::uint8_t>& source, int rows, int cols) {
   CellMask mask;
   mask.width = cols;
   mask.height = rows;
   for (int y = 0; y < rows; ++y) {
     const std::uint8_t* row = source.data() + static_cast<size_t>(y) * cols;
-    int x = 0;
-    while (x < cols) {
-      if (!row[x]) {
-        ++x;
-        continue;
-      }
-      const int lo = x;
-      while (x < cols && row[x]) ++x;
-      mask.runs.push_back({y, lo, x - 1});
+    const std::uint8_t* end = row + cols;
+    for (const std::uint8_t* x = row; x != end;) {  // memchr: a mask can have millions of cells
+      const void* lo = std::memchr(x, 1, end - x);
+      if (!lo) break;
+      const void* hi = std::memchr(lo, 0, end - static_cast<const std::uint8_t*>(lo));
+      x = hi ? static_cast<const std::uint8_t*>(hi) : end;
+      mask.runs.push_back({y, static_cast<int>(static_cast<const std::uint8_t*>(lo) - row),
+                           static_cast<int>(x - row) - 1});
     }
   }
   return mask;
+}
+
+//! The runs of the transpose of `mask` (its columns as rows), from its runs alone: a column's run
+//! opens or closes only where a row's runs differ from the row's below, so the cost is the
+//! outline's length in cells, not the mask's area.
+CellMask transposed(const CellMask& mask) {
+  struct Column {
+    int column, lo, hi;
+  };
+  std::vector<Column> closed;
+  std::vector<int> opened(mask.width, -1);  // per column, the row its current run started in
+  std::vector<int> points;
+  size_t row_begin = 0;
+  for (int y = 0, below_begin = 0, below_end = 0; y <= mask.height; ++y) {
+    size_t row_end = row_begin;
+    while (row_end < mask.runs.size() && mask.runs[row_end].row == y) ++row_end;
+    // The pieces of the row where membership of this row and the one below is the same.
+    points.clear();
+    for (size_t k = below_begin; k < static_cast<size_t>(below_end); ++k)
+      points.insert(points.end(), {mask.runs[k].lo, mask.runs[k].hi + 1});
+    for (size_t k = row_begin; k < row_end; ++k) points.insert(points.end(), {mask.runs[k].lo, mask.runs[k].hi + 1});
+    std::sort(points.begin(), points.end());
+    points.erase(std::unique(points.begin(), points.end()), points.end());
+    size_t in_below = below_begin, in_row = row_begin;
+    for (size_t p = 0; p + 1 < points.size(); ++p) {
+      const int from = points[p], to = points[p + 1];
+      while (in_below < static_cast<size_t>(below_end) && mask.runs[in_below].hi < from) ++in_below;
+      while (in_row < row_end && mask.runs[in_row].hi < from) ++in_row;
+      const bool was = in_below < static_cast<size_t>(below_end) && mask.runs[in_below].lo <= from;
+      const bool is = in_row < row_end && mask.runs[in_row].lo <= from;
+      if (was != is)
+        for (int x = from; x < to; ++x)
+          if (is)
+            opened[x] = y;
+          else
+            closed.push_back({x, opened[x], y - 1});
+    }
+    below_begin = static_cast<int>(row_begin);
+    below_end = static_cast<int>(row_end);
+    row_begin = row_end;
+  }
+  // Runs closed row by row: sorted by column (stably, so each column's stay in row order).
+  std::vector<size_t> column_start(static_cast<size_t>(mask.width) + 1, 0);
+  for (const Column& run : closed) ++column_start[run.column + 1];
+  for (int x = 0; x < mask.width; ++x) column_start[x + 1] += column_start[x];
+  CellMask out;
+  out.width = mask.height;
+  out.height = mask.width;
+  out.runs.resize(closed.size());
+  for (const Column& run : closed) out.runs[column_start[run.column]++] = {run.column, run.lo, run.hi};
+  return out;
 }
 
 //! `mask` with its rows in reverse order when `flip_rows` and each row read right to left when
@@ -70,34 +121,28 @@ CellMask flipped(const CellMask& mask, bool flip_rows, bool reverse) {
 std::vector<CellMask> make_masks(const std::vector<std::uint8_t>& cells, int width, int height,
                                  const std::vector<int>& variations) {
   // Each symmetry is the runs of the cells (or of their transpose, for odd quarter turns) with
-  // rows and columns flipped as transform_point moves the cells' centres, so only those two are
-  // read cell by cell (a mask can have millions of cells); the flips cost one pass over the runs.
-  CellMask straight, transposed;
+  // rows and columns flipped as transform_point moves the cells' centres, so only the cells are
+  // read one by one (a mask can have millions of them); the rest costs passes over the runs.
+  const CellMask straight = run_encode(cells, height, width);
+  CellMask turned;
   std::vector<CellMask> masks;
   masks.reserve(variations.size());
   for (const int variation : variations) {
     const int symmetry = variation % kGridSymmetries;
     const bool mirrored = symmetry >= 4, odd = symmetry % 2 == 1;
-    if (!odd && straight.width == 0) straight = run_encode(cells, height, width);
-    if (odd && transposed.width == 0) {
-      std::vector<std::uint8_t> turned(cells.size(), 0);
-      for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x)
-          turned[static_cast<size_t>(x) * height + y] = cells[static_cast<size_t>(y) * width + x];
-      transposed = run_encode(turned, width, height);
-    }
+    if (odd && turned.width == 0) turned = transposed(straight);
     switch (symmetry % 4) {
       case 0:
         masks.push_back(flipped(straight, false, mirrored));
         break;
       case 1:
-        masks.push_back(flipped(transposed, mirrored, true));
+        masks.push_back(flipped(turned, mirrored, true));
         break;
       case 2:
         masks.push_back(flipped(straight, true, !mirrored));
         break;
       default:
-        masks.push_back(flipped(transposed, !mirrored, false));
+        masks.push_back(flipped(turned, !mirrored, false));
         break;
     }
   }
@@ -105,14 +150,18 @@ std::vector<CellMask> make_masks(const std::vector<std::uint8_t>& cells, int wid
 }
 
 Canvas::Canvas(int width, int height)
-    : width_(width),
-      height_(height),
-      occupied_(static_cast<size_t>(width) * height, 0),
+    : width_(width), height_(height), dirty_lo_(0), dirty_hi_(height - 1),
       run_right_(static_cast<size_t>(width) * height) {
+  clear();
+}
+
+void Canvas::clear() {
   // Every row of an empty canvas is one free run.
-  for (int x = 0; x < width; ++x) run_right_[x] = width - x;
-  for (int y = 1; y < height; ++y)
-    std::copy(run_right_.begin(), run_right_.begin() + width, run_right_.begin() + static_cast<size_t>(y) * width);
+  for (int x = 0; x < width_; ++x) run_right_[x] = static_cast<std::int16_t>(width_ - x);
+  for (int y = std::max(1, dirty_lo_); y <= dirty_hi_; ++y)
+    std::copy(run_right_.begin(), run_right_.begin() + width_, run_right_.begin() + static_cast<size_t>(y) * width_);
+  dirty_lo_ = height_;
+  dirty_hi_ = -1;
 }
 
 int Canvas::rows_as_columns(int rows) const {
@@ -129,27 +178,36 @@ void Canvas::occupy(const CellMask& mask, int a, int b, int gutter) {
     const int x0 = std::max(0, a + run.lo - gutter), x1 = std::min(width_ - 1, a + run.hi + gutter);
     if (x1 < x0) continue;
     for (int y = y0; y <= y1; ++y) {
-      std::fill(occupied_.begin() + static_cast<size_t>(y) * width_ + x0,
-                occupied_.begin() + static_cast<size_t>(y) * width_ + x1 + 1, 1);
+      std::fill(run_right_.begin() + static_cast<size_t>(y) * width_ + x0,
+                run_right_.begin() + static_cast<size_t>(y) * width_ + x1 + 1, std::int16_t{-1});
       span_lo[y - y_lo] = std::min(span_lo[y - y_lo], x0);
       span_hi[y - y_lo] = std::max(span_hi[y - y_lo], x1);
     }
   }
   for (int y = y_lo; y <= y_hi; ++y)
     if (span_hi[y - y_lo] >= 0) update_row(y, span_lo[y - y_lo], span_hi[y - y_lo]);
+  dirty_lo_ = std::min(dirty_lo_, y_lo);
+  dirty_hi_ = std::max(dirty_hi_, y_hi);
 }
 
 void Canvas::update_row(int y, int x0, int x1) {
   // A cell's run depends only on the cells from it rightwards: right of x1 nothing changed, and
-  // left of x0 the runs change only as far as the run that reaches x0 extends (the first
-  // unchanged value leaves every value left of it unchanged too).
-  int* runs = run_right_.data() + static_cast<size_t>(y) * width_;
-  const std::uint8_t* cells = occupied_.data() + static_cast<size_t>(y) * width_;
-  int run = x1 + 1 < width_ ? runs[x1 + 1] : 0;
-  for (int x = x1; x >= 0; --x) {
-    run = cells[x] ? (run < 0 ? run - 1 : -1) : (run > 0 ? run + 1 : 1);
-    if (x < x0 && runs[x] == run) break;
-    runs[x] = run;
+  // left of x0 only the run that reaches x0 changes. So the row is rewritten from x1 leftwards one
+  // run of equal cells at a time (a ramp of lengths, which the compiler vectorizes), until a run
+  // has been written that starts left of x0: the runs before it end where it starts, as before.
+  std::int16_t* runs = run_right_.data() + static_cast<size_t>(y) * width_;
+  int right = x1 + 1 < width_ ? runs[x1 + 1] : 0;  // the run just right of the cells being written
+  for (int x = x1; x >= 0;) {
+    const bool occupied = runs[x] < 0;
+    const int sign = occupied ? -1 : 1;
+    const int base = (right < 0) == occupied && right != 0 ? std::abs(right) : 0;  // a run that goes on past x
+    if (x < x0 && runs[x] == sign * (base + 1)) break;  // unchanged, and so is every cell left of it
+    int start = x;
+    while (start > 0 && (runs[start - 1] < 0) == occupied) --start;
+    for (int i = start; i <= x; ++i) runs[i] = static_cast<std::int16_t>(sign * (base + x - i + 1));
+    if (start < x0) break;
+    right = runs[start];
+    x = start - 1;
   }
 }
 
@@ -177,8 +235,7 @@ int key_extent(std::uint64_t key) {
 //! -1 if `mask` fits at (a, b), else the next a worth testing on this row.
 int test_position(const Canvas& canvas, const CellMask& mask, int a, int b, size_t& hint) {
   const size_t count = mask.runs.size();
-  for (size_t step = 0; step < count; ++step) {
-    const size_t r = (hint + step) % count;
+  for (size_t step = 0, r = hint; step < count; ++step, r = r + 1 == count ? 0 : r + 1) {
     const CellMask::Run& run = mask.runs[r];
     const int x = a + run.lo, y = b + run.row;
     const int cells = canvas.run_right(x, y);

@@ -38,10 +38,10 @@ Vec2 transform_point(int variation, Vec2 p, int width, int height);
 std::vector<CellMask> make_masks(const std::vector<std::uint8_t>& cells, int width, int height,
                                  const std::vector<int>& variations);
 
-//! One texture tile's cells (width x height): occupied ones (already grown by the gutter) and, per
-//! cell, the length of the run of equal cells that starts there going right (positive for free
-//! runs, negative for occupied ones), which lets a failed placement test jump past the obstacle at
-//! once.
+//! One texture tile's cells (width x height): per cell, the length of the run of equal cells that
+//! starts there going right, positive for free runs and negative for occupied ones (already grown
+//! by the gutter), which lets a failed placement test jump past the obstacle at once. 16 bits a
+//! cell (a side is at most 16384 cells): the search reads these cells more than anything else.
 class Canvas {
  public:
   Canvas(int width, int height);
@@ -54,14 +54,17 @@ class Canvas {
   int rows_as_columns(int rows) const;
   //! Marks the mask's cells at offset (a, b), grown by `gutter` cells in x and y.
   void occupy(const CellMask& mask, int a, int b, int gutter);
+  //! Frees every cell again, rewriting only the rows occupied since the last clear.
+  void clear();
 
  private:
-  //! Recomputes the runs of row y after cells x0..x1 of it changed.
+  //! Recomputes the runs of row y after cells x0..x1 of it changed (the sign of each cell's run
+  //! is already right: an occupied cell is negative).
   void update_row(int y, int x0, int x1);
 
   int width_, height_;
-  std::vector<std::uint8_t> occupied_;
-  std::vector<int> run_right_;
+  int dirty_lo_, dirty_hi_;  //!< the rows occupied since the last clear (empty when lo > hi)
+  std::vector<std::int16_t> run_right_;
 };
 
 //! What a placement minimizes first.

@@ -55,22 +55,28 @@ struct Attempt {
 //! Places the charts in `order`, each on the first tile where it fits (a tile is opened when
 //! none does, up to `max_tiles`); fails when a chart fits no tile, and (with one tile) gives up
 //! as soon as the used square M reaches `limit`: that layout would lose to one already found.
+//! `canvases` are the tiles' canvases, kept from one call to the next (clearing one costs only
+//! the rows the last layout occupied).
 Attempt pack_in_order(const std::vector<RasterizedChart>& rasters, const std::vector<int>& order,
                       const std::vector<std::vector<int>>& variations, PlacementRule rule,
-                      const GridPackerOptions& options, int max_tiles, int limit) {
+                      const GridPackerOptions& options, int max_tiles, int limit, std::vector<Canvas>& canvases) {
   const std::array<int, 2> texture = texture_size(options);
   Attempt attempt;
   attempt.placements.resize(rasters.size());
-  std::vector<Canvas> canvases;
+  int opened = 0;
   for (const int i : order) {
     const RasterizedChart& raster = rasters[i];
     Placement& placement = attempt.placements[i];
     std::optional<CellPlacement> found;
     for (int tile = 0; !found; ++tile) {
-      const bool fresh = tile == static_cast<int>(canvases.size());
+      const bool fresh = tile == opened;
       if (fresh) {
         if (tile == max_tiles) return attempt;
-        canvases.emplace_back(texture[0], texture[1]);
+        if (tile == static_cast<int>(canvases.size()))
+          canvases.emplace_back(texture[0], texture[1]);
+        else
+          canvases[tile].clear();
+        ++opened;
       }
       found = best_placement(canvases[tile], raster.masks, variations[i], rule, attempt.used, limit);
       if (!found && fresh) return attempt;  // a chart that does not fit an empty tile fits none
@@ -109,28 +115,61 @@ struct SearchInput {
   int max_tiles;
   bool single_square;
   RasterCache& rasters;
+  std::vector<Canvas>& canvases;  //!< the tiles, reused by every layout the search packs
 };
 
+//! The charts' area in cells at `scale`.
+double chart_cells(const std::vector<PreparedChart>& prepared, double scale) {
+  double cells = 0.0;
+  for (const PreparedChart& chart : prepared) cells += chart.area * scale * scale;
+  return cells;
+}
+
 //! The placement orders at one scale; the densest layout wins, the earlier order on ties. In one
-//! square all orders have the same chart area, so the smallest M wins and an order is given up
-//! once its M reaches the best one's so far (M only grows as charts are added).
-Attempt pack_at_scale(const SearchInput& input, const SearchPlan& plan, double scale) {
+//! square all orders have the same chart area, so the smallest M wins: an order is given up once
+//! its M reaches `limit` or the M that beats it among the orders packed before it (M only grows
+//! as charts are added). Order `first` is packed first (the last scale's winner, whose M is
+//! likely the smallest, so the others are given up soonest); the winner does not depend on it.
+Attempt pack_at_scale(const SearchInput& input, const SearchPlan& plan, double scale,
+                      int limit = std::numeric_limits<int>::max(), int first = 0) {
   const std::vector<RasterizedChart>& rasters = input.rasters.at(scale, plan.variations);
-  double cell_area = 0.0;
-  for (const PreparedChart& chart : input.prepared) cell_area += chart.area * scale * scale;
+  const double cell_area = chart_cells(input.prepared, scale);
+  const int count = static_cast<int>(input.orders.size());
+  std::vector<Attempt> candidates(count);
+  for (int step = 0; step < count; ++step) {
+    const int k = (first + step) % count;
+    int order_limit = std::numeric_limits<int>::max();
+    if (input.single_square) {
+      order_limit = limit;
+      for (int j = 0; j < count; ++j)  // a later order needs a smaller M, an earlier one the same
+        if (candidates[j].fits) order_limit = std::min(order_limit, candidates[j].used + (j > k ? 1 : 0));
+    }
+    candidates[k] = pack_in_order(rasters, input.orders[k], plan.variations, plan.rule, input.options,
+                                  input.max_tiles, order_limit, input.canvases);
+    candidates[k].scale = scale;
+    candidates[k].cell_area = cell_area;
+    candidates[k].order = k;
+  }
   Attempt best;
   best.scale = scale;
-  for (size_t k = 0; k < input.orders.size(); ++k) {
-    const int limit =
-        input.single_square && best.fits ? best.used : std::numeric_limits<int>::max();
-    Attempt candidate =
-        pack_in_order(rasters, input.orders[k], plan.variations, plan.rule, input.options, input.max_tiles, limit);
-    candidate.scale = scale;
-    candidate.cell_area = cell_area;
-    candidate.order = static_cast<int>(k);
+  for (Attempt& candidate : candidates)
     if (candidate.better_than(best, input.single_square)) best = std::move(candidate);
-  }
   return best;
+}
+
+//! The least M at which a layout in one square of `cell_area` cells no longer beats `rival` by
+//! `margin` (1 past the canvas when every M does).
+int losing_side(const Attempt& rival, double margin, double cell_area, const std::array<int, 2>& texture) {
+  Attempt probe;
+  probe.fits = true;
+  probe.cell_area = cell_area;
+  int beats = 0, loses = texture[0] + 1;  // better_than falls as M grows
+  while (loses - beats > 1) {
+    probe.used = (beats + loses) / 2;
+    probe.used_rows = 1.0 * probe.used * texture[1] / texture[0];
+    (probe.better_than(rival, true, margin) ? beats : loses) = probe.used;
+  }
+  return loses;
 }
 
 //! The densest layout of `plan` over a search of the scale (cells per local unit) from `scale`,
@@ -138,22 +177,34 @@ Attempt pack_at_scale(const SearchInput& input, const SearchPlan& plan, double s
 //! (then the final texture has `resolution` texels where the canvas had cells and every gutter
 //! is >= `gutter` texels), with several tiles the scale grows while all charts fit. Returns a
 //! layout that does not fit when none was found; `largest_scale` is the largest that fitted.
+//! With a `rival` (which the caller keeps unless this plan beats it by `rival_margin`) the last
+//! round, whose layout steers no further round, gives up every order that cannot beat both it and
+//! this plan's best; `largest_scale` may then miss that round's scale.
 Attempt search_scale(const SearchInput& input, const SearchPlan& plan, double scale, int budget,
-                     int& attempts, double& largest_scale, Progress& progress) {
+                     int& attempts, double& largest_scale, Progress& progress, const Attempt* rival = nullptr,
+                     double rival_margin = 0.0) {
   const std::array<int, 2> texture = texture_size(input.options);
   const double canvas_area = 1.0 * texture[0] * texture[1], n = std::sqrt(canvas_area);
   double total_area = 0.0;
   for (const PreparedChart& chart : input.prepared) total_area += chart.area;
   Attempt best, largest;  // the densest layout, and the one at the largest scale that fits
   double failed_scale = std::numeric_limits<double>::infinity();
+  int first = 0;  // the order that won the last round
   for (int round = 0; round < 60; ++round) {
     ++attempts;
-    Attempt attempt = pack_at_scale(input, plan, scale);
+    int limit = std::numeric_limits<int>::max();
+    if (rival && input.single_square && largest.fits && round + 1 >= budget) {
+      const double cells = chart_cells(input.prepared, scale);
+      limit = std::min(losing_side(*rival, rival_margin, cells, texture), losing_side(best, 0.0, cells, texture));
+    }
+    Attempt attempt = pack_at_scale(input, plan, scale, limit, first);
     progress.report("packing", std::min(1.0, attempts / 16.0));
-    if (!attempt.fits)
+    if (!attempt.fits) {
       failed_scale = std::min(failed_scale, scale);
-    else if (!largest.fits || attempt.scale > largest.scale)
-      largest = attempt;
+    } else {
+      first = attempt.order;
+      if (!largest.fits || attempt.scale > largest.scale) largest = attempt;
+    }
     if (attempt.better_than(best, input.single_square)) best = std::move(attempt);
     // Nearly the whole canvas in use: a larger scale cannot fit. The paper's rule grows a square,
     // so its side tells (as before issue 18, whose layouts the other plans must beat); the others
@@ -359,15 +410,17 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
   }
 
   RasterCache rasters(charts, prepared, symmetries);
-  const SearchInput input{charts, prepared, orders, options, max_tiles, single_square, rasters};
+  std::vector<Canvas> canvases;
+  const SearchInput input{charts, prepared, orders, options, max_tiles, single_square, rasters, canvases};
   Attempt best;
   int attempts = 0;
   // Another plan's layout replaces the paper's (plan 0) only when denser by more than kPaperMargin:
   // a smaller gain is the greedy search's noise, and it would trade the paper's layout for another
   // at no gain in texels (on triple_vierbein a 0.04 % denser layout had 18 % more image error at 256).
   constexpr double kPaperMargin = 0.005;
+  auto margin_over_best = [&] { return best.fits && best.plan == 0 ? kPaperMargin : 0.0; };
   auto keep_denser = [&](Attempt attempt) {
-    if (attempt.better_than(best, single_square, best.fits && best.plan == 0 ? kPaperMargin : 0.0))
+    if (attempt.better_than(best, single_square, margin_over_best()))
       best = std::move(attempt);
   };
   if (fixed_density && !prepared.empty()) {
@@ -399,8 +452,10 @@ nlohmann::json pack_charts_on_grid(std::vector<ChartUV>& charts, const GridPacke
     for (size_t k = 0; k < plans.size(); ++k) {
       // Later plans start where the first one ended, which saves most of its search.
       double largest = 0.0;
+      // The paper's plan sets where the others start, so its last round is searched in full.
       Attempt found = search_scale(input, plans[k], k == 0 ? scale : std::max(first_largest, 1e-300),
-                                   k == 0 ? 8 : 3, attempts, largest, progress);
+                                   k == 0 ? 8 : 3, attempts, largest, progress, k == 0 ? nullptr : &best,
+                                   margin_over_best());
       found.plan = static_cast<int>(k);
       keep_denser(std::move(found));
       if (k == 0) first_largest = largest > 0.0 ? largest : scale;
