@@ -203,6 +203,13 @@ void Canvas::update_row(int y, int x0, int x1) {
     const int base = (right < 0) == occupied && right != 0 ? std::abs(right) : 0;  // a run that goes on past x
     if (x < x0 && runs[x] == sign * (base + 1)) break;  // unchanged, and so is every cell left of it
     int start = x;
+    // Four cells at a time while their sign bits all say the same, then one by one.
+    constexpr std::uint64_t kSigns = 0x8000800080008000ull;
+    const std::uint64_t same = occupied ? kSigns : 0;
+    for (std::uint64_t four; start >= 4; start -= 4) {
+      std::memcpy(&four, runs + start - 4, sizeof four);
+      if ((four & kSigns) != same) break;
+    }
     while (start > 0 && (runs[start - 1] < 0) == occupied) --start;
     for (int i = start; i <= x; ++i) runs[i] = static_cast<std::int16_t>(sign * (base + x - i + 1));
     if (start < x0) break;
