@@ -509,6 +509,56 @@ TEST(GridPacker, AspectPacksIntoATextureOfThatShape) {
   }
 }
 
+//! A digest of a layout that survives the last bits of floating point: every uv rounded to 1e-6.
+std::uint64_t layout_digest(const std::vector<ChartUV>& charts) {
+  std::uint64_t hash = 1469598103934665603ull;
+  for (const ChartUV& chart : charts)
+    for (const Vec2& uv : chart.uv)
+      for (const double value : {uv.x(), uv.y()})
+        hash = (hash ^ static_cast<std::uint64_t>(std::llround(value * 1e6))) * 1099511628211ull;
+  return hash;
+}
+
+TEST(GridPacker, SearchShortcutsKeepTheExhaustiveSearchsLayouts) {
+  // The search gives up orders and rows that provably cannot win (session 14); these layouts of
+  // generated chart sets are what the search that packed every order in full chose (main at
+  // 67e177c), for each kind of search: every rule and angle, several orders, a wide texture,
+  // mirroring, tiles (where nothing is given up but the canvases are reused).
+  struct Case {
+    const char* name;
+    int charts;
+    unsigned seed;
+    GridPackerOptions options;
+    int used;
+    int attempts;
+    std::uint64_t digest;
+  };
+  GridPackerOptions base;
+  base.resolution = 384;
+  GridPackerOptions wide = base, mirrored = base, many_orders = papers_greedy(), tiles = base;
+  wide.aspect = 2.0;
+  mirrored.mirroring = true;
+  many_orders.resolution = 384;
+  many_orders.orders = 6;
+  tiles.resolution = 128;
+  tiles.tiles = 3;
+  const Case cases[] = {
+      {"default", 25, 7, base, 380, 11, 0xa85a6cadac3dfe1aull},
+      {"default", 14, 3, base, 382, 12, 0x542f1dec07809d95ull},
+      {"wide", 20, 11, wide, 370, 17, 0xec7017d3af587ba4ull},
+      {"mirrored", 16, 19, mirrored, 382, 15, 0xf5cfb1dd86380e3aull},
+      {"orders", 30, 23, many_orders, 380, 2, 0x437bec2bf462433full},
+      {"tiles", 30, 5, tiles, 128, 24, 0x68a302316a1dd767ull},
+  };
+  for (const Case& c : cases) {
+    nlohmann::json report;
+    const std::vector<ChartUV> result = packed(fixtures::assorted_charts(c.charts, c.seed), c.options, &report);
+    EXPECT_EQ(report["used_cells"].get<int>(), c.used) << c.name << " " << c.seed;
+    EXPECT_EQ(report["scale_attempts"].get<int>(), c.attempts) << c.name << " " << c.seed;
+    EXPECT_EQ(layout_digest(result), c.digest) << c.name << " " << c.seed;
+  }
+}
+
 TEST(GridPacker, BadInputIsAnError) {
   std::vector<ChartUV> none;
   Progress quiet;

@@ -71,12 +71,13 @@ CellMask transposed(const CellMask& mask) {
       while (in_row < row_end && mask.runs[in_row].hi < from) ++in_row;
       const bool was = in_below < static_cast<size_t>(below_end) && mask.runs[in_below].lo <= from;
       const bool is = in_row < row_end && mask.runs[in_row].lo <= from;
-      if (was != is)
-        for (int x = from; x < to; ++x)
-          if (is)
-            opened[x] = y;
-          else
-            closed.push_back({x, opened[x], y - 1});
+      if (was == is) continue;
+      for (int x = from; x < to; ++x) {
+        if (is)
+          opened[x] = y;
+        else
+          closed.push_back({x, opened[x], y - 1});
+      }
     }
     below_begin = static_cast<int>(row_begin);
     below_end = static_cast<int>(row_end);
