@@ -103,9 +103,22 @@ struct ReferenceCanvas {
 };
 
 void expect_same_runs(const Canvas& canvas, const ReferenceCanvas& reference, const std::string& where) {
-  for (int y = 0; y < reference.height; ++y)
-    for (int x = 0; x < reference.width; ++x)
-      ASSERT_EQ(canvas.run_right(x, y), reference.run_right(x, y)) << where << " at " << x << ", " << y;
+  for (int y = 0; y < reference.height; ++y) {
+    int widest_gap = 0, tail_start = reference.width;
+    for (int x = 0; x < reference.width; ++x) {
+      const int run = reference.run_right(x, y);
+      ASSERT_EQ(canvas.run_right(x, y), run) << where << " at " << x << ", " << y;
+      const bool starts = x == 0 || reference.occupied[static_cast<size_t>(y) * reference.width + x - 1];
+      if (run > 0 && starts) {
+        if (x + run == reference.width)
+          tail_start = x;
+        else
+          widest_gap = std::max(widest_gap, run);
+      }
+    }
+    EXPECT_EQ(canvas.widest_gap(y), widest_gap) << where << " row " << y;
+    EXPECT_EQ(canvas.tail_start(y), tail_start) << where << " row " << y;
+  }
 }
 
 TEST(CellCanvas, RunsStayTheCellsRunsThroughOccupyAndClear) {

@@ -152,7 +152,7 @@ std::vector<CellMask> make_masks(const std::vector<std::uint8_t>& cells, int wid
 
 Canvas::Canvas(int width, int height)
     : width_(width), height_(height), dirty_lo_(0), dirty_hi_(height - 1),
-      run_right_(static_cast<size_t>(width) * height) {
+      run_right_(static_cast<size_t>(width) * height), widest_gap_(height, 0), tail_start_(height, 0) {
   clear();
 }
 
@@ -161,6 +161,7 @@ void Canvas::clear() {
   for (int x = 0; x < width_; ++x) run_right_[x] = static_cast<std::int16_t>(width_ - x);
   for (int y = std::max(1, dirty_lo_); y <= dirty_hi_; ++y)
     std::copy(run_right_.begin(), run_right_.begin() + width_, run_right_.begin() + static_cast<size_t>(y) * width_);
+  for (int y = dirty_lo_; y <= dirty_hi_; ++y) widest_gap_[y] = tail_start_[y] = 0;
   dirty_lo_ = height_;
   dirty_hi_ = -1;
 }
@@ -186,9 +187,26 @@ void Canvas::occupy(const CellMask& mask, int a, int b, int gutter) {
     }
   }
   for (int y = y_lo; y <= y_hi; ++y)
-    if (span_hi[y - y_lo] >= 0) update_row(y, span_lo[y - y_lo], span_hi[y - y_lo]);
+    if (span_hi[y - y_lo] >= 0) {
+      update_row(y, span_lo[y - y_lo], span_hi[y - y_lo]);
+      summarize_row(y);
+    }
   dirty_lo_ = std::min(dirty_lo_, y_lo);
   dirty_hi_ = std::max(dirty_hi_, y_hi);
+}
+
+void Canvas::summarize_row(int y) {
+  const std::int16_t* runs = run_right_.data() + static_cast<size_t>(y) * width_;
+  int widest = 0, tail = width_;
+  for (int x = 0; x < width_; x += std::abs(runs[x]))
+    if (runs[x] > 0) {
+      if (x + runs[x] == width_)
+        tail = x;
+      else
+        widest = std::max<int>(widest, runs[x]);
+    }
+  widest_gap_[y] = widest;
+  tail_start_[y] = tail;
 }
 
 void Canvas::update_row(int y, int x0, int x1) {
@@ -270,6 +288,11 @@ std::optional<CellPlacement> best_placement(const Canvas& canvas, const std::vec
     const int variation = variations[vi];
     const CellMask& mask = masks[variation];
     if (mask.width > width || mask.height > height || mask.runs.empty()) return;
+    // The mask's longest run: where a canvas row has no gap as long, the run can only lie in the
+    // row's free tail, which bounds a from below before any cell is read (more runs than this one
+    // cost more reads per row than they save).
+    const CellMask::Run& longest = *std::max_element(
+        mask.runs.begin(), mask.runs.end(), [](const auto& p, const auto& q) { return p.hi - p.lo < q.hi - q.lo; });
     tbb::parallel_for(tbb::blocked_range<int>(0, height - mask.height + 1, 16), [&](const auto& rows) {
       size_t hint = 0;
       for (int b = rows.begin(); b != rows.end(); ++b) {
@@ -291,6 +314,8 @@ std::optional<CellPlacement> best_placement(const Canvas& canvas, const std::vec
           if (current != none) a_max = std::min(a_max, key_extent(current) - mask.width);
         }
         int a = 0;
+        if (canvas.widest_gap(b + longest.row) < longest.hi - longest.lo + 1)
+          a = std::max(a, canvas.tail_start(b + longest.row) - longest.lo);
         while (a <= a_max) {
           const int next = test_position(canvas, mask, a, b, hint);
           if (next >= 0) {

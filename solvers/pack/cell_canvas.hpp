@@ -48,6 +48,10 @@ class Canvas {
   int width() const { return width_; }
   int height() const { return height_; }
   int run_right(int x, int y) const { return run_right_[static_cast<size_t>(y) * width_ + x]; }
+  //! The longest free run of row y that an occupied cell ends (0 if none).
+  int widest_gap(int y) const { return widest_gap_[y]; }
+  //! Where the free run of row y that reaches the right edge starts (width if it is occupied).
+  int tail_start(int y) const { return tail_start_[y]; }
   //! `rows` measured in columns at the canvas's aspect, rounded up: ceil(rows * width / height),
   //! so that a corner of the canvas's shape compares its two sides as one figure (rows on a
   //! square canvas).
@@ -61,10 +65,13 @@ class Canvas {
   //! Recomputes the runs of row y after cells x0..x1 of it changed (the sign of each cell's run
   //! is already right: an occupied cell is negative).
   void update_row(int y, int x0, int x1);
+  //! widest_gap and tail_start of row y from its runs.
+  void summarize_row(int y);
 
   int width_, height_;
   int dirty_lo_, dirty_hi_;  //!< the rows occupied since the last clear (empty when lo > hi)
   std::vector<std::int16_t> run_right_;
+  std::vector<int> widest_gap_, tail_start_;
 };
 
 //! What a placement minimizes first.
