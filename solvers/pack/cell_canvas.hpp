@@ -5,6 +5,7 @@
 // one probe per obstacle a row crosses rather than one per cell.
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -37,30 +38,40 @@ Vec2 transform_point(int variation, Vec2 p, int width, int height);
 std::vector<CellMask> make_masks(const std::vector<std::uint8_t>& cells, int width, int height,
                                  const std::vector<int>& variations);
 
-//! One texture tile's cells (width x height): occupied ones (already grown by the gutter) and, per
-//! cell, the length of the run of equal cells that starts there going right (positive for free
-//! runs, negative for occupied ones), which lets a failed placement test jump past the obstacle at
-//! once.
+//! One texture tile's cells (width x height): per cell, the length of the run of equal cells that
+//! starts there going right, positive for free runs and negative for occupied ones (already grown
+//! by the gutter), which lets a failed placement test jump past the obstacle at once. 16 bits a
+//! cell (a side is at most 16384 cells): the search reads these cells more than anything else.
 class Canvas {
  public:
   Canvas(int width, int height);
   int width() const { return width_; }
   int height() const { return height_; }
   int run_right(int x, int y) const { return run_right_[static_cast<size_t>(y) * width_ + x]; }
+  //! The longest free run of row y that an occupied cell ends (0 if none).
+  int widest_gap(int y) const { return widest_gap_[y]; }
+  //! Where the free run of row y that reaches the right edge starts (width if it is occupied).
+  int tail_start(int y) const { return tail_start_[y]; }
   //! `rows` measured in columns at the canvas's aspect, rounded up: ceil(rows * width / height),
   //! so that a corner of the canvas's shape compares its two sides as one figure (rows on a
   //! square canvas).
   int rows_as_columns(int rows) const;
   //! Marks the mask's cells at offset (a, b), grown by `gutter` cells in x and y.
   void occupy(const CellMask& mask, int a, int b, int gutter);
+  //! Frees every cell again, rewriting only the rows occupied since the last clear.
+  void clear();
 
  private:
-  //! Recomputes the runs of row y after cells x0..x1 of it changed.
+  //! Recomputes the runs of row y after cells x0..x1 of it changed (the sign of each cell's run
+  //! is already right: an occupied cell is negative).
   void update_row(int y, int x0, int x1);
+  //! widest_gap and tail_start of row y from its runs.
+  void summarize_row(int y);
 
   int width_, height_;
-  std::vector<std::uint8_t> occupied_;
-  std::vector<int> run_right_;
+  int dirty_lo_, dirty_hi_;  //!< the rows occupied since the last clear (empty when lo > hi)
+  std::vector<std::int16_t> run_right_;
+  std::vector<int> widest_gap_, tail_start_;
 };
 
 //! What a placement minimizes first.
@@ -83,8 +94,11 @@ struct CellPlacement {
 //! paper's criterion (closest to the lower-left corner), with a total order, so the winner does
 //! not depend on which thread finds what first. Nothing if no variation fits. Rows are searched
 //! in parallel. `floor` is M for the rule `Square`.
+//! `limit` is for a caller that discards a layout whose used square M reaches it: when the
+//! winner's max(a + m, b + n in columns) would be `limit` or more, nothing may be returned (the
+//! search then stops early); whatever is returned is the winner.
 std::optional<CellPlacement> best_placement(const Canvas& canvas, const std::vector<CellMask>& masks,
                                             const std::vector<int>& variations, PlacementRule rule,
-                                            int floor = 0);
+                                            int floor = 0, int limit = std::numeric_limits<int>::max());
 
 }  // namespace fa
