@@ -184,21 +184,21 @@ bool untangle_patch(UnfoldingDomain& domain, const Patch& patch, const PatchUnta
 }  // namespace
 
 bool untangle_patches(UnfoldingDomain& domain, const PatchUntanglingOptions& options) {
-  std::vector<int> seeds;
+  std::vector<int> folded, seeds;
   for (int t = 0; t < static_cast<int>(domain.triangles.size()); ++t)
-    if (!is_robustly_oriented(uv_triangle(domain, t)))
+    if (!is_robustly_oriented(uv_triangle(domain, t))) {
+      folded.push_back(t);
       for (int v : domain.triangles[t]) seeds.push_back(v);
-  if (seeds.empty()) return domain_is_embedded(domain);
+    }
+  if (folded.empty()) return domain_is_embedded(domain);
   const std::vector<Vec2> before = domain.uv;
   for (int rings = std::max(1, options.rings); rings <= options.max_rings; rings *= 2) {
     const Patch patch = grow_patch(domain, seeds, rings);
     if (static_cast<int>(patch.free.size()) > options.max_vertices) break;
-    if (untangle_patch(domain, patch, options)) {
-      bool robust = true;
-      for (int t = 0; t < static_cast<int>(domain.triangles.size()) && robust; ++t)
-        robust = is_robustly_oriented(uv_triangle(domain, t));
-      if (robust && domain_is_embedded(domain)) return true;
-    }
+    // Only the patch's triangles moved, and they are robust: a folded triangle with no corner
+    // free to move may still be folded.
+    if (untangle_patch(domain, patch, options) && all_robust(domain, folded) && domain_is_embedded(domain))
+      return true;
     domain.uv = before;
   }
   return false;
