@@ -7,6 +7,7 @@
 #include "core/shapes.hpp"
 #include "core/topology.hpp"
 #include "metrics/register.hpp"
+#include "solvers/unfold/embedding_check.hpp"
 #include "solvers/unfold/floater.hpp"
 #include "solvers/pack/packer.hpp"
 #include "solvers/optimize/projected_newton.hpp"
@@ -218,6 +219,41 @@ TEST(CoarseToFine, UntangleMendsAFoldAndMovesOnlyVerticesNearIt) {
     EXPECT_LT((domain.positions[v] - domain.positions[centre]).norm(), 0.2) << "vertex " << v;
   }
   EXPECT_LT(moved, 40);
+}
+
+TEST(CoarseToFine, AnEarWhoseShapeWouldCrossTheBoundaryKeepsItsPlace) {
+  // A strip with three ears on its top side. Ear A's 3D tip leans over into ear B: laid out by its
+  // 3D shape, A's edge crosses B's, which would fail the scaffold and the whole prolongation.
+  // Ear C, away from them, gets its 3D shape (its tip 0.6 above its base edge, off the plane).
+  Mesh mesh = shapes::grid(6, 1, 6.0, 1.0);
+  auto top_vertex = [&](double x) {
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+      if (mesh.positions[v] == Vec3(x, 1.0, 0.0)) return v;
+    return -1;
+  };
+  std::vector<Vec2> initial;
+  for (const Vec3& p : mesh.positions) initial.emplace_back(p.x(), p.y());
+  auto add_ear = [&](double left, const Vec3& tip, const Vec2& tip_uv) {
+    const int l = top_vertex(left), r = top_vertex(left + 1.0);
+    mesh.positions.push_back(tip);
+    initial.push_back(tip_uv);
+    mesh.faces.push_back({l, r, mesh.num_vertices() - 1});
+    return mesh.num_vertices() - 1;
+  };
+  const int a = add_ear(1.0, {2.5, 1.1, 0.0}, {1.5, 1.05});
+  const int b = add_ear(2.0, {2.5, 2.0, 0.0}, {2.5, 2.0});
+  const int c = add_ear(4.0, {4.5, 1.0, 0.6}, {4.5, 1.05});
+  UnfoldingDomain domain = make_unfolding_domain(chart_of(mesh), initial, ScaffoldOptions{}, "ears");
+  ASSERT_TRUE(crossing_segment_pairs(domain.uv, domain.constraint_edges).empty());
+  UnfoldingDomain leaning = domain;
+  leaning.uv[a] = Vec2(2.5, 1.1);  // A's tip at its 3D shape over its base edge
+  ASSERT_FALSE(crossing_segment_pairs(leaning.uv, leaning.constraint_edges).empty());
+
+  shape_ears(domain);
+  EXPECT_TRUE(crossing_segment_pairs(domain.uv, domain.constraint_edges).empty());
+  EXPECT_EQ(domain.uv[a], Vec2(1.5, 1.05));
+  EXPECT_NEAR((domain.uv[b] - Vec2(2.5, 2.0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((domain.uv[c] - Vec2(4.5, 1.6)).norm(), 0.0, 1e-12);
 }
 
 TEST(CoarseToFine, AFillerVertexThatLeftTheScaffoldDoesNotStopTheMeanValueProlongation) {

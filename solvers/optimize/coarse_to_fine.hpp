@@ -161,6 +161,18 @@ std::optional<CoarseLevel> make_coarse_level(const UnfoldingDomain& fine, const 
 bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, const StretchMetric& metric,
              const CoarseToFineOptions& options);
 
+//! Gives every chart triangle with two boundary edges (an ear: its tip is in no other chart
+//! triangle) its 3D shape over its third edge, as prolong() does after placing the boundary. On a
+//! stretch of the boundary curve that bends inwards the tip would lie inside that edge, the ear
+//! flipped, and the scaffold, built from the boundary polygon, would fill the notch with a
+//! triangle on the ear's own three corners, which no convex-combination map can open again. A tip
+//! so placed that an edge of the boundary through it crosses another boundary edge goes back
+//! where it was (and so does the other edge's, if a tip): where the curve bends sharply, or between
+//! holes close together, the ear's 3D shape can reach over a neighbouring stretch, and one crossing
+//! fails the whole prolongation (kitten_cracked's four largest charts then started from Floater's
+//! map, and ended at GL 1.23 against 0.51).
+void shape_ears(UnfoldingDomain& fine);
+
 //! Moves the corners of the domain's triangles that are not is_robustly_oriented, one vertex at a
 //! time and for at most `rounds` rounds, into the kernel of their link (the convex region where
 //! all their triangles are positively oriented): to the point of least `metric` energy around

@@ -11,6 +11,7 @@
 
 #include "core/errors.hpp"
 #include "solvers/optimize/patch_untangling.hpp"
+#include "solvers/unfold/embedding_check.hpp"
 #include "solvers/unfold/arap.hpp"
 #include "solvers/unfold/floater.hpp"
 
@@ -124,30 +125,6 @@ bool spread_along_boundary(UnfoldingDomain& fine, std::vector<char>& fixed) {
   return true;
 }
 
-// Gives every chart triangle with two boundary edges (an ear: its tip is in no other chart
-// triangle) its 3D shape over its third edge. On a stretch of the boundary curve that bends
-// inwards the tip would lie inside that edge, the ear flipped, and the scaffold, built from the
-// boundary polygon, would fill the notch with a triangle on the ear's own three corners, which
-// no convex-combination map can open again.
-void shape_ears(UnfoldingDomain& fine) {
-  std::vector<int> chart_triangles(fine.num_chart_vertices, 0);
-  for (int t = 0; t < fine.num_chart_triangles; ++t)
-    for (int v : fine.triangles[t]) ++chart_triangles[v];
-  for (int t = 0; t < fine.num_chart_triangles; ++t) {
-    const Face& f = fine.triangles[t];
-    for (int k = 0; k < 3; ++k) {
-      const int tip = f[k], a = f[(k + 2) % 3], c = f[(k + 1) % 3];  // (a, tip, c) counter-clockwise
-      if (chart_triangles[tip] != 1 || !fine.movable[tip]) continue;
-      const Vec3 along = fine.positions[c] - fine.positions[a], out = fine.positions[tip] - fine.positions[a];
-      const double length = along.norm();
-      const Vec2 d = fine.uv[c] - fine.uv[a];
-      if (!(length > 0.0) || !(d.norm() > 0.0)) continue;
-      const double u = out.dot(along) / (length * length), h = out.cross(along).norm() / (length * length);
-      fine.uv[tip] = fine.uv[a] + u * d + h * Vec2(d.y(), -d.x());
-    }
-  }
-}
-
 // The sampled vertices at the coarse optimum, the outer boundary's other vertices spread between
 // the sampled ones by 3D arc length, the holes' boundaries and the filler-only vertices where
 // their coarse triangle puts them, with `kind` Affine every other vertex that has a coarse
@@ -195,6 +172,45 @@ bool interpolate_between_samples(const CoarseLevel& coarse, ProlongationKind kin
 }
 
 }  // namespace
+
+void shape_ears(UnfoldingDomain& fine) {
+  std::vector<int> chart_triangles(fine.num_chart_vertices, 0);
+  for (int t = 0; t < fine.num_chart_triangles; ++t)
+    for (int v : fine.triangles[t]) ++chart_triangles[v];
+  std::vector<std::pair<int, Vec2>> moved;  // tip and its place before
+  for (int t = 0; t < fine.num_chart_triangles; ++t) {
+    const Face& f = fine.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const int tip = f[k], a = f[(k + 2) % 3], c = f[(k + 1) % 3];  // (a, tip, c) counter-clockwise
+      if (chart_triangles[tip] != 1 || !fine.movable[tip]) continue;
+      const Vec3 along = fine.positions[c] - fine.positions[a], out = fine.positions[tip] - fine.positions[a];
+      const double length = along.norm();
+      const Vec2 d = fine.uv[c] - fine.uv[a];
+      if (!(length > 0.0) || !(d.norm() > 0.0)) continue;
+      const double u = out.dot(along) / (length * length), h = out.cross(along).norm() / (length * length);
+      moved.emplace_back(tip, fine.uv[tip]);
+      fine.uv[tip] = fine.uv[a] + u * d + h * Vec2(d.y(), -d.x());
+    }
+  }
+  if (moved.empty()) return;
+  std::vector<char> is_tip(fine.num_chart_vertices, 0);
+  for (const auto& [tip, before] : moved) is_tip[tip] = 1;
+  // Each round puts back the tips of the edges that cross; a crossing without a tip is left to
+  // the scaffold's check, which rejects the prolongation.
+  for (bool restored = true; restored;) {
+    restored = false;
+    std::vector<char> crossing(fine.num_chart_vertices, 0);
+    for (const auto& pair : crossing_segment_pairs(fine.uv, fine.constraint_edges))
+      for (int e : pair)
+        for (int v : fine.constraint_edges[e]) crossing[v] = 1;
+    for (const auto& [tip, before] : moved)
+      if (crossing[tip] && is_tip[tip]) {
+        fine.uv[tip] = before;
+        is_tip[tip] = 0;
+        restored = true;
+      }
+  }
+}
 
 bool repair_flips(UnfoldingDomain& domain, int rings) {
   const int n = static_cast<int>(domain.uv.size());

@@ -4,6 +4,7 @@
 // Together these mean the map is an embedding of the chart (no overlap inside a chart) that
 // survives rounding.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -45,5 +46,9 @@ EmbeddingCheck check_embedding(const TrackedMesh& chart, const std::vector<Vec2>
 //! Pairs of non-adjacent segments that intersect (touching counts), among `segments` given as
 //! vertex pairs into `points`, by exact predicates. O(n log n + k) by a sweep over x.
 int count_segment_crossings(const std::vector<Vec2>& points, const std::vector<std::array<int, 2>>& segments);
+
+//! The pairs of indices into `segments` (smaller first, sorted) that count_segment_crossings counts.
+std::vector<std::array<int, 2>> crossing_segment_pairs(const std::vector<Vec2>& points,
+                                                       const std::vector<std::array<int, 2>>& segments);
 
 }  // namespace fa
