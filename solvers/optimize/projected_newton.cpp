@@ -239,12 +239,17 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       start = domain.uv;
       if (!(objective.scale_to_surface_area(domain.uv) > 0.0)) return;
     }
-    const double chart_energy = objective.gradient(gradient);
-    if (!std::isfinite(chart_energy)) {
-      // Rounding the scaled coordinates flipped a nearly degenerate triangle: keep the layout.
-      if (objective.uses_global_scale()) domain.uv = start;
-      return;
+    double chart_energy = objective.gradient(gradient);
+    if (!std::isfinite(chart_energy) && objective.uses_global_scale()) {
+      // Rounding the scaled coordinates flipped a nearly degenerate triangle: this step starts
+      // from the layout at its own size. Its triangles' Hessians are then those of another scale,
+      // still positive semi-definite, so the step still descends. Ending the iterations here
+      // instead stopped bunny_nonmanifold's largest chart after 23 iterations, 7 % above where
+      // it now ends after 32 (and one chart each of dragon, moebius and rabbit_quads_open).
+      domain.uv = start;
+      chart_energy = objective.gradient(gradient);
     }
+    if (!std::isfinite(chart_energy)) return;
     std::vector<SurfaceTriangle> rest = scaffold_rest_shapes(domain);
     const double weight = scaffold_barrier_weight(options_.scaffold_weight, chart_energy, domain);
 
