@@ -100,7 +100,10 @@ Vec2 centripetal_catmull_rom(const std::array<Vec2, 4>& p, double s) {
 // Catmull-Rom curve through them, spaced by 3D arc length: not on the straight coarse edges,
 // whose collinear points would make scaffold triangles of zero width (each a contact that stops
 // every step), and not by their barycentric coordinates, which in the thin coarse triangles along
-// Floater's circle extrapolate them far out. False if no boundary vertex is fixed.
+// Floater's circle extrapolate them far out. Where the curve makes the boundary cross itself (it
+// overshoots at a sharp turn of the coarse polygon), the stretches whose edges cross are bent back
+// halfway to their chords, round after round, and in the last round laid on them: the coarse
+// polygon is simple, so its chords never cross. False if no boundary vertex is fixed.
 bool spread_along_boundary(UnfoldingDomain& fine, std::vector<char>& fixed) {
   const std::vector<int>& loop = fine.outer_boundary;
   const int m = static_cast<int>(loop.size());
@@ -109,7 +112,8 @@ bool spread_along_boundary(UnfoldingDomain& fine, std::vector<char>& fixed) {
     if (fixed[loop[i]]) samples.push_back(i);
   const int count = static_cast<int>(samples.size());
   if (count == 0) return false;
-  for (int q = 0; q < count; ++q) {
+  // The vertices between samples q and q + 1 at `bend` of the way from the chord to the curve.
+  auto place = [&](int q, double bend) {
     const int i = samples[q], j = q + 1 < count ? samples[q + 1] : samples[0] + m;
     std::array<Vec2, 4> p;
     for (int k = 0; k < 4; ++k) p[k] = fine.uv[loop[samples[(q + k - 1 + count) % count]]];
@@ -118,9 +122,34 @@ bool spread_along_boundary(UnfoldingDomain& fine, std::vector<char>& fixed) {
       arc.push_back(arc.back() + (fine.positions[loop[(k + 1) % m]] - fine.positions[loop[k % m]]).norm());
     for (int k = i + 1; k < j; ++k) {
       const double s = arc.back() > 0.0 ? arc[k - i] / arc.back() : 0.5;
-      fine.uv[loop[k % m]] = count >= 3 ? centripetal_catmull_rom(p, s) : (1.0 - s) * p[1] + s * p[2];
+      const Vec2 chord = (1.0 - s) * p[1] + s * p[2];
+      fine.uv[loop[k % m]] = count >= 3 ? chord + bend * (centripetal_catmull_rom(p, s) - chord) : chord;
       fixed[loop[k % m]] = 1;
     }
+  };
+  std::vector<double> bend(count, 1.0);
+  for (int q = 0; q < count; ++q) place(q, bend[q]);
+  std::vector<std::array<int, 2>> edges(m);
+  std::vector<int> stretch(m);  // the stretch between samples that each edge lies in
+  for (int k = 0, q = count - 1; k < m; ++k) {
+    if (q + 1 < count && samples[q + 1] == k) ++q;
+    if (q == count - 1 && samples[0] == k) q = 0;
+    edges[k] = {loop[k], loop[(k + 1) % m]};
+    stretch[k] = q;
+  }
+  constexpr int kBendRounds = 8;
+  for (int round = 0; round <= kBendRounds; ++round) {
+    const std::vector<std::array<int, 2>> crossing = crossing_segment_pairs(fine.uv, edges);
+    if (crossing.empty()) break;
+    std::vector<char> bent(count, 0);
+    for (const auto& pair : crossing)
+      for (int e : pair) {
+        const int q = stretch[e];
+        if (bent[q]) continue;
+        bent[q] = 1;
+        bend[q] = round < kBendRounds ? 0.5 * bend[q] : 0.0;
+        place(q, bend[q]);
+      }
   }
   return true;
 }
