@@ -1,10 +1,10 @@
 #include "solvers/optimize/newton_system.hpp"
 
 #include "solvers/optimize/serial_openmp.hpp"
+#include "solvers/optimize/simplicial_ldlt.hpp"
 
 #include <cholmod.h>
 
-#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -150,7 +150,7 @@ class SupernodalCholesky {
 
 struct NewtonSystem::Factorizations {
   explicit Factorizations(const NewtonSolveOptions& options) : supernodal(options) {}
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Upper> simplicial;
+  SimplicialLdlt simplicial;
   SupernodalCholesky supernodal;
 };
 
@@ -209,7 +209,7 @@ bool NewtonSystem::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
       if (!factorizations_->supernodal.analyze(matrix_, ordered)) return false;
       orderings_ += ordered;
     } else {
-      factorizations_->simplicial.analyzePattern(matrix_);
+      factorizations_->simplicial.analyze(matrix_);
     }
     analyzed_ = true;
   }

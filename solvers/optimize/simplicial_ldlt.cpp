@@ -1,0 +1,62 @@
+#include "solvers/optimize/simplicial_ldlt.hpp"
+
+#include <Eigen/OrderingMethods>
+#include <algorithm>
+
+namespace fa {
+
+namespace {
+
+// The full symmetric pattern of a matrix stored as its upper triangle, every column sorted: the
+// pattern Eigen's AMDOrdering forms as A + Aᵀ of the full matrix. Column c holds the rows i ≤ c of
+// the upper triangle's column c, then the rows j > c whose column j holds c, in increasing j.
+Eigen::SparseMatrix<char> full_pattern(const Eigen::SparseMatrix<double>& upper) {
+  const int n = static_cast<int>(upper.cols());
+  const int* outer = upper.outerIndexPtr();
+  const int* inner = upper.innerIndexPtr();
+  Eigen::SparseMatrix<char> full(n, n);
+  full.resizeNonZeros(2 * upper.nonZeros() - n);
+  int* full_outer = full.outerIndexPtr();
+  int* full_inner = full.innerIndexPtr();
+  std::vector<int> next(n + 1, 0);
+  for (int j = 0; j < n; ++j)
+    for (int p = outer[j]; p < outer[j + 1]; ++p) {
+      ++next[j + 1];
+      if (inner[p] != j) ++next[inner[p] + 1];
+    }
+  for (int j = 0; j < n; ++j) next[j + 1] += next[j];
+  std::copy(next.begin(), next.end(), full_outer);
+  for (int j = 0; j < n; ++j)
+    for (int p = outer[j]; p < outer[j + 1]; ++p) full_inner[next[j]++] = inner[p];
+  for (int j = 0; j < n; ++j)
+    for (int p = outer[j]; p < outer[j + 1]; ++p)
+      if (inner[p] != j) full_inner[next[inner[p]]++] = j;
+  return full;
+}
+
+}  // namespace
+
+void SimplicialLdlt::analyze(const SparseMatrix& upper) {
+  // As Eigen's SimplicialCholeskyBase::ordering: AMD gives P⁻¹.
+  Eigen::SparseMatrix<char> pattern = full_pattern(upper);
+  Eigen::internal::minimum_degree_ordering(pattern, m_Pinv);
+  m_P = m_Pinv.inverse();
+  // Permute the entries' own numbers with Eigen's permutation: each entry of the result then names
+  // where its value comes from (exact in a double far beyond any nnz here).
+  SparseMatrix numbered = upper;
+  for (Eigen::Index k = 0; k < numbered.nonZeros(); ++k) numbered.valuePtr()[k] = static_cast<double>(k);
+  permuted_.resize(upper.rows(), upper.cols());
+  permuted_.selfadjointView<Eigen::Upper>() = numbered.selfadjointView<Eigen::Upper>().twistedBy(m_P);
+  source_.resize(permuted_.nonZeros());
+  for (Eigen::Index k = 0; k < permuted_.nonZeros(); ++k) source_[k] = static_cast<int>(permuted_.valuePtr()[k]);
+  analyzePattern_preordered(permuted_, true);
+}
+
+void SimplicialLdlt::factorize(const SparseMatrix& upper) {
+  const double* values = upper.valuePtr();
+  double* permuted = permuted_.valuePtr();
+  for (size_t k = 0; k < source_.size(); ++k) permuted[k] = values[source_[k]];
+  factorize_preordered<true>(permuted_);
+}
+
+}  // namespace fa
