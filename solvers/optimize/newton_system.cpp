@@ -76,7 +76,10 @@ class SupernodalCholesky {
       factor_ = cholmod_analyze_p(&a, ordering_.data(), nullptr, 0, &common_);
       common_.nmethods = methods;
       common_.method[0].ordering = method;
-      if (factor_ && common_.lnz <= fill_growth_ * ordered_fill_) return true;
+      if (factor_ && common_.lnz <= fill_growth_ * ordered_fill_) {
+        prepare_permuted(matrix);
+        return true;
+      }
       free_factor();
     }
     {
@@ -91,13 +94,33 @@ class SupernodalCholesky {
     ordered_fill_ = common_.lnz;
     const int* perm = static_cast<const int*>(factor_->Perm);
     ordering_.assign(perm, perm + factor_->n);
+    prepare_permuted(matrix);
     return true;
   }
 
   //! The numeric factorization of the analyzed matrix; false unless it is positive definite.
-  bool factorize(SparseMatrix& matrix) {
-    cholmod_sparse a = view(matrix);
-    return cholmod_factorize(&a, factor_, &common_) && common_.status == CHOLMOD_OK &&
+  //! What cholmod_factorize does for a stored upper triangle, but for the permutation: it
+  //! transposes the matrix into the lower triangle of P A Pᵀ first, on every call (a scatter of
+  //! every entry, 3 % of a 100k-face run), where the gather found at the analysis fills it.
+  //! super_numeric assigns each entry of that triangle to its place in the factor, so the factor
+  //! is the same to the bit.
+  bool factorize(const SparseMatrix& matrix) {
+    const double* values = matrix.valuePtr();
+    for (size_t k = 0; k < permuted_source_.size(); ++k) permuted_values_[k] = values[permuted_source_[k]];
+    cholmod_sparse s{};
+    s.nrow = s.ncol = static_cast<size_t>(matrix.rows());
+    s.nzmax = permuted_values_.size();
+    s.p = permuted_outer_.data();
+    s.i = permuted_inner_.data();
+    s.x = permuted_values_.data();
+    s.stype = -1;
+    s.itype = CHOLMOD_INT;
+    s.xtype = CHOLMOD_REAL;
+    s.dtype = CHOLMOD_DOUBLE;
+    s.sorted = 1;
+    s.packed = 1;
+    double beta[2] = {0.0, 0.0};
+    return cholmod_super_numeric(&s, nullptr, beta, factor_, &common_) && common_.status == CHOLMOD_OK &&
            factor_->minor == factor_->n;
   }
 
@@ -125,8 +148,8 @@ class SupernodalCholesky {
     a.p = matrix.outerIndexPtr();
     a.i = matrix.innerIndexPtr();
     a.x = matrix.valuePtr();
-    // Symmetric, upper triangle stored: CHOLMOD permutes it into the lower triangle it factors
-    // with one transpose (a stored lower triangle takes two).
+    // Symmetric, upper triangle stored (for the analysis; the factorization is given the
+    // permuted lower triangle itself).
     a.stype = 1;
     a.itype = CHOLMOD_INT;
     a.xtype = CHOLMOD_REAL;
@@ -138,9 +161,55 @@ class SupernodalCholesky {
   void free_factor() {
     if (factor_) cholmod_free_factor(&factor_, &common_);
   }
+  // The pattern of the lower triangle of P A Pᵀ (P: the analysis's ordering), each column's rows
+  // sorted as CHOLMOD's transpose gives them, and where in `matrix` each entry's value is.
+  void prepare_permuted(const SparseMatrix& matrix) {
+    const int n = static_cast<int>(matrix.rows());
+    const int* perm = static_cast<const int*>(factor_->Perm);
+    std::vector<int> position(n);
+    for (int k = 0; k < n; ++k) position[perm[k]] = k;
+    const int* outer = matrix.outerIndexPtr();
+    const int* inner = matrix.innerIndexPtr();
+    const int entries = outer[n];
+    // Bucket the entries by their row in the permuted lower triangle, then deal them out to their
+    // columns in row order: every column comes out sorted.
+    std::vector<int> row_start(n + 1, 0), column(entries), by_row(entries);
+    permuted_outer_.assign(n + 1, 0);
+    for (int c = 0; c < n; ++c)
+      for (int k = outer[c]; k < outer[c + 1]; ++k) {
+        const int a = position[inner[k]], b = position[c];
+        ++row_start[std::max(a, b) + 1];
+        ++permuted_outer_[std::min(a, b) + 1];
+      }
+    for (int r = 0; r < n; ++r) {
+      row_start[r + 1] += row_start[r];
+      permuted_outer_[r + 1] += permuted_outer_[r];
+    }
+    std::vector<int> next(row_start.begin(), row_start.end() - 1);
+    for (int c = 0; c < n; ++c)
+      for (int k = outer[c]; k < outer[c + 1]; ++k) {
+        const int a = position[inner[k]], b = position[c];
+        const int slot = next[std::max(a, b)]++;
+        column[slot] = std::min(a, b);
+        by_row[slot] = k;
+      }
+    permuted_inner_.resize(entries);
+    permuted_source_.resize(entries);
+    permuted_values_.resize(entries);
+    next.assign(permuted_outer_.begin(), permuted_outer_.end() - 1);
+    for (int r = 0; r < n; ++r)
+      for (int slot = row_start[r]; slot < row_start[r + 1]; ++slot) {
+        const int at = next[column[slot]]++;
+        permuted_inner_[at] = r;
+        permuted_source_[at] = by_row[slot];
+      }
+  }
 
   cholmod_common common_;
   cholmod_factor* factor_ = nullptr;
+  std::vector<int> permuted_outer_, permuted_inner_;  // lower triangle of P A Pᵀ
+  std::vector<int> permuted_source_;                  // per entry of it: its entry in the matrix
+  std::vector<double> permuted_values_;
   std::vector<int> ordering_;  // of the last analysis that ordered; empty: none kept
   double ordered_fill_ = 0.0;  // nnz(L) with it then
   double fill_growth_;
