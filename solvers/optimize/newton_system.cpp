@@ -267,21 +267,26 @@ void NewtonSystem::assemble(const std::vector<Matrix6>& blocks) {
   }
 }
 
+bool NewtonSystem::analyze() {
+  if (analyzed_) return true;
+  const SerialOpenMpScope serial;
+  ++analyses_;
+  if (matrix_.rows() >= options_.supernodal_min_unknowns) {
+    bool ordered = false;
+    if (!factorizations_->supernodal.analyze(matrix_, ordered)) return false;
+    orderings_ += ordered;
+  } else {
+    factorizations_->simplicial.analyze(matrix_);
+  }
+  analyzed_ = true;
+  return true;
+}
+
 bool NewtonSystem::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
   const bool supernodal = matrix_.rows() >= options_.supernodal_min_unknowns;
   supernodal_factored_ = supernodal;
+  if (!analyze()) return false;
   const SerialOpenMpScope serial;
-  if (!analyzed_) {
-    ++analyses_;
-    if (supernodal) {
-      bool ordered = false;
-      if (!factorizations_->supernodal.analyze(matrix_, ordered)) return false;
-      orderings_ += ordered;
-    } else {
-      factorizations_->simplicial.analyze(matrix_);
-    }
-    analyzed_ = true;
-  }
   if (supernodal) return factorizations_->supernodal.factorize(matrix_) && solve_again(rhs, x);
   factorizations_->simplicial.factorize(matrix_);
   return factorizations_->simplicial.info() == Eigen::Success && solve_again(rhs, x);

@@ -71,7 +71,11 @@ class NewtonSystem {
   //! The matrix's diagonal entry of an unknown.
   double& diagonal(int unknown) { return matrix_.valuePtr()[diagonal_[unknown]]; }
 
-  //! Solves H x = rhs; false if the factorization fails.
+  //! The symbolic analysis of the prepared pattern, unless it has one; false if it fails. It
+  //! needs only the pattern, so it may run while the blocks are computed (else solve() does it).
+  bool analyze();
+
+  //! Solves H x = rhs; false if the analysis or the factorization fails.
   bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
 
   //! Solves with the factorization of the last solve() (which must have succeeded).

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include "core/errors.hpp"
 #include "metrics/symmetric_dirichlet.hpp"
@@ -250,6 +251,14 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
 
     const int num_triangles = static_cast<int>(domain.triangles.size());
     blocks.resize(num_triangles);
+    // The pattern and its symbolic analysis need the scaffold's connectivity only: on a thread of
+    // their own beside the blocks (on a chart that runs alone they are otherwise the serial part
+    // of the assembly). Each computes what it would in sequence, so the step is the same.
+    tbb::task_group pattern;
+    pattern.run([&] {
+      system.prepare(domain, variable, 2 * count, options_.pattern_rebuild_fraction);
+      system.analyze();  // a failure is met again, and reported, by solve()
+    });
     tbb::parallel_for(0, num_triangles, [&](int t) {
       const Face& f = domain.triangles[t];
       const UVTriangle uv = {domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]};
@@ -258,8 +267,7 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       else
         blocks[t] = weight * projected_triangle_hessian(barrier, rest[t - domain.num_chart_triangles], uv);
     });
-
-    system.prepare(domain, variable, 2 * count, options_.pattern_rebuild_fraction);
+    pattern.wait();
     system.assemble(blocks);
     double mean_diagonal = 0.0;
     for (int i = 0; i < 2 * count; ++i) mean_diagonal += system.diagonal(i);
