@@ -41,14 +41,32 @@ void SimplicialLdlt::analyze(const SparseMatrix& upper) {
   Eigen::SparseMatrix<char> pattern = full_pattern(upper);
   Eigen::internal::minimum_degree_ordering(pattern, m_Pinv);
   m_P = m_Pinv.inverse();
-  // Permute the entries' own numbers with Eigen's permutation: each entry of the result then names
-  // where its value comes from (exact in a double far beyond any nnz here).
-  SparseMatrix numbered = upper;
-  for (Eigen::Index k = 0; k < numbered.nonZeros(); ++k) numbered.valuePtr()[k] = static_cast<double>(k);
-  permuted_.resize(upper.rows(), upper.cols());
-  permuted_.selfadjointView<Eigen::Upper>() = numbered.selfadjointView<Eigen::Upper>().twistedBy(m_P);
-  source_.resize(permuted_.nonZeros());
-  for (Eigen::Index k = 0; k < permuted_.nonZeros(); ++k) source_[k] = static_cast<int>(permuted_.valuePtr()[k]);
+  // The upper triangle of P A Pᵀ as Eigen's symmetric permutation (permute_symm_to_symm, upper to
+  // upper) lays it out: entry (i, j) goes to column max(P i, P j), after the entries of the
+  // columns before j that go there, and each entry remembers where it came from.
+  const int n = static_cast<int>(upper.cols());
+  const int* outer = upper.outerIndexPtr();
+  const int* inner = upper.innerIndexPtr();
+  const int* perm = m_P.indices().data();
+  permuted_.resize(n, n);
+  int* permuted_outer = permuted_.outerIndexPtr();
+  std::fill(permuted_outer, permuted_outer + n + 1, 0);
+  for (int j = 0; j < n; ++j)
+    for (int p = outer[j]; p < outer[j + 1]; ++p)
+      if (inner[p] <= j) ++permuted_outer[std::max(perm[inner[p]], perm[j]) + 1];
+  for (int j = 0; j < n; ++j) permuted_outer[j + 1] += permuted_outer[j];
+  permuted_.resizeNonZeros(permuted_outer[n]);
+  int* permuted_inner = permuted_.innerIndexPtr();
+  source_.resize(permuted_outer[n]);
+  std::vector<int> next(permuted_outer, permuted_outer + n);
+  for (int j = 0; j < n; ++j)
+    for (int p = outer[j]; p < outer[j + 1]; ++p)
+      if (inner[p] <= j) {
+        const int ip = perm[inner[p]], jp = perm[j];
+        const int k = next[std::max(ip, jp)]++;
+        permuted_inner[k] = std::min(ip, jp);
+        source_[k] = p;
+      }
   analyzePattern_preordered(permuted_, true);
 }
 
