@@ -1,8 +1,12 @@
 #include "solvers/unfold/unfolding_objective.hpp"
 
+#include <atomic>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "core/errors.hpp"
 
@@ -10,6 +14,10 @@ namespace fa {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Domains from this many triangles are measured in parallel (in blocks of kParallelGrain): below,
+// a chart's whole sum costs about what spreading it over threads does.
+constexpr int kParallelTriangles = 4096;
+constexpr int kParallelGrain = 1024;
 constexpr UnfoldingObjective::Sums kFlipped = {{kInfinity, kInfinity, kInfinity, kInfinity}, kInfinity};
 
 // d(signed area)/d(corner k) of a UV triangle.
@@ -62,12 +70,39 @@ void UnfoldingObjective::add_triangle(int t, const UVTriangle& uv, Sums& sums) c
 }
 
 UnfoldingObjective::Sums UnfoldingObjective::sums() const {
-  Sums s;
-  for (int t = 0; t < static_cast<int>(domain_.triangles.size()); ++t) {
+  const int num_triangles = static_cast<int>(domain_.triangles.size());
+  auto uv_of = [&](int t) {
     const Face& f = domain_.triangles[t];
-    const UVTriangle uv = {domain_.uv[f[0]], domain_.uv[f[1]], domain_.uv[f[2]]};
-    if (!is_well_oriented(uv)) return kFlipped;
-    if (domain_.is_chart_triangle(t)) add_triangle(t, uv, s);
+    return UVTriangle{domain_.uv[f[0]], domain_.uv[f[1]], domain_.uv[f[2]]};
+  };
+  Sums s;
+  if (num_triangles < kParallelTriangles) {
+    for (int t = 0; t < num_triangles; ++t) {
+      const UVTriangle uv = uv_of(t);
+      if (!is_well_oriented(uv)) return kFlipped;
+      if (domain_.is_chart_triangle(t)) add_triangle(t, uv, s);
+    }
+    return s;
+  }
+  // Each chart triangle's own sums measured in parallel, then added up in triangle order: the
+  // very additions of the loop above (a triangle's sums start from zero, so each is exactly its
+  // addends), so the same bits for any number of threads.
+  std::vector<Sums> own(domain_.num_chart_triangles);
+  std::atomic<bool> flipped{false};
+  tbb::parallel_for(tbb::blocked_range<int>(0, num_triangles, kParallelGrain), [&](const tbb::blocked_range<int>& r) {
+    for (int t = r.begin(); t < r.end() && !flipped.load(std::memory_order_relaxed); ++t) {
+      const UVTriangle uv = uv_of(t);
+      if (!is_well_oriented(uv))
+        flipped.store(true, std::memory_order_relaxed);
+      else if (domain_.is_chart_triangle(t))
+        add_triangle(t, uv, own[t]);
+    }
+  });
+  if (flipped.load()) return kFlipped;
+  for (const Sums& o : own) {
+    // A term a triangle did not add is +0, and adding +0 changes no sum (none is ever −0).
+    s.uv_area += o.uv_area;
+    for (int k = 0; k < 4; ++k) s.terms[k] += o.terms[k];
   }
   return s;
 }
@@ -201,7 +236,8 @@ double UnfoldingObjective::gradient(std::vector<double>& gradient) const {
   const double energy = value(s);
   if (!std::isfinite(energy)) return kInfinity;
   const double factor = uv_scale(s), d_area = area_derivative(s);
-  for (int t = 0; t < domain_.num_chart_triangles; ++t) {
+  // A chart triangle's gradient with respect to its corners.
+  auto corner_gradients = [&](int t) {
     const Face& f = domain_.triangles[t];
     const UVTriangle uv = {domain_.uv[f[0]], domain_.uv[f[1]], domain_.uv[f[2]]};
     const double area = domain_.surface[t].area;
@@ -210,11 +246,27 @@ double UnfoldingObjective::gradient(std::vector<double>& gradient) const {
       metric_.energy(domain_.surface[t], scaled(uv, factor), g);
       g *= area * factor;
     }
+    for (int k = 0; k < 3; ++k)
+      g.segment<2>(2 * k) += scaled_ ? Vec2(d_area * area_gradient(uv, k)) : Vec2::Zero();
+    return g;
+  };
+  auto add_corners = [&](int t, const Vector6& g) {
+    const Face& f = domain_.triangles[t];
     for (int k = 0; k < 3; ++k) {
-      const Vec2 total = g.segment<2>(2 * k) + (scaled_ ? Vec2(d_area * area_gradient(uv, k)) : Vec2::Zero());
-      gradient[2 * f[k]] += total.x();
-      gradient[2 * f[k] + 1] += total.y();
+      gradient[2 * f[k]] += g[2 * k];
+      gradient[2 * f[k] + 1] += g[2 * k + 1];
     }
+  };
+  const int num_triangles = domain_.num_chart_triangles;
+  if (num_triangles < kParallelTriangles) {
+    for (int t = 0; t < num_triangles; ++t) add_corners(t, corner_gradients(t));
+  } else {
+    // Measured in parallel, added to the vertices in triangle order as above: the same bits.
+    std::vector<Vector6> corners(num_triangles);
+    tbb::parallel_for(tbb::blocked_range<int>(0, num_triangles, kParallelGrain), [&](const tbb::blocked_range<int>& r) {
+      for (int t = r.begin(); t < r.end(); ++t) corners[t] = corner_gradients(t);
+    });
+    for (int t = 0; t < num_triangles; ++t) add_corners(t, corners[t]);
   }
   for (size_t v = 0; v < domain_.uv.size(); ++v)
     if (!domain_.movable[v]) gradient[2 * v] = gradient[2 * v + 1] = 0.0;
