@@ -382,7 +382,8 @@ void NewtonSystem::rebuild(const UnfoldingDomain& domain, int unknowns) {
     }
   outer[unknowns] = filled;
   std::fill(matrix_.valuePtr(), matrix_.valuePtr() + filled, 0.0);
-  slots_.assign(36 * domain.triangles.size(), -1);
+  // locate() writes all 36 slots of a triangle: the chart's here, the scaffold's in prepare().
+  slots_.resize(36 * domain.triangles.size());
   for (int t = 0; t < domain.num_chart_triangles; ++t) locate(domain.triangles[t], &slots_[36 * t], false);
   diagonal_.resize(unknowns);
   for (int i = 0; i < unknowns; ++i) diagonal_[i] = outer[i + 1] - 1;
