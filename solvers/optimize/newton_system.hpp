@@ -19,6 +19,12 @@
 // change (a filler vertex leaves the scaffold), the kept ordering is carried over to them. The
 // matrix is ordered afresh when the kept ordering's factor grows beyond `reorder_fill_growth`
 // times the fill of the last fresh ordering.
+//
+// Every analysis also lays out the permuted triangle the factorization reads, with the source of
+// each entry, so that a factorization starts from a gather of the values instead of a permuted
+// copy or transpose of the whole matrix (solvers/optimize/simplicial_ldlt.hpp for the small
+// systems; CHOLMOD's super_numeric on the permuted lower triangle for the large ones). The
+// factors are those of Eigen's SimplicialLDLT and of cholmod_factorize to the bit.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
