@@ -3,6 +3,8 @@
 #include <cmath>
 #include <random>
 
+#include <tbb/global_control.h>
+
 #include "metrics/register.hpp"
 #include "solvers/unfold/floater.hpp"
 #include "solvers/unfold/unfolding_objective.hpp"
@@ -143,6 +145,58 @@ TEST(UnfoldingObjective, GradientsMatchFiniteDifferencesAndMovesAreExact) {
         domain.uv[v] = start;
       }
     }
+}
+
+// From 4096 triangles sums() and gradient() measure the triangles in parallel and add them up in
+// triangle order: bit for bit the serial loop's sums, for any number of threads.
+TEST(UnfoldingObjective, ALargeDomainsSumsAndGradientAreTheSerialLoopsOnAnyThreadCount) {
+  const auto metric = make_metric("green-lagrange");
+  const Chart chart = fixtures::wavy_patch_with_filled_hole(50);
+  UnfoldingDomain domain =
+      make_unfolding_domain(chart, floater_parameterization(chart.mesh, "wavy"), ScaffoldOptions{}, "wavy");
+  domain.scale = UnfoldingScale::SurfaceArea;
+  ASSERT_GE(domain.num_chart_triangles, 4096);
+  const UnfoldingObjective objective(domain, *metric);
+
+  UnfoldingObjective::Sums serial;
+  for (int t = 0; t < domain.num_chart_triangles; ++t) {
+    const UVTriangle uv = uv_triangle(domain, t);
+    serial.uv_area += signed_area(uv);
+    const ScaleTerms terms = *metric->scale_terms(surface_jacobian(domain.surface[t], uv));
+    for (int k = 0; k < 4; ++k) serial.terms[k] += domain.surface[t].area * terms[k];
+  }
+  const double factor = objective.uv_scale(serial), d_area = objective.area_derivative(serial);
+  std::vector<double> serial_gradient(2 * domain.uv.size(), 0.0);
+  for (int t = 0; t < domain.num_chart_triangles; ++t) {
+    const Face& f = domain.triangles[t];
+    UVTriangle uv = uv_triangle(domain, t), at_scale = uv;
+    for (Vec2& p : at_scale) p *= factor;
+    Vector6 g;
+    metric->energy(domain.surface[t], at_scale, g);
+    g *= domain.surface[t].area * factor;
+    for (int k = 0; k < 3; ++k) {
+      const Vec2 w = uv[(k + 1) % 3] - uv[(k + 2) % 3];
+      const Vec2 total = g.segment<2>(2 * k) + Vec2(d_area * 0.5 * Vec2(w.y(), -w.x()));
+      serial_gradient[2 * f[k]] += total.x();
+      serial_gradient[2 * f[k] + 1] += total.y();
+    }
+  }
+  for (size_t v = 0; v < domain.uv.size(); ++v)
+    if (!domain.movable[v]) serial_gradient[2 * v] = serial_gradient[2 * v + 1] = 0.0;
+
+  for (int threads : {1, 2}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    const UnfoldingObjective::Sums sums = objective.sums();
+    EXPECT_TRUE(sums.terms == serial.terms) << threads;
+    EXPECT_EQ(sums.uv_area, serial.uv_area) << threads;
+    std::vector<double> gradient;
+    EXPECT_EQ(objective.gradient(gradient), objective.value(serial)) << threads;
+    EXPECT_TRUE(gradient == serial_gradient) << threads;
+  }
+  // One scaffold triangle flipped: the whole objective is infinite, as in the serial loop.
+  const Face& last = domain.triangles.back();
+  std::swap(domain.uv[last[1]], domain.uv[last[2]]);
+  EXPECT_FALSE(std::isfinite(objective.total()));
 }
 
 }  // namespace
