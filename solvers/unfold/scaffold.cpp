@@ -85,9 +85,25 @@ std::vector<Face> triangulate_scaffold(const UnfoldingDomain& domain) {
   const std::string where = "chart '" + domain.chart_name + "': scaffold triangulation failed: ";
   Triangulation cdt;
   std::vector<Triangulation::Vertex_handle> handle(domain.uv.size());
+  Triangulation::Vertex_handle last;
+  // The points come in a spatially coherent order (the square, then the boundary loops edge by
+  // edge), so the last one's face is a short walk from the next. Only a point strictly inside a
+  // face is inserted from there: that face is the one any walk finds, so the triangulation is the
+  // one the insertion without a hint builds, face by face in the same order. Any other point (on
+  // an edge or a vertex, outside the hull) is inserted without a hint as before; CGAL's walk draws
+  // from a generator seeded afresh per walk, so nothing else depends on the walks taken.
+  auto insert_point = [&](const Kernel::Point_2& p) {
+    if (last != Triangulation::Vertex_handle() && cdt.dimension() == 2) {
+      Triangulation::Locate_type type;
+      int index = 0;
+      const Triangulation::Face_handle face = cdt.locate(p, type, index, last->face());
+      if (type == Triangulation::FACE) return cdt.insert(p, type, face, index);
+    }
+    return cdt.insert(p);
+  };
   auto insert = [&](int v) {
     if (handle[v] != Triangulation::Vertex_handle()) return;
-    handle[v] = cdt.insert(Kernel::Point_2(domain.uv[v].x(), domain.uv[v].y()));
+    handle[v] = last = insert_point(Kernel::Point_2(domain.uv[v].x(), domain.uv[v].y()));
     if (handle[v]->info().index >= 0)
       throw SolverError(where + "vertices " + std::to_string(handle[v]->info().index) + " and " + std::to_string(v) +
                         " have the same UV");
