@@ -101,9 +101,9 @@ class SupernodalCholesky {
   //! The numeric factorization of the analyzed matrix; false unless it is positive definite.
   //! What cholmod_factorize does for a stored upper triangle, but for the permutation: it
   //! transposes the matrix into the lower triangle of P A Pᵀ first, on every call (a scatter of
-  //! every entry, 3 % of a 100k-face run), where the gather found at the analysis fills it.
-  //! super_numeric assigns each entry of that triangle to its place in the factor, so the factor
-  //! is the same to the bit.
+  //! every entry, 3 % of a 100k-face run), where the gather laid out at the analysis fills it
+  //! (the analysis runs beside the Hessian blocks). super_numeric assigns each entry of that
+  //! triangle to its place in the factor, so the factor is the same to the bit.
   bool factorize(const SparseMatrix& matrix) {
     const double* values = matrix.valuePtr();
     for (size_t k = 0; k < permuted_source_.size(); ++k) permuted_values_[k] = values[permuted_source_[k]];
@@ -117,7 +117,7 @@ class SupernodalCholesky {
     s.itype = CHOLMOD_INT;
     s.xtype = CHOLMOD_REAL;
     s.dtype = CHOLMOD_DOUBLE;
-    s.sorted = 1;
+    s.sorted = 0;
     s.packed = 1;
     double beta[2] = {0.0, 0.0};
     return cholmod_super_numeric(&s, nullptr, beta, factor_, &common_) && common_.status == CHOLMOD_OK &&
@@ -161,8 +161,9 @@ class SupernodalCholesky {
   void free_factor() {
     if (factor_) cholmod_free_factor(&factor_, &common_);
   }
-  // The pattern of the lower triangle of P A Pᵀ (P: the analysis's ordering), each column's rows
-  // sorted as CHOLMOD's transpose gives them, and where in `matrix` each entry's value is.
+  // The pattern of the lower triangle of P A Pᵀ (P: the analysis's ordering) and where in
+  // `matrix` each entry's value is. Its columns need not be sorted: super_numeric assigns each
+  // entry to its own place in the factor.
   void prepare_permuted(const SparseMatrix& matrix) {
     const int n = static_cast<int>(matrix.rows());
     const int* perm = static_cast<const int*>(factor_->Perm);
@@ -171,37 +172,21 @@ class SupernodalCholesky {
     const int* outer = matrix.outerIndexPtr();
     const int* inner = matrix.innerIndexPtr();
     const int entries = outer[n];
-    // Bucket the entries by their row in the permuted lower triangle, then deal them out to their
-    // columns in row order: every column comes out sorted.
-    std::vector<int> row_start(n + 1, 0), column(entries), by_row(entries);
     permuted_outer_.assign(n + 1, 0);
     for (int c = 0; c < n; ++c)
-      for (int k = outer[c]; k < outer[c + 1]; ++k) {
-        const int a = position[inner[k]], b = position[c];
-        ++row_start[std::max(a, b) + 1];
-        ++permuted_outer_[std::min(a, b) + 1];
-      }
-    for (int r = 0; r < n; ++r) {
-      row_start[r + 1] += row_start[r];
-      permuted_outer_[r + 1] += permuted_outer_[r];
-    }
-    std::vector<int> next(row_start.begin(), row_start.end() - 1);
-    for (int c = 0; c < n; ++c)
-      for (int k = outer[c]; k < outer[c + 1]; ++k) {
-        const int a = position[inner[k]], b = position[c];
-        const int slot = next[std::max(a, b)]++;
-        column[slot] = std::min(a, b);
-        by_row[slot] = k;
-      }
+      for (int k = outer[c]; k < outer[c + 1]; ++k)
+        ++permuted_outer_[std::min(position[inner[k]], position[c]) + 1];
+    for (int c = 0; c < n; ++c) permuted_outer_[c + 1] += permuted_outer_[c];
     permuted_inner_.resize(entries);
     permuted_source_.resize(entries);
     permuted_values_.resize(entries);
-    next.assign(permuted_outer_.begin(), permuted_outer_.end() - 1);
-    for (int r = 0; r < n; ++r)
-      for (int slot = row_start[r]; slot < row_start[r + 1]; ++slot) {
-        const int at = next[column[slot]]++;
-        permuted_inner_[at] = r;
-        permuted_source_[at] = by_row[slot];
+    std::vector<int> next(permuted_outer_.begin(), permuted_outer_.end() - 1);
+    for (int c = 0; c < n; ++c)
+      for (int k = outer[c]; k < outer[c + 1]; ++k) {
+        const int a = position[inner[k]], b = position[c];
+        const int at = next[std::min(a, b)]++;
+        permuted_inner_[at] = std::max(a, b);
+        permuted_source_[at] = k;
       }
   }
 
