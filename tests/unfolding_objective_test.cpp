@@ -147,7 +147,7 @@ TEST(UnfoldingObjective, GradientsMatchFiniteDifferencesAndMovesAreExact) {
     }
 }
 
-// From 4096 triangles sums() and gradient() measure the triangles in parallel and add them up in
+// From 2048 triangles sums() and gradient() measure the triangles in parallel and add them up in
 // triangle order: bit for bit the serial loop's sums, for any number of threads.
 TEST(UnfoldingObjective, ALargeDomainsSumsAndGradientAreTheSerialLoopsOnAnyThreadCount) {
   const auto metric = make_metric("green-lagrange");
@@ -155,7 +155,7 @@ TEST(UnfoldingObjective, ALargeDomainsSumsAndGradientAreTheSerialLoopsOnAnyThrea
   UnfoldingDomain domain =
       make_unfolding_domain(chart, floater_parameterization(chart.mesh, "wavy"), ScaffoldOptions{}, "wavy");
   domain.scale = UnfoldingScale::SurfaceArea;
-  ASSERT_GE(domain.num_chart_triangles, 4096);
+  ASSERT_GE(domain.num_chart_triangles, 2048);
   const UnfoldingObjective objective(domain, *metric);
 
   UnfoldingObjective::Sums serial;

@@ -16,8 +16,8 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Domains from this many triangles are measured in parallel (in blocks of kParallelGrain): below,
 // a chart's whole sum costs about what spreading it over threads does.
-constexpr int kParallelTriangles = 4096;
-constexpr int kParallelGrain = 1024;
+constexpr int kParallelTriangles = 2048;
+constexpr int kParallelGrain = 512;
 constexpr UnfoldingObjective::Sums kFlipped = {{kInfinity, kInfinity, kInfinity, kInfinity}, kInfinity};
 
 // d(signed area)/d(corner k) of a UV triangle.
