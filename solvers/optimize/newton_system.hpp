@@ -19,6 +19,12 @@
 // change (a filler vertex leaves the scaffold), the kept ordering is carried over to them. The
 // matrix is ordered afresh when the kept ordering's factor grows beyond `reorder_fill_growth`
 // times the fill of the last fresh ordering.
+//
+// Every analysis also lays out the permuted triangle the factorization reads, with the source of
+// each entry, so that a factorization starts from a gather of the values instead of a permuted
+// copy or transpose of the whole matrix (solvers/optimize/simplicial_ldlt.hpp for the small
+// systems; CHOLMOD's super_numeric on the permuted lower triangle for the large ones). The
+// factors are those of Eigen's SimplicialLDLT and of cholmod_factorize to the bit.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -71,7 +77,11 @@ class NewtonSystem {
   //! The matrix's diagonal entry of an unknown.
   double& diagonal(int unknown) { return matrix_.valuePtr()[diagonal_[unknown]]; }
 
-  //! Solves H x = rhs; false if the factorization fails.
+  //! The symbolic analysis of the prepared pattern, unless it has one; false if it fails. It
+  //! needs only the pattern, so it may run while the blocks are computed (else solve() does it).
+  bool analyze();
+
+  //! Solves H x = rhs; false if the analysis or the factorization fails.
   bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
 
   //! Solves with the factorization of the last solve() (which must have succeeded).
