@@ -9,3 +9,7 @@ endforeach()
 # Packs the charts of finished atlases (OBJ) again with a given packer section (packer figures).
 add_executable(repack_atlas repack_atlas.cpp)
 target_link_libraries(repack_atlas PRIVATE featureatlas::pipeline)
+
+# Segments a mesh once and unfolds one of its charts alone (the large charts' starts, issue 20).
+add_executable(chart_unfold chart_unfold.cpp)
+target_link_libraries(chart_unfold PRIVATE featureatlas::pipeline)
