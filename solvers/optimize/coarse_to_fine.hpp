@@ -27,7 +27,7 @@
 // coarse optimum at those vertices (see there).
 //
 // The coarse level is built in coarse_level.cpp, the prolongation and its repairs are in
-// prolongation.cpp.
+// prolongation.cpp, the outer boundary between the coarse vertices in outer_boundary_prolongation.cpp.
 
 #include <array>
 #include <optional>
@@ -89,6 +89,11 @@ struct LargeChartOptions {
   //! full iterations reach, and kitten x16's 408k-triangle chart ended at 20 times; the charts
   //! whose start keeps the coarse optimum's quality start at 0.78-0.92 times it.
   double max_start_ratio = 2.0;
+  //! CoarseToFineOptions::boundary_halvings for such a chart (default 30; option
+  //! `large_chart_boundary_halvings`). kitten x16's 298k-triangle chart's carried-over boundary
+  //! crossed itself in one notch of its outline; bending less there (15 rounds) it starts at 1.3
+  //! times its coarse optimum instead of from Floater's map.
+  int boundary_halvings = 30;
 };
 
 struct CoarseToFineOptions {
@@ -120,12 +125,19 @@ struct CoarseToFineOptions {
   //! Where the carried-over map flips triangles, their corners and this many rings of vertices
   //! around them are placed anew (repair_flips; default 2).
   int repair_rings = 2;
+  //! Where the carried-over outer boundary crosses itself (parts of the coarse optimum's boundary
+  //! pressed together in a notch), rounds that bend it less there (place_outer_boundary in
+  //! solvers/optimize/outer_boundary_prolongation.hpp; option `prolongation_boundary_halvings`,
+  //! default 0: none, the prolongation then fails and the chart starts from its initial map). Off
+  //! below the large charts so that their atlases stay as they were: on dragon.obj's 6k-triangle
+  //! chart 30 rounds give 47 instead of 72 iterations at 2.7 % more energy (GL of the atlas +0.9 %).
+  int boundary_halvings = 0;
   //! How the fine vertices are placed (option `prolongation`: mean-value (default) | affine).
   ProlongationKind prolongation = ProlongationKind::MeanValue;
   //! How the coarse level is built (option `coarse_level`: edge-collapse (default) | delaunay).
   CoarseLevelKind level = CoarseLevelKind::EdgeCollapse;
   //! Options `large_chart_triangles`, `large_chart_sweeps`, `large_chart_outlier_rounds`,
-  //! `large_chart_start_ratio`.
+  //! `large_chart_start_ratio`, `large_chart_boundary_halvings`.
   LargeChartOptions large;
 };
 

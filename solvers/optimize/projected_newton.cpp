@@ -62,6 +62,11 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   options.read("large_chart_sweeps", coarse_to_fine.large.max_sweeps);
   options.read("large_chart_outlier_rounds", coarse_to_fine.large.outlier_rounds);
   options.read("large_chart_start_ratio", coarse_to_fine.large.max_start_ratio);
+  options.read("prolongation_boundary_halvings", coarse_to_fine.boundary_halvings);
+  options.read("large_chart_boundary_halvings", coarse_to_fine.large.boundary_halvings);
+  for (const int halvings : {coarse_to_fine.boundary_halvings, coarse_to_fine.large.boundary_halvings})
+    if (halvings < 0 || halvings > 60)
+      throw ConfigError(options.where() + ": prolongation_boundary_halvings and large_chart_boundary_halvings must be in [0, 60]");
   if (!(coarse_to_fine.large.max_start_ratio >= 1.0))
     throw ConfigError(options.where() + ": large_chart_start_ratio must be >= 1");
   if (coarse_to_fine.large.min_triangles < 0) throw ConfigError(options.where() + ": large_chart_triangles must be >= 0");
@@ -162,6 +167,7 @@ std::optional<ProjectedNewtonOptimizer::CoarseStart> ProjectedNewtonOptimizer::s
   if (is_large_chart(domain)) {
     prolongation.prolongation = ProlongationKind::Affine;
     prolongation.outliers.rounds = prolongation.large.outlier_rounds;
+    prolongation.boundary_halvings = prolongation.large.boundary_halvings;
     // Its fallback below must start from this very domain, scaffold included, to give the chart
     // the atlas it gets without the large charts' treatment: rebuilt at the same UVs, the scaffold
     // can come out otherwise and send the iterations down another path (kitten ×4's chart 2

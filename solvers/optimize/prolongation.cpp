@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "solvers/optimize/outer_boundary_prolongation.hpp"
 #include "solvers/optimize/patch_untangling.hpp"
 #include "solvers/unfold/arap.hpp"
 #include "solvers/unfold/floater.hpp"
@@ -77,91 +78,20 @@ bool solve_weighted_combinations(std::vector<Vec2>& uv, const std::vector<int>& 
   });
 }
 
-// The point at t of the centripetal Catmull-Rom segment from p[1] to p[2] (Barry and Goldman's
-// evaluation): a curve through the sampled boundary vertices that bends with the polygon they
-// form and, unlike other parametrizations of Catmull-Rom, neither cusps nor crosses itself within
-// a segment.
-Vec2 centripetal_catmull_rom(const std::array<Vec2, 4>& p, double s) {
-  std::array<double, 4> knot{0.0, 0.0, 0.0, 0.0};
-  for (int k = 1; k < 4; ++k) knot[k] = knot[k - 1] + std::sqrt((p[k] - p[k - 1]).norm());
-  if (!(knot[1] > knot[0] && knot[2] > knot[1] && knot[3] > knot[2])) return (1.0 - s) * p[1] + s * p[2];
-  const double t = knot[1] + s * (knot[2] - knot[1]);
-  auto lerp = [&](const Vec2& a, const Vec2& b, double ta, double tb) {
-    return ((tb - t) * a + (t - ta) * b) / (tb - ta);
-  };
-  const Vec2 a1 = lerp(p[0], p[1], knot[0], knot[1]), a2 = lerp(p[1], p[2], knot[1], knot[2]),
-             a3 = lerp(p[2], p[3], knot[2], knot[3]);
-  const Vec2 b1 = lerp(a1, a2, knot[0], knot[2]), b2 = lerp(a2, a3, knot[1], knot[3]);
-  return lerp(b1, b2, knot[1], knot[2]);
-}
-
-// The outer boundary's vertices that are not fixed, between the fixed ones, on the centripetal
-// Catmull-Rom curve through them, spaced by 3D arc length: not on the straight coarse edges,
-// whose collinear points would make scaffold triangles of zero width (each a contact that stops
-// every step), and not by their barycentric coordinates, which in the thin coarse triangles along
-// Floater's circle extrapolate them far out. False if no boundary vertex is fixed.
-bool spread_along_boundary(UnfoldingDomain& fine, std::vector<char>& fixed) {
-  const std::vector<int>& loop = fine.outer_boundary;
-  const int m = static_cast<int>(loop.size());
-  std::vector<int> samples;  // positions in the loop
-  for (int i = 0; i < m; ++i)
-    if (fixed[loop[i]]) samples.push_back(i);
-  const int count = static_cast<int>(samples.size());
-  if (count == 0) return false;
-  for (int q = 0; q < count; ++q) {
-    const int i = samples[q], j = q + 1 < count ? samples[q + 1] : samples[0] + m;
-    std::array<Vec2, 4> p;
-    for (int k = 0; k < 4; ++k) p[k] = fine.uv[loop[samples[(q + k - 1 + count) % count]]];
-    std::vector<double> arc{0.0};
-    for (int k = i; k < j; ++k)
-      arc.push_back(arc.back() + (fine.positions[loop[(k + 1) % m]] - fine.positions[loop[k % m]]).norm());
-    for (int k = i + 1; k < j; ++k) {
-      const double s = arc.back() > 0.0 ? arc[k - i] / arc.back() : 0.5;
-      fine.uv[loop[k % m]] = count >= 3 ? centripetal_catmull_rom(p, s) : (1.0 - s) * p[1] + s * p[2];
-      fixed[loop[k % m]] = 1;
-    }
-  }
-  return true;
-}
-
-// Gives every chart triangle with two boundary edges (an ear: its tip is in no other chart
-// triangle) its 3D shape over its third edge. On a stretch of the boundary curve that bends
-// inwards the tip would lie inside that edge, the ear flipped, and the scaffold, built from the
-// boundary polygon, would fill the notch with a triangle on the ear's own three corners, which
-// no convex-combination map can open again.
-void shape_ears(UnfoldingDomain& fine) {
-  std::vector<int> chart_triangles(fine.num_chart_vertices, 0);
-  for (int t = 0; t < fine.num_chart_triangles; ++t)
-    for (int v : fine.triangles[t]) ++chart_triangles[v];
-  for (int t = 0; t < fine.num_chart_triangles; ++t) {
-    const Face& f = fine.triangles[t];
-    for (int k = 0; k < 3; ++k) {
-      const int tip = f[k], a = f[(k + 2) % 3], c = f[(k + 1) % 3];  // (a, tip, c) counter-clockwise
-      if (chart_triangles[tip] != 1 || !fine.movable[tip]) continue;
-      const Vec3 along = fine.positions[c] - fine.positions[a], out = fine.positions[tip] - fine.positions[a];
-      const double length = along.norm();
-      const Vec2 d = fine.uv[c] - fine.uv[a];
-      if (!(length > 0.0) || !(d.norm() > 0.0)) continue;
-      const double u = out.dot(along) / (length * length), h = out.cross(along).norm() / (length * length);
-      fine.uv[tip] = fine.uv[a] + u * d + h * Vec2(d.y(), -d.x());
-    }
-  }
-}
-
 // The sampled vertices at the coarse optimum, the outer boundary's other vertices spread between
-// the sampled ones by 3D arc length, the holes' boundaries and the filler-only vertices where
-// their coarse triangle puts them, with `kind` Affine every other vertex that has a coarse
+// the sampled ones by 3D arc length (place_outer_boundary with options.boundary_halvings), the
+// holes' boundaries and the filler-only vertices where their coarse triangle puts them, with
+// options.prolongation Affine every other vertex that has a coarse
 // triangle too, and the rest the convex combination of its neighbours with mean value weights of
 // its 3D one-ring.
-bool interpolate_between_samples(const CoarseLevel& coarse, ProlongationKind kind, UnfoldingDomain& fine) {
+bool interpolate_between_samples(const CoarseLevel& coarse, const CoarseToFineOptions& options, UnfoldingDomain& fine) {
   const int n = fine.num_chart_vertices;
   std::vector<char> fixed(n, 0);
   for (size_t c = 0; c < coarse.fine_vertex.size(); ++c) {
     fine.uv[coarse.fine_vertex[c]] = coarse.domain.uv[c];
     fixed[coarse.fine_vertex[c]] = 1;
   }
-  if (!spread_along_boundary(fine, fixed)) return false;
-  shape_ears(fine);
+  if (!place_outer_boundary(fine, fixed, options.boundary_halvings)) return false;
   auto barycentric = [&](int v) {
     if (fixed[v] || coarse.corners[v][0] < 0) return;
     Vec2 p = Vec2::Zero();
@@ -172,7 +102,7 @@ bool interpolate_between_samples(const CoarseLevel& coarse, ProlongationKind kin
   for (const auto& e : fine.constraint_edges)
     for (int v : e) barycentric(v);
   for (int v : fine.filler_only_vertices) barycentric(v);
-  if (kind == ProlongationKind::Affine)
+  if (options.prolongation == ProlongationKind::Affine)
     for (int v = 0; v < n; ++v) barycentric(v);
 
   std::vector<int> unknown(fine.uv.size(), -1);
@@ -413,7 +343,7 @@ bool untangle(UnfoldingDomain& domain, const StretchMetric& metric, int rounds) 
 
 bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, const StretchMetric& metric,
              const CoarseToFineOptions& options) {
-  if (!interpolate_between_samples(coarse, options.prolongation, fine)) return false;
+  if (!interpolate_between_samples(coarse, options, fine)) return false;
   try {
     retriangulate_scaffold(fine);  // throws if the boundary crosses itself
   } catch (const SolverError&) {

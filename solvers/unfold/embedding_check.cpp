@@ -34,14 +34,15 @@ double signed_uv_area(const std::vector<Vec2>& uv, const Face& t) {
   return 0.5 * (a.x() * b.y() - a.y() * b.x());
 }
 
-int count_segment_crossings(const std::vector<Vec2>& points, const std::vector<std::array<int, 2>>& segments) {
+std::vector<std::array<int, 2>> find_segment_crossings(const std::vector<Vec2>& points,
+                                                       const std::vector<std::array<int, 2>>& segments) {
   const int n = static_cast<int>(segments.size());
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   auto min_x = [&](int s) { return std::min(points[segments[s][0]].x(), points[segments[s][1]].x()); };
   auto max_x = [&](int s) { return std::max(points[segments[s][0]].x(), points[segments[s][1]].x()); };
   std::sort(order.begin(), order.end(), [&](int a, int b) { return min_x(a) < min_x(b); });
-  int crossings = 0;
+  std::vector<std::array<int, 2>> crossings;
   for (int i = 0; i < n; ++i) {
     const int s = order[i];
     for (int j = i + 1; j < n && min_x(order[j]) <= max_x(s); ++j) {
@@ -49,10 +50,14 @@ int count_segment_crossings(const std::vector<Vec2>& points, const std::vector<s
       const auto& e = segments[s];
       const auto& f = segments[r];
       if (e[0] == f[0] || e[0] == f[1] || e[1] == f[0] || e[1] == f[1]) continue;  // adjacent
-      if (segments_intersect(points[e[0]], points[e[1]], points[f[0]], points[f[1]])) ++crossings;
+      if (segments_intersect(points[e[0]], points[e[1]], points[f[0]], points[f[1]])) crossings.push_back({s, r});
     }
   }
   return crossings;
+}
+
+int count_segment_crossings(const std::vector<Vec2>& points, const std::vector<std::array<int, 2>>& segments) {
+  return static_cast<int>(find_segment_crossings(points, segments).size());
 }
 
 EmbeddingCheck check_embedding(const TrackedMesh& chart, const std::vector<Vec2>& uv,

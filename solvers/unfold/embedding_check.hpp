@@ -43,7 +43,12 @@ EmbeddingCheck check_embedding(const TrackedMesh& chart, const std::vector<Vec2>
                                const EmbeddingCheckOptions& options = {});
 
 //! Pairs of non-adjacent segments that intersect (touching counts), among `segments` given as
-//! vertex pairs into `points`, by exact predicates. O(n log n + k) by a sweep over x.
+//! vertex pairs into `points`, by exact predicates: each pair once, as indices into `segments`.
+//! O(n log n + k) by a sweep over x (k the pairs whose x ranges overlap).
+std::vector<std::array<int, 2>> find_segment_crossings(const std::vector<Vec2>& points,
+                                                       const std::vector<std::array<int, 2>>& segments);
+
+//! The number of find_segment_crossings.
 int count_segment_crossings(const std::vector<Vec2>& points, const std::vector<std::array<int, 2>>& segments);
 
 }  // namespace fa
