@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include "core/errors.hpp"
 #include "core/shapes.hpp"
 #include "core/topology.hpp"
+#include "solvers/optimize/optimizer.hpp"
+#include "solvers/pack/packer.hpp"
 #include "solvers/unfold/embedding_check.hpp"
 #include "tests/unfolding_fixtures.hpp"
 
@@ -90,6 +93,18 @@ TEST(OuterBoundaryProlongation, NoFixedVertexIsAFailure) {
   Notch notch = pressed_notch(6, 0.025);
   std::vector<char> none(notch.domain.num_chart_vertices, 0);
   EXPECT_FALSE(place_outer_boundary(notch.domain, none, 30));
+}
+
+TEST(OuterBoundaryProlongation, HalvingsOutOfRangeAreAConfigError) {
+  register_solvers();
+  for (const char* bad : {"prolongation_boundary_halvings: -1", "large_chart_boundary_halvings: 61"})
+    EXPECT_THROW(OptimizerRegistry::instance().create(
+                     YAML::Load(std::string("{name: projected-newton, ") + bad + "}"), "optimizer"),
+                 ConfigError)
+        << bad;
+  EXPECT_NO_THROW(OptimizerRegistry::instance().create(
+      YAML::Load("{name: projected-newton, prolongation_boundary_halvings: 30, large_chart_boundary_halvings: 0}"),
+      "optimizer"));
 }
 
 }  // namespace

@@ -94,6 +94,14 @@ struct LargeChartOptions {
   //! crossed itself in one notch of its outline; bending less there (15 rounds) it starts at 1.3
   //! times its coarse optimum instead of from Floater's map.
   int boundary_halvings = 30;
+  //! Whether such a chart's coarse level (10 times smaller, 30k-45k triangles at 1.7M faces), when
+  //! it is below min_triangles itself, is unfolded from a coarse level of its own (default false;
+  //! option `large_chart_nested_levels`). Without, it starts from its restriction of the initial map:
+  //! from the mean-value prolongation of a third level its iterations stop in a higher basin, and
+  //! the capped fine iterations inherit it (kitten x16's 298k-triangle chart: coarse optimum 0.0133
+  //! against 0.0120, after 5 fine iterations 0.0149 against 0.0100; kitten x4's 73k one 0.0123
+  //! against 0.0113, what the full iterations reach), for about the same coarse time.
+  bool nested_levels = false;
 };
 
 struct CoarseToFineOptions {
@@ -137,7 +145,7 @@ struct CoarseToFineOptions {
   //! How the coarse level is built (option `coarse_level`: edge-collapse (default) | delaunay).
   CoarseLevelKind level = CoarseLevelKind::EdgeCollapse;
   //! Options `large_chart_triangles`, `large_chart_sweeps`, `large_chart_outlier_rounds`,
-  //! `large_chart_start_ratio`, `large_chart_boundary_halvings`.
+  //! `large_chart_start_ratio`, `large_chart_boundary_halvings`, `large_chart_nested_levels`.
   LargeChartOptions large;
 };
 

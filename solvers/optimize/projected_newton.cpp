@@ -64,6 +64,7 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   options.read("large_chart_start_ratio", coarse_to_fine.large.max_start_ratio);
   options.read("prolongation_boundary_halvings", coarse_to_fine.boundary_halvings);
   options.read("large_chart_boundary_halvings", coarse_to_fine.large.boundary_halvings);
+  options.read("large_chart_nested_levels", coarse_to_fine.large.nested_levels);
   for (const int halvings : {coarse_to_fine.boundary_halvings, coarse_to_fine.large.boundary_halvings})
     if (halvings < 0 || halvings > 60)
       throw ConfigError(options.where() + ": prolongation_boundary_halvings and large_chart_boundary_halvings must be in [0, 60]");
@@ -160,7 +161,14 @@ std::optional<ProjectedNewtonOptimizer::CoarseStart> ProjectedNewtonOptimizer::s
   if (!coarse) return std::nullopt;
   // The caller hears of every coarse sweep (and may cancel there), at the fine stage's start.
   Progress coarse_progress([&](std::string_view, double) { progress.report("projected-newton", 0.0); });
-  const double coarse_optimum = optimize(coarse->domain, metric, seed, coarse_progress).final_energy;
+  // A large chart's coarse level that is not large itself (and so would be carried over by the
+  // mean-value prolongation) starts from its restriction of the initial map, unless nested levels
+  // are asked for (LargeChartOptions::nested_levels).
+  ProjectedNewtonOptions coarse_options = options_;
+  if (is_large_chart(domain) && !is_large_chart(coarse->domain) && !options_.coarse_to_fine.large.nested_levels)
+    coarse_options.coarse_to_fine.min_triangles = 0;
+  const double coarse_optimum =
+      ProjectedNewtonOptimizer(coarse_options).optimize(coarse->domain, metric, seed, coarse_progress).final_energy;
   const std::vector<Vec2> initial = domain.uv;
   CoarseToFineOptions prolongation = options_.coarse_to_fine;
   std::optional<UnfoldingDomain> before_affine;
