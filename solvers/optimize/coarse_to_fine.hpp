@@ -91,8 +91,8 @@ struct LargeChartOptions {
   double max_start_ratio = 2.0;
   //! CoarseToFineOptions::boundary_halvings for such a chart (default 30; option
   //! `large_chart_boundary_halvings`). kitten x16's 298k-triangle chart's carried-over boundary
-  //! crossed itself in one notch of its outline; bending less there (15 rounds) it starts at 1.3
-  //! times its coarse optimum instead of from Floater's map.
+  //! crossed itself in one notch of its outline; bending less there it starts from the affine
+  //! map instead of Floater's.
   int boundary_halvings = 30;
   //! Whether such a chart's coarse level (10 times smaller, 30k-45k triangles at 1.7M faces), when
   //! it is below min_triangles itself, is unfolded from a coarse level of its own (default false;
@@ -180,6 +180,18 @@ std::optional<CoarseLevel> make_coarse_level(const UnfoldingDomain& fine, const 
 //! anywhere.
 bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, const StretchMetric& metric,
              const CoarseToFineOptions& options);
+
+//! Gives every chart triangle with two boundary edges (an ear: its tip is in no other chart
+//! triangle) its 3D shape over its third edge, as prolong() does after placing the boundary. On a
+//! stretch of the boundary curve that bends inwards the tip would lie inside that edge, the ear
+//! flipped, and the scaffold, built from the boundary polygon, would fill the notch with a
+//! triangle on the ear's own three corners, which no convex-combination map can open again. A tip
+//! so placed that an edge of the boundary through it crosses another boundary edge goes back
+//! where it was (and so does the other edge's, if a tip): where the curve bends sharply, or between
+//! holes close together, the ear's 3D shape can reach over a neighbouring stretch, and one crossing
+//! fails the whole prolongation (kitten_cracked's four largest charts then started from Floater's
+//! map, and ended at GL 1.23 against 0.51).
+void shape_ears(UnfoldingDomain& fine);
 
 //! Moves the corners of the domain's triangles that are not is_robustly_oriented, one vertex at a
 //! time and for at most `rounds` rounds, into the kernel of their link (the convex region where

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 
+#include "solvers/optimize/coarse_to_fine.hpp"
 #include "solvers/unfold/embedding_check.hpp"
 
 namespace fa {
@@ -67,35 +68,6 @@ std::vector<Spread> spread_between_fixed(const UnfoldingDomain& fine, const std:
   return spread;
 }
 
-// A chart triangle with two boundary edges: its tip is in no other chart triangle; (a, tip, c)
-// counter-clockwise.
-struct Ear {
-  int tip, a, c;
-  double along, height;  //!< the tip over the edge a→c, in units of its length (from 3D)
-};
-
-// On a stretch of the boundary curve that bends inwards an ear's tip would lie inside its third
-// edge, the ear flipped, and the scaffold, built from the boundary polygon, would fill the notch
-// with a triangle on the ear's own three corners, which no convex-combination map can open again.
-std::vector<Ear> find_ears(const UnfoldingDomain& fine) {
-  std::vector<int> chart_triangles(fine.num_chart_vertices, 0);
-  for (int t = 0; t < fine.num_chart_triangles; ++t)
-    for (int v : fine.triangles[t]) ++chart_triangles[v];
-  std::vector<Ear> ears;
-  for (int t = 0; t < fine.num_chart_triangles; ++t) {
-    const Face& f = fine.triangles[t];
-    for (int k = 0; k < 3; ++k) {
-      const int tip = f[k], a = f[(k + 2) % 3], c = f[(k + 1) % 3];
-      if (chart_triangles[tip] != 1 || !fine.movable[tip]) continue;
-      const Vec3 along = fine.positions[c] - fine.positions[a], out = fine.positions[tip] - fine.positions[a];
-      const double length = along.norm();
-      if (!(length > 0.0)) continue;
-      ears.push_back({tip, a, c, out.dot(along) / (length * length), out.cross(along).norm() / (length * length)});
-    }
-  }
-  return ears;
-}
-
 }  // namespace
 
 bool place_outer_boundary(UnfoldingDomain& fine, std::vector<char>& fixed, int max_halvings) {
@@ -106,40 +78,24 @@ bool place_outer_boundary(UnfoldingDomain& fine, std::vector<char>& fixed, int m
   if (!any_fixed) return false;
   std::vector<int> stretch_of;
   const std::vector<Spread> spread = spread_between_fixed(fine, fixed, stretch_of);
-  const std::vector<Ear> ears = find_ears(fine);
-  std::vector<int> ear_of(fine.num_chart_vertices, -1);
-  for (size_t e = 0; e < ears.size(); ++e) ear_of[ears[e].tip] = static_cast<int>(e);
   std::vector<std::array<int, 2>> edges(m);
   for (int i = 0; i < m; ++i) edges[i] = {loop[i], loop[(i + 1) % m]};
-  // Halvings so far, per stretch and per ear; 0 everywhere is the full curve and ears.
-  std::vector<int> stretch_halvings(m, 0), ear_halvings(ears.size(), 0);
-  auto damping = [&](int halvings) { return halvings >= max_halvings ? 0.0 : std::ldexp(1.0, -halvings); };
+  std::vector<int> halvings(m, 0);  // per stretch; 0 everywhere is the full curve
   for (int round = 0;; ++round) {
     for (const Spread& s : spread) {
-      const int halvings = stretch_halvings[s.stretch];
-      fine.uv[s.vertex] = halvings == 0 ? s.curve : s.chord + damping(halvings) * (s.curve - s.chord);
+      const int h = halvings[s.stretch];
+      fine.uv[s.vertex] =
+          h == 0 ? s.curve : s.chord + (h >= max_halvings ? 0.0 : std::ldexp(1.0, -h)) * (s.curve - s.chord);
     }
-    for (size_t e = 0; e < ears.size(); ++e) {
-      const Ear& ear = ears[e];
-      const Vec2 d = fine.uv[ear.c] - fine.uv[ear.a];
-      if (!(d.norm() > 0.0)) continue;
-      // Never flat: a flat ear is the flipped one it replaces.
-      const double height = ear.height * std::ldexp(1.0, -ear_halvings[e]);
-      fine.uv[ear.tip] = fine.uv[ear.a] + ear.along * d + height * Vec2(d.y(), -d.x());
-    }
+    shape_ears(fine);  // an ear that would cross keeps its place on the curve
     if (max_halvings <= 0) break;
-    const std::vector<std::array<int, 2>> crossings = find_segment_crossings(fine.uv, edges);
+    const std::vector<std::array<int, 2>> crossings = crossing_segment_pairs(fine.uv, edges);
     if (crossings.empty()) break;
     if (round == max_halvings) return false;
-    std::vector<char> stretch_damped(m, 0), ear_damped(ears.size(), 0);
+    std::vector<char> damped(m, 0);
     for (const auto& pair : crossings)
-      for (int i : pair) {
-        stretch_damped[stretch_of[i]] = 1;
-        for (int v : edges[i])
-          if (ear_of[v] >= 0) ear_damped[ear_of[v]] = 1;
-      }
-    for (int q = 0; q < m; ++q) stretch_halvings[q] += stretch_damped[q];
-    for (size_t e = 0; e < ears.size(); ++e) ear_halvings[e] += ear_damped[e];
+      for (int i : pair) damped[stretch_of[i]] = 1;
+    for (int q = 0; q < m; ++q) halvings[q] += damped[q];
   }
   for (const Spread& s : spread) fixed[s.vertex] = 1;
   return true;
