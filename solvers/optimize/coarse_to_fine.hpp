@@ -27,7 +27,7 @@
 // coarse optimum at those vertices (see there).
 //
 // The coarse level is built in coarse_level.cpp, the prolongation and its repairs are in
-// prolongation.cpp, the outer boundary between the coarse vertices in outer_boundary_prolongation.cpp.
+// prolongation.cpp.
 
 #include <array>
 #include <optional>
@@ -89,11 +89,6 @@ struct LargeChartOptions {
   //! full iterations reach, and kitten x16's 408k-triangle chart ended at 20 times; the charts
   //! whose start keeps the coarse optimum's quality start at 0.78-0.92 times it.
   double max_start_ratio = 2.0;
-  //! CoarseToFineOptions::boundary_halvings for such a chart (default 30; option
-  //! `large_chart_boundary_halvings`). kitten x16's 298k-triangle chart's carried-over boundary
-  //! crossed itself in one notch of its outline; bending less there it starts from the affine
-  //! map instead of Floater's.
-  int boundary_halvings = 30;
   //! Whether such a chart's coarse level (10 times smaller, 30k-45k triangles at 1.7M faces), when
   //! it is below min_triangles itself, is unfolded from a coarse level of its own (default false;
   //! option `large_chart_nested_levels`). Without, it starts from its restriction of the initial map:
@@ -133,19 +128,12 @@ struct CoarseToFineOptions {
   //! Where the carried-over map flips triangles, their corners and this many rings of vertices
   //! around them are placed anew (repair_flips; default 2).
   int repair_rings = 2;
-  //! Where the carried-over outer boundary crosses itself (parts of the coarse optimum's boundary
-  //! pressed together in a notch), rounds that bend it less there (place_outer_boundary in
-  //! solvers/optimize/outer_boundary_prolongation.hpp; option `prolongation_boundary_halvings`,
-  //! default 0: none, the prolongation then fails and the chart starts from its initial map). Off
-  //! below the large charts so that their atlases stay as they were: on dragon.obj's 6k-triangle
-  //! chart 30 rounds give 47 instead of 72 iterations at 2.7 % more energy (GL of the atlas +0.9 %).
-  int boundary_halvings = 0;
   //! How the fine vertices are placed (option `prolongation`: mean-value (default) | affine).
   ProlongationKind prolongation = ProlongationKind::MeanValue;
   //! How the coarse level is built (option `coarse_level`: edge-collapse (default) | delaunay).
   CoarseLevelKind level = CoarseLevelKind::EdgeCollapse;
   //! Options `large_chart_triangles`, `large_chart_sweeps`, `large_chart_outlier_rounds`,
-  //! `large_chart_start_ratio`, `large_chart_boundary_halvings`, `large_chart_nested_levels`.
+  //! `large_chart_start_ratio`, `large_chart_nested_levels`.
   LargeChartOptions large;
 };
 

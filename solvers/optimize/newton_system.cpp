@@ -1,10 +1,10 @@
 #include "solvers/optimize/newton_system.hpp"
 
 #include "solvers/optimize/serial_openmp.hpp"
+#include "solvers/optimize/simplicial_ldlt.hpp"
 
 #include <cholmod.h>
 
-#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -76,7 +76,10 @@ class SupernodalCholesky {
       factor_ = cholmod_analyze_p(&a, ordering_.data(), nullptr, 0, &common_);
       common_.nmethods = methods;
       common_.method[0].ordering = method;
-      if (factor_ && common_.lnz <= fill_growth_ * ordered_fill_) return true;
+      if (factor_ && common_.lnz <= fill_growth_ * ordered_fill_) {
+        prepare_permuted(matrix);
+        return true;
+      }
       free_factor();
     }
     {
@@ -91,13 +94,33 @@ class SupernodalCholesky {
     ordered_fill_ = common_.lnz;
     const int* perm = static_cast<const int*>(factor_->Perm);
     ordering_.assign(perm, perm + factor_->n);
+    prepare_permuted(matrix);
     return true;
   }
 
   //! The numeric factorization of the analyzed matrix; false unless it is positive definite.
-  bool factorize(SparseMatrix& matrix) {
-    cholmod_sparse a = view(matrix);
-    return cholmod_factorize(&a, factor_, &common_) && common_.status == CHOLMOD_OK &&
+  //! What cholmod_factorize does for a stored upper triangle, but for the permutation: it
+  //! transposes the matrix into the lower triangle of P A Pᵀ first, on every call (a scatter of
+  //! every entry, 3 % of a 100k-face run), where the gather laid out at the analysis fills it
+  //! (the analysis runs beside the Hessian blocks). super_numeric assigns each entry of that
+  //! triangle to its place in the factor, so the factor is the same to the bit.
+  bool factorize(const SparseMatrix& matrix) {
+    const double* values = matrix.valuePtr();
+    for (size_t k = 0; k < permuted_source_.size(); ++k) permuted_values_[k] = values[permuted_source_[k]];
+    cholmod_sparse s{};
+    s.nrow = s.ncol = static_cast<size_t>(matrix.rows());
+    s.nzmax = permuted_values_.size();
+    s.p = permuted_outer_.data();
+    s.i = permuted_inner_.data();
+    s.x = permuted_values_.data();
+    s.stype = -1;
+    s.itype = CHOLMOD_INT;
+    s.xtype = CHOLMOD_REAL;
+    s.dtype = CHOLMOD_DOUBLE;
+    s.sorted = 0;
+    s.packed = 1;
+    double beta[2] = {0.0, 0.0};
+    return cholmod_super_numeric(&s, nullptr, beta, factor_, &common_) && common_.status == CHOLMOD_OK &&
            factor_->minor == factor_->n;
   }
 
@@ -125,8 +148,8 @@ class SupernodalCholesky {
     a.p = matrix.outerIndexPtr();
     a.i = matrix.innerIndexPtr();
     a.x = matrix.valuePtr();
-    // Symmetric, upper triangle stored: CHOLMOD permutes it into the lower triangle it factors
-    // with one transpose (a stored lower triangle takes two).
+    // Symmetric, upper triangle stored (for the analysis; the factorization is given the
+    // permuted lower triangle itself).
     a.stype = 1;
     a.itype = CHOLMOD_INT;
     a.xtype = CHOLMOD_REAL;
@@ -138,9 +161,40 @@ class SupernodalCholesky {
   void free_factor() {
     if (factor_) cholmod_free_factor(&factor_, &common_);
   }
+  // The pattern of the lower triangle of P A Pᵀ (P: the analysis's ordering) and where in
+  // `matrix` each entry's value is. Its columns need not be sorted: super_numeric assigns each
+  // entry to its own place in the factor.
+  void prepare_permuted(const SparseMatrix& matrix) {
+    const int n = static_cast<int>(matrix.rows());
+    const int* perm = static_cast<const int*>(factor_->Perm);
+    std::vector<int> position(n);
+    for (int k = 0; k < n; ++k) position[perm[k]] = k;
+    const int* outer = matrix.outerIndexPtr();
+    const int* inner = matrix.innerIndexPtr();
+    const int entries = outer[n];
+    permuted_outer_.assign(n + 1, 0);
+    for (int c = 0; c < n; ++c)
+      for (int k = outer[c]; k < outer[c + 1]; ++k)
+        ++permuted_outer_[std::min(position[inner[k]], position[c]) + 1];
+    for (int c = 0; c < n; ++c) permuted_outer_[c + 1] += permuted_outer_[c];
+    permuted_inner_.resize(entries);
+    permuted_source_.resize(entries);
+    permuted_values_.resize(entries);
+    std::vector<int> next(permuted_outer_.begin(), permuted_outer_.end() - 1);
+    for (int c = 0; c < n; ++c)
+      for (int k = outer[c]; k < outer[c + 1]; ++k) {
+        const int a = position[inner[k]], b = position[c];
+        const int at = next[std::min(a, b)]++;
+        permuted_inner_[at] = std::max(a, b);
+        permuted_source_[at] = k;
+      }
+  }
 
   cholmod_common common_;
   cholmod_factor* factor_ = nullptr;
+  std::vector<int> permuted_outer_, permuted_inner_;  // lower triangle of P A Pᵀ
+  std::vector<int> permuted_source_;                  // per entry of it: its entry in the matrix
+  std::vector<double> permuted_values_;
   std::vector<int> ordering_;  // of the last analysis that ordered; empty: none kept
   double ordered_fill_ = 0.0;  // nnz(L) with it then
   double fill_growth_;
@@ -150,7 +204,7 @@ class SupernodalCholesky {
 
 struct NewtonSystem::Factorizations {
   explicit Factorizations(const NewtonSolveOptions& options) : supernodal(options) {}
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Upper> simplicial;
+  SimplicialLdlt simplicial;
   SupernodalCholesky supernodal;
 };
 
@@ -198,21 +252,26 @@ void NewtonSystem::assemble(const std::vector<Matrix6>& blocks) {
   }
 }
 
+bool NewtonSystem::analyze() {
+  if (analyzed_) return true;
+  const SerialOpenMpScope serial;
+  ++analyses_;
+  if (matrix_.rows() >= options_.supernodal_min_unknowns) {
+    bool ordered = false;
+    if (!factorizations_->supernodal.analyze(matrix_, ordered)) return false;
+    orderings_ += ordered;
+  } else {
+    factorizations_->simplicial.analyze(matrix_);
+  }
+  analyzed_ = true;
+  return true;
+}
+
 bool NewtonSystem::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
   const bool supernodal = matrix_.rows() >= options_.supernodal_min_unknowns;
   supernodal_factored_ = supernodal;
+  if (!analyze()) return false;
   const SerialOpenMpScope serial;
-  if (!analyzed_) {
-    ++analyses_;
-    if (supernodal) {
-      bool ordered = false;
-      if (!factorizations_->supernodal.analyze(matrix_, ordered)) return false;
-      orderings_ += ordered;
-    } else {
-      factorizations_->simplicial.analyzePattern(matrix_);
-    }
-    analyzed_ = true;
-  }
   if (supernodal) return factorizations_->supernodal.factorize(matrix_) && solve_again(rhs, x);
   factorizations_->simplicial.factorize(matrix_);
   return factorizations_->simplicial.info() == Eigen::Success && solve_again(rhs, x);
@@ -308,7 +367,8 @@ void NewtonSystem::rebuild(const UnfoldingDomain& domain, int unknowns) {
     }
   outer[unknowns] = filled;
   std::fill(matrix_.valuePtr(), matrix_.valuePtr() + filled, 0.0);
-  slots_.assign(36 * domain.triangles.size(), -1);
+  // locate() writes all 36 slots of a triangle: the chart's here, the scaffold's in prepare().
+  slots_.resize(36 * domain.triangles.size());
   for (int t = 0; t < domain.num_chart_triangles; ++t) locate(domain.triangles[t], &slots_[36 * t], false);
   diagonal_.resize(unknowns);
   for (int i = 0; i < unknowns; ++i) diagonal_[i] = outer[i + 1] - 1;

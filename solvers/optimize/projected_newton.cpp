@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include "core/errors.hpp"
 #include "metrics/symmetric_dirichlet.hpp"
@@ -62,12 +63,7 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   options.read("large_chart_sweeps", coarse_to_fine.large.max_sweeps);
   options.read("large_chart_outlier_rounds", coarse_to_fine.large.outlier_rounds);
   options.read("large_chart_start_ratio", coarse_to_fine.large.max_start_ratio);
-  options.read("prolongation_boundary_halvings", coarse_to_fine.boundary_halvings);
-  options.read("large_chart_boundary_halvings", coarse_to_fine.large.boundary_halvings);
   options.read("large_chart_nested_levels", coarse_to_fine.large.nested_levels);
-  for (const int halvings : {coarse_to_fine.boundary_halvings, coarse_to_fine.large.boundary_halvings})
-    if (halvings < 0 || halvings > 60)
-      throw ConfigError(options.where() + ": prolongation_boundary_halvings and large_chart_boundary_halvings must be in [0, 60]");
   if (!(coarse_to_fine.large.max_start_ratio >= 1.0))
     throw ConfigError(options.where() + ": large_chart_start_ratio must be >= 1");
   if (coarse_to_fine.large.min_triangles < 0) throw ConfigError(options.where() + ": large_chart_triangles must be >= 0");
@@ -175,7 +171,6 @@ std::optional<ProjectedNewtonOptimizer::CoarseStart> ProjectedNewtonOptimizer::s
   if (is_large_chart(domain)) {
     prolongation.prolongation = ProlongationKind::Affine;
     prolongation.outliers.rounds = prolongation.large.outlier_rounds;
-    prolongation.boundary_halvings = prolongation.large.boundary_halvings;
     // Its fallback below must start from this very domain, scaffold included, to give the chart
     // the atlas it gets without the large charts' treatment: rebuilt at the same UVs, the scaffold
     // can come out otherwise and send the iterations down another path (kitten ×4's chart 2
@@ -253,17 +248,30 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       start = domain.uv;
       if (!(objective.scale_to_surface_area(domain.uv) > 0.0)) return;
     }
-    const double chart_energy = objective.gradient(gradient);
-    if (!std::isfinite(chart_energy)) {
-      // Rounding the scaled coordinates flipped a nearly degenerate triangle: keep the layout.
-      if (objective.uses_global_scale()) domain.uv = start;
-      return;
+    double chart_energy = objective.gradient(gradient);
+    if (!std::isfinite(chart_energy) && objective.uses_global_scale()) {
+      // Rounding the scaled coordinates flipped a nearly degenerate triangle: this step starts
+      // from the layout at its own size. Its triangles' Hessians are then those of another scale,
+      // still positive semi-definite, so the step still descends. Ending the iterations here
+      // instead stopped bunny_nonmanifold's largest chart after 23 iterations, 7 % above where
+      // it now ends after 32 (and one chart each of dragon, moebius and rabbit_quads_open).
+      domain.uv = start;
+      chart_energy = objective.gradient(gradient);
     }
+    if (!std::isfinite(chart_energy)) return;
     std::vector<SurfaceTriangle> rest = scaffold_rest_shapes(domain);
     const double weight = scaffold_barrier_weight(options_.scaffold_weight, chart_energy, domain);
 
     const int num_triangles = static_cast<int>(domain.triangles.size());
     blocks.resize(num_triangles);
+    // The pattern and its symbolic analysis need the scaffold's connectivity only: on a thread of
+    // their own beside the blocks (on a chart that runs alone they are otherwise the serial part
+    // of the assembly). Each computes what it would in sequence, so the step is the same.
+    tbb::task_group pattern;
+    pattern.run([&] {
+      system.prepare(domain, variable, 2 * count, options_.pattern_rebuild_fraction);
+      system.analyze();  // a failure is met again, and reported, by solve()
+    });
     tbb::parallel_for(0, num_triangles, [&](int t) {
       const Face& f = domain.triangles[t];
       const UVTriangle uv = {domain.uv[f[0]], domain.uv[f[1]], domain.uv[f[2]]};
@@ -272,8 +280,7 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       else
         blocks[t] = weight * projected_triangle_hessian(barrier, rest[t - domain.num_chart_triangles], uv);
     });
-
-    system.prepare(domain, variable, 2 * count, options_.pattern_rebuild_fraction);
+    pattern.wait();
     system.assemble(blocks);
     double mean_diagonal = 0.0;
     for (int i = 0; i < 2 * count; ++i) mean_diagonal += system.diagonal(i);

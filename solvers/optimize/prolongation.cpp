@@ -10,7 +10,6 @@
 #include <numbers>
 
 #include "core/errors.hpp"
-#include "solvers/optimize/outer_boundary_prolongation.hpp"
 #include "solvers/optimize/patch_untangling.hpp"
 #include "solvers/unfold/embedding_check.hpp"
 #include "solvers/unfold/arap.hpp"
@@ -79,20 +78,96 @@ bool solve_weighted_combinations(std::vector<Vec2>& uv, const std::vector<int>& 
   });
 }
 
+// The point at t of the centripetal Catmull-Rom segment from p[1] to p[2] (Barry and Goldman's
+// evaluation): a curve through the sampled boundary vertices that bends with the polygon they
+// form and, unlike other parametrizations of Catmull-Rom, neither cusps nor crosses itself within
+// a segment.
+Vec2 centripetal_catmull_rom(const std::array<Vec2, 4>& p, double s) {
+  std::array<double, 4> knot{0.0, 0.0, 0.0, 0.0};
+  for (int k = 1; k < 4; ++k) knot[k] = knot[k - 1] + std::sqrt((p[k] - p[k - 1]).norm());
+  if (!(knot[1] > knot[0] && knot[2] > knot[1] && knot[3] > knot[2])) return (1.0 - s) * p[1] + s * p[2];
+  const double t = knot[1] + s * (knot[2] - knot[1]);
+  auto lerp = [&](const Vec2& a, const Vec2& b, double ta, double tb) {
+    return ((tb - t) * a + (t - ta) * b) / (tb - ta);
+  };
+  const Vec2 a1 = lerp(p[0], p[1], knot[0], knot[1]), a2 = lerp(p[1], p[2], knot[1], knot[2]),
+             a3 = lerp(p[2], p[3], knot[2], knot[3]);
+  const Vec2 b1 = lerp(a1, a2, knot[0], knot[2]), b2 = lerp(a2, a3, knot[1], knot[3]);
+  return lerp(b1, b2, knot[1], knot[2]);
+}
+
+// The outer boundary's vertices that are not fixed, between the fixed ones, on the centripetal
+// Catmull-Rom curve through them, spaced by 3D arc length: not on the straight coarse edges,
+// whose collinear points would make scaffold triangles of zero width (each a contact that stops
+// every step), and not by their barycentric coordinates, which in the thin coarse triangles along
+// Floater's circle extrapolate them far out. Where the curve makes the boundary cross itself (it
+// overshoots at a sharp turn of the coarse polygon), the stretches whose edges cross are bent back
+// halfway to their chords, round after round, and in the last round laid on them: the coarse
+// polygon is simple, so its chords never cross. False if no boundary vertex is fixed.
+bool spread_along_boundary(UnfoldingDomain& fine, std::vector<char>& fixed) {
+  const std::vector<int>& loop = fine.outer_boundary;
+  const int m = static_cast<int>(loop.size());
+  std::vector<int> samples;  // positions in the loop
+  for (int i = 0; i < m; ++i)
+    if (fixed[loop[i]]) samples.push_back(i);
+  const int count = static_cast<int>(samples.size());
+  if (count == 0) return false;
+  // The vertices between samples q and q + 1 at `bend` of the way from the chord to the curve.
+  auto place = [&](int q, double bend) {
+    const int i = samples[q], j = q + 1 < count ? samples[q + 1] : samples[0] + m;
+    std::array<Vec2, 4> p;
+    for (int k = 0; k < 4; ++k) p[k] = fine.uv[loop[samples[(q + k - 1 + count) % count]]];
+    std::vector<double> arc{0.0};
+    for (int k = i; k < j; ++k)
+      arc.push_back(arc.back() + (fine.positions[loop[(k + 1) % m]] - fine.positions[loop[k % m]]).norm());
+    for (int k = i + 1; k < j; ++k) {
+      const double s = arc.back() > 0.0 ? arc[k - i] / arc.back() : 0.5;
+      const Vec2 chord = (1.0 - s) * p[1] + s * p[2];
+      fine.uv[loop[k % m]] = count >= 3 ? chord + bend * (centripetal_catmull_rom(p, s) - chord) : chord;
+      fixed[loop[k % m]] = 1;
+    }
+  };
+  std::vector<double> bend(count, 1.0);
+  for (int q = 0; q < count; ++q) place(q, bend[q]);
+  std::vector<std::array<int, 2>> edges(m);
+  std::vector<int> stretch(m);  // the stretch between samples that each edge lies in
+  for (int k = 0, q = count - 1; k < m; ++k) {
+    if (q + 1 < count && samples[q + 1] == k) ++q;
+    if (q == count - 1 && samples[0] == k) q = 0;
+    edges[k] = {loop[k], loop[(k + 1) % m]};
+    stretch[k] = q;
+  }
+  constexpr int kBendRounds = 8;
+  for (int round = 0; round <= kBendRounds; ++round) {
+    const std::vector<std::array<int, 2>> crossing = crossing_segment_pairs(fine.uv, edges);
+    if (crossing.empty()) break;
+    std::vector<char> bent(count, 0);
+    for (const auto& pair : crossing)
+      for (int e : pair) {
+        const int q = stretch[e];
+        if (bent[q]) continue;
+        bent[q] = 1;
+        bend[q] = round < kBendRounds ? 0.5 * bend[q] : 0.0;
+        place(q, bend[q]);
+      }
+  }
+  return true;
+}
+
 // The sampled vertices at the coarse optimum, the outer boundary's other vertices spread between
-// the sampled ones by 3D arc length and its ears shaped (place_outer_boundary with
-// options.boundary_halvings), the holes' boundaries and the filler-only vertices where their
-// coarse triangle puts them, with options.prolongation Affine every other vertex that has a coarse
+// the sampled ones by 3D arc length, the holes' boundaries and the filler-only vertices where
+// their coarse triangle puts them, with `kind` Affine every other vertex that has a coarse
 // triangle too, and the rest the convex combination of its neighbours with mean value weights of
 // its 3D one-ring.
-bool interpolate_between_samples(const CoarseLevel& coarse, const CoarseToFineOptions& options, UnfoldingDomain& fine) {
+bool interpolate_between_samples(const CoarseLevel& coarse, ProlongationKind kind, UnfoldingDomain& fine) {
   const int n = fine.num_chart_vertices;
   std::vector<char> fixed(n, 0);
   for (size_t c = 0; c < coarse.fine_vertex.size(); ++c) {
     fine.uv[coarse.fine_vertex[c]] = coarse.domain.uv[c];
     fixed[coarse.fine_vertex[c]] = 1;
   }
-  if (!place_outer_boundary(fine, fixed, options.boundary_halvings)) return false;
+  if (!spread_along_boundary(fine, fixed)) return false;
+  shape_ears(fine);
   auto barycentric = [&](int v) {
     if (fixed[v] || coarse.corners[v][0] < 0) return;
     Vec2 p = Vec2::Zero();
@@ -103,7 +178,7 @@ bool interpolate_between_samples(const CoarseLevel& coarse, const CoarseToFineOp
   for (const auto& e : fine.constraint_edges)
     for (int v : e) barycentric(v);
   for (int v : fine.filler_only_vertices) barycentric(v);
-  if (options.prolongation == ProlongationKind::Affine)
+  if (kind == ProlongationKind::Affine)
     for (int v = 0; v < n; ++v) barycentric(v);
 
   std::vector<int> unknown(fine.uv.size(), -1);
@@ -383,7 +458,7 @@ bool untangle(UnfoldingDomain& domain, const StretchMetric& metric, int rounds) 
 
 bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, const StretchMetric& metric,
              const CoarseToFineOptions& options) {
-  if (!interpolate_between_samples(coarse, options, fine)) return false;
+  if (!interpolate_between_samples(coarse, options.prolongation, fine)) return false;
   try {
     retriangulate_scaffold(fine);  // throws if the boundary crosses itself
   } catch (const SolverError&) {
