@@ -100,12 +100,11 @@ Vec2 centripetal_catmull_rom(const std::array<Vec2, 4>& p, double s) {
 // Catmull-Rom curve through them, spaced by 3D arc length: not on the straight coarse edges,
 // whose collinear points would make scaffold triangles of zero width (each a contact that stops
 // every step), and not by their barycentric coordinates, which in the thin coarse triangles along
-// Floater's circle extrapolate them far out. With `unbend_crossings`, where the curve makes the
-// boundary cross itself (it overshoots at a sharp turn of the coarse polygon), the stretches whose
-// edges cross are bent back halfway to their chords, round after round, and in the last round laid
-// on them: the coarse polygon is simple, so its chords never cross. False if no boundary vertex is
-// fixed.
-bool spread_along_boundary(UnfoldingDomain& fine, std::vector<char>& fixed, bool unbend_crossings) {
+// Floater's circle extrapolate them far out. Where the curve makes the boundary cross itself (it
+// overshoots at a sharp turn of the coarse polygon), the stretches whose edges cross are bent back
+// halfway to their chords, round after round, and in the last round laid on them: the coarse
+// polygon is simple, so its chords never cross. False if no boundary vertex is fixed.
+bool spread_along_boundary(UnfoldingDomain& fine, std::vector<char>& fixed) {
   const std::vector<int>& loop = fine.outer_boundary;
   const int m = static_cast<int>(loop.size());
   std::vector<int> samples;  // positions in the loop
@@ -144,7 +143,7 @@ bool spread_along_boundary(UnfoldingDomain& fine, std::vector<char>& fixed, bool
     stretch[k] = q;
   }
   constexpr int kBendRounds = 8;
-  for (int round = 0; unbend_crossings && round <= kBendRounds; ++round) {
+  for (int round = 0; round <= kBendRounds; ++round) {
     const std::vector<std::array<int, 2>> crossing = crossing_segment_pairs(fine.uv, edges);
     if (crossing.empty()) break;
     std::vector<char> bent(count, 0);
@@ -165,15 +164,14 @@ bool spread_along_boundary(UnfoldingDomain& fine, std::vector<char>& fixed, bool
 // their coarse triangle puts them, with `kind` Affine every other vertex that has a coarse
 // triangle too, and the rest the convex combination of its neighbours with mean value weights of
 // its 3D one-ring.
-bool interpolate_between_samples(const CoarseLevel& coarse, ProlongationKind kind, bool unbend_crossings,
-                                 UnfoldingDomain& fine) {
+bool interpolate_between_samples(const CoarseLevel& coarse, ProlongationKind kind, UnfoldingDomain& fine) {
   const int n = fine.num_chart_vertices;
   std::vector<char> fixed(n, 0);
   for (size_t c = 0; c < coarse.fine_vertex.size(); ++c) {
     fine.uv[coarse.fine_vertex[c]] = coarse.domain.uv[c];
     fixed[coarse.fine_vertex[c]] = 1;
   }
-  if (!spread_along_boundary(fine, fixed, unbend_crossings)) return false;
+  if (!spread_along_boundary(fine, fixed)) return false;
   shape_ears(fine);
   auto barycentric = [&](int v) {
     if (fixed[v] || coarse.corners[v][0] < 0) return;
@@ -465,20 +463,12 @@ bool untangle(UnfoldingDomain& domain, const StretchMetric& metric, int rounds) 
 
 bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, const StretchMetric& metric,
              const CoarseToFineOptions& options) {
-  // The curve through the boundary's samples is unbent only where it makes the boundary cross:
-  // elsewhere it is the better start (kitten_106k's chart 2 took 79 iterations instead of 55 from
-  // a boundary whose crossings the ears' shapes had undone).
-  bool placed = false;
-  for (bool unbend : {false, true}) {
-    if (!interpolate_between_samples(coarse, options.prolongation, unbend, fine)) return false;
-    try {
-      retriangulate_scaffold(fine);  // throws if the boundary crosses itself
-      placed = true;
-      break;
-    } catch (const SolverError&) {
-    }
+  if (!interpolate_between_samples(coarse, options.prolongation, fine)) return false;
+  try {
+    retriangulate_scaffold(fine);  // throws if the boundary crosses itself
+  } catch (const SolverError&) {
+    return false;
   }
-  if (!placed) return false;
   // Where untangle() leaves folds whose corners all have empty kernels, a patch around them moves
   // at once (solvers/optimize/patch_untangling.hpp).
   const bool mended = options.prolongation == ProlongationKind::Affine
