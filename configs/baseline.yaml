@@ -13,6 +13,7 @@ packer:
   name: shelf
   resolution: 1024
   gutter: 2
+  slice_aspect: 0  # long charts stay whole (the pipeline's slicing is not part of the baseline)
 
 quality:
   stretch_metrics: [green-lagrange, sander-l2, sander-linf, sorkine, symmetric-dirichlet]

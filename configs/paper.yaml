@@ -93,6 +93,13 @@ packer:
   tiles: 0            # UDIM tiles [k, k+1] x [0, 1]: 0 = one (or as many as texels_per_unit needs), T = at most T
   texels_per_unit: 0  # fixed texel density per unit of surface length (0: searched to fill the tiles)
   aspect: 1           # texture width / height (resolution is the longer side); not 1: a non-square atlas
+  # Not in the paper (issue 18): a long chart is cut across its long side when the pieces pack
+  # slice_min_gain denser (an unrolled torus 0.33 -> 0.79); 0 keeps every chart whole (docs/packing.md).
+  slice_aspect: 1.5          # minimum-area rectangle at least this many times longer than wide
+  slice_area_share: 0.03     # ... holding at least this share of the surface
+  slice_max_pieces: 8
+  slice_min_piece_faces: 100 # fewer: the cut would zigzag along a few large triangles
+  slice_min_gain: 0.05       # the sliced layout must pack this much denser (relative)
 
 # What the pipeline measures and reports.
 quality:

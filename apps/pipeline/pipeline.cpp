@@ -30,6 +30,7 @@
 #include "metrics/atlas_stats.hpp"
 #include "metrics/seam_length.hpp"
 #include "segmenters/segmenter.hpp"
+#include "solvers/pack/chart_slicing.hpp"
 #include "solvers/pack/packer.hpp"
 #include "solvers/unfold/parameterizer.hpp"
 
@@ -67,6 +68,7 @@ struct ConfiguredStages {
   std::unique_ptr<Packer> packer;
   QualityOptions quality;
   ChartBudgetOptions budget;  //!< the budget keys of the segmenter section (chart_budget.hpp)
+  ChartSlicingOptions slicing;  //!< the slice keys of the packer section (chart_slicing.hpp)
 };
 
 ConfiguredStages configure_stages(const YAML::Node& config) {
@@ -82,7 +84,9 @@ ConfiguredStages configure_stages(const YAML::Node& config) {
   stages.segmenter = SegmenterRegistry::instance().create(segmenter.segmenter, "segmenter");
   stages.budget = segmenter.budget;
   stages.parameterizer = ParameterizerRegistry::instance().create(config["parameterizer"], "parameterizer");
-  stages.packer = PackerRegistry::instance().create(config["packer"], "packer");
+  YAML::Node packer = config["packer"];
+  stages.slicing = take_chart_slicing_options(packer);
+  stages.packer = PackerRegistry::instance().create(packer, "packer");
   stages.quality = read_quality_options(config["quality"]);
   return stages;
 }
@@ -102,6 +106,7 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
   const std::unique_ptr<Packer> packer = std::move(configured.packer);
   const QualityOptions quality = std::move(configured.quality);
   const ChartBudgetOptions& budget = configured.budget;
+  const ChartSlicingOptions& slicing = configured.slicing;
 
   nlohmann::json report;
   nlohmann::json& stages = report["stage_seconds"];
@@ -264,13 +269,13 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
     stages["chart_budget"] = seconds_since(start);
   }
 
-  const int num_charts = static_cast<int>(unfolded.size());
+  const int num_unfolded = static_cast<int>(unfolded.size());
   nlohmann::json parameterize_warnings = nlohmann::json::array();
   for (const UnfoldedChart& chart : unfolded)
     for (const std::string& warning : chart.uv.warnings) parameterize_warnings.push_back(warning);
   report["parameterize_warnings"] = parameterize_warnings;
   nlohmann::json parameterize_charts = nlohmann::json::array();
-  for (int c = 0; c < num_charts; ++c) {
+  for (int c = 0; c < num_unfolded; ++c) {
     nlohmann::json chart = unfolded[c].uv.unfolding;
     chart["chart"] = c;
     chart["component"] = unfolded[c].component;
@@ -281,11 +286,24 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
     parameterize_charts.push_back(chart);
   }
   report["parameterize_charts"] = parameterize_charts;
+  std::vector<ChartUV> chart_uvs;
+  std::vector<int> uv_component;  // per chart of chart_uvs
+  chart_uvs.reserve(num_unfolded);
+  for (UnfoldedChart& chart : unfolded) {
+    chart_uvs.push_back(std::move(chart.uv));
+    uv_component.push_back(chart.component);
+  }
+
+  // Pack all charts into one atlas (long ones sliced where that packs denser).
+  start = Clock::now();
+  report["packing"] = pack_slicing_long_charts(*packer, slicing, chart_uvs, uv_component, progress);
+  stages["pack"] = seconds_since(start);
+  const int num_charts = static_cast<int>(chart_uvs.size());
   // Chart vertex (face) → vertex (face) of input.mesh, or -1 for filler.
   std::vector<std::vector<int>> chart_vertex_source(num_charts), chart_face_source(num_charts);
   for (int c = 0; c < num_charts; ++c) {
-    const Chart& chart = unfolded[c].uv.chart;
-    const int component = unfolded[c].component;
+    const Chart& chart = chart_uvs[c].chart;
+    const int component = uv_component[c];
     chart_vertex_source[c].assign(chart.vertex_source.size(), -1);
     chart_face_source[c].assign(chart.face_source.size(), -1);
     for (size_t v = 0; v < chart.vertex_source.size(); ++v)
@@ -293,14 +311,6 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
     for (size_t f = 0; f < chart.face_source.size(); ++f)
       if (chart.face_source[f] >= 0) chart_face_source[c][f] = component_face_source[component][chart.face_source[f]];
   }
-  std::vector<ChartUV> chart_uvs;
-  chart_uvs.reserve(num_charts);
-  for (UnfoldedChart& chart : unfolded) chart_uvs.push_back(std::move(chart.uv));
-
-  // Pack all charts into one atlas.
-  start = Clock::now();
-  report["packing"] = packer->pack(chart_uvs, progress);
-  stages["pack"] = seconds_since(start);
 
   // Assemble: the input faces with per-corner uvs; filler faces and vertices are left out.
   Atlas atlas;

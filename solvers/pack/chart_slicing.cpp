@@ -1,0 +1,214 @@
+#include "solvers/pack/chart_slicing.hpp"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <numeric>
+
+#include <tbb/parallel_invoke.h>
+
+#include "core/errors.hpp"
+#include "core/options.hpp"
+#include "core/topology.hpp"
+#include "solvers/pack/chart_frame.hpp"
+
+namespace fa {
+namespace {
+
+int find_root(std::vector<int>& parent, int v) {
+  while (parent[v] != v) v = parent[v] = parent[parent[v]];
+  return v;
+}
+
+// The faces of `slab` (ascending) grouped by the vertices they share, each group ascending, the
+// groups in the order of their lowest face.
+std::vector<std::vector<int>> connected_groups(const Mesh& mesh, const std::vector<int>& slab) {
+  std::vector<int> parent(mesh.num_vertices());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int f : slab) {
+    const Face& face = mesh.faces[f];
+    for (int k = 1; k < 3; ++k) parent[find_root(parent, face[k])] = find_root(parent, face[0]);
+  }
+  std::vector<std::vector<int>> groups;
+  std::vector<int> group_of_root(mesh.num_vertices(), -1);
+  for (int f : slab) {
+    const int root = find_root(parent, mesh.faces[f][0]);
+    if (group_of_root[root] < 0) {
+      group_of_root[root] = static_cast<int>(groups.size());
+      groups.emplace_back();
+    }
+    groups[group_of_root[root]].push_back(f);
+  }
+  return groups;
+}
+
+// The pieces of `chart` cut into `pieces` slabs across the long side of `frame`, or nothing when
+// one of them would not be a disk with an input face.
+std::vector<ChartUV> slice_chart(const ChartUV& chart, const ChartFrame& frame, int pieces) {
+  const Mesh& mesh = chart.chart.mesh;
+  const int axis = frame.extent.x() >= frame.extent.y() ? 0 : 1;
+  std::vector<std::vector<int>> slabs(pieces);
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    const Face& face = mesh.faces[f];
+    const Vec2 centroid = (chart.uv[face[0]] + chart.uv[face[1]] + chart.uv[face[2]]) / 3.0;
+    const double along = (frame.linear * centroid - frame.origin)[axis] / frame.extent[axis];
+    slabs[std::clamp(static_cast<int>(std::floor(along * pieces)), 0, pieces - 1)].push_back(f);
+  }
+  std::vector<ChartUV> result;
+  for (const std::vector<int>& slab : slabs)
+    for (const std::vector<int>& group : connected_groups(mesh, slab)) {
+      Submesh piece = extract_submesh(mesh, group);
+      const bool has_input = std::any_of(group.begin(), group.end(), [&](int f) { return !chart.chart.is_filler(f); });
+      if (!has_input || !is_topological_disk(piece.mesh)) return {};
+      ChartUV out;
+      out.chart.profile = chart.chart.profile;
+      out.chart.region = chart.chart.region;
+      for (int v : piece.vertex_source) {
+        out.chart.vertex_source.push_back(chart.chart.vertex_source[v]);
+        out.uv.push_back(chart.uv[v]);
+      }
+      for (int f : piece.face_source) out.chart.face_source.push_back(chart.chart.face_source[f]);
+      out.chart.mesh = std::move(piece.mesh);
+      out.unfolding = chart.unfolding;
+      result.push_back(std::move(out));
+    }
+  result.front().warnings = chart.warnings;
+  return result;
+}
+
+}  // namespace
+
+ChartSlicingOptions take_chart_slicing_options(YAML::Node& packer_section) {
+  constexpr const char* kKeys[] = {"slice_aspect", "slice_area_share", "slice_max_pieces", "slice_min_piece_faces",
+                                   "slice_min_gain"};
+  ChartSlicingOptions options;
+  if (!packer_section || !packer_section.IsMap()) return options;
+  YAML::Node keys(YAML::NodeType::Map);
+  for (const char* key : kKeys)
+    if (packer_section[key]) keys[key] = packer_section[key];
+  packer_section = clone_yaml(packer_section);
+  for (const char* key : kKeys) packer_section.remove(key);
+  OptionReader reader(keys, "packer");
+  reader.read("slice_aspect", options.min_aspect);
+  reader.read("slice_area_share", options.min_area_share);
+  reader.read("slice_max_pieces", options.max_pieces);
+  reader.read("slice_min_piece_faces", options.min_piece_faces);
+  reader.read("slice_min_gain", options.min_gain);
+  reader.finish();
+  if (!(options.min_aspect == 0.0 || options.min_aspect >= 1.0) || !std::isfinite(options.min_aspect))
+    throw ConfigError("packer.slice_aspect must be 0 (never slice) or a number >= 1; got " +
+                      std::to_string(options.min_aspect));
+  if (!(options.min_area_share >= 0.0 && options.min_area_share <= 1.0))
+    throw ConfigError("packer.slice_area_share must be in [0, 1]; got " + std::to_string(options.min_area_share));
+  if (options.max_pieces < 2 || options.max_pieces > 64)
+    throw ConfigError("packer.slice_max_pieces must be in [2, 64]; got " + std::to_string(options.max_pieces));
+  if (options.min_piece_faces < 1)
+    throw ConfigError("packer.slice_min_piece_faces must be >= 1; got " + std::to_string(options.min_piece_faces));
+  if (!(options.min_gain >= 0.0) || !std::isfinite(options.min_gain))
+    throw ConfigError("packer.slice_min_gain must be a number >= 0; got " + std::to_string(options.min_gain));
+  return options;
+}
+
+SlicedCharts slice_long_charts(const std::vector<ChartUV>& charts, const ChartSlicingOptions& options,
+                               double piece_aspect) {
+  SlicedCharts sliced;
+  std::vector<PreparedChart> prepared;
+  double total_area = 0.0;
+  if (options.min_aspect > 0.0)
+    for (size_t c = 0; c < charts.size(); ++c) {
+      prepared.push_back(prepare_chart(charts[c], static_cast<int>(c), ChartScale::Uniform, ChartRotation::Free, 1, 1.0));
+      total_area += prepared.back().area;
+    }
+  for (size_t c = 0; c < charts.size(); ++c) {
+    std::vector<ChartUV> pieces;
+    if (c < prepared.size() && !prepared[c].frames.empty() && prepared[c].area >= options.min_area_share * total_area) {
+      const ChartFrame& frame = prepared[c].frames.front();
+      const double longer = frame.extent.maxCoeff(), shorter = frame.extent.minCoeff();
+      if (shorter > 0.0 && longer >= options.min_aspect * shorter) {
+        const int most = std::min(options.max_pieces, charts[c].chart.mesh.num_faces() / options.min_piece_faces);
+        if (most >= 2) {
+          const int count = std::clamp(static_cast<int>(std::lround(longer / (shorter * piece_aspect))), 2, most);
+          pieces = slice_chart(charts[c], frame, count);
+          if (!pieces.empty()) sliced.pieces.push_back(count);
+        }
+      }
+    }
+    if (pieces.empty()) {
+      sliced.pieces.push_back(1);
+      sliced.charts.push_back(charts[c]);
+      sliced.parent.push_back(static_cast<int>(c));
+      continue;
+    }
+    ++sliced.sliced;
+    for (ChartUV& piece : pieces) {
+      sliced.charts.push_back(std::move(piece));
+      sliced.parent.push_back(static_cast<int>(c));
+    }
+  }
+  return sliced;
+}
+
+nlohmann::json pack_slicing_long_charts(const Packer& packer, const ChartSlicingOptions& options,
+                                        std::vector<ChartUV>& charts, std::vector<int>& chart_component,
+                                        Progress& progress) {
+  // Pieces of aspect 1 first; only where those pay are the other aspects tried, so that an atlas
+  // slicing does not help costs one packing more, not three. Those are cut from the charts as
+  // packed whole: a similarity of each chart's map, which cuts the same faces.
+  std::vector<SlicedCharts> candidates;
+  candidates.push_back(slice_long_charts(charts, options, 1.0));
+  nlohmann::json best, first;
+  if (candidates.front().sliced == 0) {
+    best = packer.pack(charts, progress);
+    best["sliced_charts"] = 0;
+    return best;
+  }
+  // The packer leaves a core idle part of the time: both layouts at once, the first half of the
+  // stage's progress the mean of their fractions, the second half the other aspects' layouts (so
+  // the reported fraction only grows).
+  std::array<std::atomic<double>, 2> done = {0.0, 0.0};
+  auto half = [&](int k) {
+    return Progress([&done, &progress, k](std::string_view stage, double fraction) {
+      done[k] = fraction;
+      progress.report(stage, 0.25 * (done[0] + done[1]));
+    });
+  };
+  Progress whole_progress = half(0), sliced_progress = half(1);
+  tbb::parallel_invoke([&] { best = packer.pack(charts, whole_progress); },
+                       [&] { first = packer.pack(candidates.front().charts, sliced_progress); });
+  best["sliced_charts"] = 0;
+  const double whole = best.value("efficiency", 0.0);
+  int chosen = -1;
+  auto keep_if_denser = [&](nlohmann::json layout, int k) {
+    const double efficiency = layout.value("efficiency", 0.0);
+    if (efficiency >= (1.0 + options.min_gain) * whole && efficiency > best.value("efficiency", 0.0)) {
+      best = std::move(layout);
+      best["sliced_charts"] = candidates[k].sliced;
+      chosen = k;
+    }
+  };
+  keep_if_denser(std::move(first), 0);
+  if (chosen == 0)
+    for (double piece_aspect : {1.5, 2.0}) {
+      SlicedCharts sliced = slice_long_charts(charts, options, piece_aspect);
+      const bool repeated = std::any_of(candidates.begin(), candidates.end(),
+                                        [&](const SlicedCharts& other) { return other.pieces == sliced.pieces; });
+      if (sliced.sliced > 0 && !repeated) candidates.push_back(std::move(sliced));
+    }
+  for (size_t k = 1; k < candidates.size(); ++k) {
+    const double from = 0.5 + 0.5 * static_cast<double>(k - 1) / static_cast<double>(candidates.size() - 1);
+    const double width = 0.5 / static_cast<double>(candidates.size() - 1);
+    Progress part([&](std::string_view stage, double fraction) { progress.report(stage, from + width * fraction); });
+    keep_if_denser(packer.pack(candidates[k].charts, part), static_cast<int>(k));
+  }
+  progress.report("packing", 1.0);
+  if (chosen < 0) return best;
+  SlicedCharts& kept = candidates[chosen];
+  std::vector<int> component(kept.parent.size());
+  for (size_t c = 0; c < kept.parent.size(); ++c) component[c] = chart_component[kept.parent[c]];
+  charts = std::move(kept.charts);
+  chart_component = std::move(component);
+  return best;
+}
+
+}  // namespace fa
