@@ -9,7 +9,7 @@ set(slow_suites agd_test decimated_proxy_test degenerate_charts_test feature_seg
 # Suites with multi-threaded tests (label `threads`): results for one and two threads, calls on
 # several threads at once. Those tests have Thread or Concurrent in their names, which is how
 # scripts/sanitize.sh thread picks them out of these suites for ThreadSanitizer.
-set(thread_suites agd_test arap_test chart_budget_test coarse_to_fine_test decimated_proxy_test featureatlas_api_test grid_packer_test
+set(thread_suites agd_test arap_test chart_budget_test chart_slicing_test coarse_to_fine_test decimated_proxy_test featureatlas_api_test grid_packer_test
     image_error_test newton_system_test projected_newton_test seam_straightening_test serial_openmp_test
     unfolding_shared_test unfolding_test unwrap_cli_test)
 # Quick suites that CI runs again under ASan + UBSan (label `sanitize`, scripts/sanitize.sh address):
