@@ -386,11 +386,13 @@ TEST(CoarseToFine, ProjectedNewtonFromTheCoarseLevelIsFlipFreeNoWorseAndSooner) 
 
 TEST(CoarseToFine, ALargeChartTakesAtMostItsSweepsFromTheAffineStart) {
   const Chart chart = wavy_patch_with_filled_hole(30);
-  UnfoldingDomain full = floater_domain(chart), large = full, guarded = full, below = full, default_options = full;
+  UnfoldingDomain full = floater_domain(chart), large = full, guarded = full, below = full, default_options = full,
+                  uncapped = full;
   const OptimizationReport full_report = optimize(full, 1000);
   ProjectedNewtonOptions options;
   options.coarse_to_fine.min_triangles = 1000;
-  options.coarse_to_fine.large = {.min_triangles = 1000, .max_sweeps = 2, .outlier_rounds = 20, .max_start_ratio = 2.0};
+  options.coarse_to_fine.large = {
+      .min_triangles = 1000, .capped_triangles = 1000, .max_sweeps = 2, .outlier_rounds = 20, .max_start_ratio = 2.0};
   Progress quiet;
   // Capped only where the start keeps the coarse optimum's quality: this chart's coarse level has
   // 180 triangles, and its affine start is hundreds of times the coarse optimum (737 times before
@@ -411,6 +413,14 @@ TEST(CoarseToFine, ALargeChartTakesAtMostItsSweepsFromTheAffineStart) {
   EXPECT_LT(report.final_energy, 2.5 * full_report.final_energy);
   EXPECT_LT(report.final_energy, 1e-2 * report.initial_energy);
 
+  // Below the capped size, the same affine start takes its full iterations.
+  options.coarse_to_fine.large.capped_triangles = large.num_chart_triangles + 1;
+  const OptimizationReport uncapped_report =
+      ProjectedNewtonOptimizer(options).optimize(uncapped, *green_lagrange(), 1, quiet);
+  EXPECT_TRUE(domain_is_embedded(uncapped));
+  EXPECT_GT(uncapped_report.sweeps, 2);
+  EXPECT_LT(uncapped_report.final_energy, 1.05 * full_report.final_energy);
+
   // Below the size, the chart is optimized as before, to the same map.
   options.coarse_to_fine.large.min_triangles = large.num_chart_triangles + 1;
   ProjectedNewtonOptimizer(options).optimize(below, *green_lagrange(), 1, quiet);
@@ -430,7 +440,7 @@ TEST(CoarseToFine, UnknownCoarseLevelIsAConfigError) {
                    YAML::Load("{name: projected-newton, prolongation: barycentric}"), "optimizer"),
                ConfigError);
   for (const char* bad : {"large_chart_triangles: -1", "large_chart_sweeps: -2", "large_chart_outlier_rounds: -1",
-                          "large_chart_start_ratio: 0.5"})
+                          "large_chart_start_ratio: 0.5", "large_chart_capped_triangles: -1"})
     EXPECT_THROW(OptimizerRegistry::instance().create(
                      YAML::Load(std::string("{name: projected-newton, ") + bad + "}"), "optimizer"),
                  ConfigError)

@@ -15,7 +15,8 @@ using namespace fixtures;
 ProjectedNewtonOptions large_chart_options(int min_triangles, bool nested) {
   ProjectedNewtonOptions options;
   options.coarse_to_fine.min_triangles = min_triangles;
-  options.coarse_to_fine.large = {.min_triangles = 5000, .max_sweeps = 3, .outlier_rounds = 20, .max_start_ratio = 1e6};
+  options.coarse_to_fine.large = {
+      .min_triangles = 5000, .capped_triangles = 5000, .max_sweeps = 3, .outlier_rounds = 20, .max_start_ratio = 1e6};
   options.coarse_to_fine.large.nested_levels = nested;
   return options;
 }

@@ -66,19 +66,26 @@ enum class CoarseLevelKind {
   Delaunay,
 };
 
-//! Charts far larger than the paper's (a scan or a subdivided model at 425k–1.7M faces gives
-//! charts of 100k–560k triangles), where one global iteration factors a system of 200k–1.1M
-//! unknowns and the 90–150 iterations of a smaller chart would take many minutes: their coarse
-//! optimum is carried over by the affine prolongation (which keeps its quality), relaxed around
-//! its outlier triangles, and then improved by at most `max_sweeps` global iterations. Where
-//! neither untangle() nor untangle_patches() can mend the affine map's flips, the chart starts
-//! from the mean-value prolongation and takes its full iterations, as below `min_triangles`; so it
-//! does where the affine start is far above the coarse optimum (`max_start_ratio`).
+//! Charts far larger than the paper's (a 100k scan gives charts of 20k–35k triangles, a subdivided
+//! model at 425k–1.7M faces charts of 100k–560k), where one global iteration factors a system of
+//! 40k–1.1M unknowns: their coarse optimum is carried over by the affine prolongation (which keeps
+//! its quality), relaxed around its outlier triangles, and then, from `capped_triangles` on,
+//! improved by at most `max_sweeps` global iterations, where the 90–150 iterations of a smaller
+//! chart would take many minutes. Where neither untangle() nor untangle_patches() can mend the
+//! affine map's flips, the chart starts from the mean-value prolongation and takes its full
+//! iterations, as below `min_triangles`; so it does where the affine start is far above the coarse
+//! optimum (`max_start_ratio`).
 struct LargeChartOptions {
-  //! Charts with at least this many triangles (default 50000; 0 never). The shared meshes of up
-  //! to 106k faces have no chart this large (kitten_106k's largest has 35k), so their atlases are
-  //! those of the full iterations.
-  int min_triangles = 50000;
+  //! Charts with at least this many triangles (default 15000; 0 never). From the affine start
+  //! their full iterations are fewer than from the mean-value one: the parameterize stage of
+  //! kitten_106k (four charts of 18k–35k) 13.7 → 8.2 s, of armadillo_86k and dragon_100k (one
+  //! each) 8.8 → 7.2 s and 7.4 → 6.1 s, at image RMS within 1.2 % (bench/RESULTS.md, "Medium
+  //! charts from the affine start"); dragon's and Buddha's 4k–6k charts took three times longer.
+  int min_triangles = 15000;
+  //! The iterations are capped at `max_sweeps` on charts of at least this many triangles (default
+  //! 50000; option `large_chart_capped_triangles`). Capped from 15k, kitten_106k's charts ended 4–9 %
+  //! above their full iterations (GL +3 %).
+  int capped_triangles = 50000;
   //! Global iterations on such a chart after the prolongation (default 5).
   int max_sweeps = 5;
   //! Rounds of relax_outlier_triangles after the prolongation's local sweeps (default 20).
@@ -132,7 +139,7 @@ struct CoarseToFineOptions {
   ProlongationKind prolongation = ProlongationKind::MeanValue;
   //! How the coarse level is built (option `coarse_level`: edge-collapse (default) | delaunay).
   CoarseLevelKind level = CoarseLevelKind::EdgeCollapse;
-  //! Options `large_chart_triangles`, `large_chart_sweeps`, `large_chart_outlier_rounds`,
+  //! Options `large_chart_triangles`, `large_chart_capped_triangles`, `large_chart_sweeps`, `large_chart_outlier_rounds`,
   //! `large_chart_start_ratio`, `large_chart_nested_levels`.
   LargeChartOptions large;
 };

@@ -65,6 +65,7 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   if (coarse_to_fine.outliers.rounds < 0)
     throw ConfigError(options.where() + ": prolongation_outlier_rounds must be >= 0");
   options.read("large_chart_triangles", coarse_to_fine.large.min_triangles);
+  options.read("large_chart_capped_triangles", coarse_to_fine.large.capped_triangles);
   options.read("large_chart_sweeps", coarse_to_fine.large.max_sweeps);
   options.read("large_chart_outlier_rounds", coarse_to_fine.large.outlier_rounds);
   options.read("large_chart_start_ratio", coarse_to_fine.large.max_start_ratio);
@@ -73,6 +74,8 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
     throw ConfigError(options.where() + ": large_chart_start_ratio must be >= 1");
   if (coarse_to_fine.large.min_triangles < 0) throw ConfigError(options.where() + ": large_chart_triangles must be >= 0");
   if (coarse_to_fine.large.max_sweeps < 0) throw ConfigError(options.where() + ": large_chart_sweeps must be >= 0");
+  if (coarse_to_fine.large.capped_triangles < 0)
+    throw ConfigError(options.where() + ": large_chart_capped_triangles must be >= 0");
   if (coarse_to_fine.large.outlier_rounds < 0)
     throw ConfigError(options.where() + ": large_chart_outlier_rounds must be >= 0");
   options.read("cut_step_retries", cut_step_retries);
@@ -432,7 +435,7 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
   // strained away from its folds.
   const LargeChartOptions& large = options_.coarse_to_fine.large;
   if (prolonged && prolonged->kind == ProlongationKind::Affine && is_large_chart(domain) &&
-      energy <= large.max_start_ratio * prolonged->coarse_optimum)
+      domain.num_chart_triangles >= large.capped_triangles && energy <= large.max_start_ratio * prolonged->coarse_optimum)
     sweeps.max_sweeps = std::min(sweeps.max_sweeps, large.max_sweeps);
   OptimizationReport report =
       run_sweeps(domain, metric, sweeps, iteration, "projected-newton", progress, energy,

@@ -102,10 +102,11 @@ struct ProjectedNewtonOptions {
   //! `prolongation_arap_iterations` (default 10; after the mean-value prolongation only),
   //! `prolongation_local_sweeps` (default 4), `prolongation_outlier_factor` (default 20) and
   //! `prolongation_outlier_rounds` (default 0: off); for charts of at least
-  //! `large_chart_triangles` (default 50000; 0 never) the affine prolongation,
-  //! `large_chart_outlier_rounds` (default 20) and at most `large_chart_sweeps` (default 5)
-  //! iterations on the full chart when it starts within `large_chart_start_ratio` (default 2)
-  //! times the coarse optimum's energy (LargeChartOptions).
+  //! `large_chart_triangles` (default 15000; 0 never) the affine prolongation and
+  //! `large_chart_outlier_rounds` (default 20), and from `large_chart_capped_triangles` (default
+  //! 50000) at most `large_chart_sweeps` (default 5) iterations on the full chart when it starts
+  //! within `large_chart_start_ratio` (default 2) times the coarse optimum's energy
+  //! (LargeChartOptions).
   CoarseToFineOptions coarse_to_fine;
   void read(OptionReader& options);
 };
