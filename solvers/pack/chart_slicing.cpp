@@ -4,7 +4,6 @@
 #include <array>
 #include <atomic>
 #include <cmath>
-#include <numeric>
 
 #include <tbb/parallel_invoke.h>
 
@@ -15,33 +14,6 @@
 
 namespace fa {
 namespace {
-
-int find_root(std::vector<int>& parent, int v) {
-  while (parent[v] != v) v = parent[v] = parent[parent[v]];
-  return v;
-}
-
-// The faces of `slab` (ascending) grouped by the vertices they share, each group ascending, the
-// groups in the order of their lowest face.
-std::vector<std::vector<int>> connected_groups(const Mesh& mesh, const std::vector<int>& slab) {
-  std::vector<int> parent(mesh.num_vertices());
-  std::iota(parent.begin(), parent.end(), 0);
-  for (int f : slab) {
-    const Face& face = mesh.faces[f];
-    for (int k = 1; k < 3; ++k) parent[find_root(parent, face[k])] = find_root(parent, face[0]);
-  }
-  std::vector<std::vector<int>> groups;
-  std::vector<int> group_of_root(mesh.num_vertices(), -1);
-  for (int f : slab) {
-    const int root = find_root(parent, mesh.faces[f][0]);
-    if (group_of_root[root] < 0) {
-      group_of_root[root] = static_cast<int>(groups.size());
-      groups.emplace_back();
-    }
-    groups[group_of_root[root]].push_back(f);
-  }
-  return groups;
-}
 
 // The pieces of `chart` cut into `pieces` slabs across the long side of `frame`, or nothing when
 // one of them would not be a disk with an input face.
@@ -56,23 +28,29 @@ std::vector<ChartUV> slice_chart(const ChartUV& chart, const ChartFrame& frame, 
     slabs[std::clamp(static_cast<int>(std::floor(along * pieces)), 0, pieces - 1)].push_back(f);
   }
   std::vector<ChartUV> result;
-  for (const std::vector<int>& slab : slabs)
-    for (const std::vector<int>& group : connected_groups(mesh, slab)) {
-      Submesh piece = extract_submesh(mesh, group);
-      const bool has_input = std::any_of(group.begin(), group.end(), [&](int f) { return !chart.chart.is_filler(f); });
+  for (const std::vector<int>& slab_faces : slabs) {
+    const Submesh slab = extract_submesh(mesh, slab_faces);
+    const ComponentLabels labels = connected_components(slab.mesh);
+    std::vector<std::vector<int>> groups(labels.count);
+    for (int f = 0; f < slab.mesh.num_faces(); ++f) groups[labels.face_component[f]].push_back(f);
+    for (const std::vector<int>& group : groups) {
+      Submesh piece = extract_submesh(slab.mesh, group);
+      const bool has_input = std::any_of(group.begin(), group.end(),
+                                         [&](int f) { return !chart.chart.is_filler(slab.face_source[f]); });
       if (!has_input || !is_topological_disk(piece.mesh)) return {};
       ChartUV out;
       out.chart.profile = chart.chart.profile;
       out.chart.region = chart.chart.region;
       for (int v : piece.vertex_source) {
-        out.chart.vertex_source.push_back(chart.chart.vertex_source[v]);
-        out.uv.push_back(chart.uv[v]);
+        out.chart.vertex_source.push_back(chart.chart.vertex_source[slab.vertex_source[v]]);
+        out.uv.push_back(chart.uv[slab.vertex_source[v]]);
       }
-      for (int f : piece.face_source) out.chart.face_source.push_back(chart.chart.face_source[f]);
+      for (int f : piece.face_source) out.chart.face_source.push_back(chart.chart.face_source[slab.face_source[f]]);
       out.chart.mesh = std::move(piece.mesh);
       out.unfolding = chart.unfolding;
       result.push_back(std::move(out));
     }
+  }
   result.front().warnings = chart.warnings;
   return result;
 }
@@ -110,43 +88,67 @@ ChartSlicingOptions take_chart_slicing_options(YAML::Node& packer_section) {
   return options;
 }
 
-SlicedCharts slice_long_charts(const std::vector<ChartUV>& charts, const ChartSlicingOptions& options,
-                               double piece_aspect) {
-  SlicedCharts sliced;
+namespace {
+
+// The charts that options select: long enough, holding enough of the surface, with enough faces
+// for two pieces. Ascending.
+std::vector<int> select_long_charts(const std::vector<ChartUV>& charts, const ChartSlicingOptions& options) {
+  if (!(options.min_aspect > 0.0)) return {};
   std::vector<PreparedChart> prepared;
   double total_area = 0.0;
-  if (options.min_aspect > 0.0)
-    for (size_t c = 0; c < charts.size(); ++c) {
-      prepared.push_back(prepare_chart(charts[c], static_cast<int>(c), ChartScale::Uniform, ChartRotation::Free, 1, 1.0));
-      total_area += prepared.back().area;
-    }
   for (size_t c = 0; c < charts.size(); ++c) {
+    prepared.push_back(prepare_chart(charts[c], static_cast<int>(c), ChartScale::Uniform, ChartRotation::Free, 1, 1.0));
+    total_area += prepared.back().area;
+  }
+  std::vector<int> selected;
+  for (size_t c = 0; c < charts.size(); ++c) {
+    if (prepared[c].frames.empty() || prepared[c].area < options.min_area_share * total_area) continue;
+    const Vec2 extent = prepared[c].frames.front().extent;
+    if (extent.minCoeff() > 0.0 && extent.maxCoeff() >= options.min_aspect * extent.minCoeff() &&
+        charts[c].chart.mesh.num_faces() / options.min_piece_faces >= 2)
+      selected.push_back(static_cast<int>(c));
+  }
+  return selected;
+}
+
+// slice_long_charts for the charts `selected` (from select_long_charts), their frames taken in their
+// current uv: the aspect does not change when the packer moves a chart, the frame does.
+SlicedCharts slice_selected(const std::vector<ChartUV>& charts, const std::vector<int>& selected,
+                            const ChartSlicingOptions& options, double piece_aspect) {
+  SlicedCharts sliced;
+  auto next = selected.begin();
+  for (int c = 0; c < static_cast<int>(charts.size()); ++c) {
     std::vector<ChartUV> pieces;
-    if (c < prepared.size() && !prepared[c].frames.empty() && prepared[c].area >= options.min_area_share * total_area) {
-      const ChartFrame& frame = prepared[c].frames.front();
-      const double longer = frame.extent.maxCoeff(), shorter = frame.extent.minCoeff();
-      if (shorter > 0.0 && longer >= options.min_aspect * shorter) {
-        const int most = std::min(options.max_pieces, charts[c].chart.mesh.num_faces() / options.min_piece_faces);
-        if (most >= 2) {
-          const int count = std::clamp(static_cast<int>(std::lround(longer / (shorter * piece_aspect))), 2, most);
-          pieces = slice_chart(charts[c], frame, count);
-          if (!pieces.empty()) sliced.pieces.push_back(count);
-        }
-      }
+    if (next != selected.end() && *next == c) {
+      ++next;
+      const ChartFrame frame =
+          prepare_chart(charts[c], c, ChartScale::Uniform, ChartRotation::Free, 1, 1.0).frames.front();
+      const double aspect = frame.extent.maxCoeff() / frame.extent.minCoeff();
+      const int most = std::min(options.max_pieces, charts[c].chart.mesh.num_faces() / options.min_piece_faces);
+      const int count = std::clamp(static_cast<int>(std::lround(aspect / piece_aspect)), 2, most);
+      pieces = slice_chart(charts[c], frame, count);
+      if (!pieces.empty()) sliced.pieces.push_back(count);
     }
     if (pieces.empty()) {
       sliced.pieces.push_back(1);
       sliced.charts.push_back(charts[c]);
-      sliced.parent.push_back(static_cast<int>(c));
+      sliced.parent.push_back(c);
       continue;
     }
     ++sliced.sliced;
     for (ChartUV& piece : pieces) {
       sliced.charts.push_back(std::move(piece));
-      sliced.parent.push_back(static_cast<int>(c));
+      sliced.parent.push_back(c);
     }
   }
   return sliced;
+}
+
+}  // namespace
+
+SlicedCharts slice_long_charts(const std::vector<ChartUV>& charts, const ChartSlicingOptions& options,
+                               double piece_aspect) {
+  return slice_selected(charts, select_long_charts(charts, options), options, piece_aspect);
 }
 
 nlohmann::json pack_slicing_long_charts(const Packer& packer, const ChartSlicingOptions& options,
@@ -155,8 +157,9 @@ nlohmann::json pack_slicing_long_charts(const Packer& packer, const ChartSlicing
   // Pieces of aspect 1 first; only where those pay are the other aspects tried, so that an atlas
   // slicing does not help costs one packing more, not three. Those are cut from the charts as
   // packed whole: a similarity of each chart's map, which cuts the same faces.
+  const std::vector<int> selected = select_long_charts(charts, options);
   std::vector<SlicedCharts> candidates;
-  candidates.push_back(slice_long_charts(charts, options, 1.0));
+  candidates.push_back(slice_selected(charts, selected, options, 1.0));
   nlohmann::json best, first;
   if (candidates.front().sliced == 0) {
     best = packer.pack(charts, progress);
@@ -190,7 +193,7 @@ nlohmann::json pack_slicing_long_charts(const Packer& packer, const ChartSlicing
   keep_if_denser(std::move(first), 0);
   if (chosen == 0)
     for (double piece_aspect : {1.5, 2.0}) {
-      SlicedCharts sliced = slice_long_charts(charts, options, piece_aspect);
+      SlicedCharts sliced = slice_selected(charts, selected, options, piece_aspect);
       const bool repeated = std::any_of(candidates.begin(), candidates.end(),
                                         [&](const SlicedCharts& other) { return other.pieces == sliced.pieces; });
       if (sliced.sliced > 0 && !repeated) candidates.push_back(std::move(sliced));
