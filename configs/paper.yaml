@@ -100,6 +100,10 @@ packer:
   slice_max_pieces: 8
   slice_min_piece_faces: 100 # fewer: the cut would zigzag along a few large triangles
   slice_min_gain: 0.05       # the sliced layout must pack this much denser (relative)
+  # A chart holding half the surface or more is also tried with one strip off an end, which, turned,
+  # completes its square (a face scan in one chart 0.54 -> 0.76); 0 never.
+  slice_strip_area_share: 0.5
+  slice_strip_aspect: 1.2    # ... when it is at least this many times longer than wide
 
 # What the pipeline measures and reports.
 quality:

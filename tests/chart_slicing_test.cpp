@@ -1,6 +1,7 @@
 // Slicing long charts before packing (solvers/pack/chart_slicing.hpp): a strip is cut into disks
 // of about square outline that together hold each of its faces exactly once with its own uv;
-// square, small and holed charts stay whole; in the pipeline an unrolled torus packs far denser.
+// square, small and holed charts stay whole; in the pipeline an unrolled torus packs far denser;
+// a chart that holds the surface alone gives an end strip that completes its square.
 
 #include <gtest/gtest.h>
 
@@ -18,6 +19,7 @@
 #include "packing_fixtures.hpp"
 #include "solvers/pack/chart_frame.hpp"
 #include "solvers/pack/chart_slicing.hpp"
+#include "solvers/pack/grid_packer.hpp"
 
 namespace fa {
 namespace {
@@ -29,21 +31,14 @@ double outline_aspect(const ChartUV& chart) {
   return extent.maxCoeff() / extent.minCoeff();
 }
 
-TEST(ChartSlicing, CutsAStripIntoDisksThatKeepEveryFaceAndItsUv) {
-  const ChartUV strip = fixtures::flat_chart(shapes::grid(60, 6, 6.0, 1.0), 0.7, 0.4);
-  ASSERT_GT(outline_aspect(strip), 5.5);
-  const SlicedCharts sliced = slice_long_charts({strip}, {});
-  EXPECT_EQ(sliced.sliced, 1);
-  ASSERT_EQ(sliced.charts.size(), 6u);  // round(6): the aspect of the strip
-  ASSERT_EQ(sliced.parent, std::vector<int>(6, 0));
-  // Input face → its three corners' uv in the strip.
-  std::map<int, std::array<Vec2, 3>> corners;
-  for (int f = 0; f < strip.chart.mesh.num_faces(); ++f)
-    for (int k = 0; k < 3; ++k) corners[strip.chart.face_source[f]][k] = strip.uv[strip.chart.mesh.faces[f][k]];
+// Each face of `chart` is in exactly one piece, with its own uv and 3D corners, and each piece is a disk.
+void expect_pieces_keep_every_face(const ChartUV& chart, const std::vector<ChartUV>& pieces) {
+  std::map<int, std::array<Vec2, 3>> corners;  // input face → its three corners' uv in the chart
+  for (int f = 0; f < chart.chart.mesh.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) corners[chart.chart.face_source[f]][k] = chart.uv[chart.chart.mesh.faces[f][k]];
   std::map<int, int> seen;
-  for (const ChartUV& piece : sliced.charts) {
+  for (const ChartUV& piece : pieces) {
     EXPECT_TRUE(is_topological_disk(piece.chart.mesh));
-    EXPECT_LT(outline_aspect(piece), 1.5);
     ASSERT_EQ(piece.uv.size(), static_cast<size_t>(piece.chart.mesh.num_vertices()));
     for (int f = 0; f < piece.chart.mesh.num_faces(); ++f) {
       const int source = piece.chart.face_source[f];
@@ -51,12 +46,23 @@ TEST(ChartSlicing, CutsAStripIntoDisksThatKeepEveryFaceAndItsUv) {
       for (int k = 0; k < 3; ++k) {
         const int v = piece.chart.mesh.faces[f][k];
         EXPECT_EQ(piece.uv[v], corners.at(source)[k]);
-        EXPECT_EQ(piece.chart.mesh.positions[v], strip.chart.mesh.positions[strip.chart.vertex_source[piece.chart.vertex_source[v]]]);
+        EXPECT_EQ(piece.chart.mesh.positions[v], chart.chart.mesh.positions[chart.chart.vertex_source[piece.chart.vertex_source[v]]]);
       }
     }
   }
   EXPECT_EQ(seen.size(), corners.size());
   for (const auto& [face, count] : seen) EXPECT_EQ(count, 1) << "face " << face;
+}
+
+TEST(ChartSlicing, CutsAStripIntoDisksThatKeepEveryFaceAndItsUv) {
+  const ChartUV strip = fixtures::flat_chart(shapes::grid(60, 6, 6.0, 1.0), 0.7, 0.4);
+  ASSERT_GT(outline_aspect(strip), 5.5);
+  const SlicedCharts sliced = slice_long_charts({strip}, {});
+  EXPECT_EQ(sliced.sliced, 1);
+  ASSERT_EQ(sliced.charts.size(), 6u);  // round(6): the aspect of the strip
+  ASSERT_EQ(sliced.parent, std::vector<int>(6, 0));
+  for (const ChartUV& piece : sliced.charts) EXPECT_LT(outline_aspect(piece), 1.5);
+  expect_pieces_keep_every_face(strip, sliced.charts);
 }
 
 TEST(ChartSlicing, LeavesSquareSmallAndHoledChartsWhole) {
@@ -87,9 +93,56 @@ TEST(ChartSlicing, LeavesSquareSmallAndHoledChartsWhole) {
   EXPECT_EQ(sliced.charts[0].chart.mesh.faces, annulus.chart.mesh.faces);
 }
 
+// A 1.5 × 1 rectangle: w = (1.5 − 1) / 2 = 0.25 comes off one end, so the pieces are 1.25 × 1 and
+// 0.25 × 1 (grid columns of 0.05: the cut falls between two of them).
+TEST(ChartSlicing, CutsAnEndStripThatCompletesTheSquare) {
+  const ChartUV chart = fixtures::flat_chart(shapes::grid(30, 20, 1.5, 1.0), 0.6, 0.3);
+  ASSERT_NEAR(outline_aspect(chart), 1.5, 1e-6);
+  const SlicedCharts sliced = cut_end_strips({chart}, {});
+  EXPECT_EQ(sliced.sliced, 1);
+  EXPECT_EQ(sliced.pieces, std::vector<int>{2});
+  ASSERT_EQ(sliced.charts.size(), 2u);
+  std::vector<double> lengths;  // of each piece's long side, in the grid's units
+  for (const ChartUV& piece : sliced.charts) {
+    const PreparedChart prepared = prepare_chart(piece, 0, ChartScale::Keep, ChartRotation::Free, 1, 1.0);
+    lengths.push_back(prepared.frames.front().extent.maxCoeff() / 0.6);
+  }
+  std::sort(lengths.begin(), lengths.end());
+  EXPECT_NEAR(lengths[0], 1.0, 1e-6);   // the strip: 0.25 × 1, its long side the rectangle's short one
+  EXPECT_NEAR(lengths[1], 1.25, 1e-6);  // the rest
+  expect_pieces_keep_every_face(chart, sliced.charts);
+
+  // Too short for a strip, too small a share, or strips or slicing off: kept whole.
+  const ChartUV nearly_square = fixtures::flat_chart(shapes::grid(22, 20, 1.1, 1.0), 1.0, 0.0);
+  EXPECT_EQ(cut_end_strips({nearly_square}, {}).sliced, 0);
+  EXPECT_EQ(cut_end_strips({chart, chart, chart}, {}).sliced, 0);  // each holds a third
+  EXPECT_EQ(cut_end_strips({chart, chart, chart}, {.strip_area_share = 0.3}).sliced, 3);
+  EXPECT_EQ(cut_end_strips({chart}, {.strip_area_share = 0.0}).sliced, 0);
+  EXPECT_EQ(cut_end_strips({chart}, {.min_aspect = 0.0}).sliced, 0);
+}
+
+// Packed alone, the rectangle fills 1 / 1.5 of its square; with the strip laid along the rest the
+// two nearly fill a square of side 1.25.
+TEST(ChartSlicing, AnEndStripPacksADominantChartDenser) {
+  const ChartUV chart = fixtures::flat_chart(shapes::grid(30, 20, 1.5, 1.0), 0.6, 0.3);
+  const GridPacker packer(GridPackerOptions{});
+  Progress quiet;
+  std::vector<ChartUV> whole = {chart};
+  const nlohmann::json plain = packer.pack(whole, quiet);
+  std::vector<ChartUV> charts = {chart};
+  std::vector<int> component = {0};
+  const nlohmann::json sliced = pack_slicing_long_charts(packer, {}, charts, component, quiet);
+  EXPECT_EQ(sliced["sliced_charts"], 1);
+  EXPECT_EQ(charts.size(), 2u);
+  EXPECT_EQ(component, (std::vector<int>{0, 0}));
+  EXPECT_LT(plain["efficiency"].get<double>(), 0.68);
+  EXPECT_GT(sliced["efficiency"].get<double>(), 0.85);
+}
+
 TEST(ChartSlicing, BadOptionsAreConfigErrors) {
   for (const char* text : {"{slice_aspect: 0.5}", "{slice_area_share: 2}", "{slice_max_pieces: 1}",
-                           "{slice_min_piece_faces: 0}", "{slice_min_gain: -1}", "{slice_aspect: many}"}) {
+                           "{slice_min_piece_faces: 0}", "{slice_min_gain: -1}", "{slice_aspect: many}",
+                           "{slice_strip_area_share: 1.5}", "{slice_strip_aspect: 0.9}"}) {
     YAML::Node section = YAML::Load(text);
     EXPECT_THROW(take_chart_slicing_options(section), ConfigError) << text;
   }

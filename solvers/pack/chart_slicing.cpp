@@ -4,6 +4,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <functional>
 
 #include <tbb/parallel_invoke.h>
 
@@ -15,17 +16,17 @@
 namespace fa {
 namespace {
 
-// The pieces of `chart` cut into `pieces` slabs across the long side of `frame`, or nothing when
-// one of them would not be a disk with an input face.
-std::vector<ChartUV> slice_chart(const ChartUV& chart, const ChartFrame& frame, int pieces) {
+// The pieces of `chart` cut across the long side of `frame` at `cuts` (ascending fractions of
+// that side), or nothing when one of them would not be a disk with an input face.
+std::vector<ChartUV> slice_chart(const ChartUV& chart, const ChartFrame& frame, const std::vector<double>& cuts) {
   const Mesh& mesh = chart.chart.mesh;
   const int axis = frame.extent.x() >= frame.extent.y() ? 0 : 1;
-  std::vector<std::vector<int>> slabs(pieces);
+  std::vector<std::vector<int>> slabs(cuts.size() + 1);
   for (int f = 0; f < mesh.num_faces(); ++f) {
     const Face& face = mesh.faces[f];
     const Vec2 centroid = (chart.uv[face[0]] + chart.uv[face[1]] + chart.uv[face[2]]) / 3.0;
     const double along = (frame.linear * centroid - frame.origin)[axis] / frame.extent[axis];
-    slabs[std::clamp(static_cast<int>(std::floor(along * pieces)), 0, pieces - 1)].push_back(f);
+    slabs[std::upper_bound(cuts.begin(), cuts.end(), along) - cuts.begin()].push_back(f);
   }
   std::vector<ChartUV> result;
   for (const std::vector<int>& slab_faces : slabs) {
@@ -58,8 +59,8 @@ std::vector<ChartUV> slice_chart(const ChartUV& chart, const ChartFrame& frame, 
 }  // namespace
 
 ChartSlicingOptions take_chart_slicing_options(YAML::Node& packer_section) {
-  constexpr const char* kKeys[] = {"slice_aspect", "slice_area_share", "slice_max_pieces", "slice_min_piece_faces",
-                                   "slice_min_gain"};
+  constexpr const char* kKeys[] = {"slice_aspect",    "slice_area_share",       "slice_max_pieces",  "slice_min_piece_faces",
+                                   "slice_min_gain", "slice_strip_area_share", "slice_strip_aspect"};
   ChartSlicingOptions options;
   if (!packer_section || !packer_section.IsMap()) return options;
   YAML::Node keys(YAML::NodeType::Map);
@@ -73,6 +74,8 @@ ChartSlicingOptions take_chart_slicing_options(YAML::Node& packer_section) {
   reader.read("slice_max_pieces", options.max_pieces);
   reader.read("slice_min_piece_faces", options.min_piece_faces);
   reader.read("slice_min_gain", options.min_gain);
+  reader.read("slice_strip_area_share", options.strip_area_share);
+  reader.read("slice_strip_aspect", options.strip_aspect);
   reader.finish();
   if (!(options.min_aspect == 0.0 || options.min_aspect >= 1.0) || !std::isfinite(options.min_aspect))
     throw ConfigError("packer.slice_aspect must be 0 (never slice) or a number >= 1; got " +
@@ -83,6 +86,11 @@ ChartSlicingOptions take_chart_slicing_options(YAML::Node& packer_section) {
     throw ConfigError("packer.slice_max_pieces must be in [2, 64]; got " + std::to_string(options.max_pieces));
   if (options.min_piece_faces < 1)
     throw ConfigError("packer.slice_min_piece_faces must be >= 1; got " + std::to_string(options.min_piece_faces));
+  if (!(options.strip_area_share >= 0.0 && options.strip_area_share <= 1.0))
+    throw ConfigError("packer.slice_strip_area_share must be in [0, 1] (0: never); got " +
+                      std::to_string(options.strip_area_share));
+  if (!(options.strip_aspect >= 1.0) || !std::isfinite(options.strip_aspect))
+    throw ConfigError("packer.slice_strip_aspect must be a number >= 1; got " + std::to_string(options.strip_aspect));
   if (!(options.min_gain >= 0.0) || !std::isfinite(options.min_gain))
     throw ConfigError("packer.slice_min_gain must be a number >= 0; got " + std::to_string(options.min_gain));
   return options;
@@ -90,10 +98,23 @@ ChartSlicingOptions take_chart_slicing_options(YAML::Node& packer_section) {
 
 namespace {
 
-// The charts that options select: long enough, holding enough of the surface, with enough faces
-// for two pieces. Ascending.
-std::vector<int> select_long_charts(const std::vector<ChartUV>& charts, const ChartSlicingOptions& options) {
-  if (!(options.min_aspect > 0.0)) return {};
+// The frame of chart c with its long side's length over its short side's.
+struct LongSide {
+  ChartFrame frame;
+  double aspect = 0.0;
+};
+LongSide long_side(const ChartUV& chart, int c) {
+  LongSide side;
+  side.frame = prepare_chart(chart, c, ChartScale::Uniform, ChartRotation::Free, 1, 1.0).frames.front();
+  side.aspect = side.frame.extent.maxCoeff() / side.frame.extent.minCoeff();
+  return side;
+}
+
+// The charts whose minimum-area rectangle is at least `min_aspect` times longer than wide, that
+// hold at least `min_area_share` of the surface and have enough faces for two pieces. Ascending.
+std::vector<int> select_charts(const std::vector<ChartUV>& charts, const ChartSlicingOptions& options,
+                               double min_aspect, double min_area_share) {
+  if (!(min_aspect > 0.0)) return {};
   std::vector<PreparedChart> prepared;
   double total_area = 0.0;
   for (size_t c = 0; c < charts.size(); ++c) {
@@ -102,32 +123,61 @@ std::vector<int> select_long_charts(const std::vector<ChartUV>& charts, const Ch
   }
   std::vector<int> selected;
   for (size_t c = 0; c < charts.size(); ++c) {
-    if (prepared[c].frames.empty() || prepared[c].area < options.min_area_share * total_area) continue;
+    if (prepared[c].frames.empty() || prepared[c].area < min_area_share * total_area) continue;
     const Vec2 extent = prepared[c].frames.front().extent;
-    if (extent.minCoeff() > 0.0 && extent.maxCoeff() >= options.min_aspect * extent.minCoeff() &&
+    if (extent.minCoeff() > 0.0 && extent.maxCoeff() >= min_aspect * extent.minCoeff() &&
         charts[c].chart.mesh.num_faces() / options.min_piece_faces >= 2)
       selected.push_back(static_cast<int>(c));
   }
   return selected;
 }
 
-// slice_long_charts for the charts `selected` (from select_long_charts), their frames taken in their
-// current uv: the aspect does not change when the packer moves a chart, the frame does.
-SlicedCharts slice_selected(const std::vector<ChartUV>& charts, const std::vector<int>& selected,
-                            const ChartSlicingOptions& options, double piece_aspect) {
+// Where a selected chart is cut: ascending fractions of its long side.
+using CutPlan = std::function<std::vector<double>(const ChartUV&, const LongSide&)>;
+
+// Slabs of about `piece_aspect` each: round(aspect / piece_aspect) of them, 2 to max_pieces and
+// one per min_piece_faces faces.
+CutPlan equal_slabs(const ChartSlicingOptions& options, double piece_aspect) {
+  return [&options, piece_aspect](const ChartUV& chart, const LongSide& side) {
+    const int most = std::min(options.max_pieces, chart.chart.mesh.num_faces() / options.min_piece_faces);
+    const int count = std::clamp(static_cast<int>(std::lround(side.aspect / piece_aspect)), 2, most);
+    std::vector<double> cuts;
+    for (int k = 1; k < count; ++k) cuts.push_back(static_cast<double>(k) / count);
+    return cuts;
+  };
+}
+
+// One strip off an end, of the width that lets it, turned, lie along the rest's long side with the
+// two filling a square: w = (W − H) / 2 for a W × H rectangle. Off the end whose strip holds more of
+// the chart (a tapering end makes a strip of mostly gutter).
+std::vector<double> end_strip(const ChartUV& chart, const LongSide& side) {
+  const double width = 0.5 * (side.aspect - 1.0) / side.aspect;
+  const int axis = side.frame.extent.x() >= side.frame.extent.y() ? 0 : 1;
+  std::array<double, 2> end_area = {0.0, 0.0};
+  for (const Face& face : chart.chart.mesh.faces) {
+    const Vec2 centroid = (chart.uv[face[0]] + chart.uv[face[1]] + chart.uv[face[2]]) / 3.0;
+    const double along = (side.frame.linear * centroid - side.frame.origin)[axis] / side.frame.extent[axis];
+    const Vec2 a = chart.uv[face[1]] - chart.uv[face[0]], b = chart.uv[face[2]] - chart.uv[face[0]];
+    const double area = std::abs(a.x() * b.y() - a.y() * b.x());
+    if (along < width) end_area[0] += area;
+    if (along > 1.0 - width) end_area[1] += area;
+  }
+  return {end_area[0] >= end_area[1] ? width : 1.0 - width};
+}
+
+// The charts `selected` cut by `plan`, their frames taken in their current uv: the aspect does
+// not change when the packer moves a chart, the frame does.
+SlicedCharts slice_selected(const std::vector<ChartUV>& charts, const std::vector<int>& selected, const CutPlan& plan) {
   SlicedCharts sliced;
   auto next = selected.begin();
   for (int c = 0; c < static_cast<int>(charts.size()); ++c) {
     std::vector<ChartUV> pieces;
     if (next != selected.end() && *next == c) {
       ++next;
-      const ChartFrame frame =
-          prepare_chart(charts[c], c, ChartScale::Uniform, ChartRotation::Free, 1, 1.0).frames.front();
-      const double aspect = frame.extent.maxCoeff() / frame.extent.minCoeff();
-      const int most = std::min(options.max_pieces, charts[c].chart.mesh.num_faces() / options.min_piece_faces);
-      const int count = std::clamp(static_cast<int>(std::lround(aspect / piece_aspect)), 2, most);
-      pieces = slice_chart(charts[c], frame, count);
-      if (!pieces.empty()) sliced.pieces.push_back(count);
+      const LongSide side = long_side(charts[c], c);
+      const std::vector<double> cuts = plan(charts[c], side);
+      pieces = slice_chart(charts[c], side.frame, cuts);
+      if (!pieces.empty()) sliced.pieces.push_back(static_cast<int>(cuts.size()) + 1);
     }
     if (pieces.empty()) {
       sliced.pieces.push_back(1);
@@ -148,24 +198,35 @@ SlicedCharts slice_selected(const std::vector<ChartUV>& charts, const std::vecto
 
 SlicedCharts slice_long_charts(const std::vector<ChartUV>& charts, const ChartSlicingOptions& options,
                                double piece_aspect) {
-  return slice_selected(charts, select_long_charts(charts, options), options, piece_aspect);
+  return slice_selected(charts, select_charts(charts, options, options.min_aspect, options.min_area_share),
+                        equal_slabs(options, piece_aspect));
+}
+
+SlicedCharts cut_end_strips(const std::vector<ChartUV>& charts, const ChartSlicingOptions& options) {
+  if (!(options.min_aspect > 0.0 && options.strip_area_share > 0.0)) return {};
+  return slice_selected(charts, select_charts(charts, options, options.strip_aspect, options.strip_area_share),
+                        end_strip);
 }
 
 nlohmann::json pack_slicing_long_charts(const Packer& packer, const ChartSlicingOptions& options,
                                         std::vector<ChartUV>& charts, std::vector<int>& chart_component,
                                         Progress& progress) {
-  // Pieces of aspect 1 first; only where those pay are the other aspects tried, so that an atlas
-  // slicing does not help costs one packing more, not three. Those are cut from the charts as
-  // packed whole: a similarity of each chart's map, which cuts the same faces.
-  const std::vector<int> selected = select_long_charts(charts, options);
+  // Pieces of aspect 1 first (without long charts, the end strips); only where those pay are the
+  // other aspects tried, so that an atlas slicing does not help costs one packing more, not three
+  // (the end strips, where a chart holds half the surface, one more). Those are cut from the charts
+  // as packed whole: a similarity of each chart's map, which cuts the same faces.
+  const std::vector<int> selected = select_charts(charts, options, options.min_aspect, options.min_area_share);
   std::vector<SlicedCharts> candidates;
-  candidates.push_back(slice_selected(charts, selected, options, 1.0));
+  candidates.push_back(slice_selected(charts, selected, equal_slabs(options, 1.0)));
+  SlicedCharts strips = cut_end_strips(charts, options);
   nlohmann::json best, first;
-  if (candidates.front().sliced == 0) {
+  if (candidates.front().sliced == 0 && strips.sliced == 0) {
     best = packer.pack(charts, progress);
     best["sliced_charts"] = 0;
     return best;
   }
+  // Without long charts the strips take their place beside the charts whole.
+  if (candidates.front().sliced == 0) std::swap(candidates.front(), strips);
   // The packer leaves a core idle part of the time: both layouts at once, the first half of the
   // stage's progress the mean of their fractions, the second half the other aspects' layouts (so
   // the reported fraction only grows).
@@ -193,11 +254,12 @@ nlohmann::json pack_slicing_long_charts(const Packer& packer, const ChartSlicing
   keep_if_denser(std::move(first), 0);
   if (chosen == 0)
     for (double piece_aspect : {1.5, 2.0}) {
-      SlicedCharts sliced = slice_selected(charts, selected, options, piece_aspect);
+      SlicedCharts sliced = slice_selected(charts, selected, equal_slabs(options, piece_aspect));
       const bool repeated = std::any_of(candidates.begin(), candidates.end(),
                                         [&](const SlicedCharts& other) { return other.pieces == sliced.pieces; });
       if (sliced.sliced > 0 && !repeated) candidates.push_back(std::move(sliced));
     }
+  if (strips.sliced > 0) candidates.push_back(std::move(strips));
   for (size_t k = 1; k < candidates.size(); ++k) {
     const double from = 0.5 + 0.5 * static_cast<double>(k - 1) / static_cast<double>(candidates.size() - 1);
     const double width = 0.5 / static_cast<double>(candidates.size() - 1);

@@ -17,7 +17,7 @@ namespace fa {
 
 struct ChartSlicingOptions {
   //! Charts whose minimum-area bounding rectangle is at least this many times longer than wide
-  //! are sliced (default 1.5; 0 never).
+  //! are sliced (default 1.5; 0 never, and no end strips either).
   double min_aspect = 1.5;
   //! ... and that hold at least this share of the atlas's surface area (default 0.03): a small
   //! long chart fits between the large ones and costs the packing nothing.
@@ -33,10 +33,20 @@ struct ChartSlicingOptions {
   //! error than the texels gained (bunny: packing +0.4 %, image RMS 128 +3.7 %; the dinosaur +2 %
   //! and +2.5 %; Buddha +9 % and −7.5 %).
   double min_gain = 0.05;
+  //! A chart that holds at least `strip_area_share` of the surface (default 0.5; 0 never) and whose
+  //! minimum-area rectangle is at least `strip_aspect` times longer than wide (default 1.2) is also
+  //! tried with one strip cut off an end (cut_end_strips), kept under the same min_gain. Such a
+  //! chart sets the size of the square on its own, and a face scan unfolded in one piece (aspect
+  //! 1.47) is too short for slabs: packing 0.54 → 0.76, image RMS −21 % at 128 and 256. On charts
+  //! that share the square with others as large the strip was a loss or no gain (eight.off: packing
+  //! +9 %, image RMS +0.4 %), for one more layout each.
+  double strip_area_share = 0.5;
+  double strip_aspect = 1.2;
 };
 
 //! The packer section's keys slice_aspect, slice_area_share, slice_max_pieces,
-//! slice_min_piece_faces and slice_min_gain (ChartSlicingOptions' fields), removed from `packer_section` so that the packer plug-in does not
+//! slice_min_piece_faces, slice_min_gain, slice_strip_area_share and slice_strip_aspect
+//! (ChartSlicingOptions' fields), removed from `packer_section` so that the packer plug-in does not
 //! see them. \throw ConfigError for a value out of range or of the wrong type.
 ChartSlicingOptions take_chart_slicing_options(YAML::Node& packer_section);
 
@@ -58,9 +68,17 @@ struct SlicedCharts {
 SlicedCharts slice_long_charts(const std::vector<ChartUV>& charts, const ChartSlicingOptions& options,
                                double piece_aspect = 1.0);
 
+//! Cuts one strip off an end of every chart that the strip options select, across the long side of
+//! its minimum-area rectangle, of the width w = (W − H) / 2 that lets the strip, turned, lie along
+//! the rest's long side with the two filling a square (for a W × H rectangle); off the end whose
+//! strip holds more of the chart's uv area. Each face goes to the side of its uv centroid; as in
+//! slice_long_charts a side that falls apart gives several pieces and a chart whose pieces are not
+//! all disks with an input face stays whole. Deterministic.
+SlicedCharts cut_end_strips(const std::vector<ChartUV>& charts, const ChartSlicingOptions& options);
 //! Packs `charts` with `packer`, and when slicing cuts any of them, packs the sliced charts as well,
 //! with pieces aiming at aspects 1, 1.5 and 2 (a strip three times longer than wide packs densest
-//! in two pieces, stacked, not in three squares in a row), and keeps the densest of those if it
+//! in two pieces, stacked, not in three squares in a row), and with an end strip off each chart
+//! cut_end_strips selects, and keeps the densest of those if it
 //! is min_gain denser than the whole charts (efficiency, the packer's figure): then `charts` and
 //! `chart_component` (one entry per chart, carried to its pieces) are replaced. Returns the
 //! packer's figures of the layout kept, with `sliced_charts` (input charts cut, 0 if none).
