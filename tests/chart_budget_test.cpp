@@ -54,15 +54,16 @@ class ChartBudget : public testing::ScratchDirTest {
 };
 
 TEST_F(ChartBudget, ChartAboveTheBudgetIsSplitUntilEveryChartMeetsIt) {
-  // The disk-cut baseline makes one chart of a sphere, cut open along a path: far above T.
+  // The disk-cut baseline makes one chart of a sphere, cut open along a path: far above T. The
+  // packer's slicing is off, so that the charts counted are the segmenter's and the budget's.
   const Mesh sphere = shapes::icosphere(3);
-  const Atlas plain = unwrap_mesh(sphere, {"segmenter.name=disk-cut"});
+  const Atlas plain = unwrap_mesh(sphere, {"segmenter.name=disk-cut", "packer.slice_aspect=0"});
   ASSERT_EQ(plain.report["charts"], 1);
   const double threshold = 0.25;
   ASSERT_GT(plain.report["parameterize_charts"][0]["stretch"].get<double>(), threshold);
 
   const Atlas budgeted = unwrap_mesh(sphere, {"segmenter.name=disk-cut", "segmenter.max_stretch=0.25",
-                                              "segmenter.min_split_faces=40"});
+                                              "segmenter.min_split_faces=40", "packer.slice_aspect=0"});
   EXPECT_GT(budgeted.report["charts"].get<int>(), 1);
   EXPECT_GT(budgeted.report["chart_budget"]["charts_split"].get<int>(), 0);
   for (const auto& chart : budgeted.report["parameterize_charts"]) {
