@@ -16,18 +16,25 @@
 namespace fa {
 namespace {
 
-// The pieces of `chart` cut across the long side of `frame` at `cuts` (ascending fractions of
-// that side), or nothing when one of them would not be a disk with an input face.
-std::vector<ChartUV> slice_chart(const ChartUV& chart, const ChartFrame& frame, const std::vector<double>& cuts) {
-  const Mesh& mesh = chart.chart.mesh;
+// Per face, where its uv centroid lies along the long side of `frame`, as a fraction of that side.
+std::vector<double> face_along(const ChartUV& chart, const ChartFrame& frame) {
   const int axis = frame.extent.x() >= frame.extent.y() ? 0 : 1;
-  std::vector<std::vector<int>> slabs(cuts.size() + 1);
-  for (int f = 0; f < mesh.num_faces(); ++f) {
-    const Face& face = mesh.faces[f];
+  std::vector<double> along;
+  along.reserve(chart.chart.mesh.faces.size());
+  for (const Face& face : chart.chart.mesh.faces) {
     const Vec2 centroid = (chart.uv[face[0]] + chart.uv[face[1]] + chart.uv[face[2]]) / 3.0;
-    const double along = (frame.linear * centroid - frame.origin)[axis] / frame.extent[axis];
-    slabs[std::upper_bound(cuts.begin(), cuts.end(), along) - cuts.begin()].push_back(f);
+    along.push_back((frame.linear * centroid - frame.origin)[axis] / frame.extent[axis]);
   }
+  return along;
+}
+
+// The pieces of `chart` cut at `cuts` (ascending fractions of the long side; `along` per face from
+// face_along), or nothing when one of them would not be a disk with an input face.
+std::vector<ChartUV> slice_chart(const ChartUV& chart, const std::vector<double>& along, const std::vector<double>& cuts) {
+  const Mesh& mesh = chart.chart.mesh;
+  std::vector<std::vector<int>> slabs(cuts.size() + 1);
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    slabs[std::upper_bound(cuts.begin(), cuts.end(), along[f]) - cuts.begin()].push_back(f);
   std::vector<ChartUV> result;
   for (const std::vector<int>& slab_faces : slabs) {
     const Submesh slab = extract_submesh(mesh, slab_faces);
@@ -98,29 +105,28 @@ ChartSlicingOptions take_chart_slicing_options(YAML::Node& packer_section) {
 
 namespace {
 
-// The frame of chart c with its long side's length over its short side's.
-struct LongSide {
-  ChartFrame frame;
-  double aspect = 0.0;
+// Every chart's outline at its 3D area (the same as the packer's), and their total area.
+struct Outlines {
+  std::vector<PreparedChart> prepared;
+  double total_area = 0.0;
 };
-LongSide long_side(const ChartUV& chart, int c) {
-  LongSide side;
-  side.frame = prepare_chart(chart, c, ChartScale::Uniform, ChartRotation::Free, 1, 1.0).frames.front();
-  side.aspect = side.frame.extent.maxCoeff() / side.frame.extent.minCoeff();
-  return side;
+Outlines prepare_outlines(const std::vector<ChartUV>& charts) {
+  Outlines outlines;
+  for (size_t c = 0; c < charts.size(); ++c) {
+    outlines.prepared.push_back(
+        prepare_chart(charts[c], static_cast<int>(c), ChartScale::Uniform, ChartRotation::Free, 1, 1.0));
+    outlines.total_area += outlines.prepared.back().area;
+  }
+  return outlines;
 }
 
 // The charts whose minimum-area rectangle is at least `min_aspect` times longer than wide, that
 // hold at least `min_area_share` of the surface and have enough faces for two pieces. Ascending.
-std::vector<int> select_charts(const std::vector<ChartUV>& charts, const ChartSlicingOptions& options,
-                               double min_aspect, double min_area_share) {
+std::vector<int> select_charts(const std::vector<ChartUV>& charts, const Outlines& outlines,
+                               const ChartSlicingOptions& options, double min_aspect, double min_area_share) {
   if (!(min_aspect > 0.0)) return {};
-  std::vector<PreparedChart> prepared;
-  double total_area = 0.0;
-  for (size_t c = 0; c < charts.size(); ++c) {
-    prepared.push_back(prepare_chart(charts[c], static_cast<int>(c), ChartScale::Uniform, ChartRotation::Free, 1, 1.0));
-    total_area += prepared.back().area;
-  }
+  const std::vector<PreparedChart>& prepared = outlines.prepared;
+  const double total_area = outlines.total_area;
   std::vector<int> selected;
   for (size_t c = 0; c < charts.size(); ++c) {
     if (prepared[c].frames.empty() || prepared[c].area < min_area_share * total_area) continue;
@@ -133,14 +139,15 @@ std::vector<int> select_charts(const std::vector<ChartUV>& charts, const ChartSl
 }
 
 // Where a selected chart is cut: ascending fractions of its long side.
-using CutPlan = std::function<std::vector<double>(const ChartUV&, const LongSide&)>;
+// `aspect` is the long side over the short one, `along` each face's place (face_along).
+using CutPlan = std::function<std::vector<double>(const ChartUV&, double aspect, const std::vector<double>& along)>;
 
 // Slabs of about `piece_aspect` each: round(aspect / piece_aspect) of them, 2 to max_pieces and
 // one per min_piece_faces faces.
 CutPlan equal_slabs(const ChartSlicingOptions& options, double piece_aspect) {
-  return [&options, piece_aspect](const ChartUV& chart, const LongSide& side) {
+  return [&options, piece_aspect](const ChartUV& chart, double aspect, const std::vector<double>&) {
     const int most = std::min(options.max_pieces, chart.chart.mesh.num_faces() / options.min_piece_faces);
-    const int count = std::clamp(static_cast<int>(std::lround(side.aspect / piece_aspect)), 2, most);
+    const int count = std::clamp(static_cast<int>(std::lround(aspect / piece_aspect)), 2, most);
     std::vector<double> cuts;
     for (int k = 1; k < count; ++k) cuts.push_back(static_cast<double>(k) / count);
     return cuts;
@@ -150,17 +157,15 @@ CutPlan equal_slabs(const ChartSlicingOptions& options, double piece_aspect) {
 // One strip off an end, of the width that lets it, turned, lie along the rest's long side with the
 // two filling a square: w = (W − H) / 2 for a W × H rectangle. Off the end whose strip holds more of
 // the chart (a tapering end makes a strip of mostly gutter).
-std::vector<double> end_strip(const ChartUV& chart, const LongSide& side) {
-  const double width = 0.5 * (side.aspect - 1.0) / side.aspect;
-  const int axis = side.frame.extent.x() >= side.frame.extent.y() ? 0 : 1;
+std::vector<double> end_strip(const ChartUV& chart, double aspect, const std::vector<double>& along) {
+  const double width = 0.5 * (aspect - 1.0) / aspect;
   std::array<double, 2> end_area = {0.0, 0.0};
-  for (const Face& face : chart.chart.mesh.faces) {
-    const Vec2 centroid = (chart.uv[face[0]] + chart.uv[face[1]] + chart.uv[face[2]]) / 3.0;
-    const double along = (side.frame.linear * centroid - side.frame.origin)[axis] / side.frame.extent[axis];
+  for (int f = 0; f < chart.chart.mesh.num_faces(); ++f) {
+    const Face& face = chart.chart.mesh.faces[f];
     const Vec2 a = chart.uv[face[1]] - chart.uv[face[0]], b = chart.uv[face[2]] - chart.uv[face[0]];
     const double area = std::abs(a.x() * b.y() - a.y() * b.x());
-    if (along < width) end_area[0] += area;
-    if (along > 1.0 - width) end_area[1] += area;
+    if (along[f] < width) end_area[0] += area;
+    if (along[f] > 1.0 - width) end_area[1] += area;
   }
   return {end_area[0] >= end_area[1] ? width : 1.0 - width};
 }
@@ -174,9 +179,11 @@ SlicedCharts slice_selected(const std::vector<ChartUV>& charts, const std::vecto
     std::vector<ChartUV> pieces;
     if (next != selected.end() && *next == c) {
       ++next;
-      const LongSide side = long_side(charts[c], c);
-      const std::vector<double> cuts = plan(charts[c], side);
-      pieces = slice_chart(charts[c], side.frame, cuts);
+      const ChartFrame frame =
+          prepare_chart(charts[c], c, ChartScale::Uniform, ChartRotation::Free, 1, 1.0).frames.front();
+      const std::vector<double> along = face_along(charts[c], frame);
+      const std::vector<double> cuts = plan(charts[c], frame.extent.maxCoeff() / frame.extent.minCoeff(), along);
+      pieces = slice_chart(charts[c], along, cuts);
       if (!pieces.empty()) sliced.pieces.push_back(static_cast<int>(cuts.size()) + 1);
     }
     if (pieces.empty()) {
@@ -198,14 +205,25 @@ SlicedCharts slice_selected(const std::vector<ChartUV>& charts, const std::vecto
 
 SlicedCharts slice_long_charts(const std::vector<ChartUV>& charts, const ChartSlicingOptions& options,
                                double piece_aspect) {
-  return slice_selected(charts, select_charts(charts, options, options.min_aspect, options.min_area_share),
+  const Outlines outlines = prepare_outlines(charts);
+  return slice_selected(charts, select_charts(charts, outlines, options, options.min_aspect, options.min_area_share),
                         equal_slabs(options, piece_aspect));
 }
 
-SlicedCharts cut_end_strips(const std::vector<ChartUV>& charts, const ChartSlicingOptions& options) {
+namespace {
+
+SlicedCharts cut_end_strips(const std::vector<ChartUV>& charts, const Outlines& outlines,
+                            const ChartSlicingOptions& options) {
   if (!(options.min_aspect > 0.0 && options.strip_area_share > 0.0)) return {};
-  return slice_selected(charts, select_charts(charts, options, options.strip_aspect, options.strip_area_share),
+  return slice_selected(charts,
+                        select_charts(charts, outlines, options, options.strip_aspect, options.strip_area_share),
                         end_strip);
+}
+
+}  // namespace
+
+SlicedCharts cut_end_strips(const std::vector<ChartUV>& charts, const ChartSlicingOptions& options) {
+  return cut_end_strips(charts, prepare_outlines(charts), options);
 }
 
 nlohmann::json pack_slicing_long_charts(const Packer& packer, const ChartSlicingOptions& options,
@@ -215,10 +233,11 @@ nlohmann::json pack_slicing_long_charts(const Packer& packer, const ChartSlicing
   // other aspects tried, so that an atlas slicing does not help costs one packing more, not three
   // (the end strips, where a chart holds half the surface, one more). Those are cut from the charts
   // as packed whole: a similarity of each chart's map, which cuts the same faces.
-  const std::vector<int> selected = select_charts(charts, options, options.min_aspect, options.min_area_share);
+  const Outlines outlines = prepare_outlines(charts);
+  const std::vector<int> selected = select_charts(charts, outlines, options, options.min_aspect, options.min_area_share);
   std::vector<SlicedCharts> candidates;
   candidates.push_back(slice_selected(charts, selected, equal_slabs(options, 1.0)));
-  SlicedCharts strips = cut_end_strips(charts, options);
+  SlicedCharts strips = cut_end_strips(charts, outlines, options);
   nlohmann::json best, first;
   if (candidates.front().sliced == 0 && strips.sliced == 0) {
     best = packer.pack(charts, progress);
