@@ -46,5 +46,35 @@ TEST(LargeChartLevels, TheCoarseLevelOfALargeChartHasNoLevelOfItsOwnUnlessAskedF
   EXPECT_NE(flat, unfold(large_chart_options(400, true)));
 }
 
+// Optimizer::begin: the start decides whether a large chart's iterations are capped, and what
+// they are expected to cost; begin() then finish() is optimize().
+TEST(LargeChartLevels, TheStartSaysWhatTheIterationsCost) {
+  const Chart chart = finger(60, 80, 2.0);
+  const UnfoldingDomain start =
+      make_unfolding_domain(chart, floater_parameterization(chart.mesh, "finger"), ScaffoldOptions{}, "finger");
+  const double triangles = start.num_chart_triangles;
+  const std::unique_ptr<StretchMetric> metric = green_lagrange();
+  Progress quiet;
+  ProjectedNewtonOptions capped = large_chart_options(400, false);
+  ProjectedNewtonOptions uncapped = capped;
+  uncapped.coarse_to_fine.large.capped_triangles = start.num_chart_triangles + 1;
+  for (const auto& [options, iterations] : {std::pair{capped, 3}, std::pair{uncapped, 30}}) {
+    const ProjectedNewtonOptimizer optimizer(options);
+    UnfoldingDomain two_steps = start;
+    const std::unique_ptr<PendingOptimization> pending = optimizer.begin(two_steps, *metric, 1, quiet);
+    EXPECT_EQ(pending->expected_cost(), triangles * iterations);
+    const OptimizationReport report = pending->finish(quiet);
+    UnfoldingDomain one_step = start;
+    const OptimizationReport whole = optimizer.optimize(one_step, *metric, 1, quiet);
+    EXPECT_TRUE(domain_is_embedded(two_steps));
+    EXPECT_EQ(two_steps.uv, one_step.uv);
+    EXPECT_EQ(report.sweeps, whole.sweeps);
+    EXPECT_EQ(report.initial_energy, whole.initial_energy);
+    EXPECT_EQ(report.final_energy, whole.final_energy);
+    if (iterations == 3) EXPECT_LE(report.sweeps, 3);
+    else EXPECT_GT(report.sweeps, 3);
+  }
+}
+
 }  // namespace
 }  // namespace fa

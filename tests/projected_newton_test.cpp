@@ -406,5 +406,37 @@ TEST(ScaffoldParameterizer, AFailedOptimizationKeepsTheInitialMapWithAWarning) {
   }
 }
 
+// The chart's own triangles, its filler's left out (UnfoldingDomain::num_chart_triangles).
+double input_faces(const Chart& chart) {
+  return static_cast<double>(std::count_if(chart.face_source.begin(), chart.face_source.end(), [](int f) { return f >= 0; }));
+}
+
+TEST(ScaffoldParameterizer, BegunAndFinishedItGivesWhatParameterizeGives) {
+  const Chart chart = wavy_patch_with_filled_hole(24);
+  const std::unique_ptr<Parameterizer> parameterizer = make_scaffold("projected-newton", "green-lagrange");
+  Progress progress;
+  const std::unique_ptr<PendingChart> pending = parameterizer->begin(chart, "chart 7", 3, progress);
+  // Below the coarse-to-fine size: its iterations are not capped.
+  EXPECT_EQ(pending->expected_cost(), 30.0 * input_faces(chart));
+  const ChartUV two_steps = pending->finish(progress);
+  const ChartUV whole = parameterizer->parameterize(chart, "chart 7", 3, progress);
+  EXPECT_EQ(two_steps.uv, whole.uv);
+  EXPECT_EQ(two_steps.unfolding, whole.unfolding);
+  EXPECT_TRUE(two_steps.warnings.empty());
+}
+
+TEST(ScaffoldParameterizer, BegunAndFinishedAFailedOptimizationKeepsTheInitialMap) {
+  const Chart chart = wavy_patch_with_filled_hole(10);
+  const ScaffoldParameterizer parameterizer({}, metric_named("green-lagrange"), std::make_unique<BrokenOptimizer>(true));
+  Progress progress;
+  const std::unique_ptr<PendingChart> pending = parameterizer.begin(chart, "chart 7", 1, progress);
+  // The default start (Optimizer::begin) does nothing, and counts the chart's triangles.
+  EXPECT_EQ(pending->expected_cost(), input_faces(chart));
+  const ChartUV result = pending->finish(progress);
+  EXPECT_EQ(result.uv, floater_parameterization(chart.mesh, "chart 7"));
+  ASSERT_EQ(result.warnings.size(), 1u);
+  EXPECT_NE(result.warnings[0].find("diverged"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace fa

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <numeric>
 #include <optional>
@@ -189,14 +190,6 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
     std::atomic<long long> faces_done{0};
     long long total_faces = 0;
     for (const UnfoldRequest& request : requests) total_faces += request.chart->mesh.num_faces();
-    // Largest charts first, each to whichever thread is free: a mesh of a few large charts is
-    // otherwise bound by the thread whose static share holds two of them.
-    std::vector<int> by_size(count);
-    std::iota(by_size.begin(), by_size.end(), 0);
-    std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) {
-      return requests[a].chart->mesh.num_faces() > requests[b].chart->mesh.num_faces();
-    });
-    std::atomic<int> next{0};
     // A chart's own reports (its optimizer's sweeps) are not shown, but passed on as the stage's
     // fraction so far: a caller's sink hears from a long chart and may cancel it (CancelledError).
     // By faces, not charts: one large chart is most of the work on a scan.
@@ -217,32 +210,55 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
       progress.report(stage, fraction, counts);
     };
     Progress chart_progress([&](std::string_view, double) { report_faces_done(0); });
-    auto worker = [&] {
-      for (int k = next++; k < count && !tbb::is_current_task_group_canceling(); k = next++) {
-        const int c = by_size[k];
-        const UnfoldRequest& request = requests[c];
-        const std::string name = path + ": component " + std::to_string(request.component) + ", chart " +
-                                 std::to_string(request.number);
-        const Clock::time_point chart_start = Clock::now();
-        UnfoldedChart& result = unfolded[c];
-        result.number = request.number;
-        result.component = request.component;
-        try {
-          result.uv = parameterizer->parameterize(*request.chart, name,
-                                                  chart_seed(options.seed, request.number), chart_progress);
-        } catch (const CancelledError&) {
-          throw;
-        } catch (const Error& e) {
-          result.failure = e.what();
+    // Runs `step` on the charts in `order`, each to whichever thread is free. A chart's failure is
+    // recorded in its slot and ends its work.
+    auto run_in_order = [&](const std::vector<int>& order, const std::function<void(int)>& step) {
+      std::atomic<int> next{0};
+      auto worker = [&] {
+        for (int k = next++; k < count && !tbb::is_current_task_group_canceling(); k = next++) {
+          const int c = order[k];
+          if (!unfolded[c].failure.empty()) continue;
+          const Clock::time_point step_start = Clock::now();
+          try {
+            step(c);
+          } catch (const CancelledError&) {
+            throw;
+          } catch (const Error& e) {
+            unfolded[c].failure = e.what();
+          }
+          unfolded[c].seconds += seconds_since(step_start);
         }
-        result.seconds = seconds_since(chart_start);
-        ++charts_done;
-        report_faces_done(request.chart->mesh.num_faces());
-      }
+      };
+      tbb::task_group workers;
+      for (int w = 0; w < std::min(count, tbb::this_task_arena::max_concurrency()); ++w) workers.run(worker);
+      workers.wait();
     };
-    tbb::task_group workers;
-    for (int w = 0; w < std::min(count, tbb::this_task_arena::max_concurrency()); ++w) workers.run(worker);
-    workers.wait();
+    // Every chart's start first, largest first; then the rest of each, costliest first as their
+    // starts tell. Largest first throughout left a mesh of a few large charts bound by the one
+    // whose start showed it needs many iterations, begun last (kitten x4's chart 2).
+    std::vector<int> order(count);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return requests[a].chart->mesh.num_faces() > requests[b].chart->mesh.num_faces();
+    });
+    std::vector<std::unique_ptr<PendingChart>> pending(count);
+    std::vector<double> cost(count, 0.0);
+    run_in_order(order, [&](int c) {
+      const UnfoldRequest& request = requests[c];
+      unfolded[c].number = request.number;
+      unfolded[c].component = request.component;
+      const std::string name = path + ": component " + std::to_string(request.component) + ", chart " +
+                               std::to_string(request.number);
+      pending[c] = parameterizer->begin(*request.chart, name, chart_seed(options.seed, request.number), chart_progress);
+      cost[c] = pending[c]->expected_cost();
+    });
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost[a] > cost[b]; });
+    run_in_order(order, [&](int c) {
+      unfolded[c].uv = pending[c]->finish(chart_progress);
+      pending[c].reset();
+      ++charts_done;
+      report_faces_done(requests[c].chart->mesh.num_faces());
+    });
     return unfolded;
   };
   std::vector<UnfoldedChart> unfolded;

@@ -22,6 +22,31 @@ void LineSearchOptions::read(OptionReader& options) {
   if (backtracking_steps < 0) throw ConfigError(options.where() + ": backtracking_steps must be >= 0");
 }
 
+namespace {
+
+// Optimizer::begin's default: the whole optimization in finish().
+class DeferredOptimization : public PendingOptimization {
+ public:
+  DeferredOptimization(const Optimizer& optimizer, UnfoldingDomain& domain, const StretchMetric& metric,
+                       std::uint64_t seed)
+      : optimizer_(optimizer), domain_(domain), metric_(metric), seed_(seed) {}
+  double expected_cost() const override { return domain_.num_chart_triangles; }
+  OptimizationReport finish(Progress& progress) override { return optimizer_.optimize(domain_, metric_, seed_, progress); }
+
+ private:
+  const Optimizer& optimizer_;
+  UnfoldingDomain& domain_;
+  const StretchMetric& metric_;
+  std::uint64_t seed_;
+};
+
+}  // namespace
+
+std::unique_ptr<PendingOptimization> Optimizer::begin(UnfoldingDomain& domain, const StretchMetric& metric,
+                                                      std::uint64_t seed, Progress&) const {
+  return std::make_unique<DeferredOptimization>(*this, domain, metric, seed);
+}
+
 nlohmann::json OptimizationReport::to_json() const {
   return {{"sweeps", sweeps}, {"initial_energy", initial_energy}, {"final_energy", final_energy}};
 }

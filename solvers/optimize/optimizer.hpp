@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,18 @@ struct OptimizationReport {
   nlohmann::json to_json() const;
 };
 
+//! An optimization split in two (Optimizer::begin): its start is made, its iterations are left.
+//! It refers to the domain, the metric and the optimizer it was begun with, which must outlive it.
+class PendingOptimization {
+ public:
+  virtual ~PendingOptimization() = default;
+  //! What the iterations left are expected to cost, in chart triangles × iterations. Only for
+  //! choosing which chart to run first, never for a result.
+  virtual double expected_cost() const = 0;
+  //! Runs the iterations left; once. The report is the whole optimization's.
+  virtual OptimizationReport finish(Progress& progress) = 0;
+};
+
 class Optimizer {
  public:
   virtual ~Optimizer() = default;
@@ -53,6 +66,14 @@ class Optimizer {
   //! not increase.
   virtual OptimizationReport optimize(UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t seed,
                                       Progress& progress) const = 0;
+  //! optimize() in two steps: begin() makes the start and learns what the iterations will cost,
+  //! finish() runs them, with the same result. A caller with many charts starts them all, then
+  //! runs the costliest first: which chart that is, its start tells (projected-newton caps the
+  //! iterations of large charts whose start is good, kitten x4's 105k-triangle chart takes 32
+  //! beside its larger neighbours' 5). Default: nothing is done before finish(), which calls
+  //! optimize(), and the cost is the chart's triangles.
+  virtual std::unique_ptr<PendingOptimization> begin(UnfoldingDomain& domain, const StretchMetric& metric,
+                                                     std::uint64_t seed, Progress& progress) const;
   //! The random choices `seed` reaches, for the report; none by default (deterministic).
   virtual std::vector<std::string> seeded_choices() const { return {}; }
 };

@@ -232,8 +232,62 @@ bool ProjectedNewtonOptimizer::is_large_chart(const UnfoldingDomain& domain) con
   return large.min_triangles > 0 && domain.num_chart_triangles >= large.min_triangles;
 }
 
+// A chart whose start is made: its iterations, capped or not, are left.
+class ProjectedNewtonOptimizer::Pending : public PendingOptimization {
+ public:
+  Pending(const ProjectedNewtonOptimizer& optimizer, UnfoldingDomain& domain, const StretchMetric& metric,
+          SweepOptions sweeps, bool capped, double initial_energy, double energy)
+      : optimizer_(optimizer), domain_(domain), metric_(metric), sweeps_(sweeps), capped_(capped),
+        initial_energy_(initial_energy), energy_(energy) {}
+  double expected_cost() const override {
+    // Uncapped, the iterations took 12-46 on dragon x4's charts, 32 on kitten x4's 105k-triangle
+    // chart and 74 on kitten x16's 408k one: counted as 30.
+    const int iterations = capped_ ? sweeps_.max_sweeps : std::min(sweeps_.max_sweeps, 30);
+    return static_cast<double>(domain_.num_chart_triangles) * iterations;
+  }
+  OptimizationReport finish(Progress& progress) override {
+    OptimizationReport report = optimizer_.iterate(domain_, metric_, sweeps_, energy_, progress);
+    report.initial_energy = initial_energy_;
+    return report;
+  }
+
+ private:
+  const ProjectedNewtonOptimizer& optimizer_;
+  UnfoldingDomain& domain_;
+  const StretchMetric& metric_;
+  SweepOptions sweeps_;
+  bool capped_;
+  double initial_energy_, energy_;
+};
+
+std::unique_ptr<PendingOptimization> ProjectedNewtonOptimizer::begin(UnfoldingDomain& domain,
+                                                                     const StretchMetric& metric,
+                                                                     std::uint64_t seed, Progress& progress) const {
+  const UnfoldingObjective objective(domain, metric);
+  const double initial_energy = objective.total();
+  double energy = initial_energy;
+  std::optional<CoarseStart> prolonged;
+  if (std::isfinite(energy)) prolonged = start_from_coarse_level(domain, metric, seed, energy, progress);
+  SweepOptions sweeps = options_.sweeps;
+  // Only where the start kept the coarse optimum's quality: the mean-value prolongation, the
+  // affine one's fallback, starts too far away for a few iterations, and so does an affine map
+  // strained away from its folds.
+  const LargeChartOptions& large = options_.coarse_to_fine.large;
+  const bool capped = prolonged && prolonged->kind == ProlongationKind::Affine && is_large_chart(domain) &&
+                      domain.num_chart_triangles >= large.capped_triangles &&
+                      energy <= large.max_start_ratio * prolonged->coarse_optimum;
+  if (capped) sweeps.max_sweeps = std::min(sweeps.max_sweeps, large.max_sweeps);
+  return std::make_unique<Pending>(*this, domain, metric, sweeps, capped, initial_energy, energy);
+}
+
 OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, const StretchMetric& metric,
                                                       std::uint64_t seed, Progress& progress) const {
+  return begin(domain, metric, seed, progress)->finish(progress);
+}
+
+OptimizationReport ProjectedNewtonOptimizer::iterate(UnfoldingDomain& domain, const StretchMetric& metric,
+                                                     const SweepOptions& sweeps, double energy,
+                                                     Progress& progress) const {
   const SymmetricDirichletMetric barrier;
   NewtonSystem system(options_.newton_solve);
   std::vector<Matrix6> blocks;
@@ -424,24 +478,8 @@ OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, c
       return backtrack(limit, with_barrier_at_rest(reference), piece_slope, piece_value);
     });
   };
-  const UnfoldingObjective objective(domain, metric);
-  const double initial_energy = objective.total();
-  double energy = initial_energy;
-  std::optional<CoarseStart> prolonged;
-  if (std::isfinite(energy)) prolonged = start_from_coarse_level(domain, metric, seed, energy, progress);
-  SweepOptions sweeps = options_.sweeps;
-  // Only where the start kept the coarse optimum's quality: the mean-value prolongation, the
-  // affine one's fallback, starts too far away for a few iterations, and so does an affine map
-  // strained away from its folds.
-  const LargeChartOptions& large = options_.coarse_to_fine.large;
-  if (prolonged && prolonged->kind == ProlongationKind::Affine && is_large_chart(domain) &&
-      domain.num_chart_triangles >= large.capped_triangles && energy <= large.max_start_ratio * prolonged->coarse_optimum)
-    sweeps.max_sweeps = std::min(sweeps.max_sweeps, large.max_sweeps);
-  OptimizationReport report =
-      run_sweeps(domain, metric, sweeps, iteration, "projected-newton", progress, energy,
-                 {[&] { return model_decrease_left; }, options_.cut_step_retries});
-  report.initial_energy = initial_energy;
-  return report;
+  return run_sweeps(domain, metric, sweeps, iteration, "projected-newton", progress, energy,
+                    {[&] { return model_decrease_left; }, options_.cut_step_retries});
 }
 
 }  // namespace fa

@@ -117,8 +117,16 @@ class ProjectedNewtonOptimizer : public Optimizer {
   std::string name() const override { return "projected-newton"; }
   OptimizationReport optimize(UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t seed,
                               Progress& progress) const override;
+  //! The start (the coarse level and its prolongation, where the chart has one) and whether the
+  //! iterations are capped; the iterations in finish().
+  std::unique_ptr<PendingOptimization> begin(UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t seed,
+                                             Progress& progress) const override;
 
  private:
+  class Pending;
+  //! The global iterations from the domain's map, whose objective is `energy`.
+  OptimizationReport iterate(UnfoldingDomain& domain, const StretchMetric& metric, const SweepOptions& sweeps,
+                             double energy, Progress& progress) const;
   //! How a chart's start was carried over from its coarse level.
   struct CoarseStart {
     ProlongationKind kind;  //!< the prolongation that made it

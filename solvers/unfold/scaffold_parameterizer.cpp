@@ -46,12 +46,6 @@ std::unique_ptr<Parameterizer> ScaffoldParameterizer::from_options(OptionReader&
   return std::make_unique<ScaffoldParameterizer>(parsed, std::move(metric), std::move(optimizer));
 }
 
-ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::string& chart_name, std::uint64_t seed,
-                                            Progress& progress) const {
-  OptimizationReport report;
-  return parameterize(chart, chart_name, seed, progress, report);
-}
-
 std::vector<Vec2> ScaffoldParameterizer::initial_map(const Chart& chart, const std::string& chart_name,
                                                     std::string& used) const {
   used = "floater";
@@ -86,51 +80,100 @@ std::vector<Vec2> ScaffoldParameterizer::initial_map(const Chart& chart, const s
   return floater_parameterization(chart.mesh, chart_name);
 }
 
-ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::string& chart_name, std::uint64_t seed,
-                                            Progress& progress, OptimizationReport& report) const {
-  std::string used;
-  const std::vector<Vec2> initial = initial_map(chart, chart_name, used);
-  progress.report("initial map", 1.0);  // the caller hears between the long steps (and may cancel)
-  ChartUV result;
-  result.chart = chart;
-  std::string failure;
-  try {
-    UnfoldingDomain domain = make_unfolding_domain(chart, initial, options_.scaffold, chart_name);
-    progress.report("scaffold", 1.0);
-    domain.scale = options_.scale;
-    report = optimizer_->optimize(domain, *metric_, seed, progress);
-    result.unfolding = report.to_json();
-    result.unfolding["initializer"] = used;  // the configured one, or floater where it fell back
-    result.unfolding["optimizer"] = optimizer_->name();
-    result.uv.assign(domain.uv.begin(), domain.uv.begin() + domain.num_chart_vertices);
-    const UnfoldingObjective objective(domain, *metric_);
-    if (objective.uses_global_scale()) {
-      // Measured at its 3D area, the chart was optimized up to a uniform scale, which the steps
-      // left wherever they took it; the packer keeps the charts' relative sizes, so give it the
-      // size that was measured. Rounding the scaled coordinates can make two parts of the
-      // boundary left within rounding of each other cross; then the map as optimized is kept.
-      std::vector<Vec2> scaled = result.uv;
-      if (objective.scale_to_surface_area(scaled) > 0.0 && check_embedding(chart, scaled).ok()) {
-        result.uv = std::move(scaled);
-        return result;
+// A chart whose initial map, scaffold and optimizer's start are made.
+class ScaffoldPendingChart : public PendingChart {
+ public:
+  ScaffoldPendingChart(const ScaffoldParameterizer& parameterizer, const Chart& chart, std::string chart_name,
+                       std::uint64_t seed, Progress& progress)
+      : parameterizer_(parameterizer), chart_(chart), chart_name_(std::move(chart_name)) {
+    initial_ = parameterizer.initial_map(chart, chart_name_, used_);
+    progress.report("initial map", 1.0);  // the caller hears between the long steps (and may cancel)
+    try {
+      domain_ = std::make_unique<UnfoldingDomain>(
+          make_unfolding_domain(chart, initial_, parameterizer.options_.scaffold, chart_name_));
+      progress.report("scaffold", 1.0);
+      domain_->scale = parameterizer.options_.scale;
+      optimization_ = parameterizer.optimizer_->begin(*domain_, *parameterizer.metric_, seed, progress);
+    } catch (const SolverError& e) {
+      failure_ = e.what();
+    }
+  }
+
+  double expected_cost() const override { return optimization_ ? optimization_->expected_cost() : 0.0; }
+
+  ChartUV finish(Progress& progress) override {
+    OptimizationReport report;
+    return finish(progress, report);
+  }
+
+  ChartUV finish(Progress& progress, OptimizationReport& report) {
+    const Optimizer& optimizer = *parameterizer_.optimizer_;
+    ChartUV result;
+    result.chart = chart_;
+    std::string failure = failure_;
+    if (failure.empty()) {
+      try {
+        report = optimization_->finish(progress);
+        result.unfolding = report.to_json();
+        result.unfolding["initializer"] = used_;  // the configured one, or floater where it fell back
+        result.unfolding["optimizer"] = optimizer.name();
+        result.uv.assign(domain_->uv.begin(), domain_->uv.begin() + domain_->num_chart_vertices);
+        const UnfoldingObjective objective(*domain_, *parameterizer_.metric_);
+        if (objective.uses_global_scale()) {
+          // Measured at its 3D area, the chart was optimized up to a uniform scale, which the steps
+          // left wherever they took it; the packer keeps the charts' relative sizes, so give it the
+          // size that was measured. Rounding the scaled coordinates can make two parts of the
+          // boundary left within rounding of each other cross; then the map as optimized is kept.
+          std::vector<Vec2> scaled = result.uv;
+          if (objective.scale_to_surface_area(scaled) > 0.0 && check_embedding(chart_, scaled).ok()) {
+            result.uv = std::move(scaled);
+            return result;
+          }
+        }
+        const EmbeddingCheck check = check_embedding(chart_, result.uv);
+        if (check.ok()) return result;
+        failure = "optimizer '" + optimizer.name() + "' left an invalid map: " + check.describe();
+      } catch (const SolverError& e) {
+        failure = e.what();
       }
     }
-    const EmbeddingCheck check = check_embedding(chart, result.uv);
-    if (check.ok()) return result;
-    failure = "optimizer '" + optimizer_->name() + "' left an invalid map: " + check.describe();
-  } catch (const SolverError& e) {
-    failure = e.what();
+    // The initial map is an embedding whenever the solve succeeded: keep it rather than lose the
+    // whole atlas, and say so. Only when it is invalid too is the chart an error.
+    result.uv = initial_;
+    result.unfolding["kept_initial_map"] = true;
+    const EmbeddingCheck initial_check = check_embedding(chart_, result.uv);
+    if (!initial_check.ok())
+      throw SolverError("chart '" + chart_name_ + "': " + failure + "; the initial map is invalid too: " +
+                        initial_check.describe());
+    result.warnings.push_back("chart '" + chart_name_ + "': " + failure + "; kept the initial " + used_ + " map");
+    return result;
   }
-  // The initial map is an embedding whenever the solve succeeded: keep it rather than lose the
-  // whole atlas, and say so. Only when it is invalid too is the chart an error.
-  result.uv = initial;
-  result.unfolding["kept_initial_map"] = true;
-  const EmbeddingCheck initial_check = check_embedding(chart, result.uv);
-  if (!initial_check.ok())
-    throw SolverError("chart '" + chart_name + "': " + failure + "; the initial map is invalid too: " +
-                      initial_check.describe());
-  result.warnings.push_back("chart '" + chart_name + "': " + failure + "; kept the initial " + used + " map");
-  return result;
+
+ private:
+  const ScaffoldParameterizer& parameterizer_;
+  const Chart& chart_;
+  std::string chart_name_;
+  std::string used_;  // the initial map's method
+  std::vector<Vec2> initial_;
+  std::unique_ptr<UnfoldingDomain> domain_;  // where optimization_ refers to it
+  std::unique_ptr<PendingOptimization> optimization_;
+  std::string failure_;  // of the start, if it failed
+};
+
+ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::string& chart_name, std::uint64_t seed,
+                                            Progress& progress) const {
+  return begin(chart, chart_name, seed, progress)->finish(progress);
+}
+
+ChartUV ScaffoldParameterizer::parameterize(const Chart& chart, const std::string& chart_name, std::uint64_t seed,
+                                            Progress& progress, OptimizationReport& report) const {
+  ScaffoldPendingChart pending(*this, chart, chart_name, seed, progress);
+  return pending.finish(progress, report);
+}
+
+std::unique_ptr<PendingChart> ScaffoldParameterizer::begin(const Chart& chart, const std::string& chart_name,
+                                                           std::uint64_t seed, Progress& progress) const {
+  return std::make_unique<ScaffoldPendingChart>(*this, chart, chart_name, seed, progress);
 }
 
 }  // namespace fa

@@ -47,9 +47,13 @@ class ScaffoldParameterizer : public Parameterizer {
                        OptimizationReport& report) const;
   //! The configured starting map of `chart`, and in `used` the initializer that produced it
   //! (differs from the configured one where that one fell back on Floater's map).
+  //! The initial map, the scaffold and the optimizer's start (Optimizer::begin).
+  std::unique_ptr<PendingChart> begin(const Chart& chart, const std::string& chart_name, std::uint64_t seed,
+                                      Progress& progress) const override;
   std::vector<Vec2> initial_map(const Chart& chart, const std::string& chart_name, std::string& used) const;
 
  private:
+  friend class ScaffoldPendingChart;
   ScaffoldParameterizerOptions options_;
   std::unique_ptr<StretchMetric> metric_;
   std::unique_ptr<Optimizer> optimizer_;
