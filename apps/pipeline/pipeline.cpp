@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <memory>
+#include <mutex>
 #include <numeric>
 #include <optional>
 
@@ -210,55 +210,74 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
       progress.report(stage, fraction, counts);
     };
     Progress chart_progress([&](std::string_view, double) { report_faces_done(0); });
-    // Runs `step` on the charts in `order`, each to whichever thread is free. A chart's failure is
-    // recorded in its slot and ends its work.
-    auto run_in_order = [&](const std::vector<int>& order, const std::function<void(int)>& step) {
-      std::atomic<int> next{0};
-      auto worker = [&] {
-        for (int k = next++; k < count && !tbb::is_current_task_group_canceling(); k = next++) {
-          const int c = order[k];
-          if (!unfolded[c].failure.empty()) continue;
-          const Clock::time_point step_start = Clock::now();
-          try {
-            step(c);
-          } catch (const CancelledError&) {
-            throw;
-          } catch (const Error& e) {
-            unfolded[c].failure = e.what();
-          }
-          unfolded[c].seconds += seconds_since(step_start);
-        }
-      };
-      tbb::task_group workers;
-      for (int w = 0; w < std::min(count, tbb::this_task_arena::max_concurrency()); ++w) workers.run(worker);
-      workers.wait();
-    };
-    // Every chart's start first, largest first; then the rest of each, costliest first as their
-    // starts tell. Largest first throughout left a mesh of a few large charts bound by the one
-    // whose start showed it needs many iterations, begun last (kitten x4's chart 2).
-    std::vector<int> order(count);
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    // Every chart's start first, largest first, each to whichever thread is free; a thread with
+    // no start left takes the rest of the costliest chart started, as the starts tell. Largest
+    // first as a whole left a mesh of a few large charts bound by the one whose start showed it
+    // needs many iterations, begun last (kitten x4's chart 2). A thread that finds neither leaves:
+    // what is left is the rest of the charts being started, each for the thread starting it.
+    std::vector<int> by_size(count);
+    std::iota(by_size.begin(), by_size.end(), 0);
+    std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) {
       return requests[a].chart->mesh.num_faces() > requests[b].chart->mesh.num_faces();
     });
     std::vector<std::unique_ptr<PendingChart>> pending(count);
-    std::vector<double> cost(count, 0.0);
-    run_in_order(order, [&](int c) {
+    std::mutex queue;
+    int started = 0;                       // of by_size
+    std::vector<std::pair<double, int>> ready;  // (expected cost, chart) of the started charts
+    auto begin_chart = [&](int c) {
       const UnfoldRequest& request = requests[c];
-      unfolded[c].number = request.number;
-      unfolded[c].component = request.component;
       const std::string name = path + ": component " + std::to_string(request.component) + ", chart " +
                                std::to_string(request.number);
       pending[c] = parameterizer->begin(*request.chart, name, chart_seed(options.seed, request.number), chart_progress);
-      cost[c] = pending[c]->expected_cost();
-    });
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost[a] > cost[b]; });
-    run_in_order(order, [&](int c) {
+      const double cost = pending[c]->expected_cost();
+      const std::lock_guard lock(queue);
+      ready.emplace_back(cost, c);
+    };
+    auto finish_chart = [&](int c) {
       unfolded[c].uv = pending[c]->finish(chart_progress);
       pending[c].reset();
       ++charts_done;
       report_faces_done(requests[c].chart->mesh.num_faces());
-    });
+    };
+    auto worker = [&] {
+      while (!tbb::is_current_task_group_canceling()) {
+        int c = -1;
+        bool begins = false;
+        {
+          const std::lock_guard lock(queue);
+          if (started < count) {
+            c = by_size[started++];
+            begins = true;
+          } else if (!ready.empty()) {
+            // The costliest, the first chart among equals.
+            auto costliest = std::min_element(ready.begin(), ready.end(), [](const auto& x, const auto& y) {
+              return x.first > y.first || (x.first == y.first && x.second < y.second);
+            });
+            c = costliest->second;
+            ready.erase(costliest);
+          }
+        }
+        if (c < 0) return;
+        const Clock::time_point step_start = Clock::now();
+        try {
+          if (begins) {
+            unfolded[c].number = requests[c].number;
+            unfolded[c].component = requests[c].component;
+            begin_chart(c);
+          } else {
+            finish_chart(c);
+          }
+        } catch (const CancelledError&) {
+          throw;
+        } catch (const Error& e) {
+          unfolded[c].failure = e.what();  // for the caller to decide about; the chart is not continued
+        }
+        unfolded[c].seconds += seconds_since(step_start);
+      }
+    };
+    tbb::task_group workers;
+    for (int w = 0; w < std::min(count, tbb::this_task_arena::max_concurrency()); ++w) workers.run(worker);
+    workers.wait();
     return unfolded;
   };
   std::vector<UnfoldedChart> unfolded;
