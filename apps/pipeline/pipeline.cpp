@@ -1,19 +1,12 @@
 #include "apps/pipeline/pipeline.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <mutex>
-#include <numeric>
 #include <optional>
-
-#include <tbb/task_arena.h>
-#include <tbb/task_group.h>
 
 #include "apps/pipeline/builtin.hpp"
 #include "apps/pipeline/chart_budget.hpp"
@@ -23,6 +16,8 @@
 #include "apps/pipeline/obj_attributes.hpp"
 #include "apps/pipeline/restore_faces.hpp"
 #include "apps/pipeline/run_seeds.hpp"
+#include "apps/pipeline/unfold_charts.hpp"
+#include "apps/pipeline/wall_clock.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
@@ -37,12 +32,6 @@
 
 namespace fa {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // The `quality` section: which stretch metrics to summarize, and the image-based error.
 struct QualityOptions {
@@ -182,103 +171,8 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
   // Parameterize every chart; each has its own seed, and results go to fixed slots, so the
   // outcome does not depend on the number of threads.
   start = Clock::now();
-  // Unfolds a batch of charts in parallel, reporting `stage` by faces done; a failure is recorded
-  // in its chart's slot for the caller to decide about.
   auto unfold_batch = [&](const std::vector<UnfoldRequest>& requests, std::string_view stage) {
-    const int count = static_cast<int>(requests.size());
-    std::vector<UnfoldedChart> unfolded(count);
-    std::atomic<long long> faces_done{0};
-    long long total_faces = 0;
-    for (const UnfoldRequest& request : requests) total_faces += request.chart->mesh.num_faces();
-    // A chart's own reports (its optimizer's sweeps) are not shown, but passed on as the stage's
-    // fraction so far: a caller's sink hears from a long chart and may cancel it (CancelledError).
-    // By faces, not charts: one large chart is most of the work on a scan.
-    std::atomic<int> charts_done{0};
-    const Clock::time_point batch_start = Clock::now();
-    auto report_faces_done = [&](long long more) {
-      const long long faces = faces_done += more;
-      const double fraction = static_cast<double>(faces) / total_faces;
-      if (!progress.counts_wanted()) {
-        progress.report(stage, fraction);
-        return;
-      }
-      const double seconds = seconds_since(batch_start);
-      const std::string counts = std::to_string(charts_done.load()) + " of " + std::to_string(count) + " charts, " +
-                                 short_count(static_cast<double>(faces)) + " of " +
-                                 short_count(static_cast<double>(total_faces)) + " faces" +
-                                 (faces > 0 && seconds > 0.0 ? ", " + short_count(faces / seconds) + " faces/s" : "");
-      progress.report(stage, fraction, counts);
-    };
-    Progress chart_progress([&](std::string_view, double) { report_faces_done(0); });
-    // Every chart's start first, largest first, each to whichever thread is free; a thread with
-    // no start left takes the rest of the costliest chart started, as the starts tell. Largest
-    // first as a whole left a mesh of a few large charts bound by the one whose start showed it
-    // needs many iterations, begun last (kitten x4's chart 2). A thread that finds neither leaves:
-    // what is left is the rest of the charts being started, each for the thread starting it.
-    std::vector<int> by_size(count);
-    std::iota(by_size.begin(), by_size.end(), 0);
-    std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) {
-      return requests[a].chart->mesh.num_faces() > requests[b].chart->mesh.num_faces();
-    });
-    std::vector<std::unique_ptr<PendingChart>> pending(count);
-    std::mutex queue;
-    int started = 0;                       // of by_size
-    std::vector<std::pair<double, int>> ready;  // (expected cost, chart) of the started charts
-    auto begin_chart = [&](int c) {
-      const UnfoldRequest& request = requests[c];
-      const std::string name = path + ": component " + std::to_string(request.component) + ", chart " +
-                               std::to_string(request.number);
-      pending[c] = parameterizer->begin(*request.chart, name, chart_seed(options.seed, request.number), chart_progress);
-      const double cost = pending[c]->expected_cost();
-      const std::lock_guard lock(queue);
-      ready.emplace_back(cost, c);
-    };
-    auto finish_chart = [&](int c) {
-      unfolded[c].uv = pending[c]->finish(chart_progress);
-      pending[c].reset();
-      ++charts_done;
-      report_faces_done(requests[c].chart->mesh.num_faces());
-    };
-    auto worker = [&] {
-      while (!tbb::is_current_task_group_canceling()) {
-        int c = -1;
-        bool begins = false;
-        {
-          const std::lock_guard lock(queue);
-          if (started < count) {
-            c = by_size[started++];
-            begins = true;
-          } else if (!ready.empty()) {
-            // The costliest, the first chart among equals.
-            auto costliest = std::min_element(ready.begin(), ready.end(), [](const auto& x, const auto& y) {
-              return x.first > y.first || (x.first == y.first && x.second < y.second);
-            });
-            c = costliest->second;
-            ready.erase(costliest);
-          }
-        }
-        if (c < 0) return;
-        const Clock::time_point step_start = Clock::now();
-        try {
-          if (begins) {
-            unfolded[c].number = requests[c].number;
-            unfolded[c].component = requests[c].component;
-            begin_chart(c);
-          } else {
-            finish_chart(c);
-          }
-        } catch (const CancelledError&) {
-          throw;
-        } catch (const Error& e) {
-          unfolded[c].failure = e.what();  // for the caller to decide about; the chart is not continued
-        }
-        unfolded[c].seconds += seconds_since(step_start);
-      }
-    };
-    tbb::task_group workers;
-    for (int w = 0; w < std::min(count, tbb::this_task_arena::max_concurrency()); ++w) workers.run(worker);
-    workers.wait();
-    return unfolded;
+    return unfold_charts(requests, *parameterizer, path, options.seed, stage, progress);
   };
   std::vector<UnfoldedChart> unfolded;
   {
