@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <memory>
 #include <mutex>
 #include <numeric>
+#include <utility>
 
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
@@ -54,8 +56,8 @@ std::vector<UnfoldedChart> unfold_charts(const std::vector<UnfoldRequest>& reque
   });
   std::vector<std::unique_ptr<PendingChart>> pending(count);
   std::mutex queue;
-  int started = 0;                       // of by_size
-  std::vector<std::pair<double, int>> ready;  // (expected cost, chart) of the started charts
+  int started = 0;                            // charts of by_size begun
+  std::vector<std::pair<double, int>> ready;  // (expected cost, chart) of the charts begun, not yet taken
   auto begin_chart = [&](int c) {
     const UnfoldRequest& request = requests[c];
     const std::string name = path + ": component " + std::to_string(request.component) + ", chart " +
@@ -103,6 +105,7 @@ std::vector<UnfoldedChart> unfold_charts(const std::vector<UnfoldRequest>& reque
         throw;
       } catch (const Error& e) {
         unfolded[c].failure = e.what();  // for the caller to decide about; the chart is not continued
+        pending[c].reset();
       }
       unfolded[c].seconds += seconds_since(step_start);
     }
