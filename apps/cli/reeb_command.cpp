@@ -3,13 +3,13 @@
 // points by kind and position, arcs with their paths, cuts), DIR/reeb_graph.ply (critical points
 // coloured by kind and the arc paths as edges) and DIR/cuts.ply (the cut cycles).
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "apps/cli/command.hpp"
+#include "apps/pipeline/wall_clock.hpp"
 #include "core/agd.hpp"
 #include "core/atomic_file.hpp"
 #include "core/close_boundaries.hpp"
@@ -86,10 +86,6 @@ nlohmann::json polyline_json(const std::vector<Vec3>& points) {
 }
 
 void run(const ReebCommandOptions& options) {
-  using Clock = std::chrono::steady_clock;
-  const auto seconds_since = [](Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
-  };
   const ValidatedMesh loaded = load_mesh(options.input);
   TrackedMesh tracked = TrackedMesh::from_input(loaded.mesh);
   const std::vector<FilledHole> holes = close_boundaries(tracked);

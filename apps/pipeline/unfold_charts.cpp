@@ -60,6 +60,8 @@ std::vector<UnfoldedChart> unfold_charts(const std::vector<UnfoldRequest>& reque
   std::vector<std::pair<double, int>> ready;  // (expected cost, chart) of the charts begun, not yet taken
   auto begin_chart = [&](int c) {
     const UnfoldRequest& request = requests[c];
+    unfolded[c].number = request.number;
+    unfolded[c].component = request.component;
     const std::string name = path + ": component " + std::to_string(request.component) + ", chart " +
                              std::to_string(request.number);
     pending[c] = parameterizer.begin(*request.chart, name, chart_seed(seed, request.number), chart_progress);
@@ -94,13 +96,10 @@ std::vector<UnfoldedChart> unfold_charts(const std::vector<UnfoldRequest>& reque
       if (c < 0) return;
       const Clock::time_point step_start = Clock::now();
       try {
-        if (begins) {
-          unfolded[c].number = requests[c].number;
-          unfolded[c].component = requests[c].component;
+        if (begins)
           begin_chart(c);
-        } else {
+        else
           finish_chart(c);
-        }
       } catch (const CancelledError&) {
         throw;
       } catch (const Error& e) {

@@ -236,14 +236,11 @@ bool ProjectedNewtonOptimizer::is_large_chart(const UnfoldingDomain& domain) con
 class ProjectedNewtonOptimizer::Pending : public PendingOptimization {
  public:
   Pending(const ProjectedNewtonOptimizer& optimizer, UnfoldingDomain& domain, const StretchMetric& metric,
-          SweepOptions sweeps, bool capped, double initial_energy, double energy)
-      : optimizer_(optimizer), domain_(domain), metric_(metric), sweeps_(sweeps), capped_(capped),
-        initial_energy_(initial_energy), energy_(energy) {}
+          SweepOptions sweeps, int expected_iterations, double initial_energy, double energy)
+      : optimizer_(optimizer), domain_(domain), metric_(metric), sweeps_(sweeps),
+        expected_iterations_(expected_iterations), initial_energy_(initial_energy), energy_(energy) {}
   double expected_cost() const override {
-    // Uncapped, the iterations took 12-46 on dragon x4's charts, 32 on kitten x4's 105k-triangle
-    // chart and 74 on kitten x16's 408k one: counted as 30.
-    const int iterations = capped_ ? sweeps_.max_sweeps : std::min(sweeps_.max_sweeps, 30);
-    return static_cast<double>(domain_.num_chart_triangles) * iterations;
+    return static_cast<double>(domain_.num_chart_triangles) * expected_iterations_;
   }
   OptimizationReport finish(Progress& progress) override {
     OptimizationReport report = optimizer_.iterate(domain_, metric_, sweeps_, energy_, progress);
@@ -256,7 +253,7 @@ class ProjectedNewtonOptimizer::Pending : public PendingOptimization {
   UnfoldingDomain& domain_;
   const StretchMetric& metric_;
   SweepOptions sweeps_;
-  bool capped_;
+  int expected_iterations_;
   double initial_energy_, energy_;
 };
 
@@ -277,7 +274,10 @@ std::unique_ptr<PendingOptimization> ProjectedNewtonOptimizer::begin(UnfoldingDo
                       domain.num_chart_triangles >= large.capped_triangles &&
                       energy <= large.max_start_ratio * prolonged->coarse_optimum;
   if (capped) sweeps.max_sweeps = std::min(sweeps.max_sweeps, large.max_sweeps);
-  return std::make_unique<Pending>(*this, domain, metric, sweeps, capped, initial_energy, energy);
+  // Uncapped, the iterations took 12-46 on dragon x4's charts, 32 on kitten x4's 105k-triangle
+  // chart and 74 on kitten x16's 408k one: counted as 30.
+  const int expected_iterations = capped ? sweeps.max_sweeps : std::min(sweeps.max_sweeps, 30);
+  return std::make_unique<Pending>(*this, domain, metric, sweeps, expected_iterations, initial_energy, energy);
 }
 
 OptimizationReport ProjectedNewtonOptimizer::optimize(UnfoldingDomain& domain, const StretchMetric& metric,
