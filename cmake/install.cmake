@@ -27,4 +27,5 @@ configure_package_config_file(cmake/featureatlasConfig.cmake.in
 write_basic_package_version_file("${PROJECT_BINARY_DIR}/featureatlasConfigVersion.cmake"
                                  COMPATIBILITY SameMinorVersion)
 install(FILES "${PROJECT_BINARY_DIR}/featureatlasConfig.cmake" "${PROJECT_BINARY_DIR}/featureatlasConfigVersion.cmake"
+              cmake/ceres_blas.cmake
         DESTINATION ${FEATUREATLAS_CMAKE_DIR})

@@ -4,6 +4,7 @@ set -euo pipefail
 packages=(build-essential cmake ccache libeigen3-dev libceres-dev libtbb-dev libbenchmark-dev libgtest-dev
           libopenmesh-dev libyaml-cpp-dev libstb-dev libcli11-dev nlohmann-json3-dev libcgal-dev
           libsuitesparse-dev libtinygltf-dev
+          libopenblas0-pthread  # selected as libblas.so.3, CHOLMOD's BLAS (cmake/ceres_blas.cmake)
           clang libclang-rt-14-dev llvm  # the sanitized build and the fuzzers (scripts/sanitize.sh)
           pybind11-dev python3-dev python3-numpy python3-pytest)  # the Python module and its tests
 # snakemake (bench/Snakefile) pulls in ~95 MB of Python packages: only CI, which tests the

@@ -1,9 +1,15 @@
 #include "solvers/optimize/newton_system.hpp"
 
+#include <dlfcn.h>
 #include <gtest/gtest.h>
+#include <link.h>
 
+#include <climits>
+#include <cstdlib>
+#include <string>
 #include <thread>
 
+#include "solvers/optimize/serial_blas.hpp"
 #include "tests/newton_fixtures.hpp"
 
 namespace fa {
@@ -41,6 +47,42 @@ TEST(NewtonSystem, AKeptOrderingSolvesARebuiltPatternAsAFreshOrderingAndTheSimpl
   EXPECT_EQ(kept.orderings(), 1);
   EXPECT_EQ(fresh.orderings(), fresh.analyses());
   EXPECT_EQ(simplicial.orderings(), 0);
+}
+
+// CHOLMOD binds its BLAS calls to the first library in the process that defines them. Debian's
+// Ceres package names ATLAS's libf77blas and libatlas too; unless the build drops them they come
+// first, and the system's choice of libblas.so.3 (update-alternatives) is ignored.
+TEST(NewtonSystem, TheSupernodalFactorizationUsesTheSystemsLibblas) {
+  NewtonProblem problem;
+  NewtonSystem system(supernodal(1.0));
+  bool solved = false;
+  problem.solve(system, solved);
+  ASSERT_TRUE(solved);
+  void* libblas = dlopen("libblas.so.3", RTLD_NOW | RTLD_NOLOAD);
+  if (!libblas) GTEST_SKIP() << "CHOLMOD's BLAS is not a libblas.so.3: " << blas_library();
+  link_map* map = nullptr;
+  ASSERT_EQ(dlinfo(libblas, RTLD_DI_LINKMAP, &map), 0);
+  char resolved[PATH_MAX];
+  ASSERT_NE(realpath(map->l_name, resolved), nullptr);
+  const std::string selected = resolved, in_use = blas_library();
+  dlclose(libblas);
+  auto is_atlas = [](const std::string& path) {
+    return path.find("atlas") != std::string::npos || path.find("libf77blas") != std::string::npos;
+  };
+  if (is_atlas(selected)) GTEST_SKIP() << "the system's BLAS is ATLAS";
+  EXPECT_FALSE(is_atlas(in_use)) << in_use << " takes the calls, not " << selected;
+}
+
+TEST(NewtonSystem, OpenBlasRunsEachCallOfAFactorizationOnItsCallingThread) {
+  using GetThreads = int (*)();
+  auto get_threads = reinterpret_cast<GetThreads>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+  if (!get_threads) GTEST_SKIP() << "the BLAS is not OpenBLAS: " << blas_library();
+  NewtonProblem problem;
+  NewtonSystem system(supernodal(1.0));
+  bool solved = false;
+  problem.solve(system, solved);
+  ASSERT_TRUE(solved);
+  EXPECT_EQ(get_threads(), 1);
 }
 
 TEST(NewtonSystem, EveryOrderingAndRelaxationGivesTheSameStep) {

@@ -163,6 +163,8 @@ TEST_F(UnwrapCli, CeresNeedsTheScaffoldBarrier) {
     const fs::path output = dir_ / "atlas.obj", report = dir_ / "atlas.json";
     const CliRun run = run_cli("unwrap " + std::string(FEATUREATLAS_DATA_DIR) + "/" + mesh + " -o " + output.string() +
                                    " --report " + report.string() + " --quiet" + kNoImageError +
+                                   // one unfolded chart per chart: the packer slices none
+                                   " --set packer.slice_aspect=0" +
                                    " --set parameterizer.metric=" + metric + " --set parameterizer.optimizer=" + optimizer,
                                dir_);
     EXPECT_EQ(run.exit_code, 0) << run.stderr_text;

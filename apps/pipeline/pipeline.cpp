@@ -27,6 +27,7 @@
 #include "metrics/seam_length.hpp"
 #include "segmenters/segmenter.hpp"
 #include "solvers/pack/chart_slicing.hpp"
+#include "solvers/optimize/serial_blas.hpp"
 #include "solvers/pack/packer.hpp"
 #include "solvers/unfold/parameterizer.hpp"
 
@@ -324,6 +325,7 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
   report["plugins"] = {{"segmenter", segmenter->name()}, {"parameterizer", parameterizer->name()},
                        {"packer", packer->name()}};
   report["version"] = FEATUREATLAS_VERSION;
+  report["blas"] = blas_library();
   atlas.report = std::move(report);
   return atlas;
 }

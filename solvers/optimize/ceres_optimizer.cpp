@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "core/topology.hpp"
+#include "solvers/optimize/serial_blas.hpp"
 #include "solvers/unfold/scaffold_barrier.hpp"
 
 namespace fa {
@@ -270,6 +271,7 @@ void least_squares_round(UnfoldingDomain& domain, const UnfoldingObjective& obje
   options.gradient_tolerance = 1e-14;
   options.parameter_tolerance = 1e-12;
   ceres::Solver::Summary summary;
+  make_blas_serial();  // its sparse Cholesky is CHOLMOD's, over the same BLAS
   ceres::Solve(options, &problem, &summary);
   // Ceres keeps the parameters of the best accepted (hence flip-free) iterate.
   for (size_t v = 0; v < domain.uv.size(); ++v) domain.uv[v] = Vec2(parameters[2 * v], parameters[2 * v + 1]);

@@ -1,5 +1,6 @@
 #include "solvers/optimize/newton_system.hpp"
 
+#include "solvers/optimize/serial_blas.hpp"
 #include "solvers/optimize/serial_openmp.hpp"
 #include "solvers/optimize/simplicial_ldlt.hpp"
 
@@ -24,6 +25,7 @@ std::mutex ordering_mutex;
 class SupernodalCholesky {
  public:
   explicit SupernodalCholesky(const NewtonSolveOptions& options) : fill_growth_(options.reorder_fill_growth) {
+    make_blas_serial();
     cholmod_start(&common_);
     common_.print = 0;  // failures are reported to the caller, not printed
     common_.supernodal = CHOLMOD_SUPERNODAL;
