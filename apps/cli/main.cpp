@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
 
   CLI::App app{"featureatlas: texture atlases for triangle meshes by feature-based segmentation\n"
                "(Zhang, Mischaikow & Turk, ACM TOG 2005)."};
-  app.set_version_flag("--version", std::string("featureatlas ") + FEATUREATLAS_VERSION + " (BLAS: " + fa::blas_library() + ")");
+  app.set_version_flag("--version", std::string("featureatlas ") + FEATUREATLAS_VERSION + " (BLAS: " +
+                                        fa::blas_library() + ")");
   app.require_subcommand(1);
   app.fallthrough();
   app.add_option("--threads", global_options().threads, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);

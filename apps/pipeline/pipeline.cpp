@@ -26,8 +26,8 @@
 #include "metrics/atlas_stats.hpp"
 #include "metrics/seam_length.hpp"
 #include "segmenters/segmenter.hpp"
-#include "solvers/pack/chart_slicing.hpp"
 #include "solvers/optimize/serial_blas.hpp"
+#include "solvers/pack/chart_slicing.hpp"
 #include "solvers/pack/packer.hpp"
 #include "solvers/unfold/parameterizer.hpp"
 
