@@ -3,8 +3,9 @@
 # prefers ATLAS to the generic names. Linked ahead of libblas.so.3, ATLAS then takes CHOLMOD's BLAS
 # calls whatever BLAS the system selects with update-alternatives. Found and linked by the generic
 # names instead, CHOLMOD, Ceres and featureatlas all get libblas.so.3 and liblapack.so.3: OpenBLAS
-# where it is installed (scripts/deps.sh installs it), whose kernels factor a large chart markedly
-# faster than ATLAS's generic build (solvers/optimize/serial_blas.hpp, bench/RESULTS.md "OpenBLAS").
+# where it is installed (scripts/deps.sh installs it), whose kernels factor large charts faster than
+# ATLAS's generic build: whole unwraps of 70k-425k faces 5-14 % faster (bench/RESULTS.md "OpenBLAS";
+# solvers/optimize/serial_blas.hpp).
 # Use: featureatlas_blas_before_ceres(), find Ceres, featureatlas_blas_after_ceres().
 macro(featureatlas_blas_before_ceres)
   if(DEFINED BLA_VENDOR)

@@ -45,11 +45,11 @@ class ScaffoldParameterizer : public Parameterizer {
   //! The same, also returning what the optimizer did.
   ChartUV parameterize(const Chart& chart, const std::string& chart_name, std::uint64_t seed, Progress& progress,
                        OptimizationReport& report) const;
-  //! The configured starting map of `chart`, and in `used` the initializer that produced it
-  //! (differs from the configured one where that one fell back on Floater's map).
   //! The initial map, the scaffold and the optimizer's start (Optimizer::begin).
   std::unique_ptr<PendingChart> begin(const Chart& chart, const std::string& chart_name, std::uint64_t seed,
                                       Progress& progress) const override;
+  //! The configured starting map of `chart`, and in `used` the initializer that produced it
+  //! (differs from the configured one where that one fell back on Floater's map).
   std::vector<Vec2> initial_map(const Chart& chart, const std::string& chart_name, std::string& used) const;
 
  private:
