@@ -18,6 +18,7 @@ segmenter:
   smoothing_rounds: 2     # t1/t2 shortening of the separating cycle (Fig. 7), twice
   alpha: 1.1              # Reeb graph filter (eq. 8) for genus reduction
   baseball: true          # spheres get the baseball decomposition
+  join_filled_sides: true # a flat region whose one side is mostly filler: one chart (not in the paper)
   min_component_faces: 64 # smaller components have no features: charted along creases (not in the paper)
   small_components: creases  # creases | disk-cut (docs/unfolding.md, "Small components")
   crease_degrees: 40      # dihedral angle of a crease

@@ -39,6 +39,7 @@ FeatureSegmenterOptions FeatureSegmenterOptions::read(OptionReader& reader) {
   reader.read("recut_features", features.recut_features);
   reader.read("alpha", options.alpha);
   reader.read("baseball", options.patches.baseball);
+  reader.read("join_filled_sides", options.patches.join_filled_sides);
   reader.read("min_component_faces", options.min_component_faces);
   reader.read_choice("small_components", options.small_components,
                      {{"creases", FeatureSegmenterOptions::SmallComponents::Creases},

@@ -59,7 +59,7 @@ struct FeatureSegmenterOptions {
 
   //! Reads the YAML `segmenter` section: feature_threshold, bands, gaussian_passes, epsilon,
   //! smoothing_rounds, min_jump, first_peak, max_feature_area, min_feature_area, min_faces, max_features,
-  //! min_piece_samples, recut_features, alpha, baseball, min_component_faces, small_components
+  //! min_piece_samples, recut_features, alpha, baseball, join_filled_sides, min_component_faces, small_components
   //! (creases | disk-cut), crease_degrees, cone_degrees, developable_degrees, small_region_share,
   //! merge_cone_degrees, man_made_charts
   //! (split | creases | paper), man_made_max_stretch, man_made_flat_share, man_made_sharp_share,

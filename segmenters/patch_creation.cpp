@@ -28,21 +28,53 @@ void add_disk_charts(TrackedMesh part, const std::string& profile, int region, P
   for (TrackedMesh& disk : disks) charts.push_back(make_chart(std::move(disk), profile, region));
 }
 
+// The input faces of both sides of a flat ellipsoid, as one disk, when one side is mostly filler
+// (more filler area than input area): the region is then an open dome or dish closed over its rim,
+// whose filled side would become a ring of input faces around the filler, a chart that packs
+// around an empty hole. Along the rim the flat ellipsoid's two halves are the input and the
+// filler, and the filler needs no chart. Empty when no side is mostly filler or the input faces
+// are not a disk.
+std::vector<int> input_faces_of_filled_side(const TrackedMesh& surface, const std::vector<std::vector<int>>& sides) {
+  if (sides.size() != 2) return {};
+  bool mostly_filler = false;
+  for (const std::vector<int>& side : sides) {
+    double input = 0.0, filler = 0.0;
+    for (int f : side) (surface.is_filler(f) ? filler : input) += face_area(surface.mesh, f);
+    mostly_filler = mostly_filler || filler > input;
+  }
+  if (!mostly_filler) return {};
+  std::vector<int> input;
+  for (int f = 0; f < surface.mesh.num_faces(); ++f)
+    if (!surface.is_filler(f)) input.push_back(f);
+  if (input.empty() || !is_topological_disk(extract_tracked_submesh(surface, input).mesh)) return {};
+  return input;
+}
+
 // The geodesic Voronoi regions of two sites (vertex sets: the flat ellipsoid's two extreme points,
-// the baseball's two C-curves), grown as disks from a face at each anchor vertex. False, with
-// nothing added, when a site is empty or the anchors share their face (no split to make).
+// the baseball's two C-curves), grown as disks from a face at each anchor vertex; with
+// `join_filled_side`, the input faces alone where one region is mostly filler
+// (input_faces_of_filled_side). False, with nothing added, when a site is empty or the anchors
+// share their face (no split to make).
 bool add_voronoi_charts(const TrackedMesh& surface, const Topology& topology, const GeodesicSolver& solver,
                         const std::array<std::vector<int>, 2>& sites, const std::array<int, 2>& anchors,
-                        const std::string& profile, int region, PatchCreationReport& report,
+                        const std::string& profile, int region, bool join_filled_side, PatchCreationReport& report,
                         std::vector<Chart>& charts) {
   if (sites[0].empty() || sites[1].empty()) return false;
   const std::vector<int> seeds{topology.vertex_faces.row(anchors[0])[0], topology.vertex_faces.row(anchors[1])[0]};
   if (seeds[0] == seeds[1]) return false;
   const std::vector<std::vector<double>> distances{solver.distances(sites[0]), solver.distances(sites[1])};
   const DiskRegions regions = grow_disk_regions(surface.mesh, topology, seeds, distances);
-  if (regions.extra_regions > 0) ++report.repairs, report.extra_charts += regions.extra_regions;
   std::vector<std::vector<int>> faces(regions.count);
   for (int f = 0; f < surface.mesh.num_faces(); ++f) faces[regions.face_region[f]].push_back(f);
+  if (join_filled_side) {
+    std::vector<int> input = input_faces_of_filled_side(surface, faces);
+    if (!input.empty()) {
+      ++report.filled_sides_joined;
+      charts.push_back(make_chart(extract_tracked_submesh(surface, input), profile, region));
+      return true;
+    }
+  }
+  if (regions.extra_regions > 0) ++report.repairs, report.extra_charts += regions.extra_regions;
   for (const std::vector<int>& list : faces)
     if (!list.empty()) add_disk_charts(extract_tracked_submesh(surface, list), profile, region, report, charts);
   return true;
@@ -59,7 +91,7 @@ int farthest_vertex(const std::vector<double>& distance) {
 
 nlohmann::json PatchCreationReport::to_json() const {
   return {{"linear", linear},     {"flat", flat},       {"sphere", sphere}, {"curved_cylinders", curved_cylinders},
-          {"repairs", repairs}, {"extra_charts", extra_charts}};
+          {"repairs", repairs}, {"extra_charts", extra_charts}, {"filled_sides_joined", filled_sides_joined}};
 }
 
 int farthest_ray_exit(const Mesh& mesh, const Vec3& origin, const Vec3& direction) {
@@ -166,7 +198,7 @@ std::vector<Chart> create_patches(const FeatureRegion& region, int region_id, co
   if (profile == ShapeProfile::Flat) {
     const int x1 = antipodal[0], x2 = antipodal[1];
     if (add_voronoi_charts(surface, topology, *solver, {std::vector<int>{x1}, std::vector<int>{x2}}, {x1, x2}, "flat",
-                           region_id, report, charts)) {
+                           region_id, options.join_filled_sides, report, charts)) {
       ++report.flat;
       return charts;
     }
@@ -186,7 +218,7 @@ std::vector<Chart> create_patches(const FeatureRegion& region, int region_id, co
       return curve;
     };
     if (add_voronoi_charts(surface, topology, *solver, {c_curve(x1, y1, x2), c_curve(z1, y2, z2)}, {y1, y2}, "sphere",
-                           region_id, report, charts)) {
+                           region_id, false, report, charts)) {
       ++report.sphere;
       return charts;
     }

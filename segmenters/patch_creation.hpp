@@ -23,6 +23,10 @@ struct PatchCreationOptions {
   //! Spheres get the baseball decomposition; false treats them as flat ellipsoids (two
   //! hemispheres), the alternative the paper rejects for its stretch.
   bool baseball = true;
+  //! A flat region with a side that is mostly filler (an open dome or dish, closed over its rim)
+  //! becomes one chart of its input faces, when they are a disk, instead of a half and a ring
+  //! around the filler (option `join_filled_sides`; not in the paper).
+  bool join_filled_sides = true;
   GeodesicBackend backend = GeodesicBackend::FastMarching;  //!< for q and the Voronoi regions
 };
 
@@ -34,6 +38,9 @@ struct PatchCreationReport {
                              //!< antipodal point missing)
   int repairs = 0;           //!< constructions that did not give the expected disks and were split
   int extra_charts = 0;      //!< charts added by those repairs
+  //! flat regions whose filled side (more filler than input area: an open dome or dish closed
+  //! over its rim) became one chart of their input faces instead of two halves
+  int filled_sides_joined = 0;
   nlohmann::json to_json() const;
 };
 

@@ -3,10 +3,12 @@
 #include <cmath>
 
 #include "core/agd.hpp"
+#include "core/close_boundaries.hpp"
 #include "core/covariance.hpp"
 #include "core/shapes.hpp"
 #include "core/shapes_revolution.hpp"
 #include "core/topology.hpp"
+#include "core/tracked_submesh.hpp"
 #include "segmenters/patch_creation.hpp"
 
 namespace fa {
@@ -58,6 +60,7 @@ TEST(PatchCreation, FlattenedEllipsoidIsTwoFlatPatches) {
   ASSERT_EQ(charts.size(), 2u);
   EXPECT_EQ(report.flat, 1);
   EXPECT_EQ(report.repairs, 0);
+  EXPECT_EQ(report.filled_sides_joined, 0);
   // One patch is the top (z > 0) and one the bottom, split along the rim.
   for (const Chart& chart : charts) {
     EXPECT_EQ(chart.profile, "flat");
@@ -67,6 +70,64 @@ TEST(PatchCreation, FlattenedEllipsoidIsTwoFlatPatches) {
   }
   const double a0 = surface_area(charts[0].mesh), a1 = surface_area(charts[1].mesh);
   EXPECT_NEAR(a0 / a1, 1.0, 0.1);
+}
+
+// The faces of `mesh` whose centroid lies above z = `height`, closed over their rim by filler faces,
+// as a feature region.
+FeatureRegion filled_top(const Mesh& mesh, double height) {
+  const TrackedMesh whole = TrackedMesh::from_input(mesh);
+  std::vector<int> top;
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    double z = 0.0;
+    for (int v : mesh.faces[f]) z += mesh.positions[v].z() / 3.0;
+    if (z > height) top.push_back(f);
+  }
+  FeatureRegion region;
+  region.surface = extract_tracked_submesh(whole, top);
+  EXPECT_EQ(close_boundaries(region.surface).size(), 1u);
+  region.agd = average_geodesic_distance(region.surface.mesh);
+  return region;
+}
+
+TEST(PatchCreation, DomeClosedOverItsRimIsOneChartOfItsInputFaces) {
+  // An open hemisphere closed by a flat filler disk is a flat ellipsoid whose lower side is the
+  // filler (π against 2π of input area): the Voronoi split would make a ring around the filler.
+  const FeatureRegion region = filled_top(shapes::uv_sphere(32, 48), 0.0);
+  PatchCreationReport report;
+  const std::vector<Chart> charts = create_patches(region, 3, {}, report);
+  EXPECT_EQ(report.flat, 1);
+  EXPECT_EQ(report.filled_sides_joined, 1);
+  ASSERT_EQ(charts.size(), 1u);
+  EXPECT_TRUE(is_topological_disk(charts[0].mesh));
+  EXPECT_EQ(charts[0].num_input_faces(), region.surface.num_input_faces());
+  EXPECT_EQ(charts[0].mesh.num_faces(), charts[0].num_input_faces());  // no filler left
+
+  PatchCreationOptions halves;
+  halves.join_filled_sides = false;
+  PatchCreationReport halves_report;
+  EXPECT_EQ(create_patches(region, 3, halves, halves_report).size(), 2u);
+  EXPECT_EQ(halves_report.filled_sides_joined, 0);
+}
+
+TEST(PatchCreation, FlatShapeWithASmallFilledHoleKeepsBothHalves) {
+  // A flattened ellipsoid with a small cap cut off at one rim point: the filler is a sliver of
+  // one half, so the halves stay (and the filler stays in its half, closing it).
+  Mesh lying = shapes::ellipsoid(2, 2, 0.5, 4);
+  for (Vec3& p : lying.positions) p = Vec3(p.z(), p.y(), p.x());  // the rim's far point up
+  const FeatureRegion region = filled_top(lying, -1.85);
+  PatchCreationReport report;
+  const std::vector<Chart> charts = create_patches(region, 3, {}, report);
+  EXPECT_EQ(report.flat, 1);
+  EXPECT_EQ(report.filled_sides_joined, 0);
+  ASSERT_EQ(charts.size(), 2u);
+  int input = 0, filler = 0;
+  for (const Chart& chart : charts) {
+    EXPECT_TRUE(is_topological_disk(chart.mesh));
+    input += chart.num_input_faces();
+    filler += chart.mesh.num_faces() - chart.num_input_faces();
+  }
+  EXPECT_EQ(input, region.surface.num_input_faces());
+  EXPECT_EQ(filler, region.surface.mesh.num_faces() - region.surface.num_input_faces());
 }
 
 TEST(PatchCreation, SphereIsTwoBaseballPatchesOfNearlyEqualArea) {
