@@ -104,6 +104,13 @@ struct LargeChartOptions {
   //! against 0.0120, after 5 fine iterations 0.0149 against 0.0100; kitten x4's 73k one 0.0123
   //! against 0.0113, what the full iterations reach), for about the same coarse time.
   bool nested_levels = false;
+  //! The relative tolerance of the iterations on such a chart, where above the optimizer's own
+  //! (option `large_chart_tolerance`, default 3e-3; 0: the optimizer's). Each of a large chart's
+  //! last iterations costs what a small chart's whole unfolding does for a decrease of 0.1-0.3 %:
+  //! at 3e-3 the parameterize stage of kitten_106k, nefertiti_70k and bunny_stanford_original takes
+  //! 11-26 % less time, GL mean +0.8 %, +1.2 % and +0.3 %, image RMS within 1.8 %; at 1e-2
+  //! nefertiti_70k's image RMS rose 2.9 % (bench/RESULTS.md, "Large charts' tolerance").
+  double tolerance = 3e-3;
 };
 
 struct CoarseToFineOptions {

@@ -70,6 +70,7 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   options.read("large_chart_outlier_rounds", coarse_to_fine.large.outlier_rounds);
   options.read("large_chart_start_ratio", coarse_to_fine.large.max_start_ratio);
   options.read("large_chart_nested_levels", coarse_to_fine.large.nested_levels);
+  options.read("large_chart_tolerance", coarse_to_fine.large.tolerance);
   if (!(coarse_to_fine.large.max_start_ratio >= 1.0))
     throw ConfigError(options.where() + ": large_chart_start_ratio must be >= 1");
   if (coarse_to_fine.large.min_triangles < 0) throw ConfigError(options.where() + ": large_chart_triangles must be >= 0");
@@ -274,6 +275,7 @@ std::unique_ptr<PendingOptimization> ProjectedNewtonOptimizer::begin(UnfoldingDo
                       domain.num_chart_triangles >= large.capped_triangles &&
                       energy <= large.max_start_ratio * prolonged->coarse_optimum;
   if (capped) sweeps.max_sweeps = std::min(sweeps.max_sweeps, large.max_sweeps);
+  if (is_large_chart(domain)) sweeps.tolerance = std::max(sweeps.tolerance, large.tolerance);
   // Uncapped, the iterations took 12-46 on dragon x4's charts, 32 on kitten x4's 105k-triangle
   // chart and 74 on kitten x16's 408k one: counted as 30.
   const int expected_iterations = capped ? sweeps.max_sweeps : std::min(sweeps.max_sweeps, 30);
