@@ -440,7 +440,8 @@ TEST(CoarseToFine, UnknownCoarseLevelIsAConfigError) {
                    YAML::Load("{name: projected-newton, prolongation: barycentric}"), "optimizer"),
                ConfigError);
   for (const char* bad : {"large_chart_triangles: -1", "large_chart_sweeps: -2", "large_chart_outlier_rounds: -1",
-                          "large_chart_start_ratio: 0.5", "large_chart_capped_triangles: -1"})
+                          "large_chart_start_ratio: 0.5", "large_chart_capped_triangles: -1",
+                          "large_chart_tolerance: -1"})
     EXPECT_THROW(OptimizerRegistry::instance().create(
                      YAML::Load(std::string("{name: projected-newton, ") + bad + "}"), "optimizer"),
                  ConfigError)

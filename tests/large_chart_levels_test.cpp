@@ -76,5 +76,47 @@ TEST(LargeChartLevels, TheStartSaysWhatTheIterationsCost) {
   }
 }
 
+// LargeChartOptions::tolerance: a large chart's iterations stop at the looser tolerance, a smaller
+// chart's and a large chart's coarse level's at the optimizer's.
+TEST(LargeChartLevels, TheLargeChartsToleranceStopsTheFineIterationsOnly) {
+  const Chart chart = finger(60, 80, 2.0);
+  const UnfoldingDomain start =
+      make_unfolding_domain(chart, floater_parameterization(chart.mesh, "finger"), ScaffoldOptions{}, "finger");
+  const std::unique_ptr<StretchMetric> metric = green_lagrange();
+  Progress quiet;
+  auto unfold = [&](ProjectedNewtonOptions options, double tolerance, OptimizationReport* report = nullptr) {
+    options.coarse_to_fine.large.tolerance = tolerance;
+    UnfoldingDomain domain = start;
+    const OptimizationReport result = ProjectedNewtonOptimizer(options).optimize(domain, *metric, 1, quiet);
+    EXPECT_TRUE(domain_is_embedded(domain));
+    if (report) *report = result;
+    return domain.uv;
+  };
+  // Uncapped: the looser tolerance ends the iterations sooner, a little higher.
+  ProjectedNewtonOptions uncapped = large_chart_options(400, false);
+  uncapped.coarse_to_fine.large.capped_triangles = start.num_chart_triangles + 1;
+  OptimizationReport tight, loose;
+  unfold(uncapped, 0.0, &tight);
+  unfold(uncapped, 3e-2, &loose);
+  EXPECT_LT(loose.sweeps, tight.sweeps);
+  EXPECT_GE(loose.final_energy, tight.final_energy);
+  EXPECT_LT(loose.final_energy, 1.5 * tight.final_energy);
+
+  // A chart below the large size does not see it.
+  ProjectedNewtonOptions small = uncapped;
+  small.coarse_to_fine.large.min_triangles = start.num_chart_triangles + 1;
+  EXPECT_EQ(unfold(small, 0.0), unfold(small, 3e-2));
+
+  // Nor does a coarse level that is a large chart itself (and not capped): with no fine iterations
+  // left, the map is the coarse optimum carried over, the same for any large-chart tolerance.
+  const std::optional<CoarseLevel> coarse = make_coarse_level(start, uncapped.coarse_to_fine);
+  ASSERT_TRUE(coarse.has_value());
+  ProjectedNewtonOptions nested = large_chart_options(400, false);
+  nested.coarse_to_fine.large.min_triangles = coarse->domain.num_chart_triangles;
+  nested.coarse_to_fine.large.capped_triangles = coarse->domain.num_chart_triangles + 1;
+  nested.coarse_to_fine.large.max_sweeps = 0;
+  EXPECT_EQ(unfold(nested, 0.0), unfold(nested, 3e-2));
+}
+
 }  // namespace
 }  // namespace fa

@@ -75,6 +75,8 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
     throw ConfigError(options.where() + ": large_chart_start_ratio must be >= 1");
   if (coarse_to_fine.large.min_triangles < 0) throw ConfigError(options.where() + ": large_chart_triangles must be >= 0");
   if (coarse_to_fine.large.max_sweeps < 0) throw ConfigError(options.where() + ": large_chart_sweeps must be >= 0");
+  if (!(coarse_to_fine.large.tolerance >= 0.0))
+    throw ConfigError(options.where() + ": large_chart_tolerance must be >= 0");
   if (coarse_to_fine.large.capped_triangles < 0)
     throw ConfigError(options.where() + ": large_chart_capped_triangles must be >= 0");
   if (coarse_to_fine.large.outlier_rounds < 0)
@@ -172,6 +174,11 @@ std::optional<ProjectedNewtonOptimizer::CoarseStart> ProjectedNewtonOptimizer::s
   ProjectedNewtonOptions coarse_options = options_;
   if (is_large_chart(domain) && !is_large_chart(coarse->domain) && !options_.coarse_to_fine.large.nested_levels)
     coarse_options.coarse_to_fine.min_triangles = 0;
+  // A coarse level that is a large chart itself (40k triangles under kitten x16's 408k chart) keeps
+  // the optimizer's tolerance: its optimum is the fine level's start, and stopped at the large
+  // charts' looser one it left that chart's start outside the cap's guard (25 full iterations,
+  // 89 s, where it had taken 5).
+  coarse_options.coarse_to_fine.large.tolerance = 0.0;
   const double coarse_optimum =
       ProjectedNewtonOptimizer(coarse_options).optimize(coarse->domain, metric, seed, coarse_progress).final_energy;
   const std::vector<Vec2> initial = domain.uv;
