@@ -28,13 +28,12 @@ void add_disk_charts(TrackedMesh part, const std::string& profile, int region, P
   for (TrackedMesh& disk : disks) charts.push_back(make_chart(std::move(disk), profile, region));
 }
 
-// The input faces of both sides of a flat ellipsoid, as one disk, when one side is mostly filler
-// (more filler area than input area): the region is then an open dome or dish closed over its rim,
-// whose filled side would become a ring of input faces around the filler, a chart that packs
-// around an empty hole. Along the rim the flat ellipsoid's two halves are the input and the
-// filler, and the filler needs no chart. Empty when no side is mostly filler or the input faces
-// are not a disk.
-std::vector<int> input_faces_of_filled_side(const TrackedMesh& surface, const std::vector<std::vector<int>>& sides) {
+// All input faces of a flat region split into `sides`, when one side is mostly filler (more filler
+// area than input area) and the input faces are a disk; otherwise empty. Such a region is an open
+// dome or dish closed over its rim, whose filled side would become a ring of input faces around
+// the filler, a chart that packs around an empty hole. Along the rim the flat ellipsoid's two
+// halves are the input and the filler, and the filler needs no chart.
+std::vector<int> joined_input_faces(const TrackedMesh& surface, const std::vector<std::vector<int>>& sides) {
   if (sides.size() != 2) return {};
   bool mostly_filler = false;
   for (const std::vector<int>& side : sides) {
@@ -53,7 +52,7 @@ std::vector<int> input_faces_of_filled_side(const TrackedMesh& surface, const st
 // The geodesic Voronoi regions of two sites (vertex sets: the flat ellipsoid's two extreme points,
 // the baseball's two C-curves), grown as disks from a face at each anchor vertex; with
 // `join_filled_side`, the input faces alone where one region is mostly filler
-// (input_faces_of_filled_side). False, with nothing added, when a site is empty or the anchors
+// (joined_input_faces). False, with nothing added, when a site is empty or the anchors
 // share their face (no split to make).
 bool add_voronoi_charts(const TrackedMesh& surface, const Topology& topology, const GeodesicSolver& solver,
                         const std::array<std::vector<int>, 2>& sites, const std::array<int, 2>& anchors,
@@ -67,7 +66,7 @@ bool add_voronoi_charts(const TrackedMesh& surface, const Topology& topology, co
   std::vector<std::vector<int>> faces(regions.count);
   for (int f = 0; f < surface.mesh.num_faces(); ++f) faces[regions.face_region[f]].push_back(f);
   if (join_filled_side) {
-    std::vector<int> input = input_faces_of_filled_side(surface, faces);
+    std::vector<int> input = joined_input_faces(surface, faces);
     if (!input.empty()) {
       ++report.filled_sides_joined;
       charts.push_back(make_chart(extract_tracked_submesh(surface, input), profile, region));

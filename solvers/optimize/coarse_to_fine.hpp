@@ -105,11 +105,11 @@ struct LargeChartOptions {
   //! against 0.0113, what the full iterations reach), for about the same coarse time.
   bool nested_levels = false;
   //! The relative tolerance of the iterations on such a chart, where above the optimizer's own
-  //! (option `large_chart_tolerance`, default 3e-3; 0: the optimizer's). Each of a large chart's
-  //! last iterations costs what a small chart's whole unfolding does for a decrease of 0.1-0.3 %:
-  //! at 3e-3 the parameterize stage of kitten_106k, nefertiti_70k and bunny_stanford_original takes
-  //! 11-26 % less time, GL mean +0.8 %, +1.2 % and +0.3 %, image RMS within 1.8 %; at 1e-2
-  //! nefertiti_70k's image RMS rose 2.9 % (bench/RESULTS.md, "Large charts' tolerance").
+  //! (option `large_chart_tolerance`, default 3e-3; 0: the optimizer's). A large chart's last
+  //! iterations lower its energy by 0.1-0.3 % each, at the price of a whole small chart each: at
+  //! 3e-3 kitten_106k and nefertiti_70k take 14 % and 19 % less wall time, GL mean +0.8 % and
+  //! +1.2 %, image RMS within 1.8 %; at 1e-2 nefertiti_70k's image RMS rose 2.9 % (bench/RESULTS.md,
+  //! "Large charts' tolerance"). A large chart's coarse level keeps the optimizer's tolerance.
   double tolerance = 3e-3;
 };
 
