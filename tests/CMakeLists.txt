@@ -3,7 +3,7 @@ include(GoogleTest)
 # Suites that take more than a few seconds in a Release build (the shared meshes, whole atlases of
 # the bunny, the workflow tools): every other suite is labelled `quick`.
 set(slow_suites agd_test decimated_proxy_test degenerate_charts_test feature_segmenter_meshes_test featureatlas_api_test
-    genus_reduction_test grid_packer_test projected_newton_test reeb_graph_test restore_faces_test
+    genus_reduction_test grid_packer_test large_chart_levels_test projected_newton_test reeb_graph_test restore_faces_test
     scaffold_contact_test shared_meshes_test snakemake_workflow_test stop_cli_test unfolding_shared_test
     seam_straightening_test unfolding_test unwrap_cli_test)
 # Suites with multi-threaded tests (label `threads`): results for one and two threads, calls on
