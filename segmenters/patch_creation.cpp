@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "core/covariance.hpp"
 #include "core/cut_mesh.hpp"
@@ -28,25 +29,27 @@ void add_disk_charts(TrackedMesh part, const std::string& profile, int region, P
   for (TrackedMesh& disk : disks) charts.push_back(make_chart(std::move(disk), profile, region));
 }
 
-// All input faces of a flat region split into `sides`, when one side is mostly filler (more filler
-// area than input area) and the input faces are a disk; otherwise empty. Such a region is an open
-// dome or dish closed over its rim, whose filled side would become a ring of input faces around
-// the filler, a chart that packs around an empty hole. Along the rim the flat ellipsoid's two
-// halves are the input and the filler, and the filler needs no chart.
-std::vector<int> joined_input_faces(const TrackedMesh& surface, const std::vector<std::vector<int>>& sides) {
-  if (sides.size() != 2) return {};
+// The input faces of a flat region split into `sides`, as one piece, when one side is mostly filler
+// (more filler area than input area) and the input faces are a disk; otherwise nothing. Such a
+// region is an open dome or dish closed over its rim, whose filled side would become a ring of
+// input faces around the filler, a chart that packs around an empty hole. Along the rim the flat
+// ellipsoid's two halves are the input and the filler, and the filler needs no chart.
+std::optional<TrackedMesh> joined_input_faces(const TrackedMesh& surface, const std::vector<std::vector<int>>& sides) {
+  if (sides.size() != 2) return std::nullopt;
   bool mostly_filler = false;
   for (const std::vector<int>& side : sides) {
     double input = 0.0, filler = 0.0;
     for (int f : side) (surface.is_filler(f) ? filler : input) += face_area(surface.mesh, f);
     mostly_filler = mostly_filler || filler > input;
   }
-  if (!mostly_filler) return {};
+  if (!mostly_filler) return std::nullopt;
   std::vector<int> input;
   for (int f = 0; f < surface.mesh.num_faces(); ++f)
     if (!surface.is_filler(f)) input.push_back(f);
-  if (input.empty() || !is_topological_disk(extract_tracked_submesh(surface, input).mesh)) return {};
-  return input;
+  if (input.empty()) return std::nullopt;
+  TrackedMesh joined = extract_tracked_submesh(surface, input);
+  if (!is_topological_disk(joined.mesh)) return std::nullopt;
+  return joined;
 }
 
 // The geodesic Voronoi regions of two sites (vertex sets: the flat ellipsoid's two extreme points,
@@ -66,10 +69,9 @@ bool add_voronoi_charts(const TrackedMesh& surface, const Topology& topology, co
   std::vector<std::vector<int>> faces(regions.count);
   for (int f = 0; f < surface.mesh.num_faces(); ++f) faces[regions.face_region[f]].push_back(f);
   if (join_filled_side) {
-    std::vector<int> input = joined_input_faces(surface, faces);
-    if (!input.empty()) {
+    if (std::optional<TrackedMesh> joined = joined_input_faces(surface, faces)) {
       ++report.filled_sides_joined;
-      charts.push_back(make_chart(extract_tracked_submesh(surface, input), profile, region));
+      charts.push_back(make_chart(std::move(*joined), profile, region));
       return true;
     }
   }

@@ -106,8 +106,8 @@ struct LargeChartOptions {
   bool nested_levels = false;
   //! The relative tolerance of the iterations on such a chart, where above the optimizer's own
   //! (option `large_chart_tolerance`, default 3e-3; 0: the optimizer's). A large chart's last
-  //! iterations lower its energy by 0.1-0.3 % each, at the price of a whole small chart each: at
-  //! 3e-3 kitten_106k and nefertiti_70k take 14 % and 19 % less wall time, GL mean +0.8 % and
+  //! iterations lower its energy by 0.1-0.3 % each (kitten_106k's 35k chart, whose start and 24
+  //! iterations take 4.1 s): at 3e-3 kitten_106k and nefertiti_70k take 14 % and 19 % less wall time, GL mean +0.8 % and
   //! +1.2 %, image RMS within 1.8 %; at 1e-2 nefertiti_70k's image RMS rose 2.9 % (bench/RESULTS.md,
   //! "Large charts' tolerance"). A large chart's coarse level keeps the optimizer's tolerance.
   double tolerance = 3e-3;
