@@ -35,6 +35,8 @@ class Front {
   Vertex& operator[](int v) { return vertices_[v]; }
   bool accepted(int v) const { return vertices_[v].slot == kAccepted; }
   bool empty() const { return heap_.empty(); }
+  //! The nearest tentative vertex (the front must not be empty).
+  int nearest() const { return heap_.front().second; }
 
   //! Lowers the tentative distance of a vertex that is not accepted.
   void offer(int v, double distance, int origin) {
@@ -280,6 +282,14 @@ void FastMarchingSolver::march(std::span<const int> sources, std::vector<double>
     front.offer(internal_index_[sources[i]], 0.0, static_cast<int>(i));
   while (!front.empty()) {
     const int v = front.accept_nearest();
+    // The march waits on memory, not on arithmetic: the propagations of the vertex most likely
+    // accepted next (the nearest one now) are fetched while this one's are worked through.
+    if (!front.empty()) {
+      const int next = front.nearest();
+      const char* begin = reinterpret_cast<const char*>(propagations_.data() + propagation_offsets_[next]);
+      const char* end = reinterpret_cast<const char*>(propagations_.data() + propagation_offsets_[next + 1]);
+      for (const char* line = begin; line < end; line += 64) __builtin_prefetch(line);
+    }
     const double tv = front[v].distance;
     if (bound && tv >= (*bound)[vertex_order_[v]]) continue;  // another source is nearer: the front stops here
     const int from = front[v].origin;
