@@ -18,6 +18,13 @@ EdgePaths shortest_edge_paths(const Mesh& mesh, const Topology& topology, std::s
   std::vector<char> is_target(options.targets.empty() ? 0 : nv, 0);
   for (int t : options.targets)
     if (t >= 0 && t < nv) is_target[t] = 1;
+  std::vector<char> is_wanted(options.wanted.empty() ? 0 : nv, 0);
+  int wanted_left = 0;
+  for (int w : options.wanted)
+    if (w >= 0 && w < nv && !is_wanted[w]) {
+      is_wanted[w] = 1;
+      ++wanted_left;
+    }
 
   // (distance, vertex) with ties broken by vertex index, so equal-length paths are deterministic.
   using Entry = std::pair<double, int>;
@@ -47,6 +54,7 @@ EdgePaths shortest_edge_paths(const Mesh& mesh, const Topology& topology, std::s
       paths.reached_target = v;
       break;
     }
+    if (!is_wanted.empty() && is_wanted[v] && --wanted_left == 0) break;
     if (!options.terminal_vertices.empty() && options.terminal_vertices[v] && paths.predecessor[v] >= 0) continue;
     const auto neighbors = topology.vertex_neighbors.row(v);
     const auto edges = topology.vertex_edges.row(v);

@@ -24,6 +24,9 @@ struct EdgePathOptions {
   //! Vertices at which to stop: the search ends once the first of them is settled (empty: run
   //! until every reachable vertex is settled).
   std::span<const int> targets;
+  //! Vertices whose paths are wanted, or empty: the search ends once all of them are settled
+  //! (their paths are final then; the distances of vertices not settled yet may be too long).
+  std::span<const int> wanted;
 };
 
 //! Distances from the nearest source and the tree that realises them.

@@ -49,6 +49,18 @@ struct TipOutcome {
   std::array<std::vector<int>, 2> faces;  // [0] the feature (tip side), [1] the rest
 };
 
+// A connected closed surface of manifold edges with chi = 2 is a topological sphere, on which every
+// simple cycle has two connected sides (Jordan), so a tip's rest side need not be grown to know it.
+bool is_sphere(const Mesh& mesh, const Topology& topology) {
+  for (int e = 0; e < topology.num_edges(); ++e)
+    if (topology.edge_faces.row_size(e) != 2) return false;
+  int vertices = 0;
+  for (int v = 0; v < mesh.num_vertices(); ++v) vertices += topology.vertex_faces.row_size(v) > 0;
+  if (vertices - topology.num_edges() + mesh.num_faces() != 2) return false;
+  const std::vector<char> unblocked(topology.num_edges(), 0);
+  return static_cast<int>(grow_faces(topology, 0, unblocked).size()) == mesh.num_faces();
+}
+
 }  // namespace
 
 nlohmann::json FeatureIdentificationReport::to_json() const {
@@ -90,6 +102,8 @@ std::vector<int> shorten_separating_cycle(const Mesh& mesh, const Topology& topo
 
   EdgePathOptions inside;
   inside.allowed_faces = side_flags;
+  const int ends[] = {t1, t2};
+  inside.wanted = ends;
   const EdgePaths from_tip = shortest_edge_paths(mesh, topology, std::vector<int>{tip}, inside);
   const std::vector<int> path1 = extract_edge_path(from_tip, t1);
   const std::vector<int> path2 = extract_edge_path(from_tip, t2);
@@ -183,7 +197,7 @@ namespace {
 // piece into; reads the piece only, so several tips can be examined at once.
 TipOutcome examine_tip(const Mesh& mesh, const Topology& topology, const GeodesicSolver& solver,
                        const std::vector<double>& agd, int tip, double total_area, double whole_area,
-                       const FeatureIdentificationOptions& options) {
+                       bool sphere, const FeatureIdentificationOptions& options) {
   TipOutcome outcome;
   const std::vector<double> distance = solver.distances(std::vector<int>{tip});
   SeparatingCycleSearch search = find_separating_cycle(mesh, topology, agd, distance, tip, options);
@@ -208,7 +222,7 @@ TipOutcome examine_tip(const Mesh& mesh, const Topology& topology, const Geodesi
   }
   for (int f = 0; f < mesh.num_faces(); ++f)
     if (!feature_side[f]) faces[1].push_back(f);
-  if (faces[1].empty() || grow_faces(topology, faces[1][0], gamma_edges).size() != faces[1].size())
+  if (faces[1].empty() || (!sphere && grow_faces(topology, faces[1][0], gamma_edges).size() != faces[1].size()))
     outcome.kind = TipOutcome::Kind::NotSeparating;
   else if (feature_area > options.max_feature_area * total_area)
     outcome.kind = TipOutcome::Kind::TooLarge;
@@ -303,16 +317,20 @@ std::vector<FeatureRegion> identify_features(TrackedMesh surface, const PieceAgd
       continue;
     }
     const double total_area = surface_area(mesh);
+    const bool sphere = is_sphere(mesh, topology);
     bool was_cut = false;
-    // Tips are tried in order until one gives a cut. The first alone (it mostly gives the cut),
-    // then, once one was rejected, as many at once as there are threads; the outcomes are taken in
+    // Tips are tried in order until one gives a cut, as many at once as there are threads: the
+    // search of one body is the only work then, and the examinations beside the first, wasted when
+    // it cuts, cost CPU rather than time (with the sphere rule of examine_tip, dragon_100k's segment
+    // stage took 0.93 times the wall time of examining the first alone). The outcomes are taken in
     // order, so the cut, the counts and the warnings are those of one tip after the other whatever
-    // the thread count, and a batch's examinations after its cut are wasted.
-    const size_t threads = static_cast<size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
-    for (size_t first = 0, batch = 1; first < tips.size() && !was_cut; first += batch, batch = threads) {
+    // the thread count.
+    const size_t batch = static_cast<size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
+    for (size_t first = 0; first < tips.size() && !was_cut; first += batch) {
       std::vector<TipOutcome> outcomes(std::min(batch, tips.size() - first));
       tbb::parallel_for(size_t{0}, outcomes.size(), [&](size_t i) {
-        outcomes[i] = examine_tip(mesh, topology, *solver, agd, tips[first + i], total_area, whole_area, options);
+        outcomes[i] = examine_tip(mesh, topology, *solver, agd, tips[first + i], total_area, whole_area, sphere,
+                                   options);
       });
       for (size_t i = 0; i < outcomes.size() && !was_cut; ++i) {
         const int tip = tips[first + i];

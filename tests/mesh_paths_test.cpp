@@ -85,6 +85,23 @@ TEST(MeshPaths, StopsAtTheFirstTarget) {
   EXPECT_EQ(paths.reached_target, 3);
 }
 
+TEST(MeshPaths, StopsOnceEveryWantedVertexIsSettled) {
+  const Mesh grid = shapes::grid(10, 1, 10.0, 1.0);  // bottom row 0..10, top row 11..21
+  const Topology topo = build_topology(grid);
+  const int source[1] = {0};
+  const EdgePaths full = shortest_edge_paths(grid, topo, source, {});
+  const int wanted[2] = {6, 3};
+  EdgePathOptions options;
+  options.wanted = wanted;
+  const EdgePaths paths = shortest_edge_paths(grid, topo, source, options);
+  EXPECT_EQ(paths.reached_target, -1);
+  for (int v : wanted) {
+    EXPECT_EQ(paths.distance[v], full.distance[v]) << v;
+    EXPECT_EQ(extract_edge_path(paths, v), extract_edge_path(full, v)) << v;
+  }
+  EXPECT_FALSE(std::isfinite(paths.distance[10]));  // beyond the farther wanted vertex: never reached
+}
+
 TEST(MeshPaths, TerminalVerticesAreReachedButNotCrossed) {
   const Mesh grid = shapes::grid(4, 1, 4.0, 1.0);  // bottom row 0..4, top row 5..9
   const Topology topo = build_topology(grid);
