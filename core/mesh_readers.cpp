@@ -8,17 +8,20 @@
 
 namespace fa::io {
 
+bool LineScanner::next(std::string_view& line) {
+  if (start_ > text_.size()) return false;
+  size_t end = text_.find('\n', start_);
+  if (end == std::string_view::npos) end = text_.size();
+  line = text_.substr(start_, end - start_);
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  start_ = end + 1;
+  return true;
+}
+
 std::vector<std::string_view> split_lines(std::string_view text) {
   std::vector<std::string_view> lines;
-  size_t start = 0;
-  while (start <= text.size()) {
-    size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(start, end - start);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    lines.push_back(line);
-    start = end + 1;
-  }
+  LineScanner scanner(text);
+  for (std::string_view line; scanner.next(line);) lines.push_back(line);
   return lines;
 }
 

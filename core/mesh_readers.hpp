@@ -13,7 +13,19 @@
 
 namespace fa::io {
 
-//! Lines of `text` without their '\n' (and '\r'); the last line may be empty.
+//! The lines of `text` one at a time, without their '\n' (and '\r'); the last line may be empty.
+//! For files too large to hold a list of their lines beside them.
+class LineScanner {
+ public:
+  explicit LineScanner(std::string_view text) : text_(text) {}
+  //! The next line into `line`; false once every line was given.
+  bool next(std::string_view& line);
+
+ private:
+  std::string_view text_;
+  size_t start_ = 0;
+};
+//! Every line of `text`, as LineScanner gives them.
 std::vector<std::string_view> split_lines(std::string_view text);
 //! The whitespace-separated words of `line`.
 std::vector<std::string_view> split_tokens(std::string_view line);

@@ -31,13 +31,16 @@ void read_obj(std::string_view raw, PolygonSoup& soup) {
       if (raw[i] == '\n') line_of_joined.push_back(++source_line);
     }
   }
-  const std::vector<std::string_view> lines = split_lines(continued ? std::string_view(joined) : raw);
+  // Line by line: a list of a large file's lines would cost what its faces do.
+  LineScanner lines(continued ? std::string_view(joined) : raw);
   int record = 0;
   int material = -1;
   PolygonSoup::ObjAttributes& obj = soup.obj;
   std::vector<std::string_view> tokens;
-  for (size_t l = 0; l < lines.size(); ++l) {
-    split_tokens(lines[l], tokens);
+  std::vector<int> normals;  // of the face being read; reused, as most faces have none
+  std::string_view text;
+  for (size_t l = 0; lines.next(text); ++l) {
+    split_tokens(text, tokens);
     if (tokens.empty()) continue;
     const int line = continued ? line_of_joined[std::min(l, line_of_joined.size() - 1)] : static_cast<int>(l + 1);
     if (tokens[0] == "v") {
@@ -53,7 +56,7 @@ void read_obj(std::string_view raw, PolygonSoup& soup) {
     } else if (tokens[0] == "mtllib") {
       if (tokens.size() > 1) {
         // The rest of the line: a file name may hold spaces.
-        const std::string_view rest = lines[l].substr(static_cast<size_t>(tokens[1].data() - lines[l].data()));
+        const std::string_view rest = text.substr(static_cast<size_t>(tokens[1].data() - text.data()));
         obj.material_libraries.emplace_back(rest.substr(0, rest.find_last_not_of(" \t") + 1));
       }
     } else if (tokens[0] == "usemtl") {
@@ -62,7 +65,9 @@ void read_obj(std::string_view raw, PolygonSoup& soup) {
       material = static_cast<int>(known - obj.materials.begin());
       if (known == obj.materials.end()) obj.materials.push_back(name);
     } else if (tokens[0] == "f") {
-      std::vector<int> polygon, normals;
+      std::vector<int> polygon;
+      polygon.reserve(tokens.size() - 1);
+      normals.clear();
       std::string problem;
       const long long vertices = static_cast<long long>(soup.positions.size());
       const long long normal_count = static_cast<long long>(obj.normals.size());
@@ -84,10 +89,10 @@ void read_obj(std::string_view raw, PolygonSoup& soup) {
       }
       if (problem.empty() && polygon.size() < 3)
         problem = "a face needs three vertex references (" + std::to_string(polygon.size()) + " given)";
-      if (std::all_of(normals.begin(), normals.end(), [](int n) { return n < 0; })) normals.clear();
       if (problem.empty()) {
         obj.polygon_material.push_back(material);
-        obj.polygon_normals.push_back(std::move(normals));
+        const bool any_normal = std::any_of(normals.begin(), normals.end(), [](int n) { return n >= 0; });
+        obj.polygon_normals.push_back(any_normal ? normals : std::vector<int>{});
       }
       add_face_record(soup, record, line, std::move(polygon), problem);
     }

@@ -16,6 +16,7 @@
 #include "apps/pipeline/pipeline.hpp"
 #include "core/errors.hpp"
 #include "core/mesh_io.hpp"
+#include "core/mesh_readers.hpp"
 #include "core/validation.hpp"
 #include "tests/scratch_dir_fixture.hpp"
 
@@ -141,6 +142,21 @@ void put(std::string& out, T value, bool big_endian) {
 }
 
 const double kSquare[4][3] = {{0.1, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0.3}};
+
+TEST(LineScanner, GivesEveryLineWithoutItsEnd) {
+  using Lines = std::vector<std::string_view>;
+  EXPECT_EQ(io::split_lines("a\r\nb\n\nc"), (Lines{"a", "b", "", "c"}));
+  EXPECT_EQ(io::split_lines("v 1 2 3\n"), (Lines{"v 1 2 3", ""}));
+  EXPECT_EQ(io::split_lines(""), (Lines{""}));
+  io::LineScanner scanner("x\ny");
+  std::string_view line;
+  ASSERT_TRUE(scanner.next(line));
+  EXPECT_EQ(line, "x");
+  ASSERT_TRUE(scanner.next(line));
+  EXPECT_EQ(line, "y");
+  EXPECT_FALSE(scanner.next(line));
+  EXPECT_FALSE(scanner.next(line));
+}
 
 TEST_F(MeshReaders, PlyTriangleStripsWithRestartsGiveTheirTriangles) {
   // One strip 0 1 3 2 (two triangles, the second with the winding turned back), a restart, and
