@@ -441,13 +441,18 @@ TEST(CoarseToFine, UnknownCoarseLevelIsAConfigError) {
                ConfigError);
   for (const char* bad : {"large_chart_triangles: -1", "large_chart_sweeps: -2", "large_chart_outlier_rounds: -1",
                           "large_chart_start_ratio: 0.5", "large_chart_capped_triangles: -1",
-                          "large_chart_tolerance: -1"})
+                          "large_chart_tolerance: -1", "large_chart_local_hessian: newton"})
     EXPECT_THROW(OptimizerRegistry::instance().create(
                      YAML::Load(std::string("{name: projected-newton, ") + bad + "}"), "optimizer"),
                  ConfigError)
         << bad;
   EXPECT_NO_THROW(OptimizerRegistry::instance().create(
       YAML::Load("{name: projected-newton, prolongation: mean-value}"), "optimizer"));
+  EXPECT_NO_THROW(OptimizerRegistry::instance().create(
+      YAML::Load("{name: projected-newton, large_chart_local_hessian: gauss-newton}"), "optimizer"));
+  EXPECT_THROW(OptimizerRegistry::instance().create(
+                   YAML::Load("{name: parallel-newton, local_hessian: newton}"), "optimizer"),
+               ConfigError);
 }
 
 TEST(CoarseToFine, SameMapForOneAndTwoThreads) {

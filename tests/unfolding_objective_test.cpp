@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Eigenvalues>
 #include <tbb/global_control.h>
 
 #include "metrics/register.hpp"
@@ -145,6 +146,38 @@ TEST(UnfoldingObjective, GradientsMatchFiniteDifferencesAndMovesAreExact) {
         domain.uv[v] = start;
       }
     }
+}
+
+// Where every residual is zero (the flat square at its own shape, at whatever size it is laid
+// out), Gauss-Newton is the exact Hessian, so at the surface-area scale it must carry λ² as the
+// finite differences do; elsewhere its model is PSD and the gradient is the exact one.
+TEST(UnfoldingObjective, TheGaussNewtonModelIsTheExactHessianWhereTheResidualsVanish) {
+  const auto gl = fixtures::green_lagrange();
+  UnfoldingDomain domain = fixtures::unit_square_to_itself();
+  domain.scale = UnfoldingScale::SurfaceArea;
+  for (Vec2& p : domain.uv) p *= 2.5;  // λ = 0.4
+  const UnfoldingObjective objective(domain, *gl);
+  const int centre = fixtures::centre_of_square(domain);
+  ASSERT_GE(centre, 0);
+  const UnfoldingObjective::Sums global = objective.sums();
+  const UnfoldingObjective::Sums here = objective.local(centre, domain.uv[centre]);
+  Vec2 exact_gradient, gn_gradient;
+  Matrix2 exact, gauss_newton;
+  objective.local_derivatives(centre, global, here, exact_gradient, exact, false);
+  objective.local_derivatives(centre, global, here, gn_gradient, gauss_newton, true);
+  ASSERT_GT(exact.norm(), 0.0);
+  EXPECT_LT((gauss_newton - exact).norm(), 1e-6 * exact.norm()) << gauss_newton << "\n" << exact;
+
+  domain.uv[centre] += Vec2(0.04, -0.03);  // strained: the residuals' curvature is left out
+  const UnfoldingObjective::Sums moved_global = objective.sums();
+  const UnfoldingObjective::Sums moved_here = objective.local(centre, domain.uv[centre]);
+  objective.local_derivatives(centre, moved_global, moved_here, exact_gradient, exact, false);
+  objective.local_derivatives(centre, moved_global, moved_here, gn_gradient, gauss_newton, true);
+  EXPECT_GT((gauss_newton - exact).norm(), 1e-3 * exact.norm());
+  EXPECT_EQ(gn_gradient, objective.local_gradient(centre, moved_global, moved_here, domain.uv[centre]));
+  EXPECT_EQ(gauss_newton(0, 1), gauss_newton(1, 0));
+  const Eigen::SelfAdjointEigenSolver<Matrix2> eigen(gauss_newton);
+  EXPECT_GT(eigen.eigenvalues().minCoeff(), 0.0);
 }
 
 // From 2048 triangles sums() and gradient() measure the triangles in parallel and add them up in

@@ -111,6 +111,14 @@ struct LargeChartOptions {
   //! +1.2 %, image RMS within 1.8 %; at 1e-2 nefertiti_70k's image RMS rose 2.9 % (bench/RESULTS.md,
   //! "Large charts' tolerance"). A large chart's coarse level keeps the optimizer's tolerance.
   double tolerance = 3e-3;
+  //! Whether the local sweeps after such a chart's prolongation model each vertex's Hessian by
+  //! Gauss-Newton instead of finite differences of its gradient (option
+  //! `large_chart_local_hessian`: exact (default) | gauss-newton): each triangle's residuals once
+  //! instead of its gradient five times. kitten_106k 0.87 times the wall time, but the charts end
+  //! elsewhere: armadillo_86k's pack at 0.62 instead of 0.68 and kitten x4's 105k chart is capped
+  //! 38 % above its full iterations (image RMS +6 % on both), so it is not the default
+  //! (bench/RESULTS.md, "Local sweeps by Gauss-Newton").
+  bool local_gauss_newton = false;
 };
 
 struct CoarseToFineOptions {

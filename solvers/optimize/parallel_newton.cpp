@@ -15,6 +15,7 @@ void ParallelNewtonOptions::read(OptionReader& options) {
   line_search.read(options);
   options.read("steps_per_sweep", steps_per_sweep);
   options.read("grain_size", grain_size);
+  options.read_choice("local_hessian", gauss_newton, {{"exact", false}, {"gauss-newton", true}});
   if (steps_per_sweep < 1) throw ConfigError(options.where() + ": steps_per_sweep must be >= 1");
   if (grain_size < 1) throw ConfigError(options.where() + ": grain_size must be >= 1");
 }
@@ -28,7 +29,7 @@ bool newton_step(UnfoldingDomain& domain, const UnfoldingObjective& objective, c
   const UnfoldingObjective::Sums before = objective.local(v, start);
   Vec2 gradient;
   Matrix2 hessian;
-  objective.local_derivatives(v, global, before, gradient, hessian);
+  objective.local_derivatives(v, global, before, gradient, hessian, options.gauss_newton);
   if (!gradient.allFinite() || gradient.squaredNorm() == 0.0) return false;
   Vec2 step = Vec2::Zero();
   const double det = hessian.determinant();

@@ -15,6 +15,11 @@ struct ParallelNewtonOptions {
   //! A step goes at most 0.8 of the way to the kernel's edge, then halves up to 12 times.
   LineSearchOptions line_search = {0.8, 12};
   int grain_size = 256;  //!< vertices per parallel task (default 256; does not change results)
+  //! Option `local_hessian`: exact (default: finite differences of the gradient where the layout
+  //! is measured at its 3D area, Gauss-Newton for sums of squares at the absolute scale) |
+  //! gauss-newton (for sums of squares at any scale: one residual evaluation per triangle instead
+  //! of the gradient's five and four sums; UnfoldingObjective::local_derivatives).
+  bool gauss_newton = false;
   void read(OptionReader& options);
 };
 

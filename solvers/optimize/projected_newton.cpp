@@ -71,6 +71,8 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   options.read("large_chart_start_ratio", coarse_to_fine.large.max_start_ratio);
   options.read("large_chart_nested_levels", coarse_to_fine.large.nested_levels);
   options.read("large_chart_tolerance", coarse_to_fine.large.tolerance);
+  options.read_choice("large_chart_local_hessian", coarse_to_fine.large.local_gauss_newton,
+                      {{"exact", false}, {"gauss-newton", true}});
   if (!(coarse_to_fine.large.max_start_ratio >= 1.0))
     throw ConfigError(options.where() + ": large_chart_start_ratio must be >= 1");
   if (coarse_to_fine.large.min_triangles < 0) throw ConfigError(options.where() + ": large_chart_triangles must be >= 0");
@@ -213,6 +215,7 @@ std::optional<ProjectedNewtonOptimizer::CoarseStart> ProjectedNewtonOptimizer::s
       if (prolongation.prolongation == ProlongationKind::MeanValue)
         relax_inside_by_arap(domain, objective, prolongation.arap_iterations, prolongation.repair_rings);
       ParallelNewtonOptions local;
+      local.gauss_newton = is_large_chart(domain) && prolongation.large.local_gauss_newton;
       for (int s = 0; s < prolongation.local_sweeps; ++s) {
         progress.report("projected-newton", 0.0);
         parallel_newton_sweep(domain, objective, local);

@@ -106,7 +106,8 @@ struct ProjectedNewtonOptions {
   //! `large_chart_outlier_rounds` (default 20), and from `large_chart_capped_triangles` (default
   //! 50000) at most `large_chart_sweeps` (default 5) iterations on the full chart when it starts
   //! within `large_chart_start_ratio` (default 2) times the coarse optimum's energy, and
-  //! `large_chart_tolerance` (default 3e-3) for the iterations of every large chart
+  //! `large_chart_tolerance` (default 3e-3) for the iterations of every large chart and
+  //! `large_chart_local_hessian` (exact (default) | gauss-newton) for its local sweeps
   //! (LargeChartOptions).
   CoarseToFineOptions coarse_to_fine;
   void read(OptionReader& options);

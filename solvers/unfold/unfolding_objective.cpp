@@ -184,25 +184,30 @@ Vec2 UnfoldingObjective::local_gradient(int v, const Sums& global, const Sums& h
 }
 
 void UnfoldingObjective::local_derivatives(int v, const Sums& global, const Sums& here, Vec2& gradient,
-                                           Matrix2& hessian) const {
+                                           Matrix2& hessian, bool gauss_newton) const {
   const Vec2 p = domain_.uv[v];
-  if (metric_.is_sum_of_squares() && !scaled_) {
+  if (metric_.is_sum_of_squares() && (!scaled_ || gauss_newton)) {
+    // At the layout's scale λ, held fixed (it moves with the boundary's vertices only), a residual
+    // r(λu) has the derivative λ·r'(λu); the gradient is then the exact one, which has λ's own
+    // term as well.
     gradient.setZero();
     hessian.setZero();
+    const double factor = scaled_ ? uv_scale(global) : 1.0;
     const int n = metric_.num_residuals();
     double residuals[8], jacobian[48];
     for (int t : domain_.vertex_triangles.row(v)) {
       if (!domain_.is_chart_triangle(t) || !(domain_.surface[t].area > 0.0)) continue;
       const UVTriangle uv = triangle_uv(t, v, p);
       const int k = corner_of(domain_.triangles[t], v);
-      metric_.residuals(domain_.surface[t], uv, residuals, jacobian);
+      metric_.residuals(domain_.surface[t], scaled_ ? scaled(uv, factor) : uv, residuals, jacobian);
       const double area = domain_.surface[t].area;
       for (int i = 0; i < n; ++i) {
-        const Vec2 dr(jacobian[6 * i + 2 * k], jacobian[6 * i + 2 * k + 1]);
-        gradient += 2.0 * area * residuals[i] * dr;
+        const Vec2 dr = factor * Vec2(jacobian[6 * i + 2 * k], jacobian[6 * i + 2 * k + 1]);
+        if (!scaled_) gradient += 2.0 * area * residuals[i] * dr;
         hessian += 2.0 * area * dr * dr.transpose();
       }
     }
+    if (scaled_) gradient = local_gradient(v, global, here, p);
     return;
   }
   gradient = local_gradient(v, global, here, p);

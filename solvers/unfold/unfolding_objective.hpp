@@ -63,8 +63,10 @@ class UnfoldingObjective {
 
   //! Gradient of the objective with respect to v's UV, and a positive semi-definite 2×2 model of
   //! its Hessian (Gauss-Newton for sums of squares at the absolute scale, finite differences of
-  //! the gradient otherwise). `here` is local(v, uv[v]), which the caller's line search needs too.
-  void local_derivatives(int v, const Sums& global, const Sums& here, Vec2& gradient, Matrix2& hessian) const;
+  //! the gradient otherwise; with `gauss_newton`, Gauss-Newton for sums of squares at any scale).
+  //! `here` is local(v, uv[v]), which the caller's line search needs too.
+  void local_derivatives(int v, const Sums& global, const Sums& here, Vec2& gradient, Matrix2& hessian,
+                         bool gauss_newton = false) const;
   //! Only the gradient (cheaper), with v placed at p; `here` as for local_derivatives.
   Vec2 local_gradient(int v, const Sums& global, const Sums& here, const Vec2& p) const;
 
