@@ -49,6 +49,24 @@ TEST(NewtonSystem, AKeptOrderingSolvesARebuiltPatternAsAFreshOrderingAndTheSimpl
   EXPECT_EQ(simplicial.orderings(), 0);
 }
 
+TEST(NewtonSystem, SupernodalSystemsOrderedByAmdOrByNestedDissectionSolveAsTheSimplicialSolver) {
+  NewtonProblem problem;
+  NewtonSolveOptions amd = supernodal(1.0), nested = supernodal(1.0), simplicial_options;
+  amd.ordering_min_unknowns = 1 << 30;
+  nested.ordering_min_unknowns = 0;
+  simplicial_options.supernodal_min_unknowns = 1 << 30;
+  NewtonSystem by_amd(amd), by_nested(nested), simplicial(simplicial_options);
+  bool solved_amd = false, solved_nested = false, solved_simplicial = false;
+  const Eigen::VectorXd a = problem.solve(by_amd, solved_amd);
+  const Eigen::VectorXd b = problem.solve(by_nested, solved_nested);
+  const Eigen::VectorXd c = problem.solve(simplicial, solved_simplicial);
+  ASSERT_TRUE(solved_amd && solved_nested && solved_simplicial);
+  EXPECT_LT((a - c).norm(), 1e-7 * c.norm());
+  EXPECT_LT((b - c).norm(), 1e-7 * c.norm());
+  EXPECT_EQ(by_amd.orderings(), 1);
+  EXPECT_EQ(by_nested.orderings(), 1);
+}
+
 // CHOLMOD binds its BLAS calls to the first library in the process that defines them. Debian's
 // Ceres package names ATLAS's libf77blas and libatlas too; unless the build drops them they come
 // first, and the system's choice of libblas.so.3 (update-alternatives) is ignored.

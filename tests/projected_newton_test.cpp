@@ -307,7 +307,9 @@ TEST(ProjectedNewton, BadOptionsAreConfigErrors) {
   EXPECT_THROW(make_scaffold("{name: projected-newton, supernode_relaxation: 5}", "green-lagrange"), ConfigError);
   EXPECT_THROW(make_scaffold("{name: projected-newton, reorder_fill_growth: 0.9}", "green-lagrange"), ConfigError);
   EXPECT_NO_THROW(make_scaffold("{name: projected-newton, supernodal_ordering: amd, supernode_relaxation: 1, "
-                                "reorder_fill_growth: 1}", "green-lagrange"));
+                                "reorder_fill_growth: 1, supernodal_ordering_min_unknowns: 0}", "green-lagrange"));
+  EXPECT_THROW(make_scaffold("{name: projected-newton, supernodal_ordering_min_unknowns: -1}", "green-lagrange"),
+               ConfigError);
   EXPECT_THROW(make_scaffold("{name: projected-newton, cut_step_retries: -1}", "green-lagrange"), ConfigError);
   EXPECT_THROW(make_scaffold("{name: projected-newton, eigenvalue_filter: flip}", "green-lagrange"), ConfigError);
   EXPECT_THROW(make_scaffold("{name: projected-newton, adaptive_filter_ratio: 1}", "green-lagrange"), ConfigError);

@@ -24,19 +24,19 @@ std::mutex ordering_mutex;
 // variables change (see the header).
 class SupernodalCholesky {
  public:
-  explicit SupernodalCholesky(const NewtonSolveOptions& options) : fill_growth_(options.reorder_fill_growth) {
+  explicit SupernodalCholesky(const NewtonSolveOptions& options)
+      : fill_growth_(options.reorder_fill_growth), ordering_min_unknowns_(options.ordering_min_unknowns) {
     make_blas_serial();
     cholmod_start(&common_);
     common_.print = 0;  // failures are reported to the caller, not printed
     common_.supernodal = CHOLMOD_SUPERNODAL;
     for (size_t& size : common_.nrelax)
       size = static_cast<size_t>(std::lround(static_cast<double>(size) * options.supernode_relaxation));
-    if (options.ordering != FillOrdering::Automatic) {
-      common_.nmethods = 1;
-      common_.method[0].ordering = options.ordering == FillOrdering::Amd     ? CHOLMOD_AMD
-                                   : options.ordering == FillOrdering::Metis ? CHOLMOD_METIS
-                                                                             : CHOLMOD_NESDIS;
-    }
+    large_methods_ = options.ordering == FillOrdering::Automatic ? common_.nmethods : 1;
+    large_ordering_ = options.ordering == FillOrdering::Automatic ? common_.method[0].ordering
+                      : options.ordering == FillOrdering::Amd     ? CHOLMOD_AMD
+                      : options.ordering == FillOrdering::Metis   ? CHOLMOD_METIS
+                                                                  : CHOLMOD_NESDIS;
   }
   ~SupernodalCholesky() {
     free_factor();
@@ -72,19 +72,21 @@ class SupernodalCholesky {
     free_factor();
     ordered = false;
     if (!ordering_.empty() && fill_growth_ > 1.0) {
-      const int methods = common_.nmethods, method = common_.method[0].ordering;
       common_.nmethods = 1;
       common_.method[0].ordering = CHOLMOD_GIVEN;
       factor_ = cholmod_analyze_p(&a, ordering_.data(), nullptr, 0, &common_);
-      common_.nmethods = methods;
-      common_.method[0].ordering = method;
       if (factor_ && common_.lnz <= fill_growth_ * ordered_fill_) {
         prepare_permuted(matrix);
         return true;
       }
       free_factor();
     }
-    {
+    const bool large = static_cast<int>(matrix.rows()) >= ordering_min_unknowns_;
+    common_.nmethods = large ? large_methods_ : 1;
+    common_.method[0].ordering = large ? large_ordering_ : CHOLMOD_AMD;
+    if (common_.nmethods == 1 && common_.method[0].ordering == CHOLMOD_AMD) {
+      factor_ = cholmod_analyze(&a, &common_);
+    } else {
       // METIS (CHOLMOD's nested dissection and METIS orderings) seeds and draws from the C
       // library's one random sequence: two orderings on two threads at once interleave their
       // draws, and the ordering, so the factor's rounding, would depend on timing.
@@ -200,6 +202,8 @@ class SupernodalCholesky {
   std::vector<int> ordering_;  // of the last analysis that ordered; empty: none kept
   double ordered_fill_ = 0.0;  // nnz(L) with it then
   double fill_growth_;
+  int ordering_min_unknowns_;
+  int large_methods_, large_ordering_;  // CHOLMOD's methods for systems from ordering_min_unknowns_
 };
 
 }  // namespace

@@ -43,10 +43,14 @@ enum class FillOrdering { Automatic, Amd, Metis, NestedDissection };
 
 struct NewtonSolveOptions {
   //! Systems with at least this many unknowns go to CHOLMOD's supernodal Cholesky (dense kernels),
-  //! smaller ones to Eigen's simplicial LDLᵀ (less overhead).
-  int supernodal_min_unknowns = 20000;
-  //! The supernodal factorization's ordering.
+  //! smaller ones to Eigen's simplicial LDLᵀ (less overhead). From 3000 with AMD below 20000
+  //! (next), whole unwraps of the paper models and the 100k meshes took 0.81–0.97 times the wall
+  //! time of 20000 (bench/README.md, "Session 23").
+  int supernodal_min_unknowns = 3000;
+  //! The ordering of supernodal systems with at least `ordering_min_unknowns` unknowns; smaller
+  //! ones are ordered by AMD, which costs them a fraction of nested dissection's time.
   FillOrdering ordering = FillOrdering::NestedDissection;
+  int ordering_min_unknowns = 20000;
   //! Multiplies CHOLMOD's supernode amalgamation sizes (`nrelax`; its defaults 4, 16, 48 at 1):
   //! larger supernodes add explicit zeros to the factor but make fewer, larger dense kernels, each
   //! of which costs CHOLMOD an OpenMP region (and a futex call) even on one thread. In [1, 4]: on

@@ -35,6 +35,9 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
                        {"metis", FillOrdering::Metis},
                        {"amd", FillOrdering::Amd},
                        {"automatic", FillOrdering::Automatic}});
+  options.read("supernodal_ordering_min_unknowns", newton_solve.ordering_min_unknowns);
+  if (newton_solve.ordering_min_unknowns < 0)
+    throw ConfigError(options.where() + ": supernodal_ordering_min_unknowns must be >= 0");
   options.read("supernode_relaxation", newton_solve.supernode_relaxation);
   options.read("reorder_fill_growth", newton_solve.reorder_fill_growth);
   if (!(newton_solve.supernode_relaxation >= 1.0 && newton_solve.supernode_relaxation <= 4.0))

@@ -66,9 +66,10 @@ struct ProjectedNewtonOptions {
   //! otherwise (option `adaptive_filter_ratio`, default 0.5, in (0, 1)).
   double adaptive_filter_ratio = 0.5;
   //! How the Newton systems are factored (solvers/optimize/newton_system.hpp): systems with at least
-  //! `supernodal_min_unknowns` unknowns (2 per movable vertex; default 20000) by CHOLMOD's
+  //! `supernodal_min_unknowns` unknowns (2 per movable vertex; default 3000) by CHOLMOD's
   //! supernodal Cholesky, smaller ones by Eigen's simplicial LDLᵀ. Options of the supernodal one:
-  //! `supernodal_ordering` (nested-dissection (default) | metis | amd | automatic),
+  //! `supernodal_ordering` (nested-dissection (default) | metis | amd | automatic) for systems
+  //! from `supernodal_ordering_min_unknowns` (default 20000; AMD below),
   //! `supernode_relaxation` (default 2) and `reorder_fill_growth` (default 1.2; 1 orders every
   //! new pattern afresh).
   NewtonSolveOptions newton_solve;
