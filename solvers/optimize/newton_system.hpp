@@ -44,11 +44,13 @@ enum class FillOrdering { Automatic, Amd, Metis, NestedDissection };
 struct NewtonSolveOptions {
   //! Systems with at least this many unknowns go to CHOLMOD's supernodal Cholesky (dense kernels),
   //! smaller ones to Eigen's simplicial LDLᵀ (less overhead). From 3000 with AMD below 20000
-  //! (next), whole unwraps of the paper models and the 100k meshes took 0.81–0.97 times the wall
-  //! time of 20000 (bench/README.md, "Session 23").
+  //! (next), whole unwraps of bunny, dragon, Buddha and the 100k meshes took 0.90–0.98 times the
+  //! wall time of 20000, the smallest paper models the same (bench/RESULTS.md, "Mid-sized Newton
+  //! systems by supernodal Cholesky").
   int supernodal_min_unknowns = 3000;
   //! The ordering of supernodal systems with at least `ordering_min_unknowns` unknowns; smaller
-  //! ones are ordered by AMD, which costs them a fraction of nested dissection's time.
+  //! ones are ordered by AMD (ordered by nested dissection, the mid-sized systems cost about as
+  //! much as the simplicial factorization's: bench/README.md, "Session 23").
   FillOrdering ordering = FillOrdering::NestedDissection;
   int ordering_min_unknowns = 20000;
   //! Multiplies CHOLMOD's supernode amalgamation sizes (`nrelax`; its defaults 4, 16, 48 at 1):
