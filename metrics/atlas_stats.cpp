@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <numeric>
+
+#include <tbb/parallel_for.h>
 
 #include "metrics/green_lagrange.hpp"
 #include "metrics/register.hpp"
@@ -11,17 +14,35 @@
 namespace fa {
 namespace {
 
+// The first figure, in ascending (figure, weight) order, at which the running weight reaches
+// `fraction` of the total. Found by halving the range with nth_element rather than by sorting it
+// (a 1.7M-triangle atlas: 1.7M pairs per metric): the pairs left of the range are all smaller
+// than those in it, and only their weight is kept.
 double weighted_percentile(std::vector<std::pair<double, double>> figure_weight, double fraction) {
   if (figure_weight.empty()) return 0.0;
-  std::sort(figure_weight.begin(), figure_weight.end());
   double total = 0.0;
   for (const auto& [figure, weight] : figure_weight) total += weight;
-  double running = 0.0;
-  for (const auto& [figure, weight] : figure_weight) {
-    running += weight;
-    if (running >= fraction * total) return figure;
+  const double target = fraction * total;
+  auto first = figure_weight.begin(), last = figure_weight.end();
+  double before = 0.0;  // weight of the pairs left of [first, last)
+  while (last - first > 64) {
+    const auto middle = first + (last - first) / 2;
+    std::nth_element(first, middle, last);
+    double left = 0.0;
+    for (auto it = first; it != middle; ++it) left += it->second;
+    if (before + left >= target) {
+      last = middle;
+    } else {
+      before += left;
+      first = middle;
+    }
   }
-  return figure_weight.back().first;
+  std::sort(first, last);
+  for (auto it = first; it != last; ++it) {
+    before += it->second;
+    if (before >= target) return it->first;
+  }
+  return (last - 1)->first;
 }
 
 // The input (non-filler) triangles of `chart`, numbered `number`.
@@ -34,6 +55,30 @@ void add_chart_samples(const ChartUV& chart, int number, std::vector<StretchSamp
                        {chart.uv[t[0]], chart.uv[t[1]], chart.uv[t[2]]},
                        number});
   }
+}
+
+// One metric's area-weighted figures over the (jacobian, area) pairs of an atlas.
+MetricStats metric_stats(const std::string& name, const StretchMetric& metric,
+                         const std::vector<std::pair<Matrix2, double>>& jacobian_area, double total_area) {
+  MetricStats m;
+  m.metric = name;
+  double sum_figure = 0.0, sum_square = 0.0, sum_density = 0.0;
+  std::vector<std::pair<double, double>> figure_weight;
+  figure_weight.reserve(jacobian_area.size());
+  for (const auto& [j, area] : jacobian_area) {
+    const double density = metric.density(j, nullptr);
+    const double figure = metric.figure(density);
+    sum_density += area * density;
+    sum_figure += area * figure;
+    sum_square += area * figure * figure;
+    m.max = std::max(m.max, figure);
+    figure_weight.emplace_back(figure, area);
+  }
+  m.mean = sum_figure / total_area;
+  m.rms = std::sqrt(sum_square / total_area);
+  m.norm = metric.figure(sum_density / total_area);
+  m.p95 = weighted_percentile(std::move(figure_weight), 0.95);
+  return m;
 }
 
 }  // namespace
@@ -95,29 +140,17 @@ AtlasStretchStats measure_stretch(const std::vector<StretchSample>& samples, con
   stats.gl_conformal_mean = conformal / total_area;
   stats.gl_area_mean = area_part / total_area;
 
-  for (const std::string& name : options.metrics) {
-    const auto metric = StretchMetricRegistry::instance().create(YAML::Node(name), "stretch metric");
-    MetricStats m;
-    m.metric = name;
-    double sum_figure = 0.0, sum_square = 0.0, sum_density = 0.0;
-    std::vector<std::pair<double, double>> figure_weight;
-    figure_weight.reserve(jacobian_area.size());
-    for (const auto& [j, area] : jacobian_area) {
-      const double density = metric->density(j, nullptr);
-      const double figure = metric->figure(density);
-      sum_density += area * density;
-      sum_figure += area * figure;
-      sum_square += area * figure * figure;
-      m.max = std::max(m.max, figure);
-      figure_weight.emplace_back(figure, area);
-    }
-    m.mean = sum_figure / total_area;
-    m.rms = std::sqrt(sum_square / total_area);
-    m.norm = metric->figure(sum_density / total_area);
-    m.p95 = weighted_percentile(std::move(figure_weight), 0.95);
-    if (name == "green-lagrange") stats.gl_mean_e = m.mean;
-    if (name == "sander-l2") stats.sander_l2 = m.norm;
-    stats.metrics.push_back(std::move(m));
+  std::vector<std::unique_ptr<StretchMetric>> metrics;
+  for (const std::string& name : options.metrics)
+    metrics.push_back(StretchMetricRegistry::instance().create(YAML::Node(name), "stretch metric"));
+  // The metrics are independent, one task each: a 1.7M-triangle atlas sorts 1.7M figures per metric.
+  stats.metrics.resize(metrics.size());
+  tbb::parallel_for(size_t{0}, metrics.size(), [&](size_t k) {
+    stats.metrics[k] = metric_stats(options.metrics[k], *metrics[k], jacobian_area, total_area);
+  });
+  for (const MetricStats& m : stats.metrics) {
+    if (m.metric == "green-lagrange") stats.gl_mean_e = m.mean;
+    if (m.metric == "sander-l2") stats.sander_l2 = m.norm;
   }
   return stats;
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -285,6 +286,39 @@ TEST(AtlasStats, ScaleIsFactoredOutAndFlipsAreCounted) {
   const nlohmann::json json = stats.to_json();
   EXPECT_EQ(json["flipped"], 1);
   EXPECT_TRUE(json["metrics"].contains("green-lagrange"));
+}
+
+// p95 against its definition, over random triangles (some repeated, so figures tie): the area of
+// the smaller figures is below 95 % of the total, that of the figures up to it at least 95 %.
+TEST(AtlasStats, ThePercentileIsTheSmallestFigureBelowWhichTheShareOfTheAreaLies) {
+  std::mt19937_64 rng(7);
+  std::vector<StretchSample> samples;
+  for (int i = 0; i < 5000; ++i) {
+    const RandomPair pair = random_pair(rng);
+    samples.push_back({pair.surface, pair.uv, 0});
+    if (i % 10 == 0) samples.push_back(samples.back());
+  }
+  const AtlasStretchStats stats = measure_stretch(samples);
+  ASSERT_EQ(stats.metrics.size(), 5u);
+  for (const MetricStats& m : stats.metrics) {
+    const auto metric = make_metric(m.metric);
+    std::vector<double> figures;
+    double total = 0.0, below = 0.0, up_to = 0.0;
+    for (const StretchSample& sample : samples) {
+      UVTriangle scaled = sample.uv;
+      for (Vec2& p : scaled) p *= stats.rho;
+      figures.push_back(metric->figure(metric->density(surface_jacobian(sample.surface, scaled), nullptr)));
+      total += sample.surface.area;
+    }
+    for (size_t i = 0; i < samples.size(); ++i) {
+      if (figures[i] < m.p95) below += samples[i].surface.area;
+      if (figures[i] <= m.p95) up_to += samples[i].surface.area;
+    }
+    EXPECT_NE(std::find(figures.begin(), figures.end(), m.p95), figures.end()) << m.metric;
+    EXPECT_LT(below, 0.95 * total) << m.metric;
+    EXPECT_GE(up_to, 0.95 * total * (1.0 - 1e-12)) << m.metric;
+    EXPECT_LT(m.p95, m.max) << m.metric;
+  }
 }
 
 }  // namespace
