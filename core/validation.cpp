@@ -274,6 +274,10 @@ ValidatedMesh validate_and_repair(const PolygonSoup& soup, const ValidationOptio
     corner_vertex = split_into_fans(faces, gluing, nv, fans_added, split_vertices);
     if (first && report.orientation_cut_edges == 0) report.non_manifold_vertices = split_vertices;
     report.vertex_copies_added = fans_added;
+    // Where every edge has at most two faces and orientation cut none, each edge's two faces are
+    // glued to each other and stay a pair on the fans: nothing can be loose (the search for it is
+    // a tenth of a clean 1.7M-face mesh's load).
+    if (report.non_manifold_edges == 0 && report.orientation_cut_edges == 0) break;
     const int loose = cut_loose_unpaired_faces(faces_from_corners(corner_vertex), faces, gluing);
     if (loose == 0) break;
     report.faces_cut_loose += loose;
