@@ -49,8 +49,8 @@ struct NewtonSolveOptions {
   //! systems by supernodal Cholesky").
   int supernodal_min_unknowns = 3000;
   //! The ordering of supernodal systems with at least `ordering_min_unknowns` unknowns; smaller
-  //! ones are ordered by AMD (ordered by nested dissection, the mid-sized systems cost about as
-  //! much as the simplicial factorization's: bench/README.md, "Session 23").
+  //! ones are ordered by AMD (with nested dissection there as well, bunny and dragon ran 4–6 %
+  //! slower than at the old crossover of 20000: bench/README.md, "Session 23").
   FillOrdering ordering = FillOrdering::NestedDissection;
   int ordering_min_unknowns = 20000;
   //! Multiplies CHOLMOD's supernode amalgamation sizes (`nrelax`; its defaults 4, 16, 48 at 1):
