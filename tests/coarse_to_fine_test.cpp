@@ -387,21 +387,35 @@ TEST(CoarseToFine, ProjectedNewtonFromTheCoarseLevelIsFlipFreeNoWorseAndSooner) 
 TEST(CoarseToFine, ALargeChartTakesAtMostItsSweepsFromTheAffineStart) {
   const Chart chart = wavy_patch_with_filled_hole(30);
   UnfoldingDomain full = floater_domain(chart), large = full, guarded = full, below = full, default_options = full,
-                  uncapped = full;
+                  uncapped = full, full_start = full;
   const OptimizationReport full_report = optimize(full, 1000);
   ProjectedNewtonOptions options;
   options.coarse_to_fine.min_triangles = 1000;
-  options.coarse_to_fine.large = {
-      .min_triangles = 1000, .capped_triangles = 1000, .max_sweeps = 2, .outlier_rounds = 20, .max_start_ratio = 2.0};
+  options.coarse_to_fine.large = {.min_triangles = 1000,
+                                   .capped_triangles = 1000,
+                                   .max_sweeps = 2,
+                                   .outlier_rounds = 20,
+                                   .outlier_passes = 0,
+                                   .max_start_ratio = 2.0};
   Progress quiet;
   // Capped only where the start keeps the coarse optimum's quality: this chart's coarse level has
-  // 180 triangles, and its affine start is hundreds of times the coarse optimum (737 times before
-  // the local sweeps), so it takes its full iterations.
+  // 180 triangles, and without the passes of outlier relaxation before the local sweeps its affine
+  // start is hundreds of times the coarse optimum (737 times before the local sweeps), so it takes
+  // its full iterations.
   const OptimizationReport guarded_report =
       ProjectedNewtonOptimizer(options).optimize(guarded, *green_lagrange(), 1, quiet);
   EXPECT_TRUE(domain_is_embedded(guarded));
   EXPECT_GT(guarded_report.sweeps, 2);
   EXPECT_LT(guarded_report.final_energy, 1.05 * full_report.final_energy);
+  // The passes mend that strain: the start comes within the guard, and two iterations end where the
+  // full ones do (1.0007 times their optimum; from the strained start below, 2.0 times).
+  options.coarse_to_fine.large.outlier_passes = 16;
+  UnfoldingDomain passes = full_start;
+  const OptimizationReport passes_report = ProjectedNewtonOptimizer(options).optimize(passes, *green_lagrange(), 1, quiet);
+  EXPECT_TRUE(domain_is_embedded(passes));
+  EXPECT_LE(passes_report.sweeps, 2);
+  EXPECT_LT(passes_report.final_energy, 1.05 * full_report.final_energy);
+  options.coarse_to_fine.large.outlier_passes = 0;
 
   options.coarse_to_fine.large.max_start_ratio = 1e6;
   const OptimizationReport report = ProjectedNewtonOptimizer(options).optimize(large, *green_lagrange(), 1, quiet);
@@ -441,7 +455,8 @@ TEST(CoarseToFine, UnknownCoarseLevelIsAConfigError) {
                ConfigError);
   for (const char* bad : {"large_chart_triangles: -1", "large_chart_sweeps: -2", "large_chart_outlier_rounds: -1",
                           "large_chart_start_ratio: 0.5", "large_chart_capped_triangles: -1",
-                          "large_chart_tolerance: -1", "large_chart_local_hessian: newton"})
+                          "large_chart_tolerance: -1", "large_chart_local_hessian: newton",
+                          "large_chart_outlier_passes: -1", "large_chart_outlier_pass_gain: 1"})
     EXPECT_THROW(OptimizerRegistry::instance().create(
                      YAML::Load(std::string("{name: projected-newton, ") + bad + "}"), "optimizer"),
                  ConfigError)

@@ -90,6 +90,18 @@ struct LargeChartOptions {
   int max_sweeps = 5;
   //! Rounds of relax_outlier_triangles after the prolongation's local sweeps (default 20).
   int outlier_rounds = 20;
+  //! On a chart of at least `capped_triangles`, relax_outlier_triangles is also run before the
+  //! local sweeps, in up to this many passes (option `large_chart_outlier_passes`, default 16; 0
+  //! never), each with `outlier_rounds` rounds and its outliers taken afresh. Where untangle()
+  //! mended the affine map's folds, the vertices it placed can leave nearly degenerate triangles
+  //! (kitten x4's chart 2: 3·10^18 against a coarse optimum of 0.30). The local sweeps shrink such
+  //! energy about five-fold each (12 sweeps to reach 1.5, 0.19 s each there), and after four it
+  //! was 68, far outside the cap's guard (27 full iterations, 16 s); five passes of 0.01-0.13 s
+  //! brought it to 0.52, and the chart now starts below its coarse optimum and is capped.
+  int outlier_passes = 16;
+  //! Another pass follows only while the last one lowered the objective by more than this fraction
+  //! (option `large_chart_outlier_pass_gain`, default 0.05).
+  double outlier_pass_gain = 0.05;
   //! The iterations are capped only when the start's energy is at most this many times the
   //! coarse optimum's (default 2). The affine map can be strained far from its folds: kitten x4's
   //! chart 2 started at 666 times its coarse optimum, 5 iterations left it at 97 times the energy
@@ -155,7 +167,8 @@ struct CoarseToFineOptions {
   //! How the coarse level is built (option `coarse_level`: edge-collapse (default) | delaunay).
   CoarseLevelKind level = CoarseLevelKind::EdgeCollapse;
   //! Options `large_chart_triangles`, `large_chart_capped_triangles`, `large_chart_sweeps`, `large_chart_outlier_rounds`,
-  //! `large_chart_start_ratio`, `large_chart_nested_levels`.
+  //! `large_chart_outlier_passes`, `large_chart_outlier_pass_gain`, `large_chart_start_ratio`,
+  //! `large_chart_nested_levels`.
   LargeChartOptions large;
 };
 

@@ -71,6 +71,8 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
   options.read("large_chart_capped_triangles", coarse_to_fine.large.capped_triangles);
   options.read("large_chart_sweeps", coarse_to_fine.large.max_sweeps);
   options.read("large_chart_outlier_rounds", coarse_to_fine.large.outlier_rounds);
+  options.read("large_chart_outlier_passes", coarse_to_fine.large.outlier_passes);
+  options.read("large_chart_outlier_pass_gain", coarse_to_fine.large.outlier_pass_gain);
   options.read("large_chart_start_ratio", coarse_to_fine.large.max_start_ratio);
   options.read("large_chart_nested_levels", coarse_to_fine.large.nested_levels);
   options.read("large_chart_tolerance", coarse_to_fine.large.tolerance);
@@ -86,6 +88,10 @@ void ProjectedNewtonOptions::read(OptionReader& options) {
     throw ConfigError(options.where() + ": large_chart_capped_triangles must be >= 0");
   if (coarse_to_fine.large.outlier_rounds < 0)
     throw ConfigError(options.where() + ": large_chart_outlier_rounds must be >= 0");
+  if (coarse_to_fine.large.outlier_passes < 0)
+    throw ConfigError(options.where() + ": large_chart_outlier_passes must be >= 0");
+  if (!(coarse_to_fine.large.outlier_pass_gain > 0.0 && coarse_to_fine.large.outlier_pass_gain < 1.0))
+    throw ConfigError(options.where() + ": large_chart_outlier_pass_gain must be in (0, 1)");
   options.read("cut_step_retries", cut_step_retries);
   if (cut_step_retries < 0) throw ConfigError(options.where() + ": cut_step_retries must be >= 0");
   options.read_choice("prolongation", coarse_to_fine.prolongation,
@@ -166,6 +172,25 @@ void limit_vertex_steps(const UnfoldingDomain& domain, double fraction, std::vec
   }
 }
 
+namespace {
+
+// Each pass picks its outliers against the chart's mean energy, which a few nearly degenerate
+// triangles dominate at first: a pass mends those, and the next one, against a lower mean, the
+// strained ones around them.
+void relax_outliers_in_passes(UnfoldingDomain& domain, const UnfoldingObjective& objective,
+                              const OutlierRelaxationOptions& outliers, const LargeChartOptions& large) {
+  double energy = objective.total();
+  for (int pass = 0; pass < large.outlier_passes; ++pass) {
+    if (relax_outlier_triangles(domain, objective, outliers) == 0) return;
+    retriangulate_scaffold(domain);
+    const double after = objective.total();
+    if (!(after < (1.0 - large.outlier_pass_gain) * energy)) return;
+    energy = after;
+  }
+}
+
+}  // namespace
+
 std::optional<ProjectedNewtonOptimizer::CoarseStart> ProjectedNewtonOptimizer::start_from_coarse_level(
     UnfoldingDomain& domain, const StretchMetric& metric, std::uint64_t seed, double& energy,
     Progress& progress) const {
@@ -217,6 +242,8 @@ std::optional<ProjectedNewtonOptimizer::CoarseStart> ProjectedNewtonOptimizer::s
       const UnfoldingObjective objective(domain, metric);
       if (prolongation.prolongation == ProlongationKind::MeanValue)
         relax_inside_by_arap(domain, objective, prolongation.arap_iterations, prolongation.repair_rings);
+      if (is_capped_size(domain) && prolongation.prolongation == ProlongationKind::Affine)
+        relax_outliers_in_passes(domain, objective, prolongation.outliers, prolongation.large);
       ParallelNewtonOptions local;
       local.gauss_newton = is_large_chart(domain) && prolongation.large.local_gauss_newton;
       for (int s = 0; s < prolongation.local_sweeps; ++s) {
@@ -244,6 +271,10 @@ std::optional<ProjectedNewtonOptimizer::CoarseStart> ProjectedNewtonOptimizer::s
 bool ProjectedNewtonOptimizer::is_large_chart(const UnfoldingDomain& domain) const {
   const LargeChartOptions& large = options_.coarse_to_fine.large;
   return large.min_triangles > 0 && domain.num_chart_triangles >= large.min_triangles;
+}
+
+bool ProjectedNewtonOptimizer::is_capped_size(const UnfoldingDomain& domain) const {
+  return is_large_chart(domain) && domain.num_chart_triangles >= options_.coarse_to_fine.large.capped_triangles;
 }
 
 // A chart whose start is made: its iterations, capped or not, are left.
@@ -284,8 +315,7 @@ std::unique_ptr<PendingOptimization> ProjectedNewtonOptimizer::begin(UnfoldingDo
   // affine one's fallback, starts too far away for a few iterations, and so does an affine map
   // strained away from its folds.
   const LargeChartOptions& large = options_.coarse_to_fine.large;
-  const bool capped = prolonged && prolonged->kind == ProlongationKind::Affine && is_large_chart(domain) &&
-                      domain.num_chart_triangles >= large.capped_triangles &&
+  const bool capped = prolonged && prolonged->kind == ProlongationKind::Affine && is_capped_size(domain) &&
                       energy <= large.max_start_ratio * prolonged->coarse_optimum;
   if (capped) sweeps.max_sweeps = std::min(sweeps.max_sweeps, large.max_sweeps);
   if (is_large_chart(domain)) sweeps.tolerance = std::max(sweeps.tolerance, large.tolerance);

@@ -145,6 +145,8 @@ class ProjectedNewtonOptimizer : public Optimizer {
                                                           Progress& progress) const;
   //! Whether the chart is one of CoarseToFineOptions::large.
   bool is_large_chart(const UnfoldingDomain& domain) const;
+  //! A large chart big enough for its iterations to be capped (LargeChartOptions::capped_triangles).
+  bool is_capped_size(const UnfoldingDomain& domain) const;
 
   ProjectedNewtonOptions options_;
 };
