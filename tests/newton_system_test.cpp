@@ -67,6 +67,29 @@ TEST(NewtonSystem, SupernodalSystemsOrderedByAmdOrByNestedDissectionSolveAsTheSi
   EXPECT_EQ(by_nested.orderings(), 1);
 }
 
+// Projected Newton solves for its step and for H⁻¹∇A with one factorization, as two columns.
+TEST(NewtonSystem, ColumnsSolvedTogetherAreEachColumnSolvedAlone) {
+  NewtonProblem problem;
+  NewtonSolveOptions simplicial_options;
+  simplicial_options.supernodal_min_unknowns = 1 << 30;
+  for (const NewtonSolveOptions& options : {supernodal(1.0), simplicial_options}) {
+    NewtonSystem system(options);
+    bool solved = false;
+    const Eigen::VectorXd first = problem.solve(system, solved);
+    ASSERT_TRUE(solved);
+    Eigen::MatrixXd columns(problem.unknowns, 2), together;
+    columns.col(0) = problem.rhs();
+    for (int i = 0; i < problem.unknowns; ++i) columns(i, 1) = std::cos(0.11 * i) - 0.3;
+    ASSERT_TRUE(system.solve(columns, together));
+    Eigen::VectorXd second;
+    ASSERT_TRUE(system.solve(Eigen::VectorXd(columns.col(1)), second));
+    ASSERT_EQ(together.cols(), 2);
+    EXPECT_LT((together.col(0) - first).norm(), 1e-12 * first.norm());
+    EXPECT_LT((together.col(1) - second).norm(), 1e-12 * second.norm());
+    EXPECT_GT((first - second).norm(), 0.1 * first.norm());  // two right-hand sides, two answers
+  }
+}
+
 // CHOLMOD binds its BLAS calls to the first library in the process that defines them. Debian's
 // Ceres package names ATLAS's libf77blas and libatlas too; unless the build drops them they come
 // first, and the system's choice of libblas.so.3 (update-alternatives) is ignored.

@@ -128,17 +128,19 @@ class SupernodalCholesky {
            factor_->minor == factor_->n;
   }
 
-  bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
-    Eigen::VectorXd copy = rhs;
+  //! Every column of `rhs` at once: the factor is read once per triangular solve for all of them.
+  bool solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) {
+    Eigen::MatrixXd copy = rhs;
     cholmod_dense b{};
-    b.nrow = b.nzmax = b.d = static_cast<size_t>(copy.size());
-    b.ncol = 1;
+    b.nrow = b.d = static_cast<size_t>(copy.rows());
+    b.ncol = static_cast<size_t>(copy.cols());
+    b.nzmax = b.nrow * b.ncol;
     b.x = copy.data();
     b.xtype = CHOLMOD_REAL;
     b.dtype = CHOLMOD_DOUBLE;
     cholmod_dense* solution = cholmod_solve(CHOLMOD_A, factor_, &b, &common_);
     if (!solution) return false;
-    x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(solution->x), copy.size());
+    x = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(solution->x), copy.rows(), copy.cols());
     cholmod_free_dense(&solution, &common_);
     return true;
   }
@@ -273,7 +275,7 @@ bool NewtonSystem::analyze() {
   return true;
 }
 
-bool NewtonSystem::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
+bool NewtonSystem::solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) {
   const bool supernodal = matrix_.rows() >= options_.supernodal_min_unknowns;
   supernodal_factored_ = supernodal;
   if (!analyze()) return false;
@@ -283,10 +285,17 @@ bool NewtonSystem::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
   return factorizations_->simplicial.info() == Eigen::Success && solve_again(rhs, x);
 }
 
-bool NewtonSystem::solve_again(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
+bool NewtonSystem::solve_again(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) {
   if (supernodal_factored_) return factorizations_->supernodal.solve(rhs, x);
   x = factorizations_->simplicial.solve(rhs);
   return factorizations_->simplicial.info() == Eigen::Success;
+}
+
+bool NewtonSystem::solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
+  Eigen::MatrixXd solution;
+  if (!solve(Eigen::MatrixXd(rhs), solution)) return false;
+  x = solution.col(0);
+  return true;
 }
 
 // The pattern is kept per variable a as the sorted list of the variables b ≤ a it couples with

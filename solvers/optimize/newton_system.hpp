@@ -89,9 +89,8 @@ class NewtonSystem {
 
   //! Solves H x = rhs; false if the analysis or the factorization fails.
   bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
-
-  //! Solves with the factorization of the last solve() (which must have succeeded).
-  bool solve_again(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
+  //! The same for every column of `rhs` (one factorization, the columns solved together).
+  bool solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x);
 
   //! Symbolic analyses so far, and how many of them computed a fresh ordering (the others were
   //! given the kept one).
@@ -99,6 +98,8 @@ class NewtonSystem {
   int orderings() const { return orderings_; }
 
  private:
+  //! Solves with the factorization just made.
+  bool solve_again(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x);
   using SparseMatrix = Eigen::SparseMatrix<double>;
   struct Factorizations;
 

@@ -396,28 +396,25 @@ OptimizationReport ProjectedNewtonOptimizer::iterate(UnfoldingDomain& domain, co
     mean_diagonal = mean_diagonal > 0.0 ? mean_diagonal / (2 * count) : 1.0;
     // A tiny ridge keeps the system definite where the energy is flat.
     for (int i = 0; i < 2 * count; ++i) system.diagonal(i) += 1e-9 * mean_diagonal;
-    Eigen::VectorXd rhs(2 * count), step;
+    // With the layout measured at its 3D area the step keeps the UV area fixed to first order (the
+    // Newton step of "minimize at the fixed UV area": the step minus the multiple of H⁻¹∇A that
+    // makes ∇A·step = 0), so H⁻¹∇A is solved for in the same pass over the factor as the step.
+    // The plain step would grow the compressed regions as if the others did not shrink.
+    const bool keep_area = objective.uses_global_scale();
+    if (keep_area) objective.uv_area_gradient(area_gradient);
+    Eigen::MatrixXd rhs_columns(2 * count, keep_area ? 2 : 1), solution;
     for (int v = 0; v < num_uv; ++v)
-      if (variable[v] >= 0) {
-        rhs[2 * variable[v]] = -gradient[2 * v];
-        rhs[2 * variable[v] + 1] = -gradient[2 * v + 1];
-      }
-    const bool solved = system.solve(rhs, step);
-    if (solved && objective.uses_global_scale()) {
-      // The Newton step of the problem "minimize at the fixed UV area": the step minus the
-      // multiple of H⁻¹∇A that makes ∇A·step = 0 (one more solve with the same factors). The
-      // plain step would grow the compressed regions as if the others did not shrink.
-      objective.uv_area_gradient(area_gradient);
-      Eigen::VectorXd area_rhs(2 * count), area_step;
-      for (int v = 0; v < num_uv; ++v)
-        if (variable[v] >= 0) {
-          area_rhs[2 * variable[v]] = area_gradient[2 * v];
-          area_rhs[2 * variable[v] + 1] = area_gradient[2 * v + 1];
+      if (variable[v] >= 0)
+        for (int i = 0; i < 2; ++i) {
+          rhs_columns(2 * variable[v] + i, 0) = -gradient[2 * v + i];
+          if (keep_area) rhs_columns(2 * variable[v] + i, 1) = area_gradient[2 * v + i];
         }
-      if (system.solve_again(area_rhs, area_step) && area_step.allFinite()) {
-        const double curvature = area_rhs.dot(area_step);
-        if (curvature > 0.0) step -= (area_rhs.dot(step) / curvature) * area_step;
-      }
+    const Eigen::VectorXd rhs = rhs_columns.col(0);
+    const bool solved = system.solve(rhs_columns, solution);
+    Eigen::VectorXd step = solved ? Eigen::VectorXd(solution.col(0)) : Eigen::VectorXd();
+    if (solved && keep_area && solution.col(1).allFinite()) {
+      const double curvature = rhs_columns.col(1).dot(solution.col(1));
+      if (curvature > 0.0) step -= (rhs_columns.col(1).dot(step) / curvature) * solution.col(1);
     }
     if (!solved || !step.allFinite() || step.dot(rhs) <= 0.0) step = rhs / mean_diagonal;
     direction.assign(2 * num_uv, 0.0);
