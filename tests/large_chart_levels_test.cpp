@@ -2,6 +2,10 @@
 // restriction of the initial map, without a coarse level of its own unless that is asked for.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "core/topology.hpp"
+
 #include "solvers/optimize/coarse_to_fine.hpp"
 #include "solvers/optimize/projected_newton.hpp"
 #include "solvers/unfold/floater.hpp"
@@ -26,7 +30,8 @@ TEST(LargeChartLevels, TheCoarseLevelOfALargeChartHasNoLevelOfItsOwnUnlessAskedF
   const UnfoldingDomain start =
       make_unfolding_domain(chart, floater_parameterization(chart.mesh, "finger"), ScaffoldOptions{}, "finger");
   ASSERT_GE(start.num_chart_triangles, 5000);
-  const std::optional<CoarseLevel> coarse = make_coarse_level(start, large_chart_options(400, false).coarse_to_fine);
+  const std::optional<CoarseLevel> coarse =
+      make_coarse_level(start, large_chart_options(400, false).coarse_to_fine);
   ASSERT_TRUE(coarse.has_value());
   const int coarse_triangles = coarse->domain.num_chart_triangles;
   ASSERT_GE(coarse_triangles, 400);  // large enough for a level of its own
@@ -44,6 +49,41 @@ TEST(LargeChartLevels, TheCoarseLevelOfALargeChartHasNoLevelOfItsOwnUnlessAskedF
   // The same map as when the coarse level is too small for a level of its own.
   EXPECT_EQ(flat, unfold(large_chart_options(coarse_triangles + 1, false)));
   EXPECT_NE(flat, unfold(large_chart_options(400, true)));
+}
+
+// A chart with a hole: its coarse level has no filler, so two boundary loops; the outer one is
+// the fine outer boundary's kept vertices in order, and the level can have a level of its own.
+TEST(LargeChartLevels, TheCoarseLevelOfAChartWithAHoleKnowsItsOuterBoundary) {
+  const Chart chart = wavy_patch_with_filled_hole(60);
+  const UnfoldingDomain start =
+      make_unfolding_domain(chart, floater_parameterization(chart.mesh, "patch"), ScaffoldOptions{}, "patch");
+  ASSERT_FALSE(start.outer_boundary.empty());
+  const std::optional<CoarseLevel> coarse =
+      make_coarse_level(start, large_chart_options(400, false).coarse_to_fine);
+  ASSERT_TRUE(coarse.has_value());
+  const UnfoldingDomain& level = coarse->domain;
+  ASSERT_GE(level.num_chart_triangles, 400);
+  Mesh coarse_chart;
+  coarse_chart.positions = level.positions;
+  coarse_chart.faces.assign(level.triangles.begin(), level.triangles.begin() + level.num_chart_triangles);
+  const std::vector<std::vector<int>> loops = boundary_loops(coarse_chart, build_topology(coarse_chart));
+  ASSERT_EQ(loops.size(), 2u);  // the outer boundary and the hole's
+  // The outer one, as the fine chart's kept vertices in their order, up to where the loop starts.
+  std::vector<int> kept_outer;
+  for (int v : start.outer_boundary)
+    for (int c = 0; c < static_cast<int>(coarse->fine_vertex.size()); ++c)
+      if (coarse->fine_vertex[c] == v) kept_outer.push_back(c);
+  EXPECT_EQ(level.outer_boundary, kept_outer);
+  bool found = false;
+  for (std::vector<int> loop : loops) {
+    if (loop.size() != kept_outer.size()) continue;
+    const auto first = std::find(loop.begin(), loop.end(), kept_outer.front());
+    if (first == loop.end()) continue;
+    std::rotate(loop.begin(), first, loop.end());
+    found = found || loop == kept_outer;
+  }
+  EXPECT_TRUE(found);
+  EXPECT_TRUE(make_coarse_level(level, large_chart_options(400, false).coarse_to_fine).has_value());
 }
 
 // Optimizer::begin: the start decides whether a large chart's iterations are capped, and what

@@ -103,6 +103,17 @@ std::optional<CoarseLevel> make_level(const UnfoldingDomain& fine, const std::ve
     return std::nullopt;
   }
   level.domain.scale = fine.scale;
+  // The coarse chart has no filler, so where the fine one has holes it has several boundary loops
+  // and make_unfolding_domain cannot tell the outer one: it is the fine outer boundary's kept
+  // vertices, which collapse only along it. Without it the coarse level could have no level of
+  // its own (kitten x16's 557k-triangle chart: its 55k-triangle level took 12 s from the initial
+  // map's restriction).
+  if (level.domain.outer_boundary.empty()) {
+    std::vector<int> coarse_index(fine.uv.size(), -1);
+    for (size_t c = 0; c < kept.size(); ++c) coarse_index[kept[c]] = static_cast<int>(c);
+    for (int v : fine.outer_boundary)
+      if (coarse_index[v] >= 0) level.domain.outer_boundary.push_back(coarse_index[v]);
+  }
   level.fine_vertex = kept;
   level.corners.assign(fine.num_chart_vertices, {-1, -1, -1});
   level.weights.assign(fine.num_chart_vertices, {0.0, 0.0, 0.0});
