@@ -318,12 +318,19 @@ TEST(CoarseToFine, RepairFlipsMendsAFoldAndBarelyMovesTheRest) {
   ASSERT_GE(centre, 0);
   domain.uv[centre] += Vec2(0.08, 0.06);  // 1.6 and 1.2 grid spacings
   ASSERT_GT(flipped_chart_triangles(domain), 0);
-  ASSERT_TRUE(repair_flips(domain, 1));
-  EXPECT_TRUE(domain_is_embedded(domain));
-  for (int v = 0; v < domain.num_chart_vertices; ++v) {
-    const double from_centre = (domain.positions[v] - domain.positions[centre]).norm();
-    if (from_centre > 0.3) {
-      EXPECT_LT((domain.uv[v] - before[v]).norm(), 0.01) << "vertex " << v;
+  // With a ring around the fold, and without (the affine prolongation's last repair): then only
+  // the bad triangles' corners take the surface's weights, and the vertices around them, which
+  // keep their mean value coordinates in the folded map, follow them further (a third of a grid
+  // spacing six spacings away, against a fifth).
+  for (const auto& [rings, bound] : {std::pair{1, 0.01}, std::pair{0, 0.025}}) {
+    UnfoldingDomain repaired = domain;
+    ASSERT_TRUE(repair_flips(repaired, rings)) << rings << " rings";
+    EXPECT_TRUE(domain_is_embedded(repaired));
+    for (int v = 0; v < repaired.num_chart_vertices; ++v) {
+      const double from_centre = (repaired.positions[v] - repaired.positions[centre]).norm();
+      if (from_centre > 0.3) {
+        EXPECT_LT((repaired.uv[v] - before[v]).norm(), bound) << "vertex " << v << ", " << rings << " rings";
+      }
     }
   }
 }

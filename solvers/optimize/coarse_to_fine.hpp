@@ -71,8 +71,8 @@ enum class CoarseLevelKind {
 //! 40k–1.1M unknowns: their coarse optimum is carried over by the affine prolongation (which keeps
 //! its quality), relaxed around its outlier triangles, and then, from `capped_triangles` on,
 //! improved by at most `max_sweeps` global iterations, where the 90–150 iterations of a smaller
-//! chart would take many minutes. Where neither untangle() nor untangle_patches() can mend the
-//! affine map's flips, the chart starts from the mean-value prolongation and takes its full
+//! chart would take many minutes. Where neither untangle(), untangle_patches() nor repair_flips()
+//! can mend the affine map's flips, the chart starts from the mean-value prolongation and takes its full
 //! iterations, as below `min_triangles`; so it does where the affine start is far above the coarse
 //! optimum (`max_start_ratio`).
 struct LargeChartOptions {
@@ -197,8 +197,9 @@ std::optional<CoarseLevel> make_coarse_level(const UnfoldingDomain& fine, const 
 //! the holes' boundaries and the filler-only vertices by their barycentric coordinates, the
 //! others as options.prolongation says (ProlongationKind; with Affine, those outside every coarse
 //! triangle as with MeanValue). Where fine triangles come out flipped, after the affine placement
-//! untangle() mends them, which moves only vertices near them (when it cannot, prolong fails and
-//! the caller tries MeanValue); after the mean-value one, repair_flips with options.repair_rings.
+//! untangle() mends them, which moves only vertices near them, then untangle_patches, then
+//! repair_flips without rings (when all three fail, prolong fails and the caller tries
+//! MeanValue); after the mean-value one, repair_flips with options.repair_rings.
 //! Returns whether the result is flip-free (its scaffold rebuilt); otherwise the fine map is left
 //! anywhere.
 bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, const StretchMetric& metric,

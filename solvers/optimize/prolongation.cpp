@@ -470,10 +470,16 @@ bool prolong(const CoarseLevel& coarse, UnfoldingDomain& fine, const StretchMetr
     return false;
   }
   // Where untangle() leaves folds whose corners all have empty kernels, a patch around them moves
-  // at once (solvers/optimize/patch_untangling.hpp).
-  const bool mended = options.prolongation == ProlongationKind::Affine
-                          ? untangle(fine, metric, kUntangleRounds) || untangle_patches(fine)
-                          : repair_flips(fine, options.repair_rings);
+  // at once (solvers/optimize/patch_untangling.hpp). Where that fails too, the corners of the
+  // flipped triangles alone are placed anew (repair_flips without rings; the other vertices keep
+  // their mean value coordinates, so the affine map's shape): the mean-value prolongation the
+  // caller falls back to otherwise starts a large chart far from its optimum (kitten x16's
+  // 408k-triangle chart: 108 full iterations, 209 s, against 5 capped ones from the repaired
+  // affine map). With two rings that chart started 35948 times above its coarse optimum.
+  const bool mended =
+      options.prolongation == ProlongationKind::Affine
+          ? untangle(fine, metric, kUntangleRounds) || untangle_patches(fine) || repair_flips(fine, 0)
+          : repair_flips(fine, options.repair_rings);
   if (!mended) return false;
   retriangulate_scaffold(fine);
   return true;
