@@ -7,6 +7,7 @@
 
 #include "apps/cli/command.hpp"
 #include "apps/pipeline/builtin.hpp"
+#include "core/allocator.hpp"
 #include "core/errors.hpp"
 #include "solvers/optimize/serial_blas.hpp"
 
@@ -26,6 +27,7 @@ GlobalOptions& global_options() {
 
 int main(int argc, char** argv) {
   using namespace fa::cli;
+  fa::keep_freed_memory_for_reuse();
   fa::register_builtin_plugins();
 
   CLI::App app{"featureatlas: texture atlases for triangle meshes by feature-based segmentation\n"

@@ -18,6 +18,7 @@
 #include "apps/pipeline/run_seeds.hpp"
 #include "apps/pipeline/unfold_charts.hpp"
 #include "apps/pipeline/wall_clock.hpp"
+#include "core/allocator.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/options.hpp"
@@ -166,6 +167,7 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
     component_face_source[c] = part.face_source;
   }
   progress.report("segment", 1.0);
+  release_freed_memory();  // the segmenter's fields and topologies, before the charts' systems
   stages["segment"] = seconds_since(start);
   report["segmentation"] = segmentation_report;
 
@@ -189,6 +191,7 @@ Atlas run_pipeline(const InputSource& source, const UnwrapOptions& options, Prog
     chart.max_stretch = component_max_stretch[chart.component];
   }
   charts.clear();  // each ChartUV has its chart
+  release_freed_memory();  // the Newton systems' factors
   stages["parameterize"] = seconds_since(start);
   if (chart_budget_applies(unfolded, budget)) {
     start = Clock::now();
