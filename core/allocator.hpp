@@ -4,7 +4,7 @@
 // top to the system beyond its trim threshold, so at 1.7M faces most of every stage's arrays (a
 // distance field, a topology, a Newton system's factor) arrive as fresh pages that the kernel
 // zeroes on first touch: kitten x16's segment stage spent 6-8 of its 31-35 s in the kernel, and
-// took 24-26 s with the blocks kept (the whole unwrap 0.88 times the wall time; bench/RESULTS.md,
+// took 24-27 s with the blocks kept (the whole unwrap 0.88 times the wall time; bench/RESULTS.md,
 // "Freed memory kept for reuse"). Other C libraries: no effect.
 
 namespace fa {

@@ -418,7 +418,8 @@ TEST(CoarseToFine, ALargeChartTakesAtMostItsSweepsFromTheAffineStart) {
   // full ones do (1.0007 times their optimum; from the strained start below, 2.0 times).
   options.coarse_to_fine.large.outlier_passes = 16;
   UnfoldingDomain passes = full_start;
-  const OptimizationReport passes_report = ProjectedNewtonOptimizer(options).optimize(passes, *green_lagrange(), 1, quiet);
+  const OptimizationReport passes_report =
+      ProjectedNewtonOptimizer(options).optimize(passes, *green_lagrange(), 1, quiet);
   EXPECT_TRUE(domain_is_embedded(passes));
   EXPECT_LE(passes_report.sweeps, 2);
   EXPECT_LT(passes_report.final_energy, 1.05 * full_report.final_energy);

@@ -72,9 +72,9 @@ enum class CoarseLevelKind {
 //! its quality), relaxed around its outlier triangles, and then, from `capped_triangles` on,
 //! improved by at most `max_sweeps` global iterations, where the 90–150 iterations of a smaller
 //! chart would take many minutes. Where neither untangle(), untangle_patches() nor repair_flips()
-//! can mend the affine map's flips, the chart starts from the mean-value prolongation and takes its full
-//! iterations, as below `min_triangles`; so it does where the affine start is far above the coarse
-//! optimum (`max_start_ratio`).
+//! can mend the affine map's flips, the chart starts from the mean-value prolongation and takes
+//! its full iterations, as below `min_triangles`; so it does where the affine start is far above
+//! the coarse optimum (`max_start_ratio`).
 struct LargeChartOptions {
   //! Charts with at least this many triangles (default 15000; 0 never). From the affine start
   //! their full iterations are fewer than from the mean-value one: the parameterize stage of

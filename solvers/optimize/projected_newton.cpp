@@ -274,7 +274,8 @@ bool ProjectedNewtonOptimizer::is_large_chart(const UnfoldingDomain& domain) con
 }
 
 bool ProjectedNewtonOptimizer::is_capped_size(const UnfoldingDomain& domain) const {
-  return is_large_chart(domain) && domain.num_chart_triangles >= options_.coarse_to_fine.large.capped_triangles;
+  return is_large_chart(domain) &&
+         domain.num_chart_triangles >= options_.coarse_to_fine.large.capped_triangles;
 }
 
 // A chart whose start is made: its iterations, capped or not, are left.
