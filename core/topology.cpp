@@ -32,41 +32,58 @@ int Topology::find_edge(int a, int b) const {
   return vertex_edges.list[vertex_edges.offsets[a] + (it - neighbors.begin())];
 }
 
+namespace {
+
+// Every corner edge of the faces `face_at(i)`, i < count, grouped as sorted_half_edges says: a
+// counting sort by lo keeps the (face, corner) order they are made in, and the short run of each
+// lo is then sorted stably by hi (insertion sort). Linear time, where a comparison sort of all
+// half-edges was most of the cost of building the topology.
+template <typename FaceAt>
+std::vector<HalfEdgeKey> group_half_edges(const Mesh& mesh, size_t count, FaceAt face_at) {
+  const int nv = mesh.num_vertices();
+  std::vector<HalfEdgeKey> half_edges(3 * count);
+  std::vector<int> start(nv + 1, 0);
+  for (size_t i = 0; i < count; ++i) {
+    const Face& face = mesh.faces[face_at(i)];
+    for (int k = 0; k < 3; ++k) ++start[std::min(face[k], face[(k + 1) % 3]) + 1];
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (size_t i = 0; i < count; ++i) {
+    const int f = face_at(i);
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.faces[f][k];
+      const int b = mesh.faces[f][(k + 1) % 3];
+      const int lo = std::min(a, b);
+      half_edges[fill[lo]++] = {lo, std::max(a, b), f, k};
+    }
+  }
+  for (int v = 0; v < nv; ++v)  // insertion sort: stable, and the runs are a few elements long
+    for (int i = start[v] + 1; i < start[v + 1]; ++i) {
+      const HalfEdgeKey h = half_edges[i];
+      int j = i;
+      for (; j > start[v] && half_edges[j - 1].hi > h.hi; --j) half_edges[j] = half_edges[j - 1];
+      half_edges[j] = h;
+    }
+  return half_edges;
+}
+
+}  // namespace
+
+std::vector<HalfEdgeKey> sorted_half_edges(const Mesh& mesh) {
+  return group_half_edges(mesh, mesh.faces.size(), [](size_t i) { return static_cast<int>(i); });
+}
+
+std::vector<HalfEdgeKey> sorted_half_edges(const Mesh& mesh, std::span<const int> faces) {
+  return group_half_edges(mesh, faces.size(), [&](size_t i) { return faces[i]; });
+}
+
 Topology build_topology(const Mesh& mesh) {
   Topology topo;
   const int nv = mesh.num_vertices();
   const int nf = mesh.num_faces();
 
-  // Every face corner gives a directed half-edge; sorting the undirected keys groups equal edges.
-  // Ordered by (lo, hi, face, corner): a counting sort by lo keeps the (face, corner) order they
-  // are made in, and the short run of each lo is then sorted stably by hi (insertion sort).
-  // Linear time, where a comparison sort of all half-edges was most of the cost of building the
-  // topology.
-  struct HalfEdge {
-    int lo, hi, face, corner;
-  };
-  std::vector<HalfEdge> half_edges(3 * static_cast<size_t>(nf));
-  {
-    std::vector<int> start(nv + 1, 0);
-    for (const Face& face : mesh.faces)
-      for (int k = 0; k < 3; ++k) ++start[std::min(face[k], face[(k + 1) % 3]) + 1];
-    std::partial_sum(start.begin(), start.end(), start.begin());
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) {
-        const int a = mesh.faces[f][k];
-        const int b = mesh.faces[f][(k + 1) % 3];
-        const int lo = std::min(a, b);
-        half_edges[fill[lo]++] = {lo, std::max(a, b), f, k};
-      }
-    for (int v = 0; v < nv; ++v)  // insertion sort: stable, and the runs are a few elements long
-      for (int i = start[v] + 1; i < start[v + 1]; ++i) {
-        const HalfEdge h = half_edges[i];
-        int j = i;
-        for (; j > start[v] && half_edges[j - 1].hi > h.hi; --j) half_edges[j] = half_edges[j - 1];
-        half_edges[j] = h;
-      }
-  }
+  const std::vector<HalfEdgeKey> half_edges = sorted_half_edges(mesh);
 
   topo.face_edges.assign(nf, {-1, -1, -1});
   topo.face_neighbors.assign(nf, {-1, -1, -1});
@@ -89,8 +106,8 @@ Topology build_topology(const Mesh& mesh) {
     }
     topo.edge_faces.offsets.push_back(static_cast<int>(topo.edge_faces.list.size()));
     if (j - i == 2) {
-      const HalfEdge& x = half_edges[i];
-      const HalfEdge& y = half_edges[i + 1];
+      const HalfEdgeKey& x = half_edges[i];
+      const HalfEdgeKey& y = half_edges[i + 1];
       topo.face_neighbors[x.face][x.corner] = y.face;
       topo.face_neighbors[y.face][y.corner] = x.face;
     }

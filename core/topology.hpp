@@ -44,8 +44,21 @@ struct Topology {
   int other_vertex(int e, int v) const { return edges[e][0] == v ? edges[e][1] : edges[e][0]; }
 };
 
-//! Builds all connectivity of `mesh`. O(F log) time.
+//! Builds all connectivity of `mesh`. O(#V + #F) time.
 Topology build_topology(const Mesh& mesh);
+
+//! The edge of a face corner: from face[corner] to face[(corner + 1) % 3], keyed by its ends.
+struct HalfEdgeKey {
+  int lo, hi;  //!< the smaller and the larger end
+  int face, corner;
+};
+
+//! The corner edges of every face ordered by (lo, hi) and, within one edge, by (face, corner):
+//! the half-edges of an edge are adjacent, in the order build_topology numbers the edges. Linear
+//! time.
+std::vector<HalfEdgeKey> sorted_half_edges(const Mesh& mesh);
+//! The same for the faces listed (indices into mesh.faces), within one edge in their list order.
+std::vector<HalfEdgeKey> sorted_half_edges(const Mesh& mesh, std::span<const int> faces);
 
 //! The vertices in breadth-first order over vertex_neighbors, each component from its lowest
 //! vertex (`order`: position → vertex; `rank`: vertex → position). Work that walks rings in that

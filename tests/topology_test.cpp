@@ -65,6 +65,33 @@ TEST(Topology, NeighboursAndEdgesAgree) {
   EXPECT_EQ(topo.find_edge(0, 0), -1);
 }
 
+TEST(Topology, SortedHalfEdgesFollowTheEdgeNumbering) {
+  const Mesh mesh = shapes::icosphere(2);
+  const Topology topology = build_topology(mesh);
+  const std::vector<HalfEdgeKey> half_edges = sorted_half_edges(mesh);
+  ASSERT_EQ(half_edges.size(), 3 * mesh.faces.size());
+  // Closed: each edge twice, in edge order, its faces as edge_faces lists them.
+  for (int e = 0; e < topology.num_edges(); ++e)
+    for (int i = 0; i < 2; ++i) {
+      const HalfEdgeKey& h = half_edges[2 * e + i];
+      EXPECT_EQ(h.lo, topology.edges[e][0]);
+      EXPECT_EQ(h.hi, topology.edges[e][1]);
+      EXPECT_EQ(h.face, topology.edge_faces.row(e)[i]);
+      EXPECT_EQ(topology.face_edges[h.face][h.corner], e);
+    }
+  // A subset: only its faces' corners, grouped the same way, within an edge in list order.
+  const std::vector<int> subset = {7, 3, 11};
+  const std::vector<HalfEdgeKey> some = sorted_half_edges(mesh, subset);
+  ASSERT_EQ(some.size(), 9u);
+  for (size_t i = 0; i + 1 < some.size(); ++i)
+    EXPECT_TRUE(std::make_pair(some[i].lo, some[i].hi) <= std::make_pair(some[i + 1].lo, some[i + 1].hi));
+  for (const HalfEdgeKey& h : some) {
+    EXPECT_TRUE(std::find(subset.begin(), subset.end(), h.face) != subset.end());
+    const Face& face = mesh.faces[h.face];
+    EXPECT_EQ(std::minmax(face[h.corner], face[(h.corner + 1) % 3]), std::minmax(h.lo, h.hi));
+  }
+}
+
 TEST(Topology, BoundaryLoopsFollowFaceOrientation) {
   const Mesh mesh = shapes::grid(3, 2);
   const Topology topo = build_topology(mesh);

@@ -88,16 +88,17 @@ double minimum_box_turn(const std::vector<Vec2>& hull, const Eigen::Matrix2d& al
   return best_turn;
 }
 
-// Length of the boundary of `faces`.
+// Length of the boundary of `faces` (the edges only one of them has), edge after edge in the
+// order build_topology numbers them.
 double boundary_length(const Mesh& mesh, const std::vector<int>& faces) {
-  Mesh part;
-  part.positions = mesh.positions;
-  for (int f : faces) part.faces.push_back(mesh.faces[f]);
-  const Topology topology = build_topology(part);
+  const std::vector<HalfEdgeKey> half_edges = sorted_half_edges(mesh, faces);
   double length = 0.0;
-  for (int e = 0; e < topology.num_edges(); ++e)
-    if (topology.is_boundary_edge(e))
-      length += (mesh.positions[topology.edges[e][0]] - mesh.positions[topology.edges[e][1]]).norm();
+  for (size_t i = 0; i < half_edges.size();) {
+    size_t j = i + 1;
+    while (j < half_edges.size() && half_edges[j].lo == half_edges[i].lo && half_edges[j].hi == half_edges[i].hi) ++j;
+    if (j == i + 1) length += (mesh.positions[half_edges[i].lo] - mesh.positions[half_edges[i].hi]).norm();
+    i = j;
+  }
   return length;
 }
 
@@ -123,15 +124,20 @@ PreparedChart prepare_chart(const ChartUV& chart, int index, ChartScale chart_sc
   prepared.index = index;
   const Mesh& mesh = chart.chart.mesh;
   double uv_area = 0.0, surface = 0.0;
-  std::vector<Vec2> points;
+  std::vector<char> used(mesh.num_vertices(), 0);
   for (int f = 0; f < mesh.num_faces(); ++f) {
     if (chart.chart.is_filler(f)) continue;
     prepared.input_faces.push_back(f);
     const Face& face = mesh.faces[f];
     uv_area += std::abs(signed_area(chart.uv[face[0]], chart.uv[face[1]], chart.uv[face[2]]));
     surface += face_area(mesh, f);
-    for (int v : face) points.push_back(chart.uv[v]);
+    for (int v : face) used[v] = 1;
   }
+  // The input faces' corners, each vertex once: the extents and the hull are those of the corners,
+  // and the hull sorts its points.
+  std::vector<Vec2> points;
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    if (used[v]) points.push_back(chart.uv[v]);
   if (points.empty()) return prepared;
   prepared.outline = chart_outline(chart, prepared.input_faces);
   double scale = 1.0;

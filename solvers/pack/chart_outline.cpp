@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 
+#include "core/topology.hpp"
 #include "core/triangle_raster.hpp"
 
 namespace fa {
@@ -11,10 +11,8 @@ namespace fa {
 ChartOutline chart_outline(const ChartUV& chart, const std::vector<int>& input_faces) {
   ChartOutline outline;
   const Mesh& mesh = chart.chart.mesh;
-  // Each edge as (smaller vertex, larger vertex, +1 when run from the smaller one), summed after
-  // sorting, so the chain does not depend on hashing.
-  std::vector<std::tuple<int, int, int>> directed;
-  directed.reserve(3 * input_faces.size());
+  std::vector<int> outlined;
+  outlined.reserve(input_faces.size());
   bool positive = false, negative = false;
   for (const int f : input_faces) {
     const Face& face = mesh.faces[f];
@@ -25,19 +23,18 @@ ChartOutline chart_outline(const ChartUV& chart, const std::vector<int>& input_f
       continue;
     }
     (area2 > 0.0 ? positive : negative) = true;
-    for (int k = 0; k < 3; ++k) {
-      const int u = face[k], v = face[(k + 1) % 3];
-      directed.emplace_back(std::min(u, v), std::max(u, v), u < v ? 1 : -1);
-    }
+    outlined.push_back(f);
   }
   outline.oriented = !(positive && negative);
   if (!outline.oriented) return outline;
-  std::sort(directed.begin(), directed.end());
-  for (size_t i = 0; i < directed.size();) {
-    const auto [lo, hi, ignored] = directed[i];
+  // Each edge's runs (+1 from its smaller end) summed, edge after edge in (smaller, larger) order,
+  // so the chain does not depend on hashing.
+  const std::vector<HalfEdgeKey> half_edges = sorted_half_edges(mesh, outlined);
+  for (size_t i = 0; i < half_edges.size();) {
+    const int lo = half_edges[i].lo, hi = half_edges[i].hi;
     int sum = 0;
-    for (; i < directed.size() && std::get<0>(directed[i]) == lo && std::get<1>(directed[i]) == hi; ++i)
-      sum += std::get<2>(directed[i]);
+    for (; i < half_edges.size() && half_edges[i].lo == lo && half_edges[i].hi == hi; ++i)
+      sum += mesh.faces[half_edges[i].face][half_edges[i].corner] == lo ? 1 : -1;
     if (sum > 0) outline.edges.push_back({lo, hi, sum});
     if (sum < 0) outline.edges.push_back({hi, lo, -sum});
   }

@@ -28,7 +28,7 @@ struct ChartOutline {
   bool oriented = false;
 };
 
-//! The outline of the faces `input_faces` of `chart`. O(#F log #F).
+//! The outline of the faces `input_faces` of `chart`. O(#V + #F).
 ChartOutline chart_outline(const ChartUV& chart, const std::vector<int>& input_faces);
 
 //! Marks in `cells` (row-major, width x height) every cell that the closed union of the outlined
