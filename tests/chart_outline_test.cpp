@@ -55,6 +55,11 @@ TEST(ChartOutline, KeepsAHoleEmpty) {
   }()});
   EXPECT_TRUE(outline.oriented);
   EXPECT_GT(outline.edges.size(), 4u * 6);  // the 24 outer boundary edges and the hole's
+  double chain = 0.0;  // oriented and without degenerate triangles: the chain is the boundary
+  for (const ChartOutline::Edge& edge : outline.edges)
+    chain += (chart.chart.mesh.positions[edge.from] - chart.chart.mesh.positions[edge.to]).norm();
+  EXPECT_NEAR(outline.boundary_length, chain, 1e-12);
+  EXPECT_GT(outline.boundary_length, 24.0);
   for (double scale : {4.0, 10.0}) expect_same_cells_as_the_triangles(chart, scale);
   const PreparedChart prepared = prepare_chart(chart, 0, ChartScale::Keep, ChartRotation::None, 1, 1.0);
   int width = 0, height = 0;
@@ -70,7 +75,10 @@ TEST(ChartOutline, AFoldedMapIsNotOutlined) {
   std::swap(chart.chart.mesh.faces[4][0], chart.chart.mesh.faces[4][1]);
   std::vector<int> all(chart.chart.mesh.num_faces());
   for (size_t f = 0; f < all.size(); ++f) all[f] = static_cast<int>(f);
-  EXPECT_FALSE(chart_outline(chart, all).oriented);
+  const ChartOutline outline = chart_outline(chart, all);
+  EXPECT_FALSE(outline.oriented);
+  EXPECT_TRUE(outline.edges.empty());
+  EXPECT_NEAR(outline.boundary_length, 4.0, 1e-12);  // the unit square's, folded or not
   const PreparedChart prepared = prepare_chart(chart, 0, ChartScale::Keep, ChartRotation::None, 1, 1.0);
   int width = 0, height = 0;
   const std::vector<std::uint8_t> cells = rasterize_frame(chart, prepared, prepared.frames[0], 8.0, width, height);

@@ -6,7 +6,6 @@
 #include <limits>
 #include <numbers>
 
-#include "core/topology.hpp"
 #include "core/triangle_raster.hpp"
 
 namespace fa {
@@ -88,20 +87,6 @@ double minimum_box_turn(const std::vector<Vec2>& hull, const Eigen::Matrix2d& al
   return best_turn;
 }
 
-// Length of the boundary of `faces` (the edges only one of them has), edge after edge in the
-// order build_topology numbers them.
-double boundary_length(const Mesh& mesh, const std::vector<int>& faces) {
-  const std::vector<HalfEdgeKey> half_edges = sorted_half_edges(mesh, faces);
-  double length = 0.0;
-  for (size_t i = 0; i < half_edges.size();) {
-    size_t j = i + 1;
-    while (j < half_edges.size() && half_edges[j].lo == half_edges[i].lo && half_edges[j].hi == half_edges[i].hi) ++j;
-    if (j == i + 1) length += (mesh.positions[half_edges[i].lo] - mesh.positions[half_edges[i].hi]).norm();
-    i = j;
-  }
-  return length;
-}
-
 ChartFrame make_frame(const Eigen::Matrix2d& linear, const std::vector<Vec2>& points) {
   ChartFrame frame;
   frame.linear = linear;
@@ -153,7 +138,7 @@ PreparedChart prepare_chart(const ChartUV& chart, int index, ChartScale chart_sc
       uv_hi = uv_hi.cwiseMax(p);
     }
     const double uv_extent = (uv_hi - uv_lo).maxCoeff();
-    const double perimeter = boundary_length(mesh, prepared.input_faces);
+    const double perimeter = prepared.outline.boundary_length;
     if (uv_extent > 0.0 && perimeter > 0.0) scale = std::min(scale, perimeter / uv_extent);
   }
   prepared.area = scale * scale * uv_area;

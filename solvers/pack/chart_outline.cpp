@@ -11,8 +11,7 @@ namespace fa {
 ChartOutline chart_outline(const ChartUV& chart, const std::vector<int>& input_faces) {
   ChartOutline outline;
   const Mesh& mesh = chart.chart.mesh;
-  std::vector<int> outlined;
-  outlined.reserve(input_faces.size());
+  std::vector<char> degenerate(mesh.num_faces(), 0);
   bool positive = false, negative = false;
   for (const int f : input_faces) {
     const Face& face = mesh.faces[f];
@@ -20,21 +19,25 @@ ChartOutline chart_outline(const ChartUV& chart, const std::vector<int>& input_f
     const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
     if (area2 == 0.0) {
       outline.degenerate_faces.push_back(f);
+      degenerate[f] = 1;
       continue;
     }
     (area2 > 0.0 ? positive : negative) = true;
-    outlined.push_back(f);
   }
   outline.oriented = !(positive && negative);
-  if (!outline.oriented) return outline;
-  // Each edge's runs (+1 from its smaller end) summed, edge after edge in (smaller, larger) order,
-  // so the chain does not depend on hashing.
-  const std::vector<HalfEdgeKey> half_edges = sorted_half_edges(mesh, outlined);
+  // Edge after edge in (smaller, larger) order, so neither the chain nor the length depends on
+  // hashing: each edge's runs by the triangles of nonzero area summed (+1 from its smaller end),
+  // and its 3D length added when it has one triangle only.
+  const std::vector<HalfEdgeKey> half_edges = sorted_half_edges(mesh, input_faces);
   for (size_t i = 0; i < half_edges.size();) {
     const int lo = half_edges[i].lo, hi = half_edges[i].hi;
+    const size_t first = i;
     int sum = 0;
     for (; i < half_edges.size() && half_edges[i].lo == lo && half_edges[i].hi == hi; ++i)
-      sum += mesh.faces[half_edges[i].face][half_edges[i].corner] == lo ? 1 : -1;
+      if (!degenerate[half_edges[i].face])
+        sum += mesh.faces[half_edges[i].face][half_edges[i].corner] == lo ? 1 : -1;
+    if (i == first + 1) outline.boundary_length += (mesh.positions[lo] - mesh.positions[hi]).norm();
+    if (!outline.oriented) continue;
     if (sum > 0) outline.edges.push_back({lo, hi, sum});
     if (sum < 0) outline.edges.push_back({hi, lo, -sum});
   }

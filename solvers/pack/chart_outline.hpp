@@ -24,8 +24,11 @@ struct ChartOutline {
   std::vector<Edge> edges;
   //! Triangles of zero uv area: they cover no point but touch cells, so they are drawn on their own.
   std::vector<int> degenerate_faces;
-  //! Whether all other input triangles have one orientation (else the outline is not used).
+  //! Whether all other input triangles have one orientation (else `edges` is empty and the
+  //! outline is not used).
   bool oriented = false;
+  //! 3D length of the edges that only one input triangle has, degenerate ones included.
+  double boundary_length = 0.0;
 };
 
 //! The outline of the faces `input_faces` of `chart`. O(#V + #F).
