@@ -135,13 +135,18 @@ class Collapser {
   void push_best(int v) {
     if (fixed_[v]) return;
     neighbours(v, ring_);
+    push_best_among(v, ring_);
+  }
+
+  // The same with v's neighbours (sorted) known.
+  void push_best_among(int v, const std::vector<int>& ring) {
     int best = -1;
     double best_cost = std::numeric_limits<double>::infinity();
-    for (int w : ring_) {
+    for (int w : ring) {
       if (std::find(blocked_.begin(), blocked_.end(), w) != blocked_.end()) continue;
       if (!blocked_.empty() && !legal(v, w)) continue;
       const double cost = collapse_cost(v, w);
-      if (cost < best_cost) best_cost = cost, best = w;  // ring_ ascending: ties keep the lower id
+      if (cost < best_cost) best_cost = cost, best = w;  // ring ascending: ties keep the lower id
     }
     if (best == queued_to_[v] && (best < 0 || best_cost == queued_cost_[v])) return;
     queue(v, best, best_cost);
@@ -207,7 +212,7 @@ class Collapser {
     // `from` brings): a neighbour queued into `to` or `from` looks again, every other one only
     // weighs its new option against the queued one. Legality is checked again when popped.
     neighbours(to, update_);
-    push_best(to);
+    if (!fixed_[to]) push_best_among(to, update_);
     for (int w : update_) {
       if (fixed_[w]) continue;
       if (queued_to_[w] == to || queued_to_[w] == from || queued_to_[w] < 0) {
