@@ -138,7 +138,8 @@ class Collapser {
     push_best_among(v, ring_);
   }
 
-  // The same with v's neighbours (sorted) known.
+  // The same with v's neighbours (sorted) known. With collapses blocked, legal() computes v's ring
+  // into ring_ again while `ring` may be ring_ itself: the same list, rewritten in place.
   void push_best_among(int v, const std::vector<int>& ring) {
     int best = -1;
     double best_cost = std::numeric_limits<double>::infinity();
