@@ -79,12 +79,21 @@ TEST(Topology, SortedHalfEdgesFollowTheEdgeNumbering) {
       EXPECT_EQ(h.face, topology.edge_faces.row(e)[i]);
       EXPECT_EQ(topology.face_edges[h.face][h.corner], e);
     }
-  // A subset: only its faces' corners, grouped the same way, within an edge in list order.
-  const std::vector<int> subset = {7, 3, 11};
+  // A subset: only its faces' corners, grouped the same way, within an edge in list order. Face 0
+  // between two of its neighbours, listed so that the two shared edges see opposite face orders.
+  const std::vector<int> subset = {topology.face_neighbors[0][1], 0, topology.face_neighbors[0][0]};
   const std::vector<HalfEdgeKey> some = sorted_half_edges(mesh, subset);
   ASSERT_EQ(some.size(), 9u);
-  for (size_t i = 0; i + 1 < some.size(); ++i)
+  const auto place = [&](int face) { return std::find(subset.begin(), subset.end(), face) - subset.begin(); };
+  int shared = 0;
+  for (size_t i = 0; i + 1 < some.size(); ++i) {
     EXPECT_TRUE(std::make_pair(some[i].lo, some[i].hi) <= std::make_pair(some[i + 1].lo, some[i + 1].hi));
+    if (some[i].lo == some[i + 1].lo && some[i].hi == some[i + 1].hi) {
+      ++shared;
+      EXPECT_LT(place(some[i].face), place(some[i + 1].face));
+    }
+  }
+  EXPECT_EQ(shared, 2);
   for (const HalfEdgeKey& h : some) {
     EXPECT_TRUE(std::find(subset.begin(), subset.end(), h.face) != subset.end());
     const Face& face = mesh.faces[h.face];
